@@ -1,0 +1,210 @@
+//! `glint.toml`: found by walking up from the working directory, or given with
+//! `--config`. A malformed file is a tool error (exit 2) that points into the TOML.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+
+use crate::lint::settings::{CombinedStages, PathOverride, Selection, Settings};
+use crate::lint::Severity;
+use crate::sema::version::{parse_version_spec, Profile};
+use crate::syntax::Stage;
+
+pub const FILE_NAME: &str = "glint.toml";
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+pub struct ConfigFile {
+    pub select: Option<Vec<String>>,
+    #[serde(default)]
+    pub extend_select: Vec<String>,
+    #[serde(default)]
+    pub ignore: Vec<String>,
+    /// Rule code, name, prefix or category → severity.
+    #[serde(default)]
+    pub severity: BTreeMap<String, String>,
+    /// `110`, `100es`, `330 core`.
+    pub default_version: Option<String>,
+    #[serde(default)]
+    pub include: Vec<PathBuf>,
+    #[serde(default)]
+    pub allow_include_outside_roots: bool,
+    /// Macro name → value (`""` for a plain `#define NAME`).
+    #[serde(default)]
+    pub defines: BTreeMap<String, String>,
+    /// Glob → stage.
+    #[serde(default)]
+    pub stages: BTreeMap<String, String>,
+    #[serde(default)]
+    pub combined: Vec<CombinedConfig>,
+    #[serde(default)]
+    pub overrides: Vec<OverrideConfig>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+pub struct CombinedConfig {
+    pub files: String,
+    /// Stage → the macro defined for it.
+    pub stages: BTreeMap<String, String>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+pub struct OverrideConfig {
+    pub files: String,
+    pub select: Option<Vec<String>>,
+    #[serde(default)]
+    pub extend_select: Vec<String>,
+    #[serde(default)]
+    pub ignore: Vec<String>,
+    #[serde(default)]
+    pub severity: BTreeMap<String, String>,
+}
+
+/// A config problem, with the byte range in the TOML it points at.
+#[derive(Debug, thiserror::Error)]
+#[error("{message}")]
+pub struct ConfigError {
+    pub path: PathBuf,
+    pub text: String,
+    pub message: String,
+    pub span: Option<std::ops::Range<usize>>,
+}
+
+pub fn find(start: &Path) -> Option<PathBuf> {
+    let mut directory = Some(start);
+    while let Some(dir) = directory {
+        let candidate = dir.join(FILE_NAME);
+        if candidate.is_file() {
+            return Some(candidate);
+        }
+        directory = dir.parent();
+    }
+    None
+}
+
+fn locate(text: &str, needle: &str) -> Option<std::ops::Range<usize>> {
+    text.find(needle).map(|start| start..start + needle.len())
+}
+
+pub fn load(path: &Path) -> Result<(ConfigFile, String), ConfigError> {
+    let text = std::fs::read_to_string(path).map_err(|e| ConfigError {
+        path: path.to_owned(),
+        text: String::new(),
+        message: format!("cannot read the config: {e}"),
+        span: None,
+    })?;
+    match toml::from_str::<ConfigFile>(&text) {
+        Ok(config) => Ok((config, text)),
+        Err(error) => Err(ConfigError {
+            path: path.to_owned(),
+            message: error.message().trim().to_lowercase().trim_end_matches('.').to_owned(),
+            span: error.span(),
+            text,
+        }),
+    }
+}
+
+fn severity_map(
+    map: &BTreeMap<String, String>,
+    text: &str,
+    path: &Path,
+) -> Result<std::collections::HashMap<String, Severity>, ConfigError> {
+    let mut out = std::collections::HashMap::new();
+    for (key, value) in map {
+        let severity = Severity::parse(value).ok_or_else(|| ConfigError {
+            path: path.to_owned(),
+            text: text.to_owned(),
+            message: format!("`{value}` is not a severity (use error, warning, info or hint)"),
+            span: locate(text, &format!("\"{value}\"")),
+        })?;
+        out.insert(key.clone(), severity);
+    }
+    Ok(out)
+}
+
+fn glob(pattern: &str, text: &str, path: &Path) -> Result<globset::GlobMatcher, ConfigError> {
+    let pattern = if pattern.contains('/') || pattern.starts_with("**") {
+        pattern.to_owned()
+    } else {
+        format!("**/{pattern}")
+    };
+    globset::GlobBuilder::new(&pattern)
+        .literal_separator(false)
+        .build()
+        .map(|g| g.compile_matcher())
+        .map_err(|e| ConfigError {
+            path: path.to_owned(),
+            text: text.to_owned(),
+            message: format!("bad glob: {e}"),
+            span: locate(text, pattern.trim_start_matches("**/")),
+        })
+}
+
+pub fn parse_default_version(value: &str) -> Option<(u16, Profile)> {
+    let (number, profile) = parse_version_spec(value)?;
+    let tables = crate::sema::tables::tables();
+    let row = match profile {
+        Some(Profile::Es) => tables.version(number, true)?,
+        _ => tables.version(number, false)?,
+    };
+    Some((number, profile.unwrap_or_else(|| row.default_profile())))
+}
+
+/// Applies a config file on top of `settings`. Relative paths are relative to the config's folder.
+pub fn apply(config: &ConfigFile, text: &str, path: &Path, settings: &mut Settings) -> Result<(), ConfigError> {
+    let base = path.parent().unwrap_or(Path::new("."));
+    let error = |message: String, needle: &str| ConfigError {
+        path: path.to_owned(),
+        text: text.to_owned(),
+        message,
+        span: locate(text, needle),
+    };
+    settings.selection = Selection {
+        select: config.select.clone(),
+        extend_select: config.extend_select.clone(),
+        ignore: config.ignore.clone(),
+        severity: severity_map(&config.severity, text, path)?,
+    };
+    if let Some(version) = &config.default_version {
+        settings.default_version = parse_default_version(version)
+            .ok_or_else(|| error(format!("`{version}` is not a GLSL version"), version))?;
+        settings.default_version_configured = true;
+    }
+    settings.include_roots.extend(config.include.iter().map(|p| base.join(p)));
+    settings.allow_include_outside_roots |= config.allow_include_outside_roots;
+    for (name, value) in &config.defines {
+        let value = (!value.is_empty()).then(|| value.clone());
+        settings.defines.push((name.clone(), value));
+    }
+    for (pattern, stage) in &config.stages {
+        let parsed = Stage::parse(stage).ok_or_else(|| error(format!("`{stage}` is not a stage"), stage))?;
+        settings.stage_patterns.push((glob(pattern, text, path)?, parsed));
+    }
+    for combined in &config.combined {
+        let mut stages = Vec::new();
+        for (stage, name) in &combined.stages {
+            let parsed = Stage::parse(stage).ok_or_else(|| error(format!("`{stage}` is not a stage"), stage))?;
+            stages.push((parsed, name.clone()));
+        }
+        stages.sort();
+        settings.combined.push(CombinedStages {
+            pattern: glob(&combined.files, text, path)?,
+            stages,
+        });
+    }
+    for item in &config.overrides {
+        settings.overrides.push(PathOverride {
+            pattern: glob(&item.files, text, path)?,
+            selection: Selection {
+                select: item.select.clone(),
+                extend_select: item.extend_select.clone(),
+                ignore: item.ignore.clone(),
+                severity: severity_map(&item.severity, text, path)?,
+            },
+        });
+    }
+    Ok(())
+}

@@ -1,0 +1,455 @@
+//! The command line: `check` (the default), `explain`, `rules`, `debug`, `config`.
+//! Reads files and the config, runs the engine in parallel, prints, and sets the
+//! exit code: 0 clean, 1 findings at the failing level, 2 usage, config or I/O error.
+
+pub mod config;
+mod files;
+
+use std::io::{IsTerminal, Read, Write};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use codespan_reporting::term::termcolor::{ColorChoice, StandardStream};
+use rayon::prelude::*;
+
+use crate::lint::registry::{find, RULES};
+use crate::lint::{check_source, FileReport, Input, Settings, Severity};
+use crate::report;
+use crate::syntax::Stage;
+
+#[derive(Parser, Debug)]
+#[command(name = "glint", version, about = "A GLSL linter and validator", args_conflicts_with_subcommands = true)]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+    #[command(flatten)]
+    check: CheckArgs,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Check shaders (the default command).
+    Check(CheckArgs),
+    /// Show a rule's documentation.
+    Explain { rule: String },
+    /// List every rule.
+    Rules {
+        #[arg(long, value_enum, default_value = "text")]
+        format: ListFormat,
+    },
+    /// Debug views of glint's layers.
+    Debug {
+        #[command(subcommand)]
+        view: DebugView,
+    },
+    /// Show the resolved configuration.
+    Config {
+        #[arg(long)]
+        show: bool,
+        #[command(flatten)]
+        common: CommonArgs,
+    },
+}
+
+#[derive(Subcommand, Debug)]
+enum DebugView {
+    /// The directive scan and the parser's tokens.
+    Tokens { file: PathBuf },
+    /// The syntax tree.
+    Ast { file: PathBuf },
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+enum ListFormat {
+    Text,
+    Json,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+pub enum Format {
+    Human,
+    Short,
+    Json,
+    Sarif,
+    Github,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+enum Color {
+    Auto,
+    Always,
+    Never,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+enum FailOn {
+    Error,
+    Warning,
+    Info,
+    Hint,
+}
+
+/// Options that shape the settings, shared by `check` and `config`.
+#[derive(Args, Debug, Clone, Default)]
+pub struct CommonArgs {
+    /// The config file (default: `glint.toml` found from the working directory up).
+    #[arg(long)]
+    config: Option<PathBuf>,
+    /// Ignore any `glint.toml`.
+    #[arg(long)]
+    no_config: bool,
+    /// The version of shaders without `#version`: `110` (default), `100es`, `330core`...
+    #[arg(long, value_name = "VERSION")]
+    default_version: Option<String>,
+    /// An include root.
+    #[arg(short = 'I', value_name = "DIR")]
+    include: Vec<PathBuf>,
+    /// A macro, `NAME` or `NAME=VALUE`.
+    #[arg(short = 'D', value_name = "NAME[=VALUE]")]
+    define: Vec<String>,
+    /// Run only these rules (codes, prefixes, names or categories, comma-separated).
+    #[arg(long, value_delimiter = ',')]
+    select: Option<Vec<String>>,
+    /// Run these rules as well.
+    #[arg(long, value_delimiter = ',')]
+    extend_select: Vec<String>,
+    /// Do not run these rules.
+    #[arg(long, value_delimiter = ',')]
+    ignore: Vec<String>,
+}
+
+#[derive(Args, Debug, Clone, Default)]
+pub struct CheckArgs {
+    /// Files and folders to check; `-` reads stdin (needs `--stage`).
+    paths: Vec<PathBuf>,
+    #[arg(long, value_enum)]
+    format: Option<Format>,
+    #[arg(long, value_enum)]
+    color: Option<Color>,
+    /// The stage of every input (beats the config, `#pragma shader_stage` and the extension).
+    #[arg(long)]
+    stage: Option<String>,
+    /// Exit 1 when a diagnostic reaches this level (default: error).
+    #[arg(long, value_enum)]
+    fail_on: Option<FailOn>,
+    /// Exit 0 even when diagnostics reach the failing level.
+    #[arg(long)]
+    exit_zero: bool,
+    /// Worker threads (default: every core).
+    #[arg(long)]
+    jobs: Option<usize>,
+    #[command(flatten)]
+    common: CommonArgs,
+}
+
+/// A tool error: printed, exit 2.
+#[derive(Debug, thiserror::Error)]
+pub enum ToolError {
+    #[error("{0}")]
+    Usage(String),
+    #[error(transparent)]
+    Config(#[from] config::ConfigError),
+    #[error("{0}")]
+    Io(String),
+}
+
+pub fn main() -> ExitCode {
+    // Panics inside a file's check are caught and reported as `internal-error`.
+    std::panic::set_hook(Box::new(|info| {
+        let location = info.location().map(|l| format!(" at {}:{}", l.file(), l.line())).unwrap_or_default();
+        eprintln!("glint: internal error{location} (please report it)");
+    }));
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(code) => code,
+        Err(error) => {
+            report_tool_error(&error);
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn report_tool_error(error: &ToolError) {
+    let mut stderr = std::io::stderr();
+    if let ToolError::Config(config_error) = error {
+        if let Some(span) = &config_error.span {
+            use codespan_reporting::diagnostic::{Diagnostic, Label};
+            let mut files = codespan_reporting::files::SimpleFiles::new();
+            let id = files.add(config_error.path.display().to_string(), config_error.text.clone());
+            let diagnostic = Diagnostic::error()
+                .with_message(format!("invalid config: {}", config_error.message))
+                .with_labels(vec![Label::primary(id, span.clone())]);
+            let mut writer = StandardStream::stderr(ColorChoice::Never);
+            let _ = codespan_reporting::term::emit(&mut writer, &Default::default(), &files, &diagnostic);
+            return;
+        }
+        let _ = writeln!(stderr, "error: invalid config {}: {}", config_error.path.display(), config_error.message);
+        return;
+    }
+    let _ = writeln!(stderr, "error: {error}");
+}
+
+fn run(cli: Cli) -> Result<ExitCode, ToolError> {
+    match cli.command {
+        None => check(cli.check),
+        Some(Command::Check(args)) => check(args),
+        Some(Command::Explain { rule }) => explain(&rule),
+        Some(Command::Rules { format }) => {
+            list_rules(format);
+            Ok(ExitCode::SUCCESS)
+        }
+        Some(Command::Debug { view }) => debug(view),
+        Some(Command::Config { show: _, common }) => {
+            let settings = settings(&common)?;
+            print!("{}", show_settings(&settings.0, settings.1.as_deref()));
+            Ok(ExitCode::SUCCESS)
+        }
+    }
+}
+
+/// The settings from the config file (if any) and the command line, and the config's path.
+pub fn settings(common: &CommonArgs) -> Result<(Settings, Option<PathBuf>), ToolError> {
+    let mut settings = Settings::default();
+    let config_path = if common.no_config {
+        None
+    } else if let Some(path) = &common.config {
+        if !path.is_file() {
+            return Err(ToolError::Io(format!("cannot read the config `{}`", path.display())));
+        }
+        Some(path.clone())
+    } else {
+        std::env::current_dir().ok().and_then(|dir| config::find(&dir))
+    };
+    if let Some(path) = &config_path {
+        let (file, text) = config::load(path)?;
+        config::apply(&file, &text, path, &mut settings)?;
+    }
+    if let Some(version) = &common.default_version {
+        settings.default_version = config::parse_default_version(version)
+            .ok_or_else(|| ToolError::Usage(format!("`{version}` is not a GLSL version (try 110, 100es, 330core)")))?;
+        settings.default_version_configured = false;
+    }
+    settings.include_roots.extend(common.include.iter().cloned());
+    for define in &common.define {
+        let (name, value) = match define.split_once('=') {
+            Some((name, value)) => (name.to_owned(), Some(value.to_owned())),
+            None => (define.clone(), None),
+        };
+        if name.is_empty() || !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
+            return Err(ToolError::Usage(format!("`-D {define}`: `{name}` is not a macro name")));
+        }
+        settings.defines.push((name, value));
+    }
+    if let Some(select) = &common.select {
+        settings.selection.select = Some(select.clone());
+    }
+    settings.selection.extend_select.extend(common.extend_select.iter().cloned());
+    settings.selection.ignore.extend(common.ignore.iter().cloned());
+    for selector in settings
+        .selection
+        .select
+        .iter()
+        .flatten()
+        .chain(&settings.selection.extend_select)
+        .chain(&settings.selection.ignore)
+    {
+        if !RULES.iter().any(|r| crate::lint::settings::selector_matches(selector, r)) {
+            return Err(ToolError::Usage(format!("`{selector}` selects no rule (see `glint rules`)")));
+        }
+    }
+    Ok((settings, config_path))
+}
+
+fn show_settings(settings: &Settings, config: Option<&Path>) -> String {
+    let mut out = String::new();
+    out.push_str(&format!(
+        "config = {}\n",
+        config.map_or("(none)".to_owned(), |p| p.display().to_string())
+    ));
+    let (number, profile) = settings.default_version;
+    out.push_str(&format!("default-version = \"{number} {}\"\n", profile.name()));
+    out.push_str(&format!("select = {:?}\n", settings.selection.select));
+    out.push_str(&format!("extend-select = {:?}\n", settings.selection.extend_select));
+    out.push_str(&format!("ignore = {:?}\n", settings.selection.ignore));
+    let mut severity: Vec<_> = settings.selection.severity.iter().collect();
+    severity.sort();
+    for (key, value) in severity {
+        out.push_str(&format!("severity.{key} = \"{}\"\n", value.name()));
+    }
+    out.push_str(&format!("include = {:?}\n", settings.include_roots));
+    out.push_str(&format!("allow-include-outside-roots = {}\n", settings.allow_include_outside_roots));
+    out.push_str(&format!("defines = {:?}\n", settings.defines));
+    for (pattern, stage) in &settings.stage_patterns {
+        out.push_str(&format!("stages.\"{}\" = \"{}\"\n", pattern.glob(), stage));
+    }
+    for combined in &settings.combined {
+        out.push_str(&format!("combined \"{}\" = {:?}\n", combined.pattern.glob(), combined.stages));
+    }
+    for item in &settings.overrides {
+        out.push_str(&format!("override \"{}\" = {:?}\n", item.pattern.glob(), item.selection));
+    }
+    out.push_str("\nrules:\n");
+    for rule in RULES {
+        let selection = &settings.selection;
+        out.push_str(&format!(
+            "  {} {:<28} {:<8} {}\n",
+            rule.code,
+            rule.name,
+            selection.severity(rule).name(),
+            if selection.enabled(rule) { "on" } else { "off" }
+        ));
+    }
+    out
+}
+
+/// Runs `job` over `items` on a pool whose threads have room for deeply nested shaders.
+pub fn run_parallel<T: Sync, R: Send>(items: &[T], jobs: Option<usize>, job: impl Fn(&T) -> R + Sync + Send) -> Vec<R> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs.unwrap_or(0))
+        .stack_size(256 << 20)
+        .build()
+        .expect("a thread pool");
+    pool.install(|| items.par_iter().map(job).collect())
+}
+
+fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
+    let (settings, _) = settings(&args.common)?;
+    let stage = match &args.stage {
+        Some(word) => Some(Stage::parse(word).ok_or_else(|| {
+            ToolError::Usage(format!("`{word}` is not a stage (vertex, tess-control, tess-evaluation, geometry, fragment, compute)"))
+        })?),
+        None => None,
+    };
+    let paths = if args.paths.is_empty() { vec![PathBuf::from(".")] } else { args.paths.clone() };
+    let mut inputs = Vec::new();
+    for path in &paths {
+        if path.as_os_str() == "-" {
+            if stage.is_none() {
+                return Err(ToolError::Usage("reading stdin (`-`) needs `--stage`".into()));
+            }
+            let mut bytes = Vec::new();
+            std::io::stdin()
+                .read_to_end(&mut bytes)
+                .map_err(|e| ToolError::Io(format!("cannot read stdin: {e}")))?;
+            inputs.push(Input {
+                path: PathBuf::from("<stdin>"),
+                bytes,
+                stage,
+                directory: PathBuf::from("."),
+            });
+            continue;
+        }
+        let found = files::collect(path).map_err(ToolError::Io)?;
+        if found.is_empty() {
+            return Err(ToolError::Io(format!(
+                "no shaders found in `{}` (looked for .vert .tesc .tese .geom .frag .comp .glsl and their aliases)",
+                path.display()
+            )));
+        }
+        for file in found {
+            let bytes = std::fs::read(&file).map_err(|e| ToolError::Io(format!("cannot read `{}`: {e}", file.display())))?;
+            let directory = file.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new(".")).to_path_buf();
+            inputs.push(Input { path: file, bytes, stage, directory });
+        }
+    }
+    let mut reports: Vec<FileReport> = run_parallel(&inputs, args.jobs, |input| check_source(input, &settings))
+        .into_iter()
+        .flatten()
+        .collect();
+    reports.sort_by(|a, b| (&a.path, a.stage).cmp(&(&b.path, b.stage)));
+
+    let format = args.format.unwrap_or(Format::Human);
+    let stdout = std::io::stdout();
+    match format {
+        Format::Human => {
+            let choice = match args.color.unwrap_or(Color::Auto) {
+                Color::Always => ColorChoice::Always,
+                Color::Never => ColorChoice::Never,
+                Color::Auto if stdout.is_terminal() => ColorChoice::Auto,
+                Color::Auto => ColorChoice::Never,
+            };
+            let mut writer = StandardStream::stdout(choice);
+            report::render_human(&reports, &mut writer).map_err(|e| ToolError::Io(e.to_string()))?;
+            let summary = report::summarize(&reports);
+            let _ = writeln!(
+                writer,
+                "checked {} shader{}: {} error{}, {} warning{}",
+                summary.files,
+                if summary.files == 1 { "" } else { "s" },
+                summary.errors,
+                if summary.errors == 1 { "" } else { "s" },
+                summary.warnings,
+                if summary.warnings == 1 { "" } else { "s" },
+            );
+        }
+        Format::Short => print!("{}", report::render_short(&reports)),
+        Format::Json => print!("{}", report::render_json(&reports)),
+        Format::Sarif => print!("{}", report::render_sarif(&reports)),
+        Format::Github => print!("{}", report::render_github(&reports)),
+    }
+    let threshold = match args.fail_on.unwrap_or(FailOn::Error) {
+        FailOn::Error => Severity::Error,
+        FailOn::Warning => Severity::Warning,
+        FailOn::Info => Severity::Info,
+        FailOn::Hint => Severity::Hint,
+    };
+    let failing = reports.iter().flat_map(|r| &r.diagnostics).any(|d| d.severity >= threshold);
+    Ok(if failing && !args.exit_zero { ExitCode::from(1) } else { ExitCode::SUCCESS })
+}
+
+fn explain(key: &str) -> Result<ExitCode, ToolError> {
+    let rule = find(key).ok_or_else(|| ToolError::Usage(format!("no rule is called `{key}` (see `glint rules`)")))?;
+    println!("# {} ({})\n", rule.name, rule.code);
+    println!(
+        "category: {} · default severity: {} · fix: {} · {}\n",
+        rule.category.name(),
+        rule.default_severity().name(),
+        match rule.fix {
+            crate::lint::rule::FixAvailability::None => "none",
+            crate::lint::rule::FixAvailability::Sometimes => "sometimes",
+            crate::lint::rule::FixAvailability::Always => "always",
+        },
+        if rule.category.rejects() { "the shader is invalid" } else { "the shader stays valid" }
+    );
+    print!("{}", rule.docs);
+    Ok(ExitCode::SUCCESS)
+}
+
+fn list_rules(format: ListFormat) {
+    match format {
+        ListFormat::Json => print!("{}", report::rules_json()),
+        ListFormat::Text => {
+            for rule in RULES {
+                println!(
+                    "{}  {:<28} {:<12} {:<8} {}",
+                    rule.code,
+                    rule.name,
+                    rule.category.name(),
+                    rule.default_severity().name(),
+                    rule.summary()
+                );
+            }
+        }
+    }
+}
+
+fn debug(view: DebugView) -> Result<ExitCode, ToolError> {
+    let file = match &view {
+        DebugView::Tokens { file } | DebugView::Ast { file } => file,
+    };
+    let bytes = std::fs::read(file).map_err(|e| ToolError::Io(format!("cannot read `{}`: {e}", file.display())))?;
+    let input = Input {
+        path: file.clone(),
+        bytes,
+        stage: None,
+        directory: file.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new(".")).to_path_buf(),
+    };
+    let (settings, _) = settings(&CommonArgs::default())?;
+    let text = match view {
+        DebugView::Tokens { .. } => crate::lint::engine::debug_tokens(&input, &settings),
+        DebugView::Ast { .. } => crate::lint::engine::debug_ast(&input, &settings),
+    };
+    print!("{text}");
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,10 @@
+//! glint: a GLSL linter and validator. See `docs/architecture.md` for the map.
+//!
+//! Layers, each depending only on those above it: `syntax` → `sema` → `lint` →
+//! `report` → `cli`.
+
+pub mod cli;
+pub mod lint;
+pub mod report;
+pub mod sema;
+pub mod syntax;

@@ -1,0 +1,40 @@
+//! What a rule sees of one shader.
+
+use std::path::Path;
+
+use crate::sema::tables::{tables, Tables, VersionRow};
+use crate::sema::version::ShaderVersion;
+use crate::syntax::directives::DirectiveScan;
+use crate::syntax::parse::ParseOutput;
+use crate::syntax::stage::StageSource;
+use crate::syntax::{SourceMap, Stage};
+
+use super::settings::Settings;
+
+pub struct LintContext<'a> {
+    pub path: &'a Path,
+    pub stage: Option<Stage>,
+    pub stage_source: Option<StageSource>,
+    pub sources: &'a SourceMap,
+    /// The directive scan of the main file.
+    pub scan: &'a DirectiveScan,
+    pub parse: &'a ParseOutput,
+    pub version: ShaderVersion,
+    pub settings: &'a Settings,
+}
+
+impl LintContext<'_> {
+    pub fn tables(&self) -> &'static Tables {
+        tables()
+    }
+
+    /// The table row of the version the shader is compiled as.
+    pub fn version_row(&self) -> Option<&'static VersionRow> {
+        tables().version(self.version.number, self.version.is_es())
+    }
+
+    /// The text of the main file.
+    pub fn text(&self) -> &str {
+        &self.sources.main().text
+    }
+}

@@ -1,0 +1,377 @@
+//! Runs one shader through the layers below and every rule, then applies the
+//! user's selection, severities and suppressions.
+
+use std::collections::HashSet;
+use std::path::{Path, PathBuf};
+
+use serde::Serialize;
+
+use super::context::LintContext;
+use super::diagnostic::Diagnostic;
+use super::registry::RULES;
+use super::settings::Settings;
+use super::suppression;
+use crate::sema::registry::{registry, registry_with};
+use crate::sema::tables::tables;
+use crate::sema::version::{parse_version_spec, Profile, ShaderVersion, VersionSource};
+use crate::syntax::directives::{self, DirectiveScan};
+use crate::syntax::parse::{parse, ParseOutput, ParseRequest};
+use crate::syntax::stage::StageSource;
+use crate::syntax::{SourceFile, SourceMap, Stage};
+
+/// One shader to check.
+#[derive(Debug, Clone)]
+pub struct Input {
+    /// The path as the user gave it; shown in every output.
+    pub path: PathBuf,
+    pub bytes: Vec<u8>,
+    /// `--stage`, which beats every other source of the stage.
+    pub stage: Option<Stage>,
+    /// Where `#include "..."` in this file starts; the file's folder, or `.` for stdin.
+    pub directory: PathBuf,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Verdict {
+    Accept,
+    Reject,
+}
+
+/// The outcome for one shader (one stage of it, for combined-stage files).
+#[derive(Debug)]
+pub struct FileReport {
+    pub path: PathBuf,
+    pub stage: Option<Stage>,
+    pub stage_source: Option<StageSource>,
+    pub version: ShaderVersion,
+    /// Whether a conforming compiler would accept the shader, whatever the config says.
+    pub verdict: Verdict,
+    /// The diagnostics to show, sorted by position.
+    pub diagnostics: Vec<Diagnostic>,
+    pub sources: SourceMap,
+    /// Macros defined for this run beyond the settings (combined-stage files).
+    pub stage_macro: Option<String>,
+}
+
+/// Checks one input: once, or once per stage for a combined-stage file. A panic in
+/// glint becomes an `internal-error` diagnostic instead of ending the run.
+pub fn check_source(input: &Input, settings: &Settings) -> Vec<FileReport> {
+    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| check_source_inner(input, settings))) {
+        Ok(reports) => reports,
+        Err(payload) => {
+            let what = payload
+                .downcast_ref::<String>()
+                .cloned()
+                .or_else(|| payload.downcast_ref::<&str>().map(|s| s.to_string()))
+                .unwrap_or_else(|| "unknown failure".into());
+            let main = SourceFile::from_bytes(&input.path, &input.bytes);
+            let scan = directives::scan(0, &main.text);
+            let version = resolve_version(&scan, settings);
+            let span = crate::syntax::Span::new(0, 0, 0);
+            let mut diagnostic = Diagnostic::new(
+                &super::meta::internal_error::INTERNAL_ERROR,
+                span,
+                "glint failed on this file, which was not checked",
+            )
+            .note(format!("the failure: {}", what.lines().next().unwrap_or("")));
+            diagnostic.severity = settings.selection_for(&input.path).severity(diagnostic.rule);
+            vec![FileReport {
+                path: input.path.clone(),
+                stage: input.stage,
+                stage_source: None,
+                version,
+                verdict: Verdict::Accept,
+                diagnostics: vec![diagnostic],
+                sources: SourceMap::new(main),
+                stage_macro: None,
+            }]
+        }
+    }
+}
+
+fn check_source_inner(input: &Input, settings: &Settings) -> Vec<FileReport> {
+    if input.stage.is_none() {
+        if let Some(combined) = settings.combined_for(&input.path) {
+            return combined
+                .stages
+                .iter()
+                .map(|(stage, name)| {
+                    check_one(
+                        input,
+                        settings,
+                        Some((*stage, StageSource::Combined)),
+                        Some(name.clone()),
+                    )
+                })
+                .collect();
+        }
+    }
+    vec![check_one(input, settings, None, None)]
+}
+
+fn resolve_stage(
+    input: &Input,
+    settings: &Settings,
+    scan: &DirectiveScan,
+) -> Option<(Stage, StageSource)> {
+    if let Some(stage) = input.stage {
+        return Some((stage, StageSource::CommandLine));
+    }
+    if let Some(stage) = settings.stage_for(&input.path) {
+        return Some((stage, StageSource::Config));
+    }
+    if let Some(stage) = scan.stage_pragmas.iter().find_map(|w| Stage::parse(&w.text)) {
+        return Some((stage, StageSource::Pragma));
+    }
+    Stage::from_path(&input.path).map(|s| (s, StageSource::Extension))
+}
+
+/// The version the shader is compiled as. An unknown or malformed `#version` falls
+/// back to the default, so that the rest of the file is still checked.
+pub fn resolve_version(scan: &DirectiveScan, settings: &Settings) -> ShaderVersion {
+    let fallback = ShaderVersion {
+        number: settings.default_version.0,
+        profile: settings.default_version.1,
+        source: if settings.default_version_configured {
+            VersionSource::Config
+        } else {
+            VersionSource::Default
+        },
+    };
+    let Some(directive) = &scan.version else {
+        return fallback;
+    };
+    let Some((number, _)) = directive.number.as_ref().and_then(|w| parse_version_spec(&w.text))
+    else {
+        return fallback;
+    };
+    let profile_word = directive.profile.as_ref().map(|w| w.text.as_str());
+    let row = match profile_word {
+        Some("es") => tables().version(number, true),
+        _ => tables()
+            .version(number, false)
+            .or_else(|| tables().version(number, true)),
+    };
+    let Some(row) = row else {
+        return fallback;
+    };
+    let profile = profile_word
+        .filter(|w| row.allows_profile(w))
+        .and_then(Profile::parse)
+        .unwrap_or_else(|| row.default_profile());
+    ShaderVersion {
+        number,
+        profile,
+        source: VersionSource::Directive,
+    }
+}
+
+/// Directive lines the rules report themselves; the parser is spared them, so
+/// that each problem is reported once.
+fn lines_rules_report(scan: &DirectiveScan, version: &ShaderVersion) -> Vec<std::ops::Range<usize>> {
+    let mut ranges = Vec::new();
+    if let Some(directive) = &scan.version {
+        let profile_ok = match (&directive.profile, tables().version(version.number, version.is_es())) {
+            (Some(word), Some(row)) => row.allows_profile(&word.text),
+            (None, Some(row)) => !row.profile_required,
+            (_, None) => false,
+        };
+        if version.source != VersionSource::Directive || !directive.extra.is_empty() || !profile_ok {
+            ranges.push(directive.span.range());
+        }
+    }
+    ranges.extend(scan.repeated_versions.iter().map(|s| s.range()));
+    for extension in &scan.extensions {
+        let behavior_ok = extension
+            .behavior
+            .as_ref()
+            .is_some_and(|b| matches!(b.text.as_str(), "require" | "enable" | "warn" | "disable"));
+        let all_enabled = extension.name.as_ref().is_some_and(|n| n.text == "all")
+            && extension.behavior.as_ref().is_some_and(|b| matches!(b.text.as_str(), "require" | "enable"));
+        if !extension.masked && (!(extension.has_colon && behavior_ok) || all_enabled) {
+            ranges.push(extension.span.range());
+        }
+    }
+    ranges
+}
+
+fn check_one(
+    input: &Input,
+    settings: &Settings,
+    forced_stage: Option<(Stage, StageSource)>,
+    stage_macro: Option<String>,
+) -> FileReport {
+    let main = SourceFile::from_bytes(&input.path, &input.bytes);
+    let scan = directives::scan(0, &main.text);
+    let stage = forced_stage.or_else(|| resolve_stage(input, settings, &scan));
+    let version = resolve_version(&scan, settings);
+
+    let unknown: Vec<&str> = scan
+        .extensions
+        .iter()
+        .filter_map(|e| e.name.as_ref())
+        .map(|w| w.text.as_str())
+        .filter(|name| *name != "all" && tables().extension(name).is_none())
+        .collect();
+    let owned_registry;
+    let registry = if unknown.is_empty() {
+        registry()
+    } else {
+        owned_registry = registry_with(&unknown);
+        &owned_registry
+    };
+
+    let mut defines = settings.defines.clone();
+    if let Some(name) = &stage_macro {
+        defines.push((name.clone(), None));
+    }
+    let mut main_for_parse = main.clone();
+    for range in lines_rules_report(&scan, &version) {
+        blank_range(&mut main_for_parse.text, range);
+    }
+    let masked = tables().masked_words(version.number, version.is_es());
+    let request = ParseRequest {
+        main: main_for_parse,
+        main_directory: input.directory.clone(),
+        default_version: version.number,
+        masked_words: masked,
+        registry,
+        defines: &defines,
+        include_roots: &settings.include_roots,
+        allow_include_outside_roots: settings.allow_include_outside_roots,
+        max_errors: settings.max_syntax_errors,
+    };
+    let mut parsed = parse(&request);
+    // The parse saw the blanked text; show the user's.
+    let mut sources = SourceMap::new(main);
+    for file in parsed.sources.files().iter().skip(1) {
+        sources.add(file.clone());
+    }
+    parsed.sources = sources.clone();
+
+    let context = LintContext {
+        path: &input.path,
+        stage: stage.map(|s| s.0),
+        stage_source: stage.map(|s| s.1),
+        sources: &sources,
+        scan: &scan,
+        parse: &parsed,
+        version,
+        settings,
+    };
+    let mut found = Vec::new();
+    for rule in RULES {
+        if rule.applies_to(context.stage) {
+            (rule.check)(&context, &mut found);
+        }
+    }
+    let verdict = if found.iter().any(Diagnostic::rejects) {
+        Verdict::Reject
+    } else {
+        Verdict::Accept
+    };
+    let diagnostics = finish_diagnostics(found, &input.path, settings, &scan, &sources);
+    drop_parse(parsed);
+    FileReport {
+        path: input.path.clone(),
+        stage: stage.map(|s| s.0),
+        stage_source: stage.map(|s| s.1),
+        version,
+        verdict,
+        diagnostics,
+        sources,
+        stage_macro,
+    }
+}
+
+/// Deep trees are dropped on a thread with a large stack (see `cli::run_parallel`);
+/// this keeps the drop in one visible place.
+fn drop_parse(parsed: ParseOutput) {
+    drop(parsed);
+}
+
+fn blank_range(text: &mut String, range: std::ops::Range<usize>) {
+    let end = range.end.min(text.len());
+    let start = range.start.min(end);
+    let replaced: String = text[start..end]
+        .chars()
+        .map(|c| if c == '\n' || c == '\r' { c.to_string() } else { " ".repeat(c.len_utf8()) })
+        .collect();
+    text.replace_range(start..end, &replaced);
+}
+
+fn finish_diagnostics(
+    found: Vec<Diagnostic>,
+    path: &Path,
+    settings: &Settings,
+    scan: &DirectiveScan,
+    sources: &SourceMap,
+) -> Vec<Diagnostic> {
+    let selection = settings.selection_for(path);
+    let mut seen = HashSet::new();
+    let mut kept: Vec<Diagnostic> = found
+        .into_iter()
+        .filter(|d| selection.enabled(d.rule))
+        .filter(|d| seen.insert((d.rule.code, d.span, d.message.clone())))
+        .map(|mut d| {
+            d.severity = selection.severity(d.rule);
+            d
+        })
+        .collect();
+    kept = suppression::apply(kept, scan, sources, &selection);
+    kept.sort_by(|a, b| {
+        (a.span.file, a.span.start, a.span.end, a.rule.code, &a.message)
+            .cmp(&(b.span.file, b.span.start, b.span.end, b.rule.code, &b.message))
+    });
+    kept
+}
+
+fn parse_for_debug(input: &Input, settings: &Settings) -> (ParseOutput, DirectiveScan) {
+    let main = SourceFile::from_bytes(&input.path, &input.bytes);
+    let scan = directives::scan(0, &main.text);
+    let version = resolve_version(&scan, settings);
+    let unknown: Vec<&str> = scan
+        .extensions
+        .iter()
+        .filter_map(|e| e.name.as_ref())
+        .map(|w| w.text.as_str())
+        .filter(|n| *n != "all" && tables().extension(n).is_none())
+        .collect();
+    let owned = registry_with(&unknown);
+    let request = ParseRequest {
+        main,
+        main_directory: input.directory.clone(),
+        default_version: version.number,
+        masked_words: tables().masked_words(version.number, version.is_es()),
+        registry: &owned,
+        defines: &settings.defines,
+        include_roots: &settings.include_roots,
+        allow_include_outside_roots: settings.allow_include_outside_roots,
+        max_errors: settings.max_syntax_errors,
+    };
+    (parse(&request), scan)
+}
+
+/// `glint debug tokens`: the directive scan, the words renamed for the parser, and errors.
+pub fn debug_tokens(input: &Input, settings: &Settings) -> String {
+    let (parsed, scan) = parse_for_debug(input, settings);
+    let mut out = format!("{scan:#?}\nrenames: {:?}\n", parsed.renames.map);
+    for error in &parsed.errors {
+        out.push_str(&format!("error {:?} {:?}: {}\n", error.kind, error.span, error.message));
+    }
+    out
+}
+
+/// `glint debug ast`: the syntax tree, as glsl-lang builds it.
+pub fn debug_ast(input: &Input, settings: &Settings) -> String {
+    let (parsed, _) = parse_for_debug(input, settings);
+    let mut out = match &parsed.unit {
+        Some(unit) => format!("{unit:#?}\n"),
+        None => "no tree: the file did not parse\n".to_owned(),
+    };
+    for error in &parsed.errors {
+        out.push_str(&format!("error {:?} {:?}: {}\n", error.kind, error.span, error.message));
+    }
+    out
+}

@@ -1,0 +1,5 @@
+//! Rules about glint itself: its suppression comments and the information it needs.
+
+pub mod internal_error;
+pub mod unknown_stage;
+pub mod unused_suppression;

@@ -1,0 +1,19 @@
+//! The rule engine and every rule, one rule a file under `lint/<domain>/`.
+
+pub mod context;
+pub mod diagnostic;
+pub mod engine;
+pub mod registry;
+pub mod rule;
+pub mod settings;
+pub mod suppression;
+
+mod extensions;
+mod meta;
+mod syntax_rules;
+mod version;
+
+pub use diagnostic::{Diagnostic, Severity};
+pub use engine::{check_source, FileReport, Input, Verdict};
+pub use rule::{Category, Rule};
+pub use settings::Settings;

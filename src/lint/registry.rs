@@ -1,0 +1,56 @@
+//! Every registered rule, in code order. A rule is registered here once it works
+//! on its fixtures.
+
+use super::extensions::{
+    extension_all_behavior::EXTENSION_ALL_BEHAVIOR,
+    invalid_extension_behavior::INVALID_EXTENSION_BEHAVIOR,
+    misplaced_extension::MISPLACED_EXTENSION, unknown_extension::UNKNOWN_EXTENSION,
+    unknown_extension_required::UNKNOWN_EXTENSION_REQUIRED,
+};
+use super::meta::{
+    internal_error::INTERNAL_ERROR, unknown_stage::UNKNOWN_STAGE,
+    unused_suppression::UNUSED_SUPPRESSION,
+};
+use super::rule::Rule;
+use super::syntax_rules::{
+    byte_order_mark::BYTE_ORDER_MARK, include_cycle::INCLUDE_CYCLE,
+    include_not_found::INCLUDE_NOT_FOUND, include_outside_roots::INCLUDE_OUTSIDE_ROOTS,
+    invalid_encoding::INVALID_ENCODING, preprocessor_error::PREPROCESSOR_ERROR,
+    syntax_error::SYNTAX_ERROR,
+};
+use super::version::{
+    invalid_profile::INVALID_PROFILE, missing_version::MISSING_VERSION,
+    repeated_version::REPEATED_VERSION, unknown_version::UNKNOWN_VERSION,
+    version_not_first::VERSION_NOT_FIRST,
+};
+
+pub static RULES: &[&Rule] = &[
+    &SYNTAX_ERROR,
+    &INVALID_ENCODING,
+    &BYTE_ORDER_MARK,
+    &PREPROCESSOR_ERROR,
+    &INCLUDE_NOT_FOUND,
+    &INCLUDE_OUTSIDE_ROOTS,
+    &INCLUDE_CYCLE,
+    &MISSING_VERSION,
+    &VERSION_NOT_FIRST,
+    &UNKNOWN_VERSION,
+    &INVALID_PROFILE,
+    &REPEATED_VERSION,
+    &UNKNOWN_EXTENSION,
+    &UNKNOWN_EXTENSION_REQUIRED,
+    &MISPLACED_EXTENSION,
+    &INVALID_EXTENSION_BEHAVIOR,
+    &EXTENSION_ALL_BEHAVIOR,
+    &UNUSED_SUPPRESSION,
+    &UNKNOWN_STAGE,
+    &INTERNAL_ERROR,
+];
+
+/// A rule by code, name, or an old code that redirects to it.
+pub fn find(key: &str) -> Option<&'static Rule> {
+    RULES
+        .iter()
+        .copied()
+        .find(|r| r.code.eq_ignore_ascii_case(key) || r.name == key)
+}

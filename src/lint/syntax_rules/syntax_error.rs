@@ -1,0 +1,50 @@
+use crate::declare_rule;
+use crate::lint::context::LintContext;
+use crate::lint::diagnostic::Diagnostic;
+use crate::syntax::parse::SyntaxErrorKind;
+
+declare_rule! {
+    /// ## What it does
+    /// Reports source that does not follow the GLSL grammar: a missing `;`, a stray
+    /// character, a statement at file scope, a file that ends inside a block.
+    ///
+    /// glint recovers after each error and reports the next ones too, up to a limit.
+    ///
+    /// ## Why is this bad?
+    /// The specification requires the compiler to reject an ill-formed shader.
+    ///
+    /// ## Example
+    /// ```glsl
+    /// #version 330 core
+    /// out vec4 color;
+    /// void main() { color = vec4(1.0) }
+    /// ```
+    ///
+    /// ## Use instead
+    /// ```glsl
+    /// #version 330 core
+    /// out vec4 color;
+    /// void main() { color = vec4(1.0); }
+    /// ```
+    ///
+    /// ## References
+    /// GLSL 4.60 §9 "Shading Language Grammar"; GLSL 1.10 §3.1 "Character Set".
+    pub static SYNTAX_ERROR = {
+        code: "GL0001",
+        name: "syntax-error",
+        category: Syntax,
+        stages: None,
+        fix: None,
+        check: check,
+    }
+}
+
+fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
+    super::report_syntax_errors(
+        context,
+        out,
+        &SYNTAX_ERROR,
+        &[SyntaxErrorKind::Syntax, SyntaxErrorKind::UnexpectedEnd],
+        None,
+    );
+}

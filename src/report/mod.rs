@@ -1,0 +1,122 @@
+//! Rendering: human (codespan-reporting), short, JSON, SARIF and GitHub
+//! annotations. The only layer that serializes.
+
+mod human;
+mod json;
+mod sarif;
+
+use crate::lint::{Diagnostic, FileReport};
+use crate::syntax::{LineCol, Span};
+
+pub use human::render_human;
+pub use json::{render_json, rules_json};
+pub use sarif::render_sarif;
+
+/// The path of the file a span points into, as the user would open it.
+pub fn span_path(report: &FileReport, span: Span) -> String {
+    if span.file == 0 {
+        display_path(&report.path)
+    } else {
+        display_path(&report.sources.get(span.file).path)
+    }
+}
+
+pub fn display_path(path: &std::path::Path) -> String {
+    path.display().to_string()
+}
+
+/// 1-based start and end of a span, columns counting characters.
+pub fn span_range(report: &FileReport, span: Span) -> (LineCol, LineCol) {
+    let file = report.sources.get(span.file);
+    (file.line_col(span.start as usize), file.line_col(span.end as usize))
+}
+
+/// `path:line:col: severity[CODE]: message`, one line per diagnostic.
+pub fn render_short(reports: &[FileReport]) -> String {
+    let mut out = String::new();
+    for report in reports {
+        for diagnostic in &report.diagnostics {
+            let (start, _) = span_range(report, diagnostic.span);
+            out.push_str(&format!(
+                "{}:{}:{}: {}[{}]: {}\n",
+                span_path(report, diagnostic.span),
+                start.line,
+                start.column,
+                diagnostic.severity.name(),
+                diagnostic.rule.code,
+                diagnostic.message
+            ));
+        }
+    }
+    out
+}
+
+fn github_escape_data(text: &str) -> String {
+    text.replace('%', "%25").replace('\r', "%0D").replace('\n', "%0A")
+}
+
+fn github_escape_property(text: &str) -> String {
+    github_escape_data(text).replace(':', "%3A").replace(',', "%2C")
+}
+
+/// GitHub Actions workflow commands: `::error file=…,line=…,col=…,title=CODE::message`.
+pub fn render_github(reports: &[FileReport]) -> String {
+    let mut out = String::new();
+    for report in reports {
+        for diagnostic in &report.diagnostics {
+            let (start, end) = span_range(report, diagnostic.span);
+            let command = match diagnostic.severity {
+                crate::lint::Severity::Error => "error",
+                crate::lint::Severity::Warning => "warning",
+                _ => "notice",
+            };
+            out.push_str(&format!(
+                "::{command} file={},line={},col={},endLine={},endColumn={},title={}::{}\n",
+                github_escape_property(&span_path(report, diagnostic.span)),
+                start.line,
+                start.column,
+                end.line,
+                end.column,
+                github_escape_property(&format!("{} ({})", diagnostic.rule.code, diagnostic.rule.name)),
+                github_escape_data(&full_message(diagnostic)),
+            ));
+        }
+    }
+    out
+}
+
+/// The message with its notes and help, for formats that have one text field.
+fn full_message(diagnostic: &Diagnostic) -> String {
+    let mut text = diagnostic.message.clone();
+    for note in &diagnostic.notes {
+        text.push_str(&format!("\nnote: {note}"));
+    }
+    if let Some(help) = &diagnostic.help {
+        text.push_str(&format!("\nhelp: {help}"));
+    }
+    text
+}
+
+/// Counts for the summary line and the exit code.
+#[derive(Debug, Default, Clone, Copy, PartialEq, Eq)]
+pub struct Summary {
+    pub files: usize,
+    pub errors: usize,
+    pub warnings: usize,
+    pub infos: usize,
+}
+
+pub fn summarize(reports: &[FileReport]) -> Summary {
+    let mut summary = Summary {
+        files: reports.len(),
+        ..Summary::default()
+    };
+    for diagnostic in reports.iter().flat_map(|r| &r.diagnostics) {
+        match diagnostic.severity {
+            crate::lint::Severity::Error => summary.errors += 1,
+            crate::lint::Severity::Warning => summary.warnings += 1,
+            _ => summary.infos += 1,
+        }
+    }
+    summary
+}

@@ -1,0 +1,7 @@
+//! The semantic layer: the version and extension tables (loaded from `rules/`),
+//! the shader's resolved version, and the preprocessor registry built from them.
+
+pub mod registry;
+pub mod suggest;
+pub mod tables;
+pub mod version;

@@ -1,0 +1,212 @@
+//! The declarative tables under `rules/`, compiled into the binary and parsed once.
+//! Rules query these; no version number is written in a rule.
+
+use std::collections::{HashMap, HashSet};
+use std::sync::OnceLock;
+
+use serde::Deserialize;
+
+use super::version::Profile;
+
+#[derive(Debug, Deserialize)]
+pub struct VersionRow {
+    pub number: u16,
+    pub es: bool,
+    #[serde(default)]
+    pub profiles: Vec<String>,
+    #[serde(default)]
+    pub profile_required: bool,
+    pub default_profile: String,
+    /// `first` (only comments and white space before it) or `first-line`.
+    pub placement: String,
+    pub placement_spec: String,
+    pub spec: String,
+    #[serde(default)]
+    pub opengl: String,
+}
+
+impl VersionRow {
+    pub fn default_profile(&self) -> Profile {
+        Profile::parse(&self.default_profile).unwrap_or(Profile::Compatibility)
+    }
+
+    pub fn allows_profile(&self, word: &str) -> bool {
+        self.profiles.iter().any(|p| p == word)
+    }
+}
+
+#[derive(Debug, Deserialize)]
+pub struct ExtensionRow {
+    pub name: String,
+    pub spec: String,
+    #[serde(default)]
+    pub core_in: Option<u16>,
+    #[serde(default)]
+    pub es_core_in: Option<u16>,
+    #[serde(default)]
+    pub es_only: bool,
+    #[serde(default)]
+    pub min_version: Option<u16>,
+    #[serde(default)]
+    pub stages: Vec<String>,
+    #[serde(default)]
+    pub type_names: Vec<String>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct WordRow {
+    pub text: String,
+    #[serde(default)]
+    pub desktop: Option<u16>,
+    #[serde(default)]
+    pub desktop_until: Option<u16>,
+    #[serde(default)]
+    pub es: Option<u16>,
+    #[serde(default)]
+    pub es_until: Option<u16>,
+    #[serde(default = "yes")]
+    pub glsl_lang: bool,
+    pub spec: String,
+}
+
+fn yes() -> bool {
+    true
+}
+
+impl WordRow {
+    /// Whether the word is a keyword or a reserved word at `version`.
+    pub fn reserved_at(&self, number: u16, es: bool) -> bool {
+        let (from, until) = if es {
+            (self.es, self.es_until)
+        } else {
+            (self.desktop, self.desktop_until)
+        };
+        match from {
+            Some(from) => number >= from && until.is_none_or(|until| number < until),
+            None => false,
+        }
+    }
+}
+
+#[derive(Deserialize)]
+struct VersionFile {
+    version: Vec<VersionRow>,
+}
+
+#[derive(Deserialize)]
+struct ExtensionFile {
+    extension: Vec<ExtensionRow>,
+}
+
+#[derive(Deserialize)]
+struct WordFile {
+    word: Vec<WordRow>,
+}
+
+pub struct Tables {
+    pub versions: Vec<VersionRow>,
+    pub extensions: Vec<ExtensionRow>,
+    pub words: Vec<WordRow>,
+    extension_index: HashMap<String, usize>,
+    masked_words: OnceLock<HashMap<(u16, bool), HashSet<&'static str>>>,
+}
+
+const VERSIONS: &str = include_str!("../../rules/versions.toml");
+const EXTENSIONS: &str = include_str!("../../rules/extensions.toml");
+const KEYWORDS: &str = include_str!("../../rules/keywords.toml");
+
+/// The tables, parsed on first use. A malformed table is a bug in glint and is
+/// caught by the test suite, so parsing here may panic.
+pub fn tables() -> &'static Tables {
+    static TABLES: OnceLock<Tables> = OnceLock::new();
+    TABLES.get_or_init(|| {
+        let versions: VersionFile = toml::from_str(VERSIONS).expect("rules/versions.toml");
+        let extensions: ExtensionFile =
+            toml::from_str(EXTENSIONS).expect("rules/extensions.toml");
+        let words: WordFile = toml::from_str(KEYWORDS).expect("rules/keywords.toml");
+        let extension_index = extensions
+            .extension
+            .iter()
+            .enumerate()
+            .map(|(i, e)| (e.name.clone(), i))
+            .collect();
+        Tables {
+            versions: versions.version,
+            extensions: extensions.extension,
+            words: words.word,
+            extension_index,
+            masked_words: OnceLock::new(),
+        }
+    })
+}
+
+impl Tables {
+    pub fn version(&self, number: u16, es: bool) -> Option<&VersionRow> {
+        self.versions.iter().find(|v| v.number == number && v.es == es)
+    }
+
+    /// The row for a `#version` number, whichever family it belongs to.
+    pub fn version_by_number(&self, number: u16) -> Option<&VersionRow> {
+        self.versions.iter().find(|v| v.number == number)
+    }
+
+    pub fn extension(&self, name: &str) -> Option<&ExtensionRow> {
+        self.extension_index.get(name).map(|&i| &self.extensions[i])
+    }
+
+    /// Words that glsl-lang treats as keywords but that `version` leaves free as names.
+    pub fn masked_words(&self, number: u16, es: bool) -> &HashSet<&'static str> {
+        let all = self.masked_words.get_or_init(|| {
+            let tables: &'static Tables = tables();
+            let mut map = HashMap::new();
+            for row in &tables.versions {
+                let set = tables
+                    .words
+                    .iter()
+                    .filter(|w| w.glsl_lang && !w.reserved_at(row.number, row.es))
+                    .map(|w| w.text.as_str())
+                    .collect();
+                map.insert((row.number, row.es), set);
+            }
+            map
+        });
+        static EMPTY: OnceLock<HashSet<&'static str>> = OnceLock::new();
+        all.get(&(number, es))
+            .unwrap_or_else(|| EMPTY.get_or_init(HashSet::new))
+    }
+
+    /// Names closest to `name` among the known extensions, for suggestions.
+    pub fn closest_extension(&self, name: &str) -> Option<&str> {
+        crate::sema::suggest::closest(name, self.extensions.iter().map(|e| e.name.as_str()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tables_parse_and_cite() {
+        let tables = tables();
+        assert!(tables.versions.len() >= 17);
+        assert!(!tables.extensions.is_empty());
+        for row in &tables.versions {
+            assert!(!row.spec.is_empty(), "{} has no citation", row.number);
+        }
+        for row in &tables.extensions {
+            assert!(!row.spec.is_empty(), "{} has no citation", row.name);
+        }
+        for row in &tables.words {
+            assert!(!row.spec.is_empty(), "{} has no citation", row.text);
+        }
+    }
+
+    #[test]
+    fn legacy_words_are_free_in_110() {
+        let masked = tables().masked_words(110, false);
+        for word in ["sample", "patch", "subroutine"] {
+            assert!(masked.contains(word), "{word} should be a free name in 1.10");
+        }
+        assert!(!tables().masked_words(400, false).contains("sample"));
+    }
+}

@@ -1,0 +1,129 @@
+//! Legacy identifiers that glsl-lang always treats as keywords.
+//!
+//! glsl-lang's lexer knows one keyword set for every version, so `sample` or
+//! `filter` are rejected even under `#version 110`, where they are ordinary names.
+//! Before parsing, each such word is replaced by an identifier of the same byte
+//! length that does not occur in the text, so every span stays exact; the
+//! replacements are recorded so that names can be mapped back.
+
+use std::collections::{BTreeMap, HashSet};
+
+/// The renames made in one text: replacement → original word.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct Renames {
+    pub map: BTreeMap<String, String>,
+}
+
+impl Renames {
+    /// The name as written in the shader.
+    pub fn original<'a>(&'a self, name: &'a str) -> &'a str {
+        self.map.get(name).map(String::as_str).unwrap_or(name)
+    }
+}
+
+/// Replaces whole-word occurrences of `words` in `text`, keeping byte offsets.
+pub fn mask_words(text: &mut String, words: &HashSet<&str>, renames: &mut Renames) {
+    if words.is_empty() {
+        return;
+    }
+    let bytes = text.as_bytes();
+    let mut hits: Vec<(usize, usize)> = Vec::new();
+    let mut index = 0;
+    while index < bytes.len() {
+        let byte = bytes[index];
+        if byte.is_ascii_alphabetic() || byte == b'_' {
+            let start = index;
+            while index < bytes.len() && (bytes[index].is_ascii_alphanumeric() || bytes[index] == b'_') {
+                index += 1;
+            }
+            if words.contains(&text[start..index]) {
+                hits.push((start, index));
+            }
+        } else if byte.is_ascii_digit() {
+            while index < bytes.len() && (bytes[index].is_ascii_alphanumeric() || bytes[index] == b'_' || bytes[index] == b'.') {
+                index += 1;
+            }
+        } else {
+            index += 1;
+        }
+    }
+    if hits.is_empty() {
+        return;
+    }
+    let mut chosen: BTreeMap<String, String> = BTreeMap::new();
+    for &(start, end) in &hits {
+        let word = text[start..end].to_owned();
+        if !chosen.contains_key(&word) {
+            let replacement = replacement_for(&word, text, &chosen, words);
+            chosen.insert(word, replacement);
+        }
+    }
+    let mut out = text.as_bytes().to_vec();
+    for &(start, end) in &hits {
+        let replacement = &chosen[&text[start..end]];
+        out[start..end].copy_from_slice(replacement.as_bytes());
+    }
+    *text = String::from_utf8(out).expect("ASCII replaced by ASCII");
+    for (original, replacement) in chosen {
+        renames.map.insert(replacement, original);
+    }
+}
+
+fn replacement_for(
+    word: &str,
+    text: &str,
+    taken: &BTreeMap<String, String>,
+    words: &HashSet<&str>,
+) -> String {
+    const FILL: &[u8] = b"qzjxkvQZJXKV";
+    let length = word.len();
+    for position in 0..length {
+        for &fill in FILL {
+            let mut candidate = word.as_bytes().to_vec();
+            candidate[position] = fill;
+            if position == 0 && !fill.is_ascii_alphabetic() {
+                continue;
+            }
+            let candidate = String::from_utf8(candidate).expect("ASCII");
+            if candidate != word
+                && !text.contains(&candidate)
+                && !taken.values().any(|v| *v == candidate)
+                && !words.contains(candidate.as_str())
+            {
+                return candidate;
+            }
+        }
+    }
+    // Every single-letter change is taken; fall back to a counter spelling.
+    for counter in 0u64.. {
+        let suffix = counter.to_string();
+        if suffix.len() >= length {
+            break;
+        }
+        let candidate = format!("q{}{}", &word[1..length - suffix.len()], suffix);
+        if !text.contains(&candidate) && !taken.values().any(|v| *v == candidate) {
+            return candidate;
+        }
+    }
+    word.to_owned()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn masks_whole_words_with_same_length() {
+        let mut text = String::from("float sample = 1.0; // GL_ARB_sample_shading\nsample2D;");
+        let words: HashSet<&str> = ["sample"].into_iter().collect();
+        let mut renames = Renames::default();
+        let before = text.len();
+        mask_words(&mut text, &words, &mut renames);
+        assert_eq!(text.len(), before);
+        assert!(!text.contains("float sample "));
+        assert!(text.contains("GL_ARB_sample_shading"));
+        assert!(text.contains("sample2D"));
+        let replacement = renames.map.keys().next().unwrap().clone();
+        assert_eq!(renames.original(&replacement), "sample");
+    }
+}

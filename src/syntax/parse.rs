@@ -1,0 +1,665 @@
+//! The one place that runs glsl-lang: preprocessing (with `#include`) and the
+//! parse, with recovery so that one file reports several syntax errors.
+//!
+//! `parse` is deliberately non-generic: glsl-lang's generated parser is huge,
+//! and every generic instantiation would compile it again.
+
+use std::cell::RefCell;
+use std::collections::{HashMap, HashSet};
+use std::path::{Component, Path, PathBuf};
+use std::rc::Rc;
+
+use glsl_lang::ast;
+use glsl_lang::lexer::full::fs::{FileSystem, PreprocessorExt};
+use glsl_lang::parse::{Parse, ParseOptions};
+use glsl_lang_pp::exts::Registry;
+use glsl_lang_pp::processor::fs::Processor;
+use glsl_lang_pp::processor::nodes::{Define, DefineObject};
+use glsl_lang_pp::processor::ProcessorStateBuilder;
+use lang_util::error::ParseErrorKind;
+
+use super::keywords::{mask_words, Renames};
+use super::source::{SourceFile, SourceMap, Span};
+
+/// What to parse and how.
+pub struct ParseRequest<'a> {
+    pub main: SourceFile,
+    /// The directory that relative `#include "..."` in the main file start from.
+    pub main_directory: PathBuf,
+    /// The version to assume when the shader has no `#version` (110, 100, ...).
+    pub default_version: u16,
+    /// Words to rename before parsing because the shader's version does not reserve them.
+    pub masked_words: &'a HashSet<&'a str>,
+    pub registry: &'a Registry,
+    /// `-D NAME[=VALUE]`.
+    pub defines: &'a [(String, Option<String>)],
+    /// Folders that `#include` may read from (besides the main file's folder).
+    pub include_roots: &'a [PathBuf],
+    /// Allow includes outside every root.
+    pub allow_include_outside_roots: bool,
+    /// Stop after this many syntax errors.
+    pub max_errors: usize,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum SyntaxErrorKind {
+    /// The parser met a token it did not expect, or the lexer a character it does not know.
+    Syntax,
+    /// The file ended inside a construct.
+    UnexpectedEnd,
+    /// A preprocessor error: `#error`, a malformed directive or macro.
+    Preprocessor,
+    IncludeNotFound,
+    IncludeOutsideRoots,
+    IncludeCycle,
+}
+
+/// A syntax error: data, not a diagnostic. The lint layer turns it into one.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct SyntaxError {
+    pub kind: SyntaxErrorKind,
+    pub span: Span,
+    pub message: String,
+    pub notes: Vec<String>,
+}
+
+/// Parsing never fails: it returns what it could build and the errors it met.
+#[derive(Debug)]
+pub struct ParseOutput {
+    pub sources: SourceMap,
+    /// `None` when the file could not be parsed even after recovery.
+    pub unit: Option<ast::TranslationUnit>,
+    pub errors: Vec<SyntaxError>,
+    pub renames: Renames,
+    /// The text given to the parser for each file (after masking and recovery blanks).
+    pub parsed_texts: Vec<String>,
+}
+
+#[derive(Debug, thiserror::Error)]
+enum IncludeError {
+    #[error("cannot find `{0}`")]
+    NotFound(String),
+    #[error("`{0}` is outside every include root")]
+    OutsideRoots(String),
+    #[error("cannot read `{0}`: {1}")]
+    Read(String, String),
+}
+
+/// Files seen by the preprocessor, shared between the processor and the recovery loop.
+#[derive(Default)]
+struct Files {
+    /// Canonical path → index in `order`.
+    by_path: HashMap<PathBuf, usize>,
+    /// For each file id above 0, in the order the processor read them.
+    order: Vec<IncludedFile>,
+}
+
+struct IncludedFile {
+    canonical: PathBuf,
+    source: SourceFile,
+    /// The text handed to the parser (masked, with recovery blanks).
+    parse_text: String,
+}
+
+struct GlintFs {
+    /// Parse texts carried over from earlier attempts (recovery blanks), by canonical path.
+    overrides: HashMap<PathBuf, String>,
+    roots: Vec<PathBuf>,
+    allow_outside: bool,
+    masked_words: HashSet<String>,
+    files: Rc<RefCell<Files>>,
+    renames: Rc<RefCell<Renames>>,
+}
+
+impl FileSystem for GlintFs {
+    type Error = IncludeError;
+
+    fn canonicalize(&self, path: &Path) -> Result<PathBuf, Self::Error> {
+        let shown = path.display().to_string();
+        let mut candidates = vec![path.to_path_buf()];
+        if path.is_absolute() {
+            // ARB_shading_language_include names are absolute in a virtual tree:
+            // look them up under each include root.
+            let relative: PathBuf = path
+                .components()
+                .filter(|c| matches!(c, Component::Normal(_)))
+                .collect();
+            candidates.extend(self.roots.iter().map(|root| root.join(&relative)));
+        }
+        for candidate in candidates {
+            let Ok(canonical) = std::fs::canonicalize(&candidate) else {
+                continue;
+            };
+            if !canonical.is_file() {
+                continue;
+            }
+            let inside = self.roots.iter().any(|root| {
+                std::fs::canonicalize(root).is_ok_and(|root| canonical.starts_with(root))
+            });
+            if inside || self.allow_outside {
+                return Ok(canonical);
+            }
+            return Err(IncludeError::OutsideRoots(shown));
+        }
+        Err(IncludeError::NotFound(shown))
+    }
+
+    fn exists(&self, path: &Path) -> bool {
+        path.is_file()
+    }
+
+    fn read(&self, path: &Path) -> Result<std::borrow::Cow<'_, str>, Self::Error> {
+        let mut files = self.files.borrow_mut();
+        if let Some(&index) = files.by_path.get(path) {
+            return Ok(files.order[index].parse_text.clone().into());
+        }
+        let bytes = std::fs::read(path)
+            .map_err(|e| IncludeError::Read(path.display().to_string(), e.to_string()))?;
+        let source = SourceFile::from_bytes(path, &bytes);
+        let parse_text = match self.overrides.get(path) {
+            Some(text) => text.clone(),
+            None => {
+                let mut text = prepare_text(&source);
+                let words: HashSet<&str> = self.masked_words.iter().map(String::as_str).collect();
+                mask_words(&mut text, &words, &mut self.renames.borrow_mut());
+                text
+            }
+        };
+        let index = files.order.len();
+        files.by_path.insert(path.to_path_buf(), index);
+        files.order.push(IncludedFile {
+            canonical: path.to_path_buf(),
+            source,
+            parse_text: parse_text.clone(),
+        });
+        Ok(parse_text.into())
+    }
+}
+
+/// Replaces what the lexer must not see (a BOM, NUL bytes, replacement characters)
+/// with spaces of the same byte length; encoding problems are reported elsewhere.
+fn prepare_text(source: &SourceFile) -> String {
+    let mut text = source.text.clone();
+    if text.contains(['\u{feff}', '\u{fffd}', '\0']) {
+        text = text
+            .chars()
+            .map(|c| match c {
+                '\u{feff}' | '\u{fffd}' => "   ".to_owned(),
+                '\0' => " ".to_owned(),
+                other => other.to_string(),
+            })
+            .collect();
+    }
+    text
+}
+
+/// Parses a shader. Never fails: errors come back as data.
+pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
+    let renames = Rc::new(RefCell::new(Renames::default()));
+    let mut main_text = prepare_text(&request.main);
+    mask_words(&mut main_text, request.masked_words, &mut renames.borrow_mut());
+
+    let mut roots = vec![request.main_directory.clone()];
+    roots.extend(request.include_roots.iter().cloned());
+    let masked: HashSet<String> = request.masked_words.iter().map(|w| w.to_string()).collect();
+
+    let mut errors: Vec<SyntaxError> = Vec::new();
+    for cycle in super::includes::find_cycles(&main_text, &request.main_directory, &roots) {
+        let chain: Vec<String> = cycle.chain.iter().map(|p| p.display().to_string()).collect();
+        errors.push(SyntaxError {
+            kind: SyntaxErrorKind::IncludeCycle,
+            span: Span::new(0, cycle.directive.start, cycle.directive.end),
+            message: "`#include` leads into an include cycle".into(),
+            notes: vec![
+                format!("the cycle: {}", chain.join(" → ")),
+                "no include guard breaks it, so preprocessing would never end".into(),
+            ],
+        });
+        blank(&mut main_text, cycle.directive);
+    }
+    // Blanked regions carried from one attempt to the next, per canonical include path.
+    let mut include_texts: HashMap<PathBuf, String> = HashMap::new();
+    let mut seen_positions: HashSet<(usize, u32)> = HashSet::new();
+
+    loop {
+        let files = Rc::new(RefCell::new(Files::default()));
+        let fs = GlintFs {
+            roots: roots.clone(),
+            allow_outside: request.allow_include_outside_roots,
+            masked_words: masked.clone(),
+            overrides: include_texts.clone(),
+            files: files.clone(),
+            renames: renames.clone(),
+        };
+        let attempt = run_parser(request, fs, &main_text);
+        let files = Rc::try_unwrap(files)
+            .map(RefCell::into_inner)
+            .unwrap_or_else(|shared| std::mem::take(&mut *shared.borrow_mut()));
+
+        // File ids: 0 is the main file; the processor numbers includes in the order it
+        // first parses them, which is the order of `read` calls.
+        let file_index = |id: u32| -> Option<usize> {
+            if id == 0 {
+                None
+            } else {
+                Some(id as usize - 1)
+            }
+        };
+
+        match attempt {
+            Attempt::Parsed(unit) => {
+                return finish(request, main_text, files, Some(*unit), errors, &renames);
+            }
+            Attempt::Failed(failure) => {
+                let file_id = failure.span.file;
+                let key = (file_id as usize, failure.span.start);
+                let repeated = !seen_positions.insert(key);
+                if !repeated {
+                    errors.push(failure.error(file_id));
+                }
+                let stop = repeated
+                    || failure.kind == SyntaxErrorKind::UnexpectedEnd
+                    || errors.len() >= request.max_errors;
+                if stop {
+                    return finish(request, main_text, files, None, errors, &renames);
+                }
+                // Blank the failing region and try again.
+                let region = failure.blank.clone();
+                match file_index(file_id) {
+                    None => blank(&mut main_text, region),
+                    Some(index) => {
+                        if let Some(file) = files.order.get(index) {
+                            let mut text = file.parse_text.clone();
+                            blank(&mut text, region);
+                            include_texts.insert(file.canonical.clone(), text);
+                        } else {
+                            return finish(request, main_text, files, None, errors, &renames);
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+fn finish(
+    request: &ParseRequest<'_>,
+    main_text: String,
+    files: Files,
+    unit: Option<ast::TranslationUnit>,
+    mut errors: Vec<SyntaxError>,
+    renames: &Rc<RefCell<Renames>>,
+) -> ParseOutput {
+    let mut sources = SourceMap::new(request.main.clone());
+    let mut parsed_texts = vec![main_text];
+    for file in files.order {
+        sources.add(file.source);
+        parsed_texts.push(file.parse_text);
+    }
+    // Errors in files the processor did not hand back (should not happen) go to the main file.
+    for error in &mut errors {
+        if error.span.file as usize >= sources.files().len() {
+            error.span = Span::new(0, 0, 0);
+        }
+    }
+    errors.sort_by_key(|e| (e.span.file, e.span.start));
+    ParseOutput {
+        sources,
+        unit,
+        errors,
+        renames: renames.borrow().clone(),
+        parsed_texts,
+    }
+}
+
+fn blank(text: &mut String, region: std::ops::Range<usize>) {
+    let end = region.end.min(text.len());
+    let start = region.start.min(end);
+    let mut bytes = std::mem::take(text).into_bytes();
+    for byte in &mut bytes[start..end] {
+        if *byte != b'\n' && *byte != b'\r' {
+            *byte = b' ';
+        }
+    }
+    // Blanking may split a multi-byte character at the region's edges; those are
+    // replaced by spaces as well.
+    *text = String::from_utf8(bytes).unwrap_or_else(|e| {
+        let bytes = e.into_bytes();
+        String::from_utf8_lossy(&bytes)
+            .chars()
+            .map(|c| if c == '\u{fffd}' { ' ' } else { c })
+            .collect()
+    });
+}
+
+enum Attempt {
+    Parsed(Box<ast::TranslationUnit>),
+    Failed(Failure),
+}
+
+struct Failure {
+    kind: SyntaxErrorKind,
+    span: Span,
+    message: String,
+    notes: Vec<String>,
+    /// The region to blank before the next attempt, in the failing file.
+    blank: std::ops::Range<usize>,
+}
+
+impl Failure {
+    fn error(&self, file: u32) -> SyntaxError {
+        SyntaxError {
+            kind: self.kind,
+            span: Span { file, ..self.span },
+            message: self.message.clone(),
+            notes: self.notes.clone(),
+        }
+    }
+}
+
+fn run_parser(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str) -> Attempt {
+    let include_texts: Rc<RefCell<Files>> = fs.files.clone();
+    let mut processor = Processor::new_with_fs(fs);
+    let mut state = ProcessorStateBuilder::new(request.registry);
+    for (name, value) in request.defines {
+        let body = value.as_deref().unwrap_or("1");
+        if let Ok(object) = body.parse::<DefineObject>() {
+            state = state.definition(Define::object(name.as_str().into(), object, false));
+        }
+    }
+    let state = state.finish();
+    let file = processor
+        .open_source(main_text, &request.main_directory)
+        .with_state(state)
+        .with_registry(request.registry);
+    let options = ParseOptions {
+        default_version: request.default_version,
+        ..ParseOptions::default()
+    };
+    let result = ast::TranslationUnit::parse_with_options::<
+        glsl_lang::lexer::full::fs::Lexer<'_, '_, GlintFs>,
+    >(file, &options);
+    match result {
+        Ok((unit, _context, _lexer)) => Attempt::Parsed(Box::new(unit)),
+        Err(error) => {
+            let file_id = error.current_file().map(|f| f.number()).unwrap_or(0);
+            let text_of = |file: u32| -> String {
+                if file == 0 {
+                    main_text.to_owned()
+                } else {
+                    include_texts
+                        .borrow()
+                        .order
+                        .get(file as usize - 1)
+                        .map(|f| f.parse_text.clone())
+                        .unwrap_or_default()
+                }
+            };
+            let text = text_of(file_id);
+            describe_failure(error, file_id, &text)
+        }
+    }
+}
+
+type LexError = glsl_lang::lexer::full::LexicalError<IncludeError>;
+
+fn describe_failure(
+    error: lang_util::error::ParseError<LexError>,
+    file: u32,
+    text: &str,
+) -> Attempt {
+    let range = error.pos();
+    let start = (u32::from(range.start()) as usize).min(text.len());
+    let end = (u32::from(range.end()) as usize).clamp(start, text.len());
+    let span = Span::new(file, start, end);
+    let statement = statement_region(text, start, end);
+    let line = line_region(text, start);
+    let failure = |kind, message: String, notes: Vec<String>, blank| {
+        Attempt::Failed(Failure {
+            kind,
+            span,
+            message,
+            notes,
+            blank,
+        })
+    };
+    match error.into_inner() {
+        ParseErrorKind::InvalidToken => failure(
+            SyntaxErrorKind::Syntax,
+            "invalid token".into(),
+            vec![],
+            start..end.max(start + 1),
+        ),
+        ParseErrorKind::UnrecognizedEof { expected } => failure(
+            SyntaxErrorKind::UnexpectedEnd,
+            expected_message(&expected, None, text, start).unwrap_or_else(|| "unexpected end of file".into()),
+            vec!["the file ends before the construct is complete".into()],
+            start..start,
+        ),
+        ParseErrorKind::UnrecognizedToken { token, expected } => {
+            let found = token_text(&token.formatted);
+            let message = expected_message(&expected, Some(&found), text, start)
+                .unwrap_or_else(|| unexpected_message(&found, text, start));
+            let blank = if found == "{" || found == "}" { start..end } else { statement };
+            let mut attempt = failure(SyntaxErrorKind::Syntax, message.clone(), expected_note(&expected), blank);
+            // A missing `;` is reported where it is missing: after the previous token.
+            if message.starts_with("expected `;`") {
+                if let Attempt::Failed(failure) = &mut attempt {
+                    let previous = previous_token_end(text, start);
+                    failure.span = Span::new(file, previous, previous);
+                    failure.message = if message.contains("declaration") { message } else { "expected `;`".into() };
+                    failure.notes.insert(0, format!("found `{found}` instead"));
+                }
+            }
+            attempt
+        }
+        ParseErrorKind::ExtraToken { token } => failure(
+            SyntaxErrorKind::Syntax,
+            format!("unexpected `{}`", token_text(&token.formatted)),
+            vec![],
+            start..end,
+        ),
+        ParseErrorKind::LexicalError { error } => match error {
+            glsl_lang::lexer::full::LexicalError::Token { kind, .. } => {
+                let found = text.get(start..end).unwrap_or("").to_owned();
+                let message = match kind {
+                    glsl_lang_pp::types::token::ErrorKind::InvalidToken if is_reserved_word(&found) => {
+                        format!("`{found}` is a reserved word")
+                    }
+                    _ if found.trim().is_empty() => "invalid character".to_owned(),
+                    _ => format!("invalid token `{}`", found.escape_debug()),
+                };
+                let blank = if is_reserved_word(&found) { statement } else { start..end.max(start + 1) };
+                failure(SyntaxErrorKind::Syntax, message, vec![], blank)
+            }
+            glsl_lang::lexer::full::LexicalError::Processor(processor_error) => {
+                let message = preprocessor_message(&processor_error.to_string());
+                failure(SyntaxErrorKind::Preprocessor, message, vec![], line)
+            }
+            glsl_lang::lexer::full::LexicalError::Io(located) => {
+                let kind = match located.inner() {
+                    IncludeError::NotFound(_) | IncludeError::Read(..) => SyntaxErrorKind::IncludeNotFound,
+                    IncludeError::OutsideRoots(_) => SyntaxErrorKind::IncludeOutsideRoots,
+                };
+                let message = located.inner().to_string();
+                failure(kind, message, vec![], line)
+            }
+        },
+    }
+}
+
+/// glsl-lang describes tokens as "identifier `x`" or "`;`": keep the text.
+fn token_text(formatted: &str) -> String {
+    match (formatted.find('`'), formatted.rfind('`')) {
+        (Some(first), Some(last)) if last > first => formatted[first + 1..last].to_owned(),
+        _ => formatted.to_owned(),
+    }
+}
+
+fn previous_token_end(text: &str, offset: usize) -> usize {
+    let bytes = text.as_bytes();
+    let mut at = offset.min(bytes.len());
+    while at > 0 && bytes[at - 1].is_ascii_whitespace() {
+        at -= 1;
+    }
+    at
+}
+
+fn is_reserved_word(word: &str) -> bool {
+    matches!(
+        word,
+        "common" | "partition" | "active" | "asm" | "class" | "union" | "enum" | "typedef"
+            | "template" | "this" | "resource" | "goto" | "inline" | "noinline" | "public"
+            | "static" | "extern" | "external" | "interface" | "long" | "short" | "half"
+            | "fixed" | "unsigned" | "superp" | "input" | "output" | "filter" | "sizeof"
+            | "cast" | "namespace" | "using"
+    )
+}
+
+fn preprocessor_message(raw: &str) -> String {
+    // glsl-lang-pp prefixes "0:LINE:COL: " and quotes the directive as "'#name' : ".
+    let mut text = raw.trim();
+    if let Some(index) = text.find(": ") {
+        if text[..index].chars().all(|c| c.is_ascii_digit() || c == ':') {
+            text = &text[index + 2..];
+        }
+    }
+    let text = text.replace("' : ", "`: ").replacen('\'', "`", 1);
+    let lowered = lowercase_first(text.trim().trim_end_matches('.'));
+    if let Some(rest) = lowered.strip_prefix("error directive: ") {
+        return format!("`#error`: {rest}");
+    }
+    lowered
+}
+
+fn lowercase_first(text: &str) -> String {
+    let mut chars = text.chars();
+    match chars.next() {
+        Some(first) => first.to_lowercase().collect::<String>() + chars.as_str(),
+        None => String::new(),
+    }
+}
+
+/// The statement around an error: from after the previous `;`, `{` or `}` to the next `;`
+/// (inclusive), stopping before a brace.
+fn statement_region(text: &str, start: usize, end: usize) -> std::ops::Range<usize> {
+    let bytes = text.as_bytes();
+    let mut from = start;
+    while from > 0 && !matches!(bytes[from - 1], b';' | b'{' | b'}') {
+        from -= 1;
+    }
+    // Keep preprocessor lines and line starts: start the blank at the error's line
+    // when the statement began on a directive line.
+    let mut to = end.max(start);
+    while to < bytes.len() && !matches!(bytes[to], b';' | b'{' | b'}') {
+        to += 1;
+    }
+    if to < bytes.len() && bytes[to] == b';' {
+        to += 1;
+    }
+    let line_start = text[..start].rfind('\n').map_or(0, |i| i + 1);
+    let directive_between =
+        from < line_start && text[from..line_start].lines().any(|l| l.trim_start().starts_with('#'));
+    if directive_between {
+        from = line_start;
+    }
+    if to <= start {
+        to = (start + 1).min(bytes.len());
+    }
+    from..to
+}
+
+fn line_region(text: &str, offset: usize) -> std::ops::Range<usize> {
+    let start = text[..offset.min(text.len())].rfind('\n').map_or(0, |i| i + 1);
+    let mut end = offset.min(text.len());
+    let bytes = text.as_bytes();
+    while end < bytes.len() {
+        if bytes[end] == b'\n' && (end == 0 || bytes[end - 1] != b'\\') {
+            break;
+        }
+        end += 1;
+    }
+    start..end
+}
+
+fn brace_depth(text: &str, offset: usize) -> i32 {
+    let mut depth = 0;
+    let mut chars = text[..offset.min(text.len())].char_indices().peekable();
+    let bytes = text.as_bytes();
+    while let Some((index, ch)) = chars.next() {
+        match ch {
+            '/' if bytes.get(index + 1) == Some(&b'/') => {
+                while let Some(&(_, c)) = chars.peek() {
+                    if c == '\n' {
+                        break;
+                    }
+                    chars.next();
+                }
+            }
+            '/' if bytes.get(index + 1) == Some(&b'*') => {
+                chars.next();
+                let mut previous = ' ';
+                for (_, c) in chars.by_ref() {
+                    if previous == '*' && c == '/' {
+                        break;
+                    }
+                    previous = c;
+                }
+            }
+            '{' => depth += 1,
+            '}' => depth -= 1,
+            _ => {}
+        }
+    }
+    depth
+}
+
+fn clean_expected(expected: &[String]) -> Vec<String> {
+    let mut out: Vec<String> = expected
+        .iter()
+        .map(|e| e.trim_matches('"').to_owned())
+        .collect();
+    out.sort();
+    out.dedup();
+    out
+}
+
+/// A short message when what the parser expected is clear.
+fn expected_message(expected: &[String], found: Option<&str>, text: &str, offset: usize) -> Option<String> {
+    let expected = clean_expected(expected);
+    let has = |token: &str| expected.iter().any(|e| e == token);
+    let found_text = found.map(|f| format!(" before `{f}`")).unwrap_or_default();
+    if has(";") && has(",") && has("=") {
+        return Some("expected `;` after the declaration".into());
+    }
+    if has(";") && (expected.len() <= 12 || found.is_none()) {
+        return Some(format!("expected `;`{found_text}"));
+    }
+    if expected.len() == 1 {
+        return Some(format!("expected `{}`{found_text}", expected[0]));
+    }
+    if has(")") && expected.len() <= 4 {
+        return Some(format!("expected `)`{found_text}"));
+    }
+    if found.is_none() && brace_depth(text, offset) > 0 {
+        return Some("expected `}` before the end of the file".into());
+    }
+    None
+}
+
+fn unexpected_message(found: &str, text: &str, offset: usize) -> String {
+    if brace_depth(text, offset) <= 0 && !matches!(found, "{" | "}") {
+        format!("unexpected `{found}` at file scope")
+    } else {
+        format!("unexpected `{found}`")
+    }
+}
+
+fn expected_note(expected: &[String]) -> Vec<String> {
+    let expected = clean_expected(expected);
+    if expected.is_empty() || expected.len() > 6 {
+        return vec![];
+    }
+    let list: Vec<String> = expected.iter().map(|e| format!("`{e}`")).collect();
+    vec![format!("expected one of {}", list.join(", "))]
+}
