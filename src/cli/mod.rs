@@ -157,6 +157,9 @@ pub enum ToolError {
 pub fn main() -> ExitCode {
     // Panics inside a file's check are caught and reported as `internal-error`.
     std::panic::set_hook(Box::new(|info| {
+        if crate::syntax::parse::IN_PARSER.with(|flag| flag.get()) {
+            return;
+        }
         let location = info.location().map(|l| format!(" at {}:{}", l.file(), l.line())).unwrap_or_default();
         eprintln!("glint: internal error{location} (please report it)");
     }));
@@ -412,7 +415,7 @@ fn explain(key: &str) -> Result<ExitCode, ToolError> {
         },
         if rule.category.rejects() { "the shader is invalid" } else { "the shader stays valid" }
     );
-    print!("{}", rule.docs);
+    println!("{}", rule.documentation());
     Ok(ExitCode::SUCCESS)
 }
 

@@ -136,11 +136,21 @@ impl Rule {
             .to_owned()
     }
 
+    /// The documentation as Markdown: the doc comment without the space after `///`.
+    pub fn documentation(&self) -> String {
+        self.docs
+            .lines()
+            .map(|line| line.strip_prefix(' ').unwrap_or(line))
+            .collect::<Vec<_>>()
+            .join("\n")
+    }
+
     /// The body of a `## Title` section of the docs.
     pub fn section(&self, title: &str) -> Option<String> {
+        let docs = self.documentation();
         let heading = format!("## {title}");
-        let start = self.docs.find(&heading)? + heading.len();
-        let rest = &self.docs[start..];
+        let start = docs.find(&heading)? + heading.len();
+        let rest = &docs[start..];
         let end = rest.find("\n## ").unwrap_or(rest.len());
         Some(rest[..end].trim().to_owned())
     }

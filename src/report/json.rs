@@ -86,7 +86,7 @@ pub fn rule_json(rule: &Rule) -> Value {
         "fix": rule.fix,
         "stages": rule.stages.map(|s| s.iter().map(|s| s.name()).collect::<Vec<_>>()),
         "summary": rule.summary(),
-        "docs": rule.docs,
+        "docs": rule.documentation(),
         "url": rule.url(),
     })
 }

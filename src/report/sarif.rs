@@ -27,7 +27,7 @@ pub fn render_sarif(reports: &[FileReport]) -> String {
                 "name": rule.name,
                 "shortDescription": {"text": rule.summary()},
                 "fullDescription": {"text": rule.section("Why is this bad?").unwrap_or_default()},
-                "help": {"text": rule.summary(), "markdown": rule.docs},
+                "help": {"text": rule.summary(), "markdown": rule.documentation()},
                 "helpUri": rule.url(),
                 "defaultConfiguration": {"level": level(rule.default_severity()), "enabled": rule.category.enabled_by_default()},
                 "properties": {"category": rule.category.name(), "tags": [rule.category.name()]},

@@ -114,6 +114,9 @@ struct Scanner<'a> {
 impl Scanner<'_> {
     fn run(mut self) -> DirectiveScan {
         let mut at_line_start = true;
+        if self.text.starts_with('\u{feff}') {
+            self.position = '\u{feff}'.len_utf8();
+        }
         while self.position < self.bytes.len() {
             let byte = self.bytes[self.position];
             match byte {
@@ -362,6 +365,9 @@ impl Scanner<'_> {
         let Some(name) = words.first() else {
             return;
         };
+        if name.text != "version" && self.scan.version.is_none() && self.scan.token_before_version.is_none() {
+            self.scan.token_before_version = Some(span);
+        }
         let masked = self.masked();
         match name.text.as_str() {
             "if" | "ifdef" | "ifndef" => {

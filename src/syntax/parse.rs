@@ -376,11 +376,29 @@ fn run_parser(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str) -> Attem
         default_version: request.default_version,
         ..ParseOptions::default()
     };
-    let result = ast::TranslationUnit::parse_with_options::<
-        glsl_lang::lexer::full::fs::Lexer<'_, '_, GlintFs>,
-    >(file, &options);
+    // glsl-lang-pp panics when asked for the location of an error after the last
+    // file ended (an unterminated macro call at the end of the file); that is
+    // reported as the end of file it is.
+    IN_PARSER.with(|flag| flag.set(true));
+    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        ast::TranslationUnit::parse_with_options::<glsl_lang::lexer::full::fs::Lexer<'_, '_, GlintFs>>(
+            file, &options,
+        )
+        .map(|(unit, _, _)| unit)
+    }));
+    IN_PARSER.with(|flag| flag.set(false));
+    let Ok(result) = result else {
+        let end = previous_token_end(main_text, main_text.len());
+        return Attempt::Failed(Failure {
+            kind: SyntaxErrorKind::UnexpectedEnd,
+            span: Span::new(0, end, end),
+            message: "unexpected end of file".into(),
+            notes: vec!["the file ends inside a macro call or a construct".into()],
+            blank: end..end,
+        });
+    };
     match result {
-        Ok((unit, _context, _lexer)) => Attempt::Parsed(Box::new(unit)),
+        Ok(unit) => Attempt::Parsed(Box::new(unit)),
         Err(error) => {
             let file_id = error.current_file().map(|f| f.number()).unwrap_or(0);
             let text_of = |file: u32| -> String {
@@ -399,6 +417,11 @@ fn run_parser(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str) -> Attem
             describe_failure(error, file_id, &text)
         }
     }
+}
+
+thread_local! {
+    /// Set while glsl-lang runs, so that the panic hook stays quiet about its panics.
+    pub static IN_PARSER: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
 }
 
 type LexError = glsl_lang::lexer::full::LexicalError<IncludeError>;
@@ -428,19 +451,36 @@ fn describe_failure(
             SyntaxErrorKind::Syntax,
             "invalid token".into(),
             vec![],
-            start..end.max(start + 1),
+            statement,
         ),
-        ParseErrorKind::UnrecognizedEof { expected } => failure(
+        ParseErrorKind::UnrecognizedEof { expected } => Attempt::Failed(Failure {
+            span: {
+                let at = previous_token_end(text, start);
+                Span::new(file, at, at)
+            },
+            ..match failure(
             SyntaxErrorKind::UnexpectedEnd,
             expected_message(&expected, None, text, start).unwrap_or_else(|| "unexpected end of file".into()),
             vec!["the file ends before the construct is complete".into()],
             start..start,
-        ),
+        ) {
+                Attempt::Failed(f) => f,
+                Attempt::Parsed(_) => unreachable!("failure builds a failure"),
+            }
+        }),
         ParseErrorKind::UnrecognizedToken { token, expected } => {
             let found = token_text(&token.formatted);
             let message = expected_message(&expected, Some(&found), text, start)
                 .unwrap_or_else(|| unexpected_message(&found, text, start));
-            let blank = if found == "{" || found == "}" { start..end } else { statement };
+            let missing_semicolon = message.starts_with("expected `;`");
+            let blank = if missing_semicolon {
+                // Drop the unfinished statement, keep the token that ended it.
+                statement.start.min(start)..start
+            } else if found == "{" || found == "}" {
+                start..end
+            } else {
+                statement
+            };
             let mut attempt = failure(SyntaxErrorKind::Syntax, message.clone(), expected_note(&expected), blank);
             // A missing `;` is reported where it is missing: after the previous token.
             if message.starts_with("expected `;`") {
@@ -469,7 +509,8 @@ fn describe_failure(
                     _ if found.trim().is_empty() => "invalid character".to_owned(),
                     _ => format!("invalid token `{}`", found.escape_debug()),
                 };
-                let blank = if is_reserved_word(&found) { statement } else { start..end.max(start + 1) };
+                // The whole statement goes, so that one stray character is one error.
+                let blank = statement;
                 failure(SyntaxErrorKind::Syntax, message, vec![], blank)
             }
             glsl_lang::lexer::full::LexicalError::Processor(processor_error) => {
@@ -496,13 +537,20 @@ fn token_text(formatted: &str) -> String {
     }
 }
 
+/// The end of the token before `offset`, skipping white space and `//` comments.
 fn previous_token_end(text: &str, offset: usize) -> usize {
     let bytes = text.as_bytes();
     let mut at = offset.min(bytes.len());
-    while at > 0 && bytes[at - 1].is_ascii_whitespace() {
-        at -= 1;
+    loop {
+        while at > 0 && bytes[at - 1].is_ascii_whitespace() {
+            at -= 1;
+        }
+        let line_start = text[..at].rfind('\n').map_or(0, |i| i + 1);
+        match text[line_start..at].find("//") {
+            Some(comment) if at > 0 => at = line_start + comment,
+            _ => return at,
+        }
     }
-    at
 }
 
 fn is_reserved_word(word: &str) -> bool {

@@ -14,12 +14,14 @@ declare_rule! {
     ///
     /// ## Example
     /// ```glsl
+    /// // file: helper.glsl
     /// #version 330 core
     /// void helper() {}
     /// ```
     ///
     /// ## Use instead
     /// ```glsl
+    /// // file: helper.glsl
     /// #version 330 core
     /// #pragma shader_stage(fragment)
     /// void helper() {}

@@ -1,6 +1,6 @@
 use crate::declare_rule;
 use crate::lint::context::LintContext;
-use crate::lint::diagnostic::Diagnostic;
+use crate::lint::diagnostic::{Applicability, Diagnostic, Edit, Fix};
 use crate::sema::version::VersionSource;
 use crate::syntax::Span;
 
@@ -64,6 +64,14 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             format!("no `#version` directive: compiled as GLSL {spelled}"),
         )
         .note(format!("{from} ({spec})"))
-        .help(format!("start the shader with `#version {shown}` to make this explicit")),
+        .help(format!("start the shader with `#version {shown}` to make this explicit"))
+        .fix(Fix {
+            applicability: Applicability::Safe,
+            message: format!("insert `#version {shown}`"),
+            edits: vec![Edit {
+                span: Span::new(0, 0, 0),
+                replacement: format!("#version {shown}\n"),
+            }],
+        }),
     );
 }

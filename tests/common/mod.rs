@@ -1,0 +1,39 @@
+//! Helpers shared by the integration tests.
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+
+use glint::lint::{check_source, FileReport, Input, Settings};
+
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Checks a file as the CLI would, with a path shown relative to the repository.
+pub fn check_file(path: &Path, settings: &Settings) -> Vec<FileReport> {
+    let bytes = std::fs::read(path).expect("fixture readable");
+    let shown = path.strip_prefix(root()).unwrap_or(path).to_path_buf();
+    let input = Input {
+        path: shown,
+        bytes,
+        stage: None,
+        directory: path.parent().unwrap().to_path_buf(),
+    };
+    check_source(&input, settings)
+}
+
+/// Runs on a thread with room for deep trees, as the CLI's pool does.
+pub fn with_big_stack<R: Send + 'static>(job: impl FnOnce() -> R + Send + 'static) -> R {
+    std::thread::Builder::new()
+        .stack_size(256 << 20)
+        .spawn(job)
+        .unwrap()
+        .join()
+        .unwrap()
+}
+
+/// The shared/ folder beside the checkout, when present.
+pub fn shared() -> Option<PathBuf> {
+    let path = root().join("../shared");
+    path.is_dir().then_some(path)
+}
