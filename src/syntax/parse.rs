@@ -303,11 +303,21 @@ fn finish(
         }
     }
     errors.sort_by_key(|e| (e.span.file, e.span.start));
+    // Messages name tokens as the parser saw them; show renamed words as written.
+    let renames = renames.borrow().clone();
+    for error in &mut errors {
+        for (replacement, original) in &renames.map {
+            let quoted = format!("`{replacement}`");
+            if error.message.contains(&quoted) {
+                error.message = error.message.replace(&quoted, &format!("`{original}`"));
+            }
+        }
+    }
     ParseOutput {
         sources,
         unit,
         errors,
-        renames: renames.borrow().clone(),
+        renames,
         parsed_texts,
     }
 }
