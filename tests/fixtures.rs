@@ -24,45 +24,64 @@ fn expectations(text: &str) -> BTreeMap<(u32, String), usize> {
 
 #[test]
 fn fixtures() {
-    insta::glob!("fixtures/*/*.{vert,tesc,tese,geom,frag,comp,glsl}", |path| {
-        let bytes = std::fs::read(path).unwrap();
-        let text = String::from_utf8_lossy(&bytes).into_owned();
-        let reports = common::check_file(path, &Settings::default());
-        let mut found = BTreeMap::new();
-        for report in &reports {
-            for diagnostic in &report.diagnostics {
-                if diagnostic.span.file != 0 {
-                    continue;
-                }
-                let line = report.sources.main().line_col(diagnostic.span.start as usize).line;
-                *found.entry((line, diagnostic.rule.code.to_owned())).or_insert(0) += 1;
-            }
-        }
-        let valid = text.contains("// glint: valid");
-        if valid {
-            assert!(
-                reports.iter().all(|r| r.diagnostics.is_empty()),
-                "{} is marked valid but reports:\n{}",
-                path.display(),
-                glint::report::render_short(&reports)
-            );
-        } else {
-            let expected = expectations(&text);
-            assert!(!expected.is_empty(), "{} has no expectations and no valid marker", path.display());
-            assert_eq!(found, expected, "{}:\n{}", path.display(), glint::report::render_short(&reports));
-        }
-        let mut snapshot = glint::report::render_short(&reports);
-        for report in &reports {
-            snapshot.push_str(&format!("verdict: {:?}\n", report.verdict));
-            for diagnostic in &report.diagnostics {
-                for note in &diagnostic.notes {
-                    snapshot.push_str(&format!("  {}: note: {note}\n", diagnostic.rule.code));
-                }
-                if let Some(help) = &diagnostic.help {
-                    snapshot.push_str(&format!("  {}: help: {help}\n", diagnostic.rule.code));
+    insta::glob!(
+        "fixtures/*/*.{vert,tesc,tese,geom,frag,comp,glsl}",
+        |path| {
+            let bytes = std::fs::read(path).unwrap();
+            let text = String::from_utf8_lossy(&bytes).into_owned();
+            let reports = common::check_file(path, &Settings::default());
+            let mut found = BTreeMap::new();
+            for report in &reports {
+                for diagnostic in &report.diagnostics {
+                    if diagnostic.span.file != 0 {
+                        continue;
+                    }
+                    let line = report
+                        .sources
+                        .main()
+                        .line_col(diagnostic.span.start as usize)
+                        .line;
+                    *found
+                        .entry((line, diagnostic.rule.code.to_owned()))
+                        .or_insert(0) += 1;
                 }
             }
+            let valid = text.contains("// glint: valid");
+            if valid {
+                assert!(
+                    reports.iter().all(|r| r.diagnostics.is_empty()),
+                    "{} is marked valid but reports:\n{}",
+                    path.display(),
+                    glint::report::render_short(&reports)
+                );
+            } else {
+                let expected = expectations(&text);
+                assert!(
+                    !expected.is_empty(),
+                    "{} has no expectations and no valid marker",
+                    path.display()
+                );
+                assert_eq!(
+                    found,
+                    expected,
+                    "{}:\n{}",
+                    path.display(),
+                    glint::report::render_short(&reports)
+                );
+            }
+            let mut snapshot = glint::report::render_short(&reports);
+            for report in &reports {
+                snapshot.push_str(&format!("verdict: {:?}\n", report.verdict));
+                for diagnostic in &report.diagnostics {
+                    for note in &diagnostic.notes {
+                        snapshot.push_str(&format!("  {}: note: {note}\n", diagnostic.rule.code));
+                    }
+                    if let Some(help) = &diagnostic.help {
+                        snapshot.push_str(&format!("  {}: help: {help}\n", diagnostic.rule.code));
+                    }
+                }
+            }
+            insta::assert_snapshot!(snapshot);
         }
-        insta::assert_snapshot!(snapshot);
-    });
+    );
 }

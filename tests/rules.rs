@@ -8,7 +8,13 @@ use std::collections::HashSet;
 use glint::lint::registry::RULES;
 use glint::lint::{check_source, Input, Settings};
 
-const SECTIONS: [&str; 5] = ["What it does", "Why is this bad?", "Example", "Use instead", "References"];
+const SECTIONS: [&str; 5] = [
+    "What it does",
+    "Why is this bad?",
+    "Example",
+    "Use instead",
+    "References",
+];
 
 #[test]
 fn codes_and_names_are_unique_and_well_formed() {
@@ -17,8 +23,18 @@ fn codes_and_names_are_unique_and_well_formed() {
     for rule in RULES {
         assert!(codes.insert(rule.code), "duplicate code {}", rule.code);
         assert!(names.insert(rule.name), "duplicate name {}", rule.name);
-        assert!(rule.code.len() == 6 && rule.code.starts_with("GL"), "{}", rule.code);
-        assert!(rule.name.chars().all(|c| c.is_ascii_lowercase() || c == '-'), "{}", rule.name);
+        assert!(
+            rule.code.len() == 6 && rule.code.starts_with("GL"),
+            "{}",
+            rule.code
+        );
+        assert!(
+            rule.name
+                .chars()
+                .all(|c| c.is_ascii_lowercase() || c == '-'),
+            "{}",
+            rule.name
+        );
     }
 }
 
@@ -27,7 +43,12 @@ fn every_rule_has_every_doc_section() {
     for rule in RULES {
         for section in SECTIONS {
             let body = rule.section(section).unwrap_or_default();
-            assert!(!body.is_empty(), "{} ({}) lacks `## {section}`", rule.code, rule.name);
+            assert!(
+                !body.is_empty(),
+                "{} ({}) lacks `## {section}`",
+                rule.code,
+                rule.name
+            );
         }
         assert!(!rule.summary().is_empty(), "{} has no summary", rule.code);
     }
@@ -43,7 +64,12 @@ fn every_rule_has_a_fixture() {
         if rule.code == "GL0999" {
             continue; // internal-error: no shader should trigger it
         }
-        assert!(text.contains(rule.code), "{} ({}) has no fixture", rule.code, rule.name);
+        assert!(
+            text.contains(rule.code),
+            "{} ({}) has no fixture",
+            rule.code,
+            rule.name
+        );
     }
 }
 
@@ -106,25 +132,48 @@ fn doc_examples_trigger_and_use_instead_does_not() {
         if rule.code == "GL0999" {
             continue;
         }
-        let example = rule.example("Example").unwrap_or_else(|| panic!("{} has no glsl example", rule.code));
-        let fixed = rule.example("Use instead").unwrap_or_else(|| panic!("{} has no glsl fix", rule.code));
-        assert!(codes_for(&example).contains(&rule.code), "{}: Example does not trigger it", rule.code);
-        assert!(!codes_for(&fixed).contains(&rule.code), "{}: Use instead triggers it", rule.code);
+        let example = rule
+            .example("Example")
+            .unwrap_or_else(|| panic!("{} has no glsl example", rule.code));
+        let fixed = rule
+            .example("Use instead")
+            .unwrap_or_else(|| panic!("{} has no glsl fix", rule.code));
+        assert!(
+            codes_for(&example).contains(&rule.code),
+            "{}: Example does not trigger it",
+            rule.code
+        );
+        assert!(
+            !codes_for(&fixed).contains(&rule.code),
+            "{}: Use instead triggers it",
+            rule.code
+        );
     }
 }
 
 #[test]
 fn messages_follow_house_style() {
-    insta::glob!("fixtures/*/*.{vert,tesc,tese,geom,frag,comp,glsl}", |path| {
-        for report in common::check_file(path, &Settings::default()) {
-            for diagnostic in &report.diagnostics {
-                let message = &diagnostic.message;
-                let first = message.chars().next().unwrap();
-                assert!(!first.is_uppercase(), "{}: message starts uppercase: {message}", diagnostic.rule.code);
-                assert!(!message.ends_with('.'), "{}: trailing period: {message}", diagnostic.rule.code);
+    insta::glob!(
+        "fixtures/*/*.{vert,tesc,tese,geom,frag,comp,glsl}",
+        |path| {
+            for report in common::check_file(path, &Settings::default()) {
+                for diagnostic in &report.diagnostics {
+                    let message = &diagnostic.message;
+                    let first = message.chars().next().unwrap();
+                    assert!(
+                        !first.is_uppercase(),
+                        "{}: message starts uppercase: {message}",
+                        diagnostic.rule.code
+                    );
+                    assert!(
+                        !message.ends_with('.'),
+                        "{}: trailing period: {message}",
+                        diagnostic.rule.code
+                    );
+                }
             }
         }
-    });
+    );
 }
 
 #[test]
@@ -144,6 +193,10 @@ fn declared_fixes_are_made() {
             .into_iter()
             .flat_map(|r| r.diagnostics)
             .any(|d| d.rule.code == rule.code && d.fix.is_some());
-        assert!(fixed, "{} declares a fix but its example gets none", rule.code);
+        assert!(
+            fixed,
+            "{} declares a fix but its example gets none",
+            rule.code
+        );
     }
 }

@@ -100,7 +100,12 @@ pub fn load(path: &Path) -> Result<(ConfigFile, String), ConfigError> {
         Ok(config) => Ok((config, text)),
         Err(error) => Err(ConfigError {
             path: path.to_owned(),
-            message: error.message().trim().to_lowercase().trim_end_matches('.').to_owned(),
+            message: error
+                .message()
+                .trim()
+                .to_lowercase()
+                .trim_end_matches('.')
+                .to_owned(),
             span: error.span(),
             text,
         }),
@@ -154,7 +159,12 @@ pub fn parse_default_version(value: &str) -> Option<(u16, Profile)> {
 }
 
 /// Applies a config file on top of `settings`. Relative paths are relative to the config's folder.
-pub fn apply(config: &ConfigFile, text: &str, path: &Path, settings: &mut Settings) -> Result<(), ConfigError> {
+pub fn apply(
+    config: &ConfigFile,
+    text: &str,
+    path: &Path,
+    settings: &mut Settings,
+) -> Result<(), ConfigError> {
     let base = path.parent().unwrap_or(Path::new("."));
     let error = |message: String, needle: &str| ConfigError {
         path: path.to_owned(),
@@ -173,20 +183,26 @@ pub fn apply(config: &ConfigFile, text: &str, path: &Path, settings: &mut Settin
             .ok_or_else(|| error(format!("`{version}` is not a GLSL version"), version))?;
         settings.default_version_configured = true;
     }
-    settings.include_roots.extend(config.include.iter().map(|p| base.join(p)));
+    settings
+        .include_roots
+        .extend(config.include.iter().map(|p| base.join(p)));
     settings.allow_include_outside_roots |= config.allow_include_outside_roots;
     for (name, value) in &config.defines {
         let value = (!value.is_empty()).then(|| value.clone());
         settings.defines.push((name.clone(), value));
     }
     for (pattern, stage) in &config.stages {
-        let parsed = Stage::parse(stage).ok_or_else(|| error(format!("`{stage}` is not a stage"), stage))?;
-        settings.stage_patterns.push((glob(pattern, text, path)?, parsed));
+        let parsed =
+            Stage::parse(stage).ok_or_else(|| error(format!("`{stage}` is not a stage"), stage))?;
+        settings
+            .stage_patterns
+            .push((glob(pattern, text, path)?, parsed));
     }
     for combined in &config.combined {
         let mut stages = Vec::new();
         for (stage, name) in &combined.stages {
-            let parsed = Stage::parse(stage).ok_or_else(|| error(format!("`{stage}` is not a stage"), stage))?;
+            let parsed = Stage::parse(stage)
+                .ok_or_else(|| error(format!("`{stage}` is not a stage"), stage))?;
             stages.push((parsed, name.clone()));
         }
         stages.sort();

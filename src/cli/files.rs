@@ -6,7 +6,8 @@ use crate::syntax::stage::is_shader_path;
 
 /// A file is taken as given; a folder is walked (honouring `.gitignore`) for shader files.
 pub fn collect(path: &Path) -> Result<Vec<PathBuf>, String> {
-    let metadata = std::fs::metadata(path).map_err(|e| format!("cannot read `{}`: {e}", path.display()))?;
+    let metadata =
+        std::fs::metadata(path).map_err(|e| format!("cannot read `{}`: {e}", path.display()))?;
     if metadata.is_file() {
         return Ok(vec![path.to_path_buf()]);
     }

@@ -19,7 +19,12 @@ use crate::report;
 use crate::syntax::Stage;
 
 #[derive(Parser, Debug)]
-#[command(name = "glint", version, about = "A GLSL linter and validator", args_conflicts_with_subcommands = true)]
+#[command(
+    name = "glint",
+    version,
+    about = "A GLSL linter and validator",
+    args_conflicts_with_subcommands = true
+)]
 pub struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
@@ -160,7 +165,10 @@ pub fn main() -> ExitCode {
         if crate::syntax::parse::IN_PARSER.with(|flag| flag.get()) {
             return;
         }
-        let location = info.location().map(|l| format!(" at {}:{}", l.file(), l.line())).unwrap_or_default();
+        let location = info
+            .location()
+            .map(|l| format!(" at {}:{}", l.file(), l.line()))
+            .unwrap_or_default();
         eprintln!("glint: internal error{location} (please report it)");
     }));
     let cli = Cli::parse();
@@ -179,15 +187,28 @@ fn report_tool_error(error: &ToolError) {
         if let Some(span) = &config_error.span {
             use codespan_reporting::diagnostic::{Diagnostic, Label};
             let mut files = codespan_reporting::files::SimpleFiles::new();
-            let id = files.add(config_error.path.display().to_string(), config_error.text.clone());
+            let id = files.add(
+                config_error.path.display().to_string(),
+                config_error.text.clone(),
+            );
             let diagnostic = Diagnostic::error()
                 .with_message(format!("invalid config: {}", config_error.message))
                 .with_labels(vec![Label::primary(id, span.clone())]);
             let mut writer = StandardStream::stderr(ColorChoice::Never);
-            let _ = codespan_reporting::term::emit(&mut writer, &Default::default(), &files, &diagnostic);
+            let _ = codespan_reporting::term::emit(
+                &mut writer,
+                &Default::default(),
+                &files,
+                &diagnostic,
+            );
             return;
         }
-        let _ = writeln!(stderr, "error: invalid config {}: {}", config_error.path.display(), config_error.message);
+        let _ = writeln!(
+            stderr,
+            "error: invalid config {}: {}",
+            config_error.path.display(),
+            config_error.message
+        );
         return;
     }
     let _ = writeln!(stderr, "error: {error}");
@@ -218,37 +239,55 @@ pub fn settings(common: &CommonArgs) -> Result<(Settings, Option<PathBuf>), Tool
         None
     } else if let Some(path) = &common.config {
         if !path.is_file() {
-            return Err(ToolError::Io(format!("cannot read the config `{}`", path.display())));
+            return Err(ToolError::Io(format!(
+                "cannot read the config `{}`",
+                path.display()
+            )));
         }
         Some(path.clone())
     } else {
-        std::env::current_dir().ok().and_then(|dir| config::find(&dir))
+        std::env::current_dir()
+            .ok()
+            .and_then(|dir| config::find(&dir))
     };
     if let Some(path) = &config_path {
         let (file, text) = config::load(path)?;
         config::apply(&file, &text, path, &mut settings)?;
     }
     if let Some(version) = &common.default_version {
-        settings.default_version = config::parse_default_version(version)
-            .ok_or_else(|| ToolError::Usage(format!("`{version}` is not a GLSL version (try 110, 100es, 330core)")))?;
+        settings.default_version = config::parse_default_version(version).ok_or_else(|| {
+            ToolError::Usage(format!(
+                "`{version}` is not a GLSL version (try 110, 100es, 330core)"
+            ))
+        })?;
         settings.default_version_configured = false;
     }
-    settings.include_roots.extend(common.include.iter().cloned());
+    settings
+        .include_roots
+        .extend(common.include.iter().cloned());
     for define in &common.define {
         let (name, value) = match define.split_once('=') {
             Some((name, value)) => (name.to_owned(), Some(value.to_owned())),
             None => (define.clone(), None),
         };
         if name.is_empty() || !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
-            return Err(ToolError::Usage(format!("`-D {define}`: `{name}` is not a macro name")));
+            return Err(ToolError::Usage(format!(
+                "`-D {define}`: `{name}` is not a macro name"
+            )));
         }
         settings.defines.push((name, value));
     }
     if let Some(select) = &common.select {
         settings.selection.select = Some(select.clone());
     }
-    settings.selection.extend_select.extend(common.extend_select.iter().cloned());
-    settings.selection.ignore.extend(common.ignore.iter().cloned());
+    settings
+        .selection
+        .extend_select
+        .extend(common.extend_select.iter().cloned());
+    settings
+        .selection
+        .ignore
+        .extend(common.ignore.iter().cloned());
     for selector in settings
         .selection
         .select
@@ -257,8 +296,13 @@ pub fn settings(common: &CommonArgs) -> Result<(Settings, Option<PathBuf>), Tool
         .chain(&settings.selection.extend_select)
         .chain(&settings.selection.ignore)
     {
-        if !RULES.iter().any(|r| crate::lint::settings::selector_matches(selector, r)) {
-            return Err(ToolError::Usage(format!("`{selector}` selects no rule (see `glint rules`)")));
+        if !RULES
+            .iter()
+            .any(|r| crate::lint::settings::selector_matches(selector, r))
+        {
+            return Err(ToolError::Usage(format!(
+                "`{selector}` selects no rule (see `glint rules`)"
+            )));
         }
     }
     Ok((settings, config_path))
@@ -271,9 +315,15 @@ fn show_settings(settings: &Settings, config: Option<&Path>) -> String {
         config.map_or("(none)".to_owned(), |p| p.display().to_string())
     ));
     let (number, profile) = settings.default_version;
-    out.push_str(&format!("default-version = \"{number} {}\"\n", profile.name()));
+    out.push_str(&format!(
+        "default-version = \"{number} {}\"\n",
+        profile.name()
+    ));
     out.push_str(&format!("select = {:?}\n", settings.selection.select));
-    out.push_str(&format!("extend-select = {:?}\n", settings.selection.extend_select));
+    out.push_str(&format!(
+        "extend-select = {:?}\n",
+        settings.selection.extend_select
+    ));
     out.push_str(&format!("ignore = {:?}\n", settings.selection.ignore));
     let mut severity: Vec<_> = settings.selection.severity.iter().collect();
     severity.sort();
@@ -281,16 +331,27 @@ fn show_settings(settings: &Settings, config: Option<&Path>) -> String {
         out.push_str(&format!("severity.{key} = \"{}\"\n", value.name()));
     }
     out.push_str(&format!("include = {:?}\n", settings.include_roots));
-    out.push_str(&format!("allow-include-outside-roots = {}\n", settings.allow_include_outside_roots));
+    out.push_str(&format!(
+        "allow-include-outside-roots = {}\n",
+        settings.allow_include_outside_roots
+    ));
     out.push_str(&format!("defines = {:?}\n", settings.defines));
     for (pattern, stage) in &settings.stage_patterns {
         out.push_str(&format!("stages.\"{}\" = \"{}\"\n", pattern.glob(), stage));
     }
     for combined in &settings.combined {
-        out.push_str(&format!("combined \"{}\" = {:?}\n", combined.pattern.glob(), combined.stages));
+        out.push_str(&format!(
+            "combined \"{}\" = {:?}\n",
+            combined.pattern.glob(),
+            combined.stages
+        ));
     }
     for item in &settings.overrides {
-        out.push_str(&format!("override \"{}\" = {:?}\n", item.pattern.glob(), item.selection));
+        out.push_str(&format!(
+            "override \"{}\" = {:?}\n",
+            item.pattern.glob(),
+            item.selection
+        ));
     }
     out.push_str("\nrules:\n");
     for rule in RULES {
@@ -307,7 +368,11 @@ fn show_settings(settings: &Settings, config: Option<&Path>) -> String {
 }
 
 /// Runs `job` over `items` on a pool whose threads have room for deeply nested shaders.
-pub fn run_parallel<T: Sync, R: Send>(items: &[T], jobs: Option<usize>, job: impl Fn(&T) -> R + Sync + Send) -> Vec<R> {
+pub fn run_parallel<T: Sync, R: Send>(
+    items: &[T],
+    jobs: Option<usize>,
+    job: impl Fn(&T) -> R + Sync + Send,
+) -> Vec<R> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs.unwrap_or(0))
         .stack_size(256 << 20)
@@ -324,12 +389,18 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
         })?),
         None => None,
     };
-    let paths = if args.paths.is_empty() { vec![PathBuf::from(".")] } else { args.paths.clone() };
+    let paths = if args.paths.is_empty() {
+        vec![PathBuf::from(".")]
+    } else {
+        args.paths.clone()
+    };
     let mut inputs = Vec::new();
     for path in &paths {
         if path.as_os_str() == "-" {
             if stage.is_none() {
-                return Err(ToolError::Usage("reading stdin (`-`) needs `--stage`".into()));
+                return Err(ToolError::Usage(
+                    "reading stdin (`-`) needs `--stage`".into(),
+                ));
             }
             let mut bytes = Vec::new();
             std::io::stdin()
@@ -351,15 +422,26 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
             )));
         }
         for file in found {
-            let bytes = std::fs::read(&file).map_err(|e| ToolError::Io(format!("cannot read `{}`: {e}", file.display())))?;
-            let directory = file.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new(".")).to_path_buf();
-            inputs.push(Input { path: file, bytes, stage, directory });
+            let bytes = std::fs::read(&file)
+                .map_err(|e| ToolError::Io(format!("cannot read `{}`: {e}", file.display())))?;
+            let directory = file
+                .parent()
+                .filter(|p| !p.as_os_str().is_empty())
+                .unwrap_or(Path::new("."))
+                .to_path_buf();
+            inputs.push(Input {
+                path: file,
+                bytes,
+                stage,
+                directory,
+            });
         }
     }
-    let mut reports: Vec<FileReport> = run_parallel(&inputs, args.jobs, |input| check_source(input, &settings))
-        .into_iter()
-        .flatten()
-        .collect();
+    let mut reports: Vec<FileReport> =
+        run_parallel(&inputs, args.jobs, |input| check_source(input, &settings))
+            .into_iter()
+            .flatten()
+            .collect();
     reports.sort_by(|a, b| (&a.path, a.stage).cmp(&(&b.path, b.stage)));
 
     let format = args.format.unwrap_or(Format::Human);
@@ -373,7 +455,8 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
                 Color::Auto => ColorChoice::Never,
             };
             let mut writer = StandardStream::stdout(choice);
-            report::render_human(&reports, &mut writer).map_err(|e| ToolError::Io(e.to_string()))?;
+            report::render_human(&reports, &mut writer)
+                .map_err(|e| ToolError::Io(e.to_string()))?;
             let summary = report::summarize(&reports);
             let _ = writeln!(
                 writer,
@@ -397,12 +480,21 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
         FailOn::Info => Severity::Info,
         FailOn::Hint => Severity::Hint,
     };
-    let failing = reports.iter().flat_map(|r| &r.diagnostics).any(|d| d.severity >= threshold);
-    Ok(if failing && !args.exit_zero { ExitCode::from(1) } else { ExitCode::SUCCESS })
+    let failing = reports
+        .iter()
+        .flat_map(|r| &r.diagnostics)
+        .any(|d| d.severity >= threshold);
+    Ok(if failing && !args.exit_zero {
+        ExitCode::from(1)
+    } else {
+        ExitCode::SUCCESS
+    })
 }
 
 fn explain(key: &str) -> Result<ExitCode, ToolError> {
-    let rule = find(key).ok_or_else(|| ToolError::Usage(format!("no rule is called `{key}` (see `glint rules`)")))?;
+    let rule = find(key).ok_or_else(|| {
+        ToolError::Usage(format!("no rule is called `{key}` (see `glint rules`)"))
+    })?;
     println!("# {} ({})\n", rule.name, rule.code);
     println!(
         "category: {} · default severity: {} · fix: {} · {}\n",
@@ -413,7 +505,11 @@ fn explain(key: &str) -> Result<ExitCode, ToolError> {
             crate::lint::rule::FixAvailability::Sometimes => "sometimes",
             crate::lint::rule::FixAvailability::Always => "always",
         },
-        if rule.category.rejects() { "the shader is invalid" } else { "the shader stays valid" }
+        if rule.category.rejects() {
+            "the shader is invalid"
+        } else {
+            "the shader stays valid"
+        }
     );
     println!("{}", rule.documentation());
     Ok(ExitCode::SUCCESS)
@@ -441,12 +537,17 @@ fn debug(view: DebugView) -> Result<ExitCode, ToolError> {
     let file = match &view {
         DebugView::Tokens { file } | DebugView::Ast { file } => file,
     };
-    let bytes = std::fs::read(file).map_err(|e| ToolError::Io(format!("cannot read `{}`: {e}", file.display())))?;
+    let bytes = std::fs::read(file)
+        .map_err(|e| ToolError::Io(format!("cannot read `{}`: {e}", file.display())))?;
     let input = Input {
         path: file.clone(),
         bytes,
         stage: None,
-        directory: file.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new(".")).to_path_buf(),
+        directory: file
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+            .unwrap_or(Path::new("."))
+            .to_path_buf(),
     };
     let (settings, _) = settings(&CommonArgs::default())?;
     let text = match view {

@@ -57,7 +57,9 @@ pub struct FileReport {
 /// Checks one input: once, or once per stage for a combined-stage file. A panic in
 /// glint becomes an `internal-error` diagnostic instead of ending the run.
 pub fn check_source(input: &Input, settings: &Settings) -> Vec<FileReport> {
-    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| check_source_inner(input, settings))) {
+    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        check_source_inner(input, settings)
+    })) {
         Ok(reports) => reports,
         Err(payload) => {
             let what = payload
@@ -74,8 +76,13 @@ pub fn check_source(input: &Input, settings: &Settings) -> Vec<FileReport> {
                 span,
                 "glint failed on this file, which was not checked",
             )
-            .note(format!("the failure: {}", what.lines().next().unwrap_or("")));
-            diagnostic.severity = settings.selection_for(&input.path).severity(diagnostic.rule);
+            .note(format!(
+                "the failure: {}",
+                what.lines().next().unwrap_or("")
+            ));
+            diagnostic.severity = settings
+                .selection_for(&input.path)
+                .severity(diagnostic.rule);
             vec![FileReport {
                 path: input.path.clone(),
                 stage: input.stage,
@@ -121,7 +128,11 @@ fn resolve_stage(
     if let Some(stage) = settings.stage_for(&input.path) {
         return Some((stage, StageSource::Config));
     }
-    if let Some(stage) = scan.stage_pragmas.iter().find_map(|w| Stage::parse(&w.text)) {
+    if let Some(stage) = scan
+        .stage_pragmas
+        .iter()
+        .find_map(|w| Stage::parse(&w.text))
+    {
         return Some((stage, StageSource::Pragma));
     }
     Stage::from_path(&input.path).map(|s| (s, StageSource::Extension))
@@ -142,7 +153,10 @@ pub fn resolve_version(scan: &DirectiveScan, settings: &Settings) -> ShaderVersi
     let Some(directive) = &scan.version else {
         return fallback;
     };
-    let Some((number, _)) = directive.number.as_ref().and_then(|w| parse_version_spec(&w.text))
+    let Some((number, _)) = directive
+        .number
+        .as_ref()
+        .and_then(|w| parse_version_spec(&w.text))
     else {
         return fallback;
     };
@@ -169,15 +183,22 @@ pub fn resolve_version(scan: &DirectiveScan, settings: &Settings) -> ShaderVersi
 
 /// Directive lines the rules report themselves; the parser is spared them, so
 /// that each problem is reported once.
-fn lines_rules_report(scan: &DirectiveScan, version: &ShaderVersion) -> Vec<std::ops::Range<usize>> {
+fn lines_rules_report(
+    scan: &DirectiveScan,
+    version: &ShaderVersion,
+) -> Vec<std::ops::Range<usize>> {
     let mut ranges = Vec::new();
     if let Some(directive) = &scan.version {
-        let profile_ok = match (&directive.profile, tables().version(version.number, version.is_es())) {
+        let profile_ok = match (
+            &directive.profile,
+            tables().version(version.number, version.is_es()),
+        ) {
             (Some(word), Some(row)) => row.allows_profile(&word.text),
             (None, Some(row)) => !row.profile_required,
             (_, None) => false,
         };
-        if version.source != VersionSource::Directive || !directive.extra.is_empty() || !profile_ok {
+        if version.source != VersionSource::Directive || !directive.extra.is_empty() || !profile_ok
+        {
             ranges.push(directive.span.range());
         }
     }
@@ -188,7 +209,10 @@ fn lines_rules_report(scan: &DirectiveScan, version: &ShaderVersion) -> Vec<std:
             .as_ref()
             .is_some_and(|b| matches!(b.text.as_str(), "require" | "enable" | "warn" | "disable"));
         let all_enabled = extension.name.as_ref().is_some_and(|n| n.text == "all")
-            && extension.behavior.as_ref().is_some_and(|b| matches!(b.text.as_str(), "require" | "enable"));
+            && extension
+                .behavior
+                .as_ref()
+                .is_some_and(|b| matches!(b.text.as_str(), "require" | "enable"));
         if !extension.masked && (!(extension.has_colon && behavior_ok) || all_enabled) {
             ranges.push(extension.span.range());
         }
@@ -296,7 +320,13 @@ fn blank_range(text: &mut String, range: std::ops::Range<usize>) {
     let start = range.start.min(end);
     let replaced: String = text[start..end]
         .chars()
-        .map(|c| if c == '\n' || c == '\r' { c.to_string() } else { " ".repeat(c.len_utf8()) })
+        .map(|c| {
+            if c == '\n' || c == '\r' {
+                c.to_string()
+            } else {
+                " ".repeat(c.len_utf8())
+            }
+        })
         .collect();
     text.replace_range(start..end, &replaced);
 }
@@ -321,8 +351,20 @@ fn finish_diagnostics(
         .collect();
     kept = suppression::apply(kept, scan, sources, &selection);
     kept.sort_by(|a, b| {
-        (a.span.file, a.span.start, a.span.end, a.rule.code, &a.message)
-            .cmp(&(b.span.file, b.span.start, b.span.end, b.rule.code, &b.message))
+        (
+            a.span.file,
+            a.span.start,
+            a.span.end,
+            a.rule.code,
+            &a.message,
+        )
+            .cmp(&(
+                b.span.file,
+                b.span.start,
+                b.span.end,
+                b.rule.code,
+                &b.message,
+            ))
     });
     kept
 }
@@ -358,7 +400,10 @@ pub fn debug_tokens(input: &Input, settings: &Settings) -> String {
     let (parsed, scan) = parse_for_debug(input, settings);
     let mut out = format!("{scan:#?}\nrenames: {:?}\n", parsed.renames.map);
     for error in &parsed.errors {
-        out.push_str(&format!("error {:?} {:?}: {}\n", error.kind, error.span, error.message));
+        out.push_str(&format!(
+            "error {:?} {:?}: {}\n",
+            error.kind, error.span, error.message
+        ));
     }
     out
 }
@@ -371,7 +416,10 @@ pub fn debug_ast(input: &Input, settings: &Settings) -> String {
         None => "no tree: the file did not parse\n".to_owned(),
     };
     for error in &parsed.errors {
-        out.push_str(&format!("error {:?} {:?}: {}\n", error.kind, error.span, error.message));
+        out.push_str(&format!(
+            "error {:?} {:?}: {}\n",
+            error.kind, error.span, error.message
+        ));
     }
     out
 }

@@ -64,7 +64,9 @@ impl Selection {
         if other.select.is_some() {
             merged.select = other.select.clone();
         }
-        merged.extend_select.extend(other.extend_select.iter().cloned());
+        merged
+            .extend_select
+            .extend(other.extend_select.iter().cloned());
         merged.ignore.extend(other.ignore.iter().cloned());
         merged
             .severity

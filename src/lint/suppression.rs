@@ -49,7 +49,10 @@ pub fn apply(
                         other.kind == SuppressionKind::Enable
                             && other.line > comment.line
                             && (other.codes.is_empty()
-                                || other.codes.iter().any(|c| comment.codes.iter().any(|d| d.text == c.text)))
+                                || other
+                                    .codes
+                                    .iter()
+                                    .any(|c| comment.codes.iter().any(|d| d.text == c.text)))
                     })
                     .map(|other| other.line)
                     .min()
@@ -66,7 +69,9 @@ pub fn apply(
     }
     let mut kept = Vec::with_capacity(diagnostics.len());
     for diagnostic in diagnostics {
-        let line = sources.get(diagnostic.span.file).line_of(diagnostic.span.start as usize);
+        let line = sources
+            .get(diagnostic.span.file)
+            .line_of(diagnostic.span.start as usize);
         let in_main = diagnostic.span.file == 0;
         let mut suppressed = false;
         for region in &mut regions {
@@ -85,7 +90,11 @@ pub fn apply(
                 .comment
                 .codes
                 .iter()
-                .filter(|c| !RULES.iter().any(|r| selector_matches(&c.text, r) || c.text == r.code))
+                .filter(|c| {
+                    !RULES
+                        .iter()
+                        .any(|r| selector_matches(&c.text, r) || c.text == r.code)
+                })
                 .map(|c| c.text.as_str())
                 .collect();
             let mut diagnostic = Diagnostic::new(
@@ -97,7 +106,11 @@ pub fn apply(
             if !unknown.is_empty() {
                 diagnostic = diagnostic.note(format!(
                     "no rule is named {}",
-                    unknown.iter().map(|u| format!("`{u}`")).collect::<Vec<_>>().join(", ")
+                    unknown
+                        .iter()
+                        .map(|u| format!("`{u}`"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
                 ));
             }
             diagnostic.severity = selection.severity(&UNUSED_SUPPRESSION);

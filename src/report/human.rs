@@ -1,6 +1,8 @@
 //! The terminal format, through codespan-reporting.
 
-use codespan_reporting::diagnostic::{Diagnostic as CsDiagnostic, Label as CsLabel, Severity as CsSeverity};
+use codespan_reporting::diagnostic::{
+    Diagnostic as CsDiagnostic, Label as CsLabel, Severity as CsSeverity,
+};
 use codespan_reporting::files::SimpleFiles;
 use codespan_reporting::term::{self, termcolor::WriteColor, Config};
 
@@ -42,7 +44,11 @@ pub fn render_human(reports: &[FileReport], writer: &mut dyn WriteColor) -> std:
                         .with_message(label.message.clone()),
                 );
             }
-            let mut notes: Vec<String> = diagnostic.notes.iter().map(|n| format!("note: {n}")).collect();
+            let mut notes: Vec<String> = diagnostic
+                .notes
+                .iter()
+                .map(|n| format!("note: {n}"))
+                .collect();
             if let Some(help) = &diagnostic.help {
                 notes.push(format!("help: {help}"));
             }

@@ -93,8 +93,9 @@ pub fn rule_json(rule: &Rule) -> Value {
 
 pub fn rules_json() -> String {
     let rules: Vec<Value> = RULES.iter().map(|r| rule_json(r)).collect();
-    let mut text = serde_json::to_string_pretty(&json!({"schema": "glint/rules/v1", "rules": rules}))
-        .expect("JSON values serialize");
+    let mut text =
+        serde_json::to_string_pretty(&json!({"schema": "glint/rules/v1", "rules": rules}))
+            .expect("JSON values serialize");
     text.push('\n');
     text
 }

@@ -28,7 +28,10 @@ pub fn display_path(path: &std::path::Path) -> String {
 /// 1-based start and end of a span, columns counting characters.
 pub fn span_range(report: &FileReport, span: Span) -> (LineCol, LineCol) {
     let file = report.sources.get(span.file);
-    (file.line_col(span.start as usize), file.line_col(span.end as usize))
+    (
+        file.line_col(span.start as usize),
+        file.line_col(span.end as usize),
+    )
 }
 
 /// `path:line:col: severity[CODE]: message`, one line per diagnostic.
@@ -52,11 +55,15 @@ pub fn render_short(reports: &[FileReport]) -> String {
 }
 
 fn github_escape_data(text: &str) -> String {
-    text.replace('%', "%25").replace('\r', "%0D").replace('\n', "%0A")
+    text.replace('%', "%25")
+        .replace('\r', "%0D")
+        .replace('\n', "%0A")
 }
 
 fn github_escape_property(text: &str) -> String {
-    github_escape_data(text).replace(':', "%3A").replace(',', "%2C")
+    github_escape_data(text)
+        .replace(':', "%3A")
+        .replace(',', "%2C")
 }
 
 /// GitHub Actions workflow commands: `::error file=…,line=…,col=…,title=CODE::message`.
@@ -77,7 +84,10 @@ pub fn render_github(reports: &[FileReport]) -> String {
                 start.column,
                 end.line,
                 end.column,
-                github_escape_property(&format!("{} ({})", diagnostic.rule.code, diagnostic.rule.name)),
+                github_escape_property(&format!(
+                    "{} ({})",
+                    diagnostic.rule.code, diagnostic.rule.name
+                )),
                 github_escape_data(&full_message(diagnostic)),
             ));
         }

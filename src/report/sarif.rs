@@ -15,7 +15,9 @@ fn level(severity: Severity) -> &'static str {
 }
 
 fn uri(path: &str) -> String {
-    path.trim_start_matches("./").replace('\\', "/").replace(' ', "%20")
+    path.trim_start_matches("./")
+        .replace('\\', "/")
+        .replace(' ', "%20")
 }
 
 pub fn render_sarif(reports: &[FileReport]) -> String {
@@ -38,7 +40,10 @@ pub fn render_sarif(reports: &[FileReport]) -> String {
     for report in reports {
         for diagnostic in &report.diagnostics {
             let (start, end) = span_range(report, diagnostic.span);
-            let rule_index = RULES.iter().position(|r| r.code == diagnostic.rule.code).unwrap_or(0);
+            let rule_index = RULES
+                .iter()
+                .position(|r| r.code == diagnostic.rule.code)
+                .unwrap_or(0);
             let mut text = diagnostic.message.clone();
             for note in &diagnostic.notes {
                 text.push_str(&format!("\nnote: {note}"));

@@ -121,8 +121,7 @@ pub fn tables() -> &'static Tables {
     static TABLES: OnceLock<Tables> = OnceLock::new();
     TABLES.get_or_init(|| {
         let versions: VersionFile = toml::from_str(VERSIONS).expect("rules/versions.toml");
-        let extensions: ExtensionFile =
-            toml::from_str(EXTENSIONS).expect("rules/extensions.toml");
+        let extensions: ExtensionFile = toml::from_str(EXTENSIONS).expect("rules/extensions.toml");
         let words: WordFile = toml::from_str(KEYWORDS).expect("rules/keywords.toml");
         let extension_index = extensions
             .extension
@@ -142,7 +141,9 @@ pub fn tables() -> &'static Tables {
 
 impl Tables {
     pub fn version(&self, number: u16, es: bool) -> Option<&VersionRow> {
-        self.versions.iter().find(|v| v.number == number && v.es == es)
+        self.versions
+            .iter()
+            .find(|v| v.number == number && v.es == es)
     }
 
     /// The row for a `#version` number, whichever family it belongs to.
@@ -205,7 +206,10 @@ mod tests {
     fn legacy_words_are_free_in_110() {
         let masked = tables().masked_words(110, false);
         for word in ["sample", "patch", "subroutine"] {
-            assert!(masked.contains(word), "{word} should be a free name in 1.10");
+            assert!(
+                masked.contains(word),
+                "{word} should be a free name in 1.10"
+            );
         }
         assert!(!tables().masked_words(400, false).contains("sample"));
     }

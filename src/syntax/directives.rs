@@ -228,7 +228,10 @@ impl Scanner<'_> {
             let rest_offset = body_offset + lead + keyword.len();
             let mut codes = Vec::new();
             let mut word_start = None;
-            for (index, ch) in rest.char_indices().chain(std::iter::once((rest.len(), ' '))) {
+            for (index, ch) in rest
+                .char_indices()
+                .chain(std::iter::once((rest.len(), ' ')))
+            {
                 let is_word = ch.is_alphanumeric() || ch == '-' || ch == '_';
                 match (is_word, word_start) {
                     (true, None) => word_start = Some(index),
@@ -301,7 +304,11 @@ impl Scanner<'_> {
                 }
                 let body = self.text[comment_start + 2..position].to_owned();
                 let saved = self.line;
-                self.suppression(&body, comment_start + 2, Span::new(self.file, comment_start, position));
+                self.suppression(
+                    &body,
+                    comment_start + 2,
+                    Span::new(self.file, comment_start, position),
+                );
                 self.line = saved;
                 break;
             }
@@ -318,11 +325,18 @@ impl Scanner<'_> {
                 flush(&mut words, &mut word_start, position);
                 let close_byte = if byte == b'"' { b'"' } else { b'>' };
                 let mut close = position + 1;
-                while close < self.bytes.len() && self.bytes[close] != close_byte && self.bytes[close] != b'\n' {
+                while close < self.bytes.len()
+                    && self.bytes[close] != close_byte
+                    && self.bytes[close] != b'\n'
+                {
                     close += 1;
                 }
                 let stop = (close + 1).min(self.bytes.len());
-                let stop = if close < self.bytes.len() && self.bytes[close] == close_byte { stop } else { close };
+                let stop = if close < self.bytes.len() && self.bytes[close] == close_byte {
+                    stop
+                } else {
+                    close
+                };
                 words.push(Word {
                     text: self.text[position..stop].to_owned(),
                     span: Span::new(self.file, position, stop),
@@ -347,7 +361,10 @@ impl Scanner<'_> {
                 }
             }
             position += if byte >= 0x80 {
-                self.text[position..].chars().next().map_or(1, char::len_utf8)
+                self.text[position..]
+                    .chars()
+                    .next()
+                    .map_or(1, char::len_utf8)
             } else {
                 1
             };
@@ -365,7 +382,10 @@ impl Scanner<'_> {
         let Some(name) = words.first() else {
             return;
         };
-        if name.text != "version" && self.scan.version.is_none() && self.scan.token_before_version.is_none() {
+        if name.text != "version"
+            && self.scan.version.is_none()
+            && self.scan.token_before_version.is_none()
+        {
             self.scan.token_before_version = Some(span);
         }
         let masked = self.masked();
@@ -423,7 +443,11 @@ impl Scanner<'_> {
                     span,
                     name: words.get(1).cloned(),
                     has_colon: colon,
-                    behavior: if colon { words.get(3).cloned() } else { words.get(2).cloned() },
+                    behavior: if colon {
+                        words.get(3).cloned()
+                    } else {
+                        words.get(2).cloned()
+                    },
                     masked: false,
                     after_code: self.scan.first_code_token.is_some(),
                 });
@@ -441,10 +465,15 @@ impl Scanner<'_> {
                 let path = words.get(1).and_then(|w| {
                     let angle = w.text.starts_with('<');
                     let quoted = w.text.starts_with('"') || angle;
-                    let closed = w.text.len() >= 2 && (w.text.ends_with('"') || w.text.ends_with('>'));
+                    let closed =
+                        w.text.len() >= 2 && (w.text.ends_with('"') || w.text.ends_with('>'));
                     (quoted && closed).then(|| Word {
                         text: w.text[1..w.text.len() - 1].to_owned(),
-                        span: Span::new(self.file, w.span.start as usize + 1, w.span.end as usize - 1),
+                        span: Span::new(
+                            self.file,
+                            w.span.start as usize + 1,
+                            w.span.end as usize - 1,
+                        ),
                     })
                 });
                 let angle = words.get(1).is_some_and(|w| w.text.starts_with('<'));

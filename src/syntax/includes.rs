@@ -16,7 +16,12 @@ pub struct IncludeCycle {
     pub chain: Vec<PathBuf>,
 }
 
-pub fn resolve(including_dir: &Path, name: &str, angle: bool, roots: &[PathBuf]) -> Option<PathBuf> {
+pub fn resolve(
+    including_dir: &Path,
+    name: &str,
+    angle: bool,
+    roots: &[PathBuf],
+) -> Option<PathBuf> {
     let path = Path::new(name);
     let mut candidates = Vec::new();
     if path.is_absolute() {
@@ -90,7 +95,11 @@ fn walk(
         return None;
     }
     let dir = file.parent().unwrap_or(Path::new("."));
-    for include in directives::scan(0, &text).includes.iter().filter(|i| !i.masked) {
+    for include in directives::scan(0, &text)
+        .includes
+        .iter()
+        .filter(|i| !i.masked)
+    {
         let Some(name) = &include.path else { continue };
         let Some(target) = resolve(dir, &name.text, include.angle, roots) else {
             continue;

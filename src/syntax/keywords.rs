@@ -33,14 +33,20 @@ pub fn mask_words(text: &mut String, words: &HashSet<&str>, renames: &mut Rename
         let byte = bytes[index];
         if byte.is_ascii_alphabetic() || byte == b'_' {
             let start = index;
-            while index < bytes.len() && (bytes[index].is_ascii_alphanumeric() || bytes[index] == b'_') {
+            while index < bytes.len()
+                && (bytes[index].is_ascii_alphanumeric() || bytes[index] == b'_')
+            {
                 index += 1;
             }
             if words.contains(&text[start..index]) {
                 hits.push((start, index));
             }
         } else if byte.is_ascii_digit() {
-            while index < bytes.len() && (bytes[index].is_ascii_alphanumeric() || bytes[index] == b'_' || bytes[index] == b'.') {
+            while index < bytes.len()
+                && (bytes[index].is_ascii_alphanumeric()
+                    || bytes[index] == b'_'
+                    || bytes[index] == b'.')
+            {
                 index += 1;
             }
         } else {

@@ -197,7 +197,11 @@ fn prepare_text(source: &SourceFile) -> String {
 pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
     let renames = Rc::new(RefCell::new(Renames::default()));
     let mut main_text = prepare_text(&request.main);
-    mask_words(&mut main_text, request.masked_words, &mut renames.borrow_mut());
+    mask_words(
+        &mut main_text,
+        request.masked_words,
+        &mut renames.borrow_mut(),
+    );
 
     let mut roots = vec![request.main_directory.clone()];
     roots.extend(request.include_roots.iter().cloned());
@@ -205,7 +209,11 @@ pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
 
     let mut errors: Vec<SyntaxError> = Vec::new();
     for cycle in super::includes::find_cycles(&main_text, &request.main_directory, &roots) {
-        let chain: Vec<String> = cycle.chain.iter().map(|p| p.display().to_string()).collect();
+        let chain: Vec<String> = cycle
+            .chain
+            .iter()
+            .map(|p| p.display().to_string())
+            .collect();
         errors.push(SyntaxError {
             kind: SyntaxErrorKind::IncludeCycle,
             span: Span::new(0, cycle.directive.start, cycle.directive.end),
@@ -469,11 +477,12 @@ fn describe_failure(
                 Span::new(file, at, at)
             },
             ..match failure(
-            SyntaxErrorKind::UnexpectedEnd,
-            expected_message(&expected, None, text, start).unwrap_or_else(|| "unexpected end of file".into()),
-            vec!["the file ends before the construct is complete".into()],
-            start..start,
-        ) {
+                SyntaxErrorKind::UnexpectedEnd,
+                expected_message(&expected, None, text, start)
+                    .unwrap_or_else(|| "unexpected end of file".into()),
+                vec!["the file ends before the construct is complete".into()],
+                start..start,
+            ) {
                 Attempt::Failed(f) => f,
                 Attempt::Parsed(_) => unreachable!("failure builds a failure"),
             }
@@ -491,13 +500,22 @@ fn describe_failure(
             } else {
                 statement
             };
-            let mut attempt = failure(SyntaxErrorKind::Syntax, message.clone(), expected_note(&expected), blank);
+            let mut attempt = failure(
+                SyntaxErrorKind::Syntax,
+                message.clone(),
+                expected_note(&expected),
+                blank,
+            );
             // A missing `;` is reported where it is missing: after the previous token.
             if message.starts_with("expected `;`") {
                 if let Attempt::Failed(failure) = &mut attempt {
                     let previous = previous_token_end(text, start);
                     failure.span = Span::new(file, previous, previous);
-                    failure.message = if message.contains("declaration") { message } else { "expected `;`".into() };
+                    failure.message = if message.contains("declaration") {
+                        message
+                    } else {
+                        "expected `;`".into()
+                    };
                     failure.notes.insert(0, format!("found `{found}` instead"));
                 }
             }
@@ -513,7 +531,9 @@ fn describe_failure(
             glsl_lang::lexer::full::LexicalError::Token { kind, .. } => {
                 let found = text.get(start..end).unwrap_or("").to_owned();
                 let message = match kind {
-                    glsl_lang_pp::types::token::ErrorKind::InvalidToken if is_reserved_word(&found) => {
+                    glsl_lang_pp::types::token::ErrorKind::InvalidToken
+                        if is_reserved_word(&found) =>
+                    {
                         format!("`{found}` is a reserved word")
                     }
                     _ if found.trim().is_empty() => "invalid character".to_owned(),
@@ -529,7 +549,9 @@ fn describe_failure(
             }
             glsl_lang::lexer::full::LexicalError::Io(located) => {
                 let kind = match located.inner() {
-                    IncludeError::NotFound(_) | IncludeError::Read(..) => SyntaxErrorKind::IncludeNotFound,
+                    IncludeError::NotFound(_) | IncludeError::Read(..) => {
+                        SyntaxErrorKind::IncludeNotFound
+                    }
                     IncludeError::OutsideRoots(_) => SyntaxErrorKind::IncludeOutsideRoots,
                 };
                 let message = located.inner().to_string();
@@ -566,11 +588,38 @@ fn previous_token_end(text: &str, offset: usize) -> usize {
 fn is_reserved_word(word: &str) -> bool {
     matches!(
         word,
-        "common" | "partition" | "active" | "asm" | "class" | "union" | "enum" | "typedef"
-            | "template" | "this" | "resource" | "goto" | "inline" | "noinline" | "public"
-            | "static" | "extern" | "external" | "interface" | "long" | "short" | "half"
-            | "fixed" | "unsigned" | "superp" | "input" | "output" | "filter" | "sizeof"
-            | "cast" | "namespace" | "using"
+        "common"
+            | "partition"
+            | "active"
+            | "asm"
+            | "class"
+            | "union"
+            | "enum"
+            | "typedef"
+            | "template"
+            | "this"
+            | "resource"
+            | "goto"
+            | "inline"
+            | "noinline"
+            | "public"
+            | "static"
+            | "extern"
+            | "external"
+            | "interface"
+            | "long"
+            | "short"
+            | "half"
+            | "fixed"
+            | "unsigned"
+            | "superp"
+            | "input"
+            | "output"
+            | "filter"
+            | "sizeof"
+            | "cast"
+            | "namespace"
+            | "using"
     )
 }
 
@@ -578,7 +627,10 @@ fn preprocessor_message(raw: &str) -> String {
     // glsl-lang-pp prefixes "0:LINE:COL: " and quotes the directive as "'#name' : ".
     let mut text = raw.trim();
     if let Some(index) = text.find(": ") {
-        if text[..index].chars().all(|c| c.is_ascii_digit() || c == ':') {
+        if text[..index]
+            .chars()
+            .all(|c| c.is_ascii_digit() || c == ':')
+        {
             text = &text[index + 2..];
         }
     }
@@ -616,8 +668,10 @@ fn statement_region(text: &str, start: usize, end: usize) -> std::ops::Range<usi
         to += 1;
     }
     let line_start = text[..start].rfind('\n').map_or(0, |i| i + 1);
-    let directive_between =
-        from < line_start && text[from..line_start].lines().any(|l| l.trim_start().starts_with('#'));
+    let directive_between = from < line_start
+        && text[from..line_start]
+            .lines()
+            .any(|l| l.trim_start().starts_with('#'));
     if directive_between {
         from = line_start;
     }
@@ -628,7 +682,9 @@ fn statement_region(text: &str, start: usize, end: usize) -> std::ops::Range<usi
 }
 
 fn line_region(text: &str, offset: usize) -> std::ops::Range<usize> {
-    let start = text[..offset.min(text.len())].rfind('\n').map_or(0, |i| i + 1);
+    let start = text[..offset.min(text.len())]
+        .rfind('\n')
+        .map_or(0, |i| i + 1);
     let mut end = offset.min(text.len());
     let bytes = text.as_bytes();
     while end < bytes.len() {
@@ -683,7 +739,12 @@ fn clean_expected(expected: &[String]) -> Vec<String> {
 }
 
 /// A short message when what the parser expected is clear.
-fn expected_message(expected: &[String], found: Option<&str>, text: &str, offset: usize) -> Option<String> {
+fn expected_message(
+    expected: &[String],
+    found: Option<&str>,
+    text: &str,
+    offset: usize,
+) -> Option<String> {
     let expected = clean_expected(expected);
     let has = |token: &str| expected.iter().any(|e| e == token);
     let found_text = found.map(|f| format!(" before `{f}`")).unwrap_or_default();

@@ -129,9 +129,15 @@ mod tests {
     #[test]
     fn stage_from_compound_and_alias_extensions() {
         assert_eq!(Stage::from_path(Path::new("a.vert")), Some(Stage::Vertex));
-        assert_eq!(Stage::from_path(Path::new("a.vert.glsl")), Some(Stage::Vertex));
+        assert_eq!(
+            Stage::from_path(Path::new("a.vert.glsl")),
+            Some(Stage::Vertex)
+        );
         assert_eq!(Stage::from_path(Path::new("a.fs")), Some(Stage::Fragment));
-        assert_eq!(Stage::from_path(Path::new("dir.x/a.tcs")), Some(Stage::TessControl));
+        assert_eq!(
+            Stage::from_path(Path::new("dir.x/a.tcs")),
+            Some(Stage::TessControl)
+        );
         assert_eq!(Stage::from_path(Path::new("a.glsl")), None);
         assert!(is_shader_path(Path::new("a.glsl")));
         assert!(!is_shader_path(Path::new("a.txt")));

@@ -44,8 +44,12 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     for directive in context.scan.extensions.iter().filter(|d| !d.masked) {
         let Some(name) = &directive.name else {
             out.push(
-                Diagnostic::new(&INVALID_EXTENSION_BEHAVIOR, directive.span, "`#extension` needs a name")
-                    .help("write `#extension NAME : enable`"),
+                Diagnostic::new(
+                    &INVALID_EXTENSION_BEHAVIOR,
+                    directive.span,
+                    "`#extension` needs a name",
+                )
+                .help("write `#extension NAME : enable`"),
             );
             continue;
         };

@@ -44,7 +44,12 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let Some(first_code) = context.scan.first_code_token else {
         return;
     };
-    for directive in context.scan.extensions.iter().filter(|d| d.after_code && !d.masked) {
+    for directive in context
+        .scan
+        .extensions
+        .iter()
+        .filter(|d| d.after_code && !d.masked)
+    {
         out.push(
             Diagnostic::new(
                 &MISPLACED_EXTENSION,

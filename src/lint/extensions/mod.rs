@@ -11,12 +11,17 @@ use crate::sema::tables::tables;
 use crate::syntax::directives::{ExtensionDirective, Word};
 
 /// The active directives with a well-formed name and behaviour.
-fn well_formed(directives: &[ExtensionDirective]) -> impl Iterator<Item = (&Word, &Word, &ExtensionDirective)> {
-    directives.iter().filter(|d| !d.masked && d.has_colon).filter_map(|d| {
-        let name = d.name.as_ref()?;
-        let behavior = d.behavior.as_ref()?;
-        Some((name, behavior, d))
-    })
+fn well_formed(
+    directives: &[ExtensionDirective],
+) -> impl Iterator<Item = (&Word, &Word, &ExtensionDirective)> {
+    directives
+        .iter()
+        .filter(|d| !d.masked && d.has_colon)
+        .filter_map(|d| {
+            let name = d.name.as_ref()?;
+            let behavior = d.behavior.as_ref()?;
+            Some((name, behavior, d))
+        })
 }
 
 /// An extension name that the table does not know (and is not `all`).

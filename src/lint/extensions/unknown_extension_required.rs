@@ -45,7 +45,10 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             name.span,
             format!("unknown extension `{}` is required", name.text),
         )
-        .label(behavior.span, "`require` makes an unsupported extension a compile error")
+        .label(
+            behavior.span,
+            "`require` makes an unsupported extension a compile error",
+        )
         .note("no GLSL extension of this name exists in the registry glint knows");
         out.push(super::with_suggestion(diagnostic, &name.text));
     }

@@ -38,17 +38,27 @@ declare_rule! {
 
 fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let main = context.sources.main();
-    if main.encoding_problems.contains(&EncodingProblem::ByteOrderMark) {
+    if main
+        .encoding_problems
+        .contains(&EncodingProblem::ByteOrderMark)
+    {
         let span = Span::new(0, 0, '\u{feff}'.len_utf8());
         out.push(
-            Diagnostic::new(&BYTE_ORDER_MARK, span, "the file starts with a byte-order mark")
-                .note("some drivers do not skip it")
-                .help("save the file as UTF-8 without a byte-order mark")
-                .fix(Fix {
-                    applicability: Applicability::Safe,
-                    message: "remove the byte-order mark".into(),
-                    edits: vec![Edit { span, replacement: String::new() }],
-                }),
+            Diagnostic::new(
+                &BYTE_ORDER_MARK,
+                span,
+                "the file starts with a byte-order mark",
+            )
+            .note("some drivers do not skip it")
+            .help("save the file as UTF-8 without a byte-order mark")
+            .fix(Fix {
+                applicability: Applicability::Safe,
+                message: "remove the byte-order mark".into(),
+                edits: vec![Edit {
+                    span,
+                    replacement: String::new(),
+                }],
+            }),
         );
     }
 }

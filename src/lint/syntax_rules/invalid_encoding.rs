@@ -40,12 +40,14 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     for (file_id, file) in context.sources.files().iter().enumerate() {
         for problem in &file.encoding_problems {
             let (span, message) = match problem {
-                EncodingProblem::InvalidUtf8 { start, end } => {
-                    (Span::new(file_id as u32, *start, *end), "the file is not valid UTF-8 here")
-                }
-                EncodingProblem::Nul { offset } => {
-                    (Span::new(file_id as u32, *offset, offset + 1), "a NUL byte in the source")
-                }
+                EncodingProblem::InvalidUtf8 { start, end } => (
+                    Span::new(file_id as u32, *start, *end),
+                    "the file is not valid UTF-8 here",
+                ),
+                EncodingProblem::Nul { offset } => (
+                    Span::new(file_id as u32, *offset, offset + 1),
+                    "a NUL byte in the source",
+                ),
                 EncodingProblem::ByteOrderMark => continue,
             };
             out.push(

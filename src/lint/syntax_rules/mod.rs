@@ -21,7 +21,12 @@ fn report_syntax_errors(
     kinds: &[SyntaxErrorKind],
     help: Option<&str>,
 ) {
-    for error in context.parse.errors.iter().filter(|e| kinds.contains(&e.kind)) {
+    for error in context
+        .parse
+        .errors
+        .iter()
+        .filter(|e| kinds.contains(&e.kind))
+    {
         let mut diagnostic = Diagnostic::new(rule, error.span, error.message.clone());
         for note in &error.notes {
             diagnostic = diagnostic.note(note.clone());

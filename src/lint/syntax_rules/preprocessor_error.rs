@@ -39,5 +39,11 @@ declare_rule! {
 }
 
 fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
-    super::report_syntax_errors(context, out, &PREPROCESSOR_ERROR, &[SyntaxErrorKind::Preprocessor], None);
+    super::report_syntax_errors(
+        context,
+        out,
+        &PREPROCESSOR_ERROR,
+        &[SyntaxErrorKind::Preprocessor],
+        None,
+    );
 }

@@ -73,7 +73,10 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                     directive.span,
                     format!("`#version {number}` needs the `{word}` profile"),
                 )
-                .note(format!("GLSL ES {number} must be declared as `#version {number} {word}` ({})", row.spec))
+                .note(format!(
+                    "GLSL ES {number} must be declared as `#version {number} {word}` ({})",
+                    row.spec
+                ))
                 .help(format!("write `#version {number} {word}`")),
             );
         }
@@ -81,8 +84,15 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     }
     if let Some(extra) = directive.extra.first() {
         out.push(
-            Diagnostic::new(&INVALID_PROFILE, extra.span, format!("unexpected `{}` after the profile", extra.text))
-                .note(format!("the directive is `#version number [profile]` ({})", row.spec)),
+            Diagnostic::new(
+                &INVALID_PROFILE,
+                extra.span,
+                format!("unexpected `{}` after the profile", extra.text),
+            )
+            .note(format!(
+                "the directive is `#version number [profile]` ({})",
+                row.spec
+            )),
         );
     }
 }

@@ -51,7 +51,10 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         VersionSource::Config => "the configured default",
         _ => "the specification's default",
     };
-    let spec = context.version_row().map(|r| r.spec.as_str()).unwrap_or("§3.3");
+    let spec = context
+        .version_row()
+        .map(|r| r.spec.as_str())
+        .unwrap_or("§3.3");
     let shown = if version.number == 100 || version.number == 300 && version.is_es() {
         spelled.clone()
     } else {
@@ -64,7 +67,9 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             format!("no `#version` directive: compiled as GLSL {spelled}"),
         )
         .note(format!("{from} ({spec})"))
-        .help(format!("start the shader with `#version {shown}` to make this explicit"))
+        .help(format!(
+            "start the shader with `#version {shown}` to make this explicit"
+        ))
         .fix(Fix {
             applicability: Applicability::Safe,
             message: format!("insert `#version {shown}`"),

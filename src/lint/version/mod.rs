@@ -12,7 +12,11 @@ use crate::syntax::directives::VersionDirective;
 
 /// The table row the directive's number names, preferring the family its profile word implies.
 fn row_of(directive: &VersionDirective) -> Option<&'static VersionRow> {
-    let number = directive.number.as_ref().and_then(|w| parse_version_spec(&w.text))?.0;
+    let number = directive
+        .number
+        .as_ref()
+        .and_then(|w| parse_version_spec(&w.text))?
+        .0;
     let es = directive.profile.as_ref().is_some_and(|p| p.text == "es");
     tables()
         .version(number, es)

@@ -41,9 +41,13 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     };
     for repeated in &context.scan.repeated_versions {
         out.push(
-            Diagnostic::new(&REPEATED_VERSION, *repeated, "`#version` appears more than once")
-                .label(first.span, "the first `#version` is here")
-                .help("keep only the first `#version` line"),
+            Diagnostic::new(
+                &REPEATED_VERSION,
+                *repeated,
+                "`#version` appears more than once",
+            )
+            .label(first.span, "the first `#version` is here")
+            .help("keep only the first `#version` line"),
         );
     }
 }

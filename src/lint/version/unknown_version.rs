@@ -45,8 +45,12 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     };
     let Some(number_word) = &directive.number else {
         out.push(
-            Diagnostic::new(&UNKNOWN_VERSION, directive.span, "`#version` needs a version number")
-                .help("write the version, for example `#version 330 core`"),
+            Diagnostic::new(
+                &UNKNOWN_VERSION,
+                directive.span,
+                "`#version` needs a version number",
+            )
+            .help("write the version, for example `#version 330 core`"),
         );
         return;
     };
@@ -54,14 +58,22 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     if number.is_some_and(|n| tables().version_by_number(n).is_some()) {
         return;
     }
-    let known: Vec<String> = tables().versions.iter().map(|v| v.number.to_string()).collect();
+    let known: Vec<String> = tables()
+        .versions
+        .iter()
+        .map(|v| v.number.to_string())
+        .collect();
     let mut diagnostic = Diagnostic::new(
         &UNKNOWN_VERSION,
         number_word.span,
         format!("`{}` is not a GLSL version", number_word.text),
     )
     .note(format!("GLSL versions are {}", known.join(", ")));
-    let digits: String = number_word.text.chars().filter(char::is_ascii_digit).collect();
+    let digits: String = number_word
+        .text
+        .chars()
+        .filter(char::is_ascii_digit)
+        .collect();
     let closest = suggest::closest(&digits, known.iter().map(String::as_str)).map(str::to_owned);
     if let Some(closest) = closest {
         diagnostic = diagnostic.help(format!("did you mean `#version {closest}`?"));

@@ -46,10 +46,16 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     if let Some(before) = context.scan.token_before_version {
         let spec = row.map(|r| r.placement_spec.as_str()).unwrap_or("§3.3");
         out.push(
-            Diagnostic::new(&VERSION_NOT_FIRST, directive.span, "`#version` must come before anything else")
-                .label(before, "this comes before it")
-                .note(format!("only comments and white space may precede `#version` ({spec})"))
-                .help("move the `#version` line to the top of the file"),
+            Diagnostic::new(
+                &VERSION_NOT_FIRST,
+                directive.span,
+                "`#version` must come before anything else",
+            )
+            .label(before, "this comes before it")
+            .note(format!(
+                "only comments and white space may precede `#version` ({spec})"
+            ))
+            .help("move the `#version` line to the top of the file"),
         );
         return;
     }

@@ -1,0 +1,183 @@
+//! Snapshot tests of real invocations: exit codes and every format.
+
+mod common;
+
+use std::io::Write;
+use std::process::{Command, Stdio};
+
+fn glint(args: &[&str], stdin: Option<&str>) -> (i32, String, String) {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_glint"))
+        .args(args)
+        .current_dir(common::root())
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    if let Some(text) = stdin {
+        // glint may exit before reading stdin (a usage error): ignore a broken pipe.
+        let _ = child.stdin.take().unwrap().write_all(text.as_bytes());
+    }
+    drop(child.stdin.take());
+    let out = child.wait_with_output().unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+const BAD: &str = "tests/fixtures/syntax/three_errors.frag";
+const CLEAN: &str = "tests/fixtures/version/es300_valid.frag";
+
+#[test]
+fn exit_codes() {
+    assert_eq!(glint(&["check", "--no-config", CLEAN], None).0, 0);
+    assert_eq!(glint(&["check", "--no-config", BAD], None).0, 1);
+    assert_eq!(
+        glint(&["check", "--no-config", "--exit-zero", BAD], None).0,
+        0
+    );
+    let warning = "tests/fixtures/extensions/unknown_enable.frag";
+    assert_eq!(glint(&["check", "--no-config", warning], None).0, 0);
+    assert_eq!(
+        glint(
+            &["check", "--no-config", "--fail-on", "warning", warning],
+            None
+        )
+        .0,
+        1
+    );
+    assert_eq!(
+        glint(&["check", "--no-config", "--select", "NOPE", CLEAN], None).0,
+        2
+    );
+}
+
+#[test]
+fn every_format() {
+    for format in ["short", "json", "sarif", "github", "human"] {
+        let (code, stdout, _) = glint(
+            &[
+                "check",
+                "--no-config",
+                "--color",
+                "never",
+                "--format",
+                format,
+                BAD,
+            ],
+            None,
+        );
+        assert_eq!(code, 1);
+        insta::assert_snapshot!(
+            format!("format_{format}"),
+            stdout.replace(env!("CARGO_PKG_VERSION"), "VERSION")
+        );
+    }
+}
+
+#[test]
+fn json_is_valid_and_lists_every_file() {
+    let (_, stdout, _) = glint(
+        &["check", "--no-config", "--format", "json", BAD, CLEAN],
+        None,
+    );
+    let value: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    assert_eq!(value["schema"], "glint/diagnostics/v1");
+    assert_eq!(value["files"].as_array().unwrap().len(), 2);
+    assert_eq!(value["files"][0]["verdict"], "reject");
+    assert_eq!(value["files"][1]["verdict"], "accept");
+}
+
+#[test]
+fn bad_config_points_into_the_toml() {
+    let dir = std::env::temp_dir().join(format!("glint-cfg-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let config = dir.join("glint.toml");
+    std::fs::write(&config, "select = [\"syntax\"]\nunknown-key = 1\n").unwrap();
+    let (code, _, stderr) = glint(
+        &["check", "--config", config.to_str().unwrap(), CLEAN],
+        None,
+    );
+    assert_eq!(code, 2);
+    assert!(
+        stderr.contains("unknown field") && stderr.contains("unknown-key"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn empty_folder_is_exit_two() {
+    let dir = std::env::temp_dir().join(format!("glint-empty-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (code, _, stderr) = glint(&["check", "--no-config", dir.to_str().unwrap()], None);
+    assert_eq!(code, 2);
+    assert!(stderr.contains("no shaders found"), "{stderr}");
+}
+
+#[test]
+fn stdin_needs_a_stage() {
+    let source = "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0) }\n";
+    assert_eq!(glint(&["check", "--no-config", "-"], Some(source)).0, 2);
+    let (code, stdout, _) = glint(
+        &[
+            "check",
+            "--no-config",
+            "--stage",
+            "fragment",
+            "--format",
+            "short",
+            "-",
+        ],
+        Some(source),
+    );
+    assert_eq!(code, 1);
+    insta::assert_snapshot!("stdin_short", stdout);
+}
+
+#[test]
+fn rules_and_explain_read_the_same_record() {
+    let (code, stdout, _) = glint(&["rules", "--format", "json"], None);
+    assert_eq!(code, 0);
+    let value: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    let first = &value["rules"][0];
+    let (code, explained, _) = glint(&["explain", first["code"].as_str().unwrap()], None);
+    assert_eq!(code, 0);
+    assert!(explained.contains(first["docs"].as_str().unwrap().lines().next().unwrap()));
+    assert_eq!(glint(&["explain", "no-such-rule"], None).0, 2);
+}
+
+#[test]
+fn glslang_agrees_on_the_invalid_corpus() {
+    let available = Command::new("glslangValidator")
+        .arg("--version")
+        .output()
+        .is_ok();
+    if !available {
+        if std::env::var("CI").is_ok_and(|v| v == "true") {
+            panic!("CI=true but glslangValidator is missing (apt-get install glslang-tools)");
+        }
+        eprintln!("glslangValidator not found: the glslang cross-check did not run");
+        return;
+    }
+    // Every shader in corpus/invalid is rejected by both tools.
+    for entry in std::fs::read_dir(common::root().join("corpus/invalid")).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "md") {
+            continue;
+        }
+        let glslang = Command::new("glslangValidator")
+            .arg(&path)
+            .output()
+            .unwrap();
+        let ours = glint(&["check", "--no-config", path.to_str().unwrap()], None).0;
+        assert_ne!(
+            glslang.status.code(),
+            Some(0),
+            "glslang accepts {}",
+            path.display()
+        );
+        assert_eq!(ours, 1, "glint accepts {}", path.display());
+    }
+}
