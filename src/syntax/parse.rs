@@ -228,6 +228,7 @@ pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
     // Blanked regions carried from one attempt to the next, per canonical include path.
     let mut include_texts: HashMap<PathBuf, String> = HashMap::new();
     let mut seen_positions: HashSet<(usize, u32)> = HashSet::new();
+    let mut attempts = 0;
 
     loop {
         let files = Rc::new(RefCell::new(Files::default()));
@@ -265,14 +266,29 @@ pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
                 if !repeated {
                     errors.push(failure.error(file_id));
                 }
-                let stop = repeated
-                    || failure.kind == SyntaxErrorKind::UnexpectedEnd
-                    || errors.len() >= request.max_errors;
+                let stop = failure.kind == SyntaxErrorKind::UnexpectedEnd
+                    || errors.len() >= request.max_errors
+                    || attempts >= request.max_errors * 2;
+                attempts += 1;
                 if stop {
                     return finish(request, main_text, files, None, errors, &renames);
                 }
-                // Blank the failing region and try again.
-                let region = failure.blank.clone();
+                // Blank the failing region and try again; when the same place fails
+                // again, blank its whole line, and give up when that changes nothing.
+                let mut region = failure.blank.clone();
+                if repeated || region.is_empty() {
+                    let file_text = match file_index(file_id) {
+                        None => main_text.clone(),
+                        Some(index) => files.order.get(index).map(|f| f.parse_text.clone()).unwrap_or_default(),
+                    };
+                    region = line_region(&file_text, failure.span.start as usize);
+                    let unchanged = file_text
+                        .get(region.clone())
+                        .is_none_or(|t| t.bytes().all(|b| b == b' ' || b == b'\r' || b == b'\t'));
+                    if unchanged {
+                        return finish(request, main_text, files, None, errors, &renames);
+                    }
+                }
                 match file_index(file_id) {
                     None => blank(&mut main_text, region),
                     Some(index) => {
@@ -489,37 +505,46 @@ fn describe_failure(
         }),
         ParseErrorKind::UnrecognizedToken { token, expected } => {
             let found = token_text(&token.formatted);
+            let cleaned = clean_expected(&expected);
+            let wants_semicolon = cleaned.iter().any(|e| e == ";");
+            let previous = previous_token_end(text, start);
+            let on_new_line = text[previous..start].contains('\n');
+            let closing = matches!(found.as_str(), ")" | "]");
+            if closing && !cleaned.iter().any(|e| *e == found) {
+                // A closing bracket nothing opened: report it, drop its statement.
+                return failure(
+                    SyntaxErrorKind::Syntax,
+                    format!("unexpected `{found}`: nothing to close"),
+                    expected_note(&expected),
+                    statement,
+                );
+            }
+            // The previous token could end a statement: a name, a literal, `)`, `]`, `++`.
+            let ends_operand = previous > 0
+                && matches!(text.as_bytes()[previous - 1], b'a'..=b'z' | b'A'..=b'Z' | b'0'..=b'9' | b'_' | b')' | b']' | b'.' | b'+' | b'-');
+            let unfinished = statement.start.min(start) < start;
+            if wants_semicolon && ends_operand && unfinished && (on_new_line || matches!(found.as_str(), "}")) {
+                // A missing `;` is reported where it is missing: after the previous token.
+                let message = if cleaned.iter().any(|e| e == ",") && cleaned.iter().any(|e| e == "=") {
+                    "expected `;` after the declaration".to_owned()
+                } else {
+                    "expected `;`".to_owned()
+                };
+                let mut notes = vec![format!("found `{found}` instead")];
+                notes.extend(expected_note(&expected));
+                return Attempt::Failed(Failure {
+                    kind: SyntaxErrorKind::Syntax,
+                    span: Span::new(file, previous, previous),
+                    message,
+                    notes,
+                    // Drop the unfinished statement, keep the token that ended it.
+                    blank: statement.start.min(start)..start,
+                });
+            }
             let message = expected_message(&expected, Some(&found), text, start)
                 .unwrap_or_else(|| unexpected_message(&found, text, start));
-            let missing_semicolon = message.starts_with("expected `;`");
-            let blank = if missing_semicolon {
-                // Drop the unfinished statement, keep the token that ended it.
-                statement.start.min(start)..start
-            } else if found == "{" || found == "}" {
-                start..end
-            } else {
-                statement
-            };
-            let mut attempt = failure(
-                SyntaxErrorKind::Syntax,
-                message.clone(),
-                expected_note(&expected),
-                blank,
-            );
-            // A missing `;` is reported where it is missing: after the previous token.
-            if message.starts_with("expected `;`") {
-                if let Attempt::Failed(failure) = &mut attempt {
-                    let previous = previous_token_end(text, start);
-                    failure.span = Span::new(file, previous, previous);
-                    failure.message = if message.contains("declaration") {
-                        message
-                    } else {
-                        "expected `;`".into()
-                    };
-                    failure.notes.insert(0, format!("found `{found}` instead"));
-                }
-            }
-            attempt
+            let blank = if found == "{" || found == "}" { start..end } else { statement };
+            failure(SyntaxErrorKind::Syntax, message, expected_note(&expected), blank)
         }
         ParseErrorKind::ExtraToken { token } => failure(
             SyntaxErrorKind::Syntax,
