@@ -279,7 +279,11 @@ pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
                 if repeated || region.is_empty() {
                     let file_text = match file_index(file_id) {
                         None => main_text.clone(),
-                        Some(index) => files.order.get(index).map(|f| f.parse_text.clone()).unwrap_or_default(),
+                        Some(index) => files
+                            .order
+                            .get(index)
+                            .map(|f| f.parse_text.clone())
+                            .unwrap_or_default(),
                     };
                     region = line_region(&file_text, failure.span.start as usize);
                     let unchanged = file_text
@@ -523,13 +527,18 @@ fn describe_failure(
             let ends_operand = previous > 0
                 && matches!(text.as_bytes()[previous - 1], b'a'..=b'z' | b'A'..=b'Z' | b'0'..=b'9' | b'_' | b')' | b']' | b'.' | b'+' | b'-');
             let unfinished = statement.start.min(start) < start;
-            if wants_semicolon && ends_operand && unfinished && (on_new_line || matches!(found.as_str(), "}")) {
+            if wants_semicolon
+                && ends_operand
+                && unfinished
+                && (on_new_line || matches!(found.as_str(), "}"))
+            {
                 // A missing `;` is reported where it is missing: after the previous token.
-                let message = if cleaned.iter().any(|e| e == ",") && cleaned.iter().any(|e| e == "=") {
-                    "expected `;` after the declaration".to_owned()
-                } else {
-                    "expected `;`".to_owned()
-                };
+                let message =
+                    if cleaned.iter().any(|e| e == ",") && cleaned.iter().any(|e| e == "=") {
+                        "expected `;` after the declaration".to_owned()
+                    } else {
+                        "expected `;`".to_owned()
+                    };
                 let mut notes = vec![format!("found `{found}` instead")];
                 notes.extend(expected_note(&expected));
                 return Attempt::Failed(Failure {
@@ -543,8 +552,17 @@ fn describe_failure(
             }
             let message = expected_message(&expected, Some(&found), text, start)
                 .unwrap_or_else(|| unexpected_message(&found, text, start));
-            let blank = if found == "{" || found == "}" { start..end } else { statement };
-            failure(SyntaxErrorKind::Syntax, message, expected_note(&expected), blank)
+            let blank = if found == "{" || found == "}" {
+                start..end
+            } else {
+                statement
+            };
+            failure(
+                SyntaxErrorKind::Syntax,
+                message,
+                expected_note(&expected),
+                blank,
+            )
         }
         ParseErrorKind::ExtraToken { token } => failure(
             SyntaxErrorKind::Syntax,
