@@ -22,6 +22,18 @@ fn expectations(text: &str) -> BTreeMap<(u32, String), usize> {
     expected
 }
 
+/// A same-named `.toml` beside a fixture is a `glint.toml` for it.
+fn sidecar_settings(path: &std::path::Path) -> Settings {
+    let mut settings = Settings::default();
+    let sidecar = path.with_extension("toml");
+    if sidecar.is_file() {
+        let (config, text) = glint::cli::config::load(&sidecar).expect("sidecar parses");
+        glint::cli::config::apply(&config, &text, &sidecar, &mut settings)
+            .expect("sidecar applies");
+    }
+    settings
+}
+
 #[test]
 fn fixtures() {
     insta::glob!(
@@ -29,7 +41,7 @@ fn fixtures() {
         |path| {
             let bytes = std::fs::read(path).unwrap();
             let text = String::from_utf8_lossy(&bytes).into_owned();
-            let reports = common::check_file(path, &Settings::default());
+            let reports = common::check_file(path, &sidecar_settings(path));
             let mut found = BTreeMap::new();
             for report in &reports {
                 for diagnostic in &report.diagnostics {
@@ -71,7 +83,8 @@ fn fixtures() {
             }
             let mut snapshot = glint::report::render_short(&reports);
             for report in &reports {
-                snapshot.push_str(&format!("verdict: {:?}\n", report.verdict));
+                let stage = report.stage.map_or("unknown stage", |s| s.name());
+                snapshot.push_str(&format!("{stage}: {:?}\n", report.verdict));
                 for diagnostic in &report.diagnostics {
                     for note in &diagnostic.notes {
                         snapshot.push_str(&format!("  {}: note: {note}\n", diagnostic.rule.code));

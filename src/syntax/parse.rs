@@ -397,7 +397,10 @@ impl Failure {
 
 fn run_parser(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str) -> Attempt {
     let include_texts: Rc<RefCell<Files>> = fs.files.clone();
+    let roots = fs.roots.clone();
     let mut processor = Processor::new_with_fs(fs);
+    // `#include <...>` searches the roots (the main file's folder first).
+    processor.system_paths_mut().extend(roots);
     let mut state = ProcessorStateBuilder::new(request.registry);
     for (name, value) in request.defines {
         let body = value.as_deref().unwrap_or("1");
@@ -588,6 +591,19 @@ fn describe_failure(
             }
             glsl_lang::lexer::full::LexicalError::Processor(processor_error) => {
                 let message = preprocessor_message(&processor_error.to_string());
+                if message.contains("could not find file") {
+                    let name = message
+                        .rsplit(' ')
+                        .next()
+                        .unwrap_or("")
+                        .trim_matches(['<', '>', '"']);
+                    return failure(
+                        SyntaxErrorKind::IncludeNotFound,
+                        format!("cannot find `{name}`"),
+                        vec![],
+                        line,
+                    );
+                }
                 failure(SyntaxErrorKind::Preprocessor, message, vec![], line)
             }
             glsl_lang::lexer::full::LexicalError::Io(located) => {
