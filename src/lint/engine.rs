@@ -220,6 +220,30 @@ fn lines_rules_report(
     ranges
 }
 
+/// The words to rename for this shader: those its version leaves free, minus those
+/// that an enabled extension makes keywords.
+fn masked_words_for(scan: &DirectiveScan, version: &ShaderVersion) -> HashSet<&'static str> {
+    let mut masked = tables()
+        .masked_words(version.number, version.is_es())
+        .clone();
+    for directive in scan.extensions.iter().filter(|d| !d.masked) {
+        let enabled = directive
+            .behavior
+            .as_ref()
+            .is_some_and(|b| b.text != "disable");
+        let row = directive
+            .name
+            .as_ref()
+            .and_then(|n| tables().extension(&n.text));
+        if let (true, Some(row)) = (enabled, row) {
+            for keyword in &row.keywords {
+                masked.remove(keyword.as_str());
+            }
+        }
+    }
+    masked
+}
+
 fn check_one(
     input: &Input,
     settings: &Settings,
@@ -254,7 +278,7 @@ fn check_one(
     for range in lines_rules_report(&scan, &version) {
         blank_range(&mut main_for_parse.text, range);
     }
-    let masked = tables().masked_words(version.number, version.is_es());
+    let masked = masked_words_for(&scan, &version);
     let request = ParseRequest {
         main: main_for_parse,
         main_directory: input.directory.clone(),
@@ -369,48 +393,65 @@ fn finish_diagnostics(
     kept
 }
 
-fn parse_for_debug(input: &Input, settings: &Settings) -> (ParseOutput, DirectiveScan) {
+fn debug_request<'a>(
+    input: &Input,
+    settings: &'a Settings,
+    registry: &'a glsl_lang_pp::exts::Registry,
+) -> ParseRequest<'a> {
     let main = SourceFile::from_bytes(&input.path, &input.bytes);
     let scan = directives::scan(0, &main.text);
     let version = resolve_version(&scan, settings);
-    let unknown: Vec<&str> = scan
-        .extensions
-        .iter()
-        .filter_map(|e| e.name.as_ref())
-        .map(|w| w.text.as_str())
-        .filter(|n| *n != "all" && tables().extension(n).is_none())
-        .collect();
-    let owned = registry_with(&unknown);
-    let request = ParseRequest {
+    ParseRequest {
         main,
         main_directory: input.directory.clone(),
         default_version: version.number,
-        masked_words: tables().masked_words(version.number, version.is_es()),
-        registry: &owned,
+        masked_words: masked_words_for(&scan, &version),
+        registry,
         defines: &settings.defines,
         include_roots: &settings.include_roots,
         allow_include_outside_roots: settings.allow_include_outside_roots,
         max_errors: settings.max_syntax_errors,
-    };
-    (parse(&request), scan)
+    }
 }
 
-/// `glint debug tokens`: the directive scan, the words renamed for the parser, and errors.
+fn unknown_extensions(input: &Input) -> Vec<String> {
+    let main = SourceFile::from_bytes(&input.path, &input.bytes);
+    directives::scan(0, &main.text)
+        .extensions
+        .iter()
+        .filter_map(|e| e.name.as_ref())
+        .map(|w| w.text.clone())
+        .filter(|n| n != "all" && tables().extension(n).is_none())
+        .collect()
+}
+
+/// `glint debug tokens`: the tokens glsl-lang's parser receives, with positions.
 pub fn debug_tokens(input: &Input, settings: &Settings) -> String {
-    let (parsed, scan) = parse_for_debug(input, settings);
-    let mut out = format!("{scan:#?}\nrenames: {:?}\n", parsed.renames.map);
-    for error in &parsed.errors {
-        out.push_str(&format!(
-            "error {:?} {:?}: {}\n",
-            error.kind, error.span, error.message
-        ));
+    let unknown = unknown_extensions(input);
+    let registry = registry_with(&unknown.iter().map(String::as_str).collect::<Vec<_>>());
+    let request = debug_request(input, settings, &registry);
+    let (tokens, error) = crate::syntax::parse::tokens(&request);
+    let mut out = String::new();
+    for token in tokens {
+        let at = request.main.line_col(token.span.start as usize);
+        let file = if token.span.file == 0 {
+            String::new()
+        } else {
+            format!("[file {}] ", token.span.file)
+        };
+        out.push_str(&format!("{file}{}:{} {}\n", at.line, at.column, token.kind));
+    }
+    if let Some(error) = error {
+        out.push_str(&format!("error: {error}\n"));
     }
     out
 }
 
 /// `glint debug ast`: the syntax tree, as glsl-lang builds it.
 pub fn debug_ast(input: &Input, settings: &Settings) -> String {
-    let (parsed, _) = parse_for_debug(input, settings);
+    let unknown = unknown_extensions(input);
+    let registry = registry_with(&unknown.iter().map(String::as_str).collect::<Vec<_>>());
+    let parsed = parse(&debug_request(input, settings, &registry));
     let mut out = match &parsed.unit {
         Some(unit) => format!("{unit:#?}\n"),
         None => "no tree: the file did not parse\n".to_owned(),

@@ -51,6 +51,9 @@ pub struct ExtensionRow {
     pub stages: Vec<String>,
     #[serde(default)]
     pub type_names: Vec<String>,
+    /// Words the extension makes keywords (`patch` for tessellation).
+    #[serde(default)]
+    pub keywords: Vec<String>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -183,7 +183,16 @@ impl Scanner<'_> {
     fn line_comment(&mut self) {
         let start = self.position;
         let mut end = start;
-        while end < self.bytes.len() && self.bytes[end] != b'\n' {
+        // A `\` at the end of a `//` comment continues the comment on the next line.
+        while end < self.bytes.len() {
+            if self.bytes[end] == b'\n' {
+                let continued = end > 0 && self.bytes[end - 1] == b'\\'
+                    || end > 1 && self.bytes[end - 1] == b'\r' && self.bytes[end - 2] == b'\\';
+                if !continued {
+                    break;
+                }
+                self.line += 1;
+            }
             end += 1;
         }
         let body = &self.text[start + 2..end];

@@ -11,7 +11,7 @@ use std::rc::Rc;
 
 use glsl_lang::ast;
 use glsl_lang::lexer::full::fs::{FileSystem, PreprocessorExt};
-use glsl_lang::parse::{Parse, ParseOptions};
+use glsl_lang::parse::ParseOptions;
 use glsl_lang_pp::exts::Registry;
 use glsl_lang_pp::processor::fs::Processor;
 use glsl_lang_pp::processor::nodes::{Define, DefineObject};
@@ -29,7 +29,7 @@ pub struct ParseRequest<'a> {
     /// The version to assume when the shader has no `#version` (110, 100, ...).
     pub default_version: u16,
     /// Words to rename before parsing because the shader's version does not reserve them.
-    pub masked_words: &'a HashSet<&'a str>,
+    pub masked_words: HashSet<&'a str>,
     pub registry: &'a Registry,
     /// `-D NAME[=VALUE]`.
     pub defines: &'a [(String, Option<String>)],
@@ -117,6 +117,10 @@ impl FileSystem for GlintFs {
     fn canonicalize(&self, path: &Path) -> Result<PathBuf, Self::Error> {
         let shown = path.display().to_string();
         let mut candidates = vec![path.to_path_buf()];
+        // Windows-style separators in an include name.
+        if shown.contains('\\') {
+            candidates.push(PathBuf::from(shown.replace('\\', "/")));
+        }
         if path.is_absolute() {
             // ARB_shading_language_include names are absolute in a virtual tree:
             // look them up under each include root.
@@ -180,6 +184,8 @@ impl FileSystem for GlintFs {
 /// with spaces of the same byte length; encoding problems are reported elsewhere.
 fn prepare_text(source: &SourceFile) -> String {
     let mut text = source.text.clone();
+    blank_comment_stars(&mut text);
+    neutralize_wide_int_literals(&mut text);
     if text.contains(['\u{feff}', '\u{fffd}', '\0']) {
         text = text
             .chars()
@@ -193,13 +199,119 @@ fn prepare_text(source: &SourceFile) -> String {
     text
 }
 
+/// glsl-lang-pp's lexer misses the end of a block comment that ends in an even run
+/// of `*` (`/***/`, `/* x **/`); the `*`s inside comment bodies are replaced by
+/// spaces, which changes nothing that is parsed.
+fn blank_comment_stars(text: &mut String) {
+    if !text.contains("**") {
+        return;
+    }
+    let mut bytes = std::mem::take(text).into_bytes();
+    let mut index = 0;
+    let mut in_line_comment = false;
+    while index + 1 < bytes.len() {
+        match (bytes[index], bytes[index + 1]) {
+            (b'\n', _) => in_line_comment = false,
+            (b'/', b'/') if !in_line_comment => in_line_comment = true,
+            (b'/', b'*') if !in_line_comment => {
+                let body = index + 2;
+                let mut end = body;
+                while end + 1 < bytes.len() && !(bytes[end] == b'*' && bytes[end + 1] == b'/') {
+                    end += 1;
+                }
+                let stop = end.min(bytes.len());
+                for byte in &mut bytes[body..stop] {
+                    if *byte == b'*' {
+                        *byte = b' ';
+                    }
+                }
+                index = end + 2;
+                continue;
+            }
+            _ => {}
+        }
+        index += 1;
+    }
+    *text = String::from_utf8(bytes).expect("ASCII replaced by ASCII");
+}
+
+/// A signed integer literal whose bit pattern fits 32 bits but exceeds `INT_MAX`
+/// (`0xffffffff`, `2147483648`) is valid GLSL ("the bit pattern of the literal is
+/// always used unmodified", GLSL 4.60 §4.1.3), but glsl-lang rejects it. Such a
+/// literal is rewritten to zeros of the same length before parsing; its value is
+/// read back from the original text when one is needed.
+fn neutralize_wide_int_literals(text: &mut String) {
+    let bytes = text.as_bytes();
+    let mut hits = Vec::new();
+    let mut index = 0;
+    while index < bytes.len() {
+        let byte = bytes[index];
+        if byte == b'/' && bytes.get(index + 1) == Some(&b'/') {
+            while index < bytes.len() && bytes[index] != b'\n' {
+                index += 1;
+            }
+            continue;
+        }
+        if byte == b'/' && bytes.get(index + 1) == Some(&b'*') {
+            index = text[index + 2..]
+                .find("*/")
+                .map_or(bytes.len(), |o| index + 2 + o + 2);
+            continue;
+        }
+        let starts_token = index == 0
+            || !(bytes[index - 1].is_ascii_alphanumeric()
+                || bytes[index - 1] == b'_'
+                || bytes[index - 1] == b'.');
+        if byte.is_ascii_digit() && starts_token {
+            let start = index;
+            while index < bytes.len()
+                && (bytes[index].is_ascii_alphanumeric()
+                    || bytes[index] == b'_'
+                    || bytes[index] == b'.')
+            {
+                index += 1;
+            }
+            let token = &text[start..index];
+            let value = if let Some(hex) = token
+                .strip_prefix("0x")
+                .or_else(|| token.strip_prefix("0X"))
+            {
+                u64::from_str_radix(hex, 16).ok()
+            } else if token.bytes().all(|b| b.is_ascii_digit()) {
+                if token.len() > 1 && token.starts_with('0') {
+                    u64::from_str_radix(&token[1..], 8).ok()
+                } else {
+                    token.parse::<u64>().ok()
+                }
+            } else {
+                None
+            };
+            if value.is_some_and(|v| v > i32::MAX as u64 && v <= u32::MAX as u64) {
+                hits.push(start..index);
+            }
+            continue;
+        }
+        index += 1;
+    }
+    if hits.is_empty() {
+        return;
+    }
+    let mut bytes = std::mem::take(text).into_bytes();
+    for hit in hits {
+        for byte in &mut bytes[hit] {
+            *byte = b'0';
+        }
+    }
+    *text = String::from_utf8(bytes).expect("ASCII replaced by ASCII");
+}
+
 /// Parses a shader. Never fails: errors come back as data.
 pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
     let renames = Rc::new(RefCell::new(Renames::default()));
     let mut main_text = prepare_text(&request.main);
     mask_words(
         &mut main_text,
-        request.masked_words,
+        &request.masked_words,
         &mut renames.borrow_mut(),
     );
 
@@ -421,10 +533,15 @@ fn run_parser(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str) -> Attem
     // file ended (an unterminated macro call at the end of the file); that is
     // reported as the end of file it is.
     IN_PARSER.with(|flag| flag.set(true));
+    let context = glsl_lang::parse::ParseContext::new_with_policy(SubroutineTypes::scan(main_text));
     let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-        ast::TranslationUnit::parse_with_options::<glsl_lang::lexer::full::fs::Lexer<'_, '_, GlintFs>>(
-            file, &options,
-        )
+        glsl_lang::parse::ParseBuilder::<
+            glsl_lang::lexer::full::fs::Lexer<'_, '_, GlintFs>,
+            ast::TranslationUnit,
+        >::new(file)
+        .opts(&options)
+        .context(&context)
+        .parse()
         .map(|(unit, _, _)| unit)
     }));
     IN_PARSER.with(|flag| flag.set(false));
@@ -457,6 +574,53 @@ fn run_parser(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str) -> Attem
             let text = text_of(file_id);
             describe_failure(error, file_id, &text)
         }
+    }
+}
+
+/// `subroutine vec3 shadeModel(...);` declares `shadeModel` as a type that
+/// `subroutine uniform shadeModel name;` then uses. glsl-lang promotes a function
+/// prototype's name to a type name when its policy says so; the names come
+/// from a scan of the text for subroutine prototypes.
+#[derive(Debug, Default)]
+struct SubroutineTypes {
+    names: HashSet<String>,
+}
+
+impl SubroutineTypes {
+    fn scan(text: &str) -> SubroutineTypes {
+        let mut names = HashSet::new();
+        let mut rest = text;
+        while let Some(index) = rest.find("subroutine") {
+            let after = &rest[index + "subroutine".len()..];
+            let before_ok = index == 0
+                || !rest.as_bytes()[index - 1].is_ascii_alphanumeric()
+                    && rest.as_bytes()[index - 1] != b'_';
+            rest = after;
+            if !before_ok || !after.starts_with(|c: char| c.is_whitespace()) {
+                continue;
+            }
+            // `subroutine TYPE NAME (`: the word before the first `(`, when no `;` comes first.
+            let Some(paren) = after.find('(') else { break };
+            let head = &after[..paren];
+            if head.contains([';', '{', '}']) {
+                continue;
+            }
+            let words: Vec<&str> = head.split_whitespace().collect();
+            if words.len() >= 2 && !words.contains(&"uniform") {
+                names.insert(words[words.len() - 1].to_owned());
+            }
+        }
+        SubroutineTypes { names }
+    }
+}
+
+impl glsl_lang::lexer::TypeTablePolicy for SubroutineTypes {
+    fn promote_to_type_name(
+        &self,
+        name: &ast::Identifier,
+        _: glsl_lang::lexer::IdentifierContext,
+    ) -> bool {
+        self.names.contains(name.0.as_str())
     }
 }
 
@@ -840,4 +1004,66 @@ fn expected_note(expected: &[String]) -> Vec<String> {
     }
     let list: Vec<String> = expected.iter().map(|e| format!("`{e}`")).collect();
     vec![format!("expected one of {}", list.join(", "))]
+}
+
+/// One token as the parser receives it, for `glint debug tokens`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct DebugToken {
+    pub span: Span,
+    pub kind: String,
+}
+
+/// The token stream glsl-lang's lexer hands the parser (after preprocessing and
+/// renaming), or the first lexical error.
+pub fn tokens(request: &ParseRequest<'_>) -> (Vec<DebugToken>, Option<String>) {
+    use glsl_lang::lexer::LangLexer;
+
+    let renames = Rc::new(RefCell::new(Renames::default()));
+    let mut main_text = prepare_text(&request.main);
+    mask_words(
+        &mut main_text,
+        &request.masked_words,
+        &mut renames.borrow_mut(),
+    );
+    let mut roots = vec![request.main_directory.clone()];
+    roots.extend(request.include_roots.iter().cloned());
+    let fs = GlintFs {
+        overrides: HashMap::new(),
+        roots: roots.clone(),
+        allow_outside: request.allow_include_outside_roots,
+        masked_words: request.masked_words.iter().map(|w| w.to_string()).collect(),
+        files: Rc::new(RefCell::new(Files::default())),
+        renames: renames.clone(),
+    };
+    let mut processor = Processor::new_with_fs(fs);
+    processor.system_paths_mut().extend(roots);
+    let file = processor
+        .open_source(&main_text, &request.main_directory)
+        .with_registry(request.registry);
+    let options = ParseOptions {
+        default_version: request.default_version,
+        ..ParseOptions::default()
+    };
+    let lexer = glsl_lang::lexer::full::fs::Lexer::new(file, &options);
+    let mut out = Vec::new();
+    IN_PARSER.with(|flag| flag.set(true));
+    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        for item in lexer.run(glsl_lang::parse::ParseContext::default()) {
+            match item {
+                Ok((start, token, end)) => out.push(DebugToken {
+                    span: Span::new(
+                        start.source_id.number(),
+                        u32::from(start.offset) as usize,
+                        u32::from(end.offset) as usize,
+                    ),
+                    kind: format!("{token:?}"),
+                }),
+                Err(error) => return Some(error.to_string()),
+            }
+        }
+        None
+    }));
+    IN_PARSER.with(|flag| flag.set(false));
+    let error = result.unwrap_or_else(|_| Some("the lexer stopped at the end of the file".into()));
+    (out, error)
 }
