@@ -1,0 +1,103 @@
+//! Accuracy on a suite we did not write: glslang's labelled test shaders
+//! (`../shared/corpus-glslang/labels.jsonl`), verdict against `expect_compile`.
+//! Files without `#version` are judged as ES 1.00, as the labels were made.
+//! The agreement must not fall below the floor; `docs/accuracy.md` lists the
+//! disagreements and why.
+
+mod common;
+
+use glint::lint::{Settings, Verdict};
+use glint::sema::version::Profile;
+
+/// The agreement reached so far (243 of 328). Raise it as glint improves; never lower it.
+const FLOOR: f64 = 0.74;
+
+/// Files glint rejects that the labels accept, each justified in `docs/accuracy.md`.
+const KNOWN_FALSE_REJECTS: &[&str] = &[
+    "files/constFoldBitCast64.frag",
+    "files/constFoldIntMin.frag",
+    "files/cppMerge.frag",
+    "files/glsl.es320.extTextureShadowLod.frag",
+    "files/glsl.nvgpushader5.frag",
+    "files/glsl.nvgpushader5.vert",
+    "files/include.vert",
+    "files/link2.frag",
+    "files/link3.frag",
+    "files/stringToDouble.vert",
+];
+
+#[test]
+fn glslang_labelled_suite() {
+    let Some(shared) = common::shared() else {
+        if std::env::var("CI").is_ok_and(|v| v == "true") {
+            panic!("CI=true but ../shared is missing");
+        }
+        eprintln!("../shared not found: the accuracy test did not run");
+        return;
+    };
+    let root = shared.join("corpus-glslang");
+    let labels = std::fs::read_to_string(root.join("labels.jsonl")).unwrap();
+    let mut settings = Settings::default();
+    settings.default_version = (100, Profile::Es);
+    let (mut total, mut agree) = (0, 0);
+    let mut false_rejects = Vec::new();
+    let mut missed = Vec::new();
+    for line in labels.lines() {
+        let label: serde_json::Value = serde_json::from_str(line).unwrap();
+        if label["expect"] == "excluded" {
+            continue;
+        }
+        let relative = label["path"].as_str().unwrap().to_owned();
+        let path = root.join(&relative);
+        let settings = settings.clone();
+        let reports = common::with_big_stack(move || common::check_file(&path, &settings));
+        let ours = if reports.iter().any(|r| r.verdict == Verdict::Reject) { "fail" } else { "pass" };
+        total += 1;
+        if ours == label["expect_compile"] {
+            agree += 1;
+        } else if ours == "fail" {
+            false_rejects.push(relative);
+        } else {
+            missed.push(relative);
+        }
+    }
+    let rate = agree as f64 / total as f64;
+    eprintln!(
+        "glslang labelled suite: {agree}/{total} agree ({:.1}%), {} false rejects, {} missed rejects",
+        rate * 100.0,
+        false_rejects.len(),
+        missed.len()
+    );
+    assert_eq!(total, 328);
+    assert!(rate >= FLOOR, "agreement {rate:.3} fell below {FLOOR}");
+    for file in &false_rejects {
+        assert!(
+            KNOWN_FALSE_REJECTS.contains(&file.as_str()),
+            "new false reject {file}: fix it, or justify it in docs/accuracy.md and list it here"
+        );
+    }
+}
+
+#[test]
+fn shipped_shaders_have_no_errors() {
+    let Some(shared) = common::shared() else {
+        eprintln!("../shared not found: the corpus-real test did not run");
+        return;
+    };
+    let mut errors = Vec::new();
+    let mut files = 0;
+    for entry in ignore::WalkBuilder::new(shared.join("corpus-real")).build().flatten() {
+        let path = entry.into_path();
+        if !path.is_file() || !glint::syntax::stage::is_shader_path(&path) {
+            continue;
+        }
+        files += 1;
+        for report in common::check_file(&path, &Settings::default()) {
+            if report.verdict == Verdict::Reject {
+                errors.push(glint::report::render_short(&[report]));
+            }
+        }
+    }
+    assert_eq!(files, 486);
+    assert!(errors.is_empty(), "false errors on shipped shaders:\n{}", errors.join(""));
+}
