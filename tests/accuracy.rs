@@ -37,8 +37,10 @@ fn glslang_labelled_suite() {
     };
     let root = shared.join("corpus-glslang");
     let labels = std::fs::read_to_string(root.join("labels.jsonl")).unwrap();
-    let mut settings = Settings::default();
-    settings.default_version = (100, Profile::Es);
+    let settings = Settings {
+        default_version: (100, Profile::Es),
+        ..Settings::default()
+    };
     let (mut total, mut agree) = (0, 0);
     let mut false_rejects = Vec::new();
     let mut missed = Vec::new();
@@ -51,7 +53,11 @@ fn glslang_labelled_suite() {
         let path = root.join(&relative);
         let settings = settings.clone();
         let reports = common::with_big_stack(move || common::check_file(&path, &settings));
-        let ours = if reports.iter().any(|r| r.verdict == Verdict::Reject) { "fail" } else { "pass" };
+        let ours = if reports.iter().any(|r| r.verdict == Verdict::Reject) {
+            "fail"
+        } else {
+            "pass"
+        };
         total += 1;
         if ours == label["expect_compile"] {
             agree += 1;
@@ -86,7 +92,10 @@ fn shipped_shaders_have_no_errors() {
     };
     let mut errors = Vec::new();
     let mut files = 0;
-    for entry in ignore::WalkBuilder::new(shared.join("corpus-real")).build().flatten() {
+    for entry in ignore::WalkBuilder::new(shared.join("corpus-real"))
+        .build()
+        .flatten()
+    {
         let path = entry.into_path();
         if !path.is_file() || !glint::syntax::stage::is_shader_path(&path) {
             continue;
@@ -99,5 +108,9 @@ fn shipped_shaders_have_no_errors() {
         }
     }
     assert_eq!(files, 486);
-    assert!(errors.is_empty(), "false errors on shipped shaders:\n{}", errors.join(""));
+    assert!(
+        errors.is_empty(),
+        "false errors on shipped shaders:\n{}",
+        errors.join("")
+    );
 }

@@ -181,3 +181,18 @@ fn glslang_agrees_on_the_invalid_corpus() {
         assert_eq!(ours, 1, "glint accepts {}", path.display());
     }
 }
+
+#[test]
+fn config_show_prints_the_resolved_settings() {
+    let dir = std::env::temp_dir().join(format!("glint-show-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let config = dir.join("glint.toml");
+    std::fs::write(&config, "default-version = \"100es\"\nignore = [\"GL0101\"]\n[severity]\nunknown-extension = \"error\"\n").unwrap();
+    let (code, stdout, _) = glint(
+        &["config", "--show", "--config", config.to_str().unwrap()],
+        None,
+    );
+    assert_eq!(code, 0);
+    let shown = stdout.replace(config.to_str().unwrap(), "CONFIG");
+    insta::assert_snapshot!("config_show", shown);
+}

@@ -118,8 +118,10 @@ fn external_suites_never_make_glint_fail() {
         eprintln!("../shared not found: the external-suite test did not run");
         return;
     };
-    let mut settings = Settings::default();
-    settings.default_version = (100, glint::sema::version::Profile::Es);
+    let settings = Settings {
+        default_version: (100, glint::sema::version::Profile::Es),
+        ..Settings::default()
+    };
     let mut checked = 0;
     for folder in [
         "corpus-glslang/files",

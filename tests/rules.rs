@@ -200,3 +200,18 @@ fn declared_fixes_are_made() {
         );
     }
 }
+
+/// `docs/rules.md` is generated from the registry; `GLINT_BLESS=1` rewrites it.
+#[test]
+fn generated_rule_docs_are_current() {
+    let path = common::root().join("docs/rules.md");
+    let generated = glint::report::rules_markdown();
+    if std::env::var("GLINT_BLESS").is_ok() {
+        std::fs::write(&path, &generated).unwrap();
+    }
+    let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
+    assert!(
+        on_disk == generated,
+        "docs/rules.md is stale: run `GLINT_BLESS=1 cargo test --test rules`"
+    );
+}

@@ -69,6 +69,7 @@ enum DebugView {
 enum ListFormat {
     Text,
     Json,
+    Markdown,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
@@ -518,6 +519,7 @@ fn explain(key: &str) -> Result<ExitCode, ToolError> {
 fn list_rules(format: ListFormat) {
     match format {
         ListFormat::Json => print!("{}", report::rules_json()),
+        ListFormat::Markdown => print!("{}", report::rules_markdown()),
         ListFormat::Text => {
             for rule in RULES {
                 println!(

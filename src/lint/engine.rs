@@ -425,6 +425,16 @@ fn unknown_extensions(input: &Input) -> Vec<String> {
         .collect()
 }
 
+/// The syntax layer alone (decode, scan, preprocess, parse with recovery), for the
+/// benchmark that keeps the later layers within a budget of the parse.
+pub fn parse_only(input: &Input, settings: &Settings) -> usize {
+    let unknown = unknown_extensions(input);
+    let registry = registry_with(&unknown.iter().map(String::as_str).collect::<Vec<_>>());
+    parse(&debug_request(input, settings, &registry))
+        .errors
+        .len()
+}
+
 /// `glint debug tokens`: the tokens glsl-lang's parser receives, with positions.
 pub fn debug_tokens(input: &Input, settings: &Settings) -> String {
     let unknown = unknown_extensions(input);

@@ -9,7 +9,7 @@ use crate::lint::{Diagnostic, FileReport};
 use crate::syntax::{LineCol, Span};
 
 pub use human::render_human;
-pub use json::{render_json, rules_json};
+pub use json::{render_json, rules_json, rules_markdown};
 pub use sarif::render_sarif;
 
 /// The path of the file a span points into, as the user would open it.

@@ -461,13 +461,12 @@ impl Scanner<'_> {
                     after_code: self.scan.first_code_token.is_some(),
                 });
             }
-            "pragma" => {
+            "pragma"
                 if words.get(1).is_some_and(|w| w.text == "shader_stage")
-                    && words.get(2).is_some_and(|w| w.text == "(")
-                {
-                    if let Some(stage) = words.get(3) {
-                        self.scan.stage_pragmas.push(stage.clone());
-                    }
+                    && words.get(2).is_some_and(|w| w.text == "(") =>
+            {
+                if let Some(stage) = words.get(3) {
+                    self.scan.stage_pragmas.push(stage.clone());
                 }
             }
             "include" => {

@@ -543,6 +543,7 @@ fn run_parser(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str) -> Attem
         .context(&context)
         .parse()
         .map(|(unit, _, _)| unit)
+        .map_err(Box::new)
     }));
     IN_PARSER.with(|flag| flag.set(false));
     let Ok(result) = result else {
@@ -572,7 +573,7 @@ fn run_parser(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str) -> Attem
                 }
             };
             let text = text_of(file_id);
-            describe_failure(error, file_id, &text)
+            describe_failure(*error, file_id, &text)
         }
     }
 }
@@ -681,7 +682,7 @@ fn describe_failure(
             let previous = previous_token_end(text, start);
             let on_new_line = text[previous..start].contains('\n');
             let closing = matches!(found.as_str(), ")" | "]");
-            if closing && !cleaned.iter().any(|e| *e == found) {
+            if closing && !cleaned.contains(&found) {
                 // A closing bracket nothing opened: report it, drop its statement.
                 return failure(
                     SyntaxErrorKind::Syntax,
