@@ -53,7 +53,11 @@ TYPE_RE = re.compile(r"^(?:%s|g?(?:sampler|image|isampler|usampler|iimage|uimage
 PRECISION = {"highp", "mediump", "lowp"}
 MEMQUAL = {"readonly", "writeonly", "coherent", "volatile", "restrict"}
 PARAMQUAL = {"in", "out", "inout", "const"}
-NOT_NAMES = set(SCALARS + VEC + MATS + GENERIC_NAMES) | {"if", "return", "for", "while"}
+NOT_NAMES = set(SCALARS + VEC + MATS + GENERIC_NAMES) | {"if", "return", "for", "while", "variables"}
+# Vulkan-only (GLSL 4.60 / ESSL 3.20 8.17-8.18 "Subpass-Input Functions"): omitted.
+VULKAN_ONLY = {"subpassLoad"}
+# Pseudo-code inside descriptions, not builtins (GLSL 4.00+ textureQueryLod text).
+NOT_NAMES |= {"ComputeAccessedLod"}
 START_RE = re.compile(r"^(?:(?:highp|mediump|lowp)\s+)?([A-Za-z_][A-Za-z0-9_]*)\s+"
                       r"([A-Za-z_][A-Za-z0-9_]*)\s*\(")
 PAGE_NOISE = re.compile(r"^(\d+|\d+\s.*|.*Built-in Functions|B\s?U\s?I\s?L\s?T.*|"
@@ -158,13 +162,42 @@ def parse_params(ptext, image_params):
 
 def optional_variants(ptext):
     """Expand '[, float bias]' style optional trailing parameters."""
-    opt = re.compile(r"\[\s*,([^\[\]]*)\]")
+    # "[, float bias]"; also "[ int comp]" (comma missing in the 4.60 HTML)
+    opt = re.compile(r"(?:,\s*)?\[\s*,?([^\[\]]*[A-Za-z][^\[\]]*)\]")
     m = opt.search(ptext)
     if not m:
         return [ptext]
     without = ptext[:m.start()] + ptext[m.end():]
     with_ = ptext[:m.start()] + "," + m.group(1) + ptext[m.end():]
     return optional_variants(without) + optional_variants(with_)
+
+
+TYPE_WORD = (r"(?:%s|g?(?:sampler|image|isampler|usampler|iimage|uimage)[0-9A-Za-z]+)"
+             % "|".join(SCALARS + VEC + MATS + GENERIC_NAMES))
+PARAM_IN_PROSE = re.compile(r"((?:(?:out|inout|in|const|highp|mediump|lowp|readonly|writeonly|"
+                            r"coherent|volatile|restrict)\s+)*)\b(%s|IMAGE_PARAMS)\b(?:\s+([A-Za-z_]\w*))?"
+                            r"(\s*\[\s*\d*\s*\])?" % TYPE_WORD)
+
+
+def repair_params(ptext):
+    """The no-layout text sometimes interleaves a description cell into a
+    prototype that spans lines.  Keep, per comma-separated chunk, the last
+    'qualifiers type name' group; drop chunks with none; carry a dangling
+    out/inout to the next chunk."""
+    keep = []
+    carry = ""
+    for chunk in ptext.split(","):
+        ms = list(PARAM_IN_PROSE.finditer(chunk))
+        ms = [m for m in ms if m.group(3) or m.group(2) == "IMAGE_PARAMS"]
+        if not ms:
+            q = re.search(r"\b(out|inout)\s*$", chunk.strip()) or re.match(r"\s*(out|inout)\b", chunk)
+            if q:
+                carry = q.group(1) + " "
+            continue
+        m = ms[-1]
+        keep.append(carry + m.group(0))
+        carry = ""
+    return ", ".join(keep)
 
 
 def image_param_lists(lines, lo, hi):
@@ -188,6 +221,10 @@ def scan(es, v):
     """{(name, returns, params tuple): section} for one spec version."""
     path, kind, layout_path = spec_file(es, v)
     lines = read_lines(path)
+    if kind == "html":
+        # The HTML conversion sometimes puts two prototypes on one line.
+        split = re.compile(r"(?<=\))\s+(?=(?:(?:highp|mediump|lowp)\s+)?[A-Za-z_]\w*\s+[A-Za-z_]\w*\()")
+        lines = [part for l in lines for part in (split.split(l) if l == l.lstrip() else [l])]
     lo, hi = chapter8(lines)
     image_params = image_param_lists(lines, lo, hi)
     secs = sections_of(lines, lo, hi, layout=False)
@@ -203,6 +240,7 @@ def scan(es, v):
             lay = (ll, llo, lhi, lsecs)
     found = {}
     rejected = []
+    repaired = []
     i = lo
     while i < hi:
         line = lines[i]
@@ -210,7 +248,8 @@ def scan(es, v):
             i += 1
             continue
         m = START_RE.match(line.strip())
-        if not m or not TYPE_RE.match(norm_type(m.group(1))) or m.group(2) in NOT_NAMES:
+        if not m or not TYPE_RE.match(norm_type(m.group(1))) or m.group(2) in NOT_NAMES \
+                or m.group(2) in VULKAN_ONLY:
             i += 1
             continue
         text = line.strip()
@@ -245,20 +284,25 @@ def scan(es, v):
         for var in optional_variants(ptext):
             pls = parse_params(var, image_params)
             if pls is None:
-                continue
+                pls = parse_params(repair_params(var), image_params)
+                if pls is None:
+                    continue
+                repaired.append("%s %s(%s)  <=  %s" % (ret, name, ", ".join(pls[0]), text))
             for pl in pls:
                 found.setdefault((name, ret, tuple(pl)), sec)
                 ok = True
         if not ok:
             rejected.append(text)
         i = j if j > i + 1 else i + 1
-    return found, rejected
+    return found, rejected, repaired
 
 
 if __name__ == "__main__" and "--dump" in sys.argv:
     for es, vs in ((False, DESKTOP), (True, ES)):
         for v in vs:
-            f, r = scan(es, v)
+            f, r, rp = scan(es, v)
             print("==", label(es, v), len(f), "rejected", len(r))
             for x in r:
                 print("   REJ", x)
+            for x in rp:
+                print("   FIX", x)

@@ -63,6 +63,8 @@ enum DebugView {
     Tokens { file: PathBuf },
     /// The syntax tree.
     Ast { file: PathBuf },
+    /// Resolved declarations and the uses left to the builtin tables.
+    Symbols { file: PathBuf },
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
@@ -537,7 +539,7 @@ fn list_rules(format: ListFormat) {
 
 fn debug(view: DebugView) -> Result<ExitCode, ToolError> {
     let file = match &view {
-        DebugView::Tokens { file } | DebugView::Ast { file } => file,
+        DebugView::Tokens { file } | DebugView::Ast { file } | DebugView::Symbols { file } => file,
     };
     let bytes = std::fs::read(file)
         .map_err(|e| ToolError::Io(format!("cannot read `{}`: {e}", file.display())))?;
@@ -555,6 +557,7 @@ fn debug(view: DebugView) -> Result<ExitCode, ToolError> {
     let text = match view {
         DebugView::Tokens { .. } => crate::lint::engine::debug_tokens(&input, &settings),
         DebugView::Ast { .. } => crate::lint::engine::debug_ast(&input, &settings),
+        DebugView::Symbols { .. } => crate::lint::engine::debug_symbols(&input, &settings),
     };
     print!("{text}");
     Ok(ExitCode::SUCCESS)

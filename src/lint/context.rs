@@ -2,6 +2,7 @@
 
 use std::path::Path;
 
+use crate::sema::resolve::Resolution;
 use crate::sema::tables::{tables, Tables, VersionRow};
 use crate::sema::version::ShaderVersion;
 use crate::syntax::directives::DirectiveScan;
@@ -21,6 +22,8 @@ pub struct LintContext<'a> {
     pub parse: &'a ParseOutput,
     pub version: ShaderVersion,
     pub settings: &'a Settings,
+    /// Name resolution, when the file parsed.
+    pub resolution: Option<&'a Resolution>,
 }
 
 impl LintContext<'_> {

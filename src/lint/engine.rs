@@ -298,7 +298,12 @@ fn check_one(
     }
     parsed.sources = sources.clone();
 
+    let resolution = parsed
+        .unit
+        .as_ref()
+        .map(|unit| crate::sema::resolve::resolve(unit, &parsed.renames));
     let context = LintContext {
+        resolution: resolution.as_ref(),
         path: &input.path,
         stage: stage.map(|s| s.0),
         stage_source: stage.map(|s| s.1),
@@ -453,6 +458,35 @@ pub fn debug_tokens(input: &Input, settings: &Settings) -> String {
     }
     if let Some(error) = error {
         out.push_str(&format!("error: {error}\n"));
+    }
+    out
+}
+
+/// `glint debug symbols`: the declarations glint resolved, and the uses left to the builtins.
+pub fn debug_symbols(input: &Input, settings: &Settings) -> String {
+    let unknown = unknown_extensions(input);
+    let registry = registry_with(&unknown.iter().map(String::as_str).collect::<Vec<_>>());
+    let parsed = parse(&debug_request(input, settings, &registry));
+    let Some(unit) = &parsed.unit else {
+        return "no symbols: the file did not parse\n".to_owned();
+    };
+    let resolution = crate::sema::resolve::resolve(unit, &parsed.renames);
+    let mut out = String::new();
+    for symbol in &resolution.symbols {
+        let at = parsed.sources.get(symbol.span.file).line_col(symbol.span.start as usize);
+        out.push_str(&format!(
+            "{}:{} {}{:?} {}\n",
+            at.line,
+            at.column,
+            "  ".repeat(symbol.depth),
+            symbol.kind,
+            symbol.name
+        ));
+    }
+    out.push_str("\nunresolved (left to the builtin tables):\n");
+    for unresolved in &resolution.unresolved {
+        let at = parsed.sources.get(unresolved.span.file).line_col(unresolved.span.start as usize);
+        out.push_str(&format!("{}:{} {:?} {}\n", at.line, at.column, unresolved.kind, unresolved.name));
     }
     out
 }

@@ -1,0 +1,432 @@
+//! Name resolution: which identifier uses a shader's own declarations cover, in
+//! GLSL's scoping (declare before use; globals, functions, parameters, blocks,
+//! `for`-init and condition scopes). What is left unresolved is data for the rules,
+//! which look it up in the builtin tables.
+
+use std::collections::{HashMap, HashSet};
+
+use crate::syntax::ast;
+use crate::syntax::keywords::Renames;
+use crate::syntax::Span;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum SymbolKind {
+    Variable,
+    Parameter,
+    Function,
+    Struct,
+    /// An interface block's name (not a variable).
+    Block,
+}
+
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Symbol {
+    pub name: String,
+    pub kind: SymbolKind,
+    pub span: Span,
+    /// 0 for globals.
+    pub depth: usize,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum UseKind {
+    Variable,
+    Function,
+}
+
+/// A use that no declaration of the shader covers at that point.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Unresolved {
+    pub name: String,
+    pub span: Span,
+    pub kind: UseKind,
+}
+
+#[derive(Debug, Clone, Default)]
+pub struct Resolution {
+    pub symbols: Vec<Symbol>,
+    pub unresolved: Vec<Unresolved>,
+    /// Every function the shader declares or defines, wherever (for "declared later" notes).
+    pub functions_anywhere: HashMap<String, Span>,
+    /// Every variable name declared anywhere (for suggestions).
+    pub names_anywhere: HashSet<String>,
+}
+
+pub fn resolve(unit: &ast::TranslationUnit, renames: &Renames) -> Resolution {
+    let mut resolver = Resolver {
+        renames,
+        scopes: vec![HashMap::new()],
+        out: Resolution::default(),
+    };
+    for external in &unit.0 {
+        collect_functions(external, &mut resolver);
+    }
+    for external in &unit.0 {
+        resolver.external(external);
+    }
+    resolver.out
+}
+
+fn span_of<T: lang_util::NodeContent>(node: &lang_util::node::Node<T>) -> Span {
+    match node.span {
+        Some(span) => Span::new(
+            span.source_id().number(),
+            u32::from(span.start().offset) as usize,
+            u32::from(span.end().offset) as usize,
+        ),
+        None => Span::new(0, 0, 0),
+    }
+}
+
+fn collect_functions(external: &ast::ExternalDeclaration, resolver: &mut Resolver<'_>) {
+    let prototype = match &external.content {
+        ast::ExternalDeclarationData::FunctionDefinition(definition) => &definition.prototype,
+        ast::ExternalDeclarationData::Declaration(declaration) => match &declaration.content {
+            ast::DeclarationData::FunctionPrototype(prototype) => prototype,
+            _ => return,
+        },
+        _ => return,
+    };
+    let name = resolver.original(&prototype.name.0);
+    resolver.out.functions_anywhere.entry(name).or_insert_with(|| span_of(&prototype.name));
+}
+
+struct Resolver<'a> {
+    renames: &'a Renames,
+    /// Innermost last: name → kind.
+    scopes: Vec<HashMap<String, SymbolKind>>,
+    out: Resolution,
+}
+
+impl Resolver<'_> {
+    fn original(&self, name: &str) -> String {
+        self.renames.original(name).to_owned()
+    }
+
+    fn declare(&mut self, name: &str, kind: SymbolKind, span: Span) {
+        let name = self.original(name);
+        if matches!(kind, SymbolKind::Variable | SymbolKind::Parameter) {
+            self.out.names_anywhere.insert(name.clone());
+        }
+        self.out.symbols.push(Symbol {
+            name: name.clone(),
+            kind,
+            span,
+            depth: self.scopes.len() - 1,
+        });
+        self.scopes.last_mut().expect("a scope").insert(name, kind);
+    }
+
+    fn lookup(&self, name: &str) -> Option<SymbolKind> {
+        self.scopes.iter().rev().find_map(|scope| scope.get(name).copied())
+    }
+
+    fn push(&mut self) {
+        self.scopes.push(HashMap::new());
+    }
+
+    fn pop(&mut self) {
+        self.scopes.pop();
+    }
+
+    fn external(&mut self, external: &ast::ExternalDeclaration) {
+        match &external.content {
+            ast::ExternalDeclarationData::Preprocessor(_) => {}
+            ast::ExternalDeclarationData::Declaration(declaration) => self.declaration(declaration),
+            ast::ExternalDeclarationData::FunctionDefinition(definition) => {
+                self.prototype_header(&definition.prototype);
+                self.push();
+                self.parameters(&definition.prototype);
+                // The body's outermost block shares the parameters' scope.
+                for statement in &definition.statement.statement_list {
+                    self.statement(statement);
+                }
+                self.pop();
+            }
+        }
+    }
+
+    fn prototype_header(&mut self, prototype: &ast::FunctionPrototype) {
+        self.fully_specified_type(&prototype.ty);
+        let name = prototype.name.0.to_string();
+        self.declare(&name, SymbolKind::Function, span_of(&prototype.name));
+    }
+
+    fn parameters(&mut self, prototype: &ast::FunctionPrototype) {
+        for parameter in &prototype.parameters {
+            match &parameter.content {
+                ast::FunctionParameterDeclarationData::Named(_, declarator) => {
+                    self.type_specifier(&declarator.ty);
+                    self.arrayed(&declarator.ident);
+                    let name = declarator.ident.ident.0.to_string();
+                    self.declare(&name, SymbolKind::Parameter, span_of(&declarator.ident.ident));
+                }
+                ast::FunctionParameterDeclarationData::Unnamed(_, specifier) => self.type_specifier(specifier),
+            }
+        }
+    }
+
+    fn declaration(&mut self, declaration: &ast::Declaration) {
+        match &declaration.content {
+            ast::DeclarationData::FunctionPrototype(prototype) => {
+                self.prototype_header(prototype);
+                self.push();
+                self.parameters(prototype);
+                self.pop();
+            }
+            ast::DeclarationData::InitDeclaratorList(list) => {
+                let head = &list.head;
+                self.fully_specified_type(&head.ty);
+                if let Some(array) = &head.array_specifier {
+                    self.array_specifier(array);
+                }
+                // The name is in scope in its own initializer only after the
+                // declarator (GLSL 4.60 §4.2.2); resolve the initializer first.
+                if let Some(initializer) = &head.initializer {
+                    self.initializer(initializer);
+                }
+                if let Some(name) = &head.name {
+                    self.declare(&name.0, SymbolKind::Variable, span_of(name));
+                }
+                for rest in &list.tail {
+                    self.arrayed(&rest.ident);
+                    if let Some(initializer) = &rest.initializer {
+                        self.initializer(initializer);
+                    }
+                    self.declare(&rest.ident.ident.0, SymbolKind::Variable, span_of(&rest.ident.ident));
+                }
+            }
+            ast::DeclarationData::Precision(_, _) => {}
+            ast::DeclarationData::Block(block) => {
+                self.declare(&block.name.0, SymbolKind::Block, span_of(&block.name));
+                for field in &block.fields {
+                    self.type_specifier(&field.ty);
+                    for identifier in &field.identifiers {
+                        self.arrayed(identifier);
+                    }
+                }
+                match &block.identifier {
+                    Some(instance) => {
+                        self.arrayed(instance);
+                        self.declare(&instance.ident.0, SymbolKind::Variable, span_of(&instance.ident));
+                    }
+                    None => {
+                        // An anonymous block's members are names of the enclosing scope.
+                        for field in &block.fields {
+                            for identifier in &field.identifiers {
+                                self.declare(&identifier.ident.0, SymbolKind::Variable, span_of(&identifier.ident));
+                            }
+                        }
+                    }
+                }
+            }
+            ast::DeclarationData::Invariant(_) | ast::DeclarationData::TypeOnly(_) => {}
+        }
+    }
+
+    fn fully_specified_type(&mut self, ty: &ast::FullySpecifiedType) {
+        self.type_specifier(&ty.ty);
+    }
+
+    fn type_specifier(&mut self, specifier: &ast::TypeSpecifier) {
+        if let ast::TypeSpecifierNonArrayData::Struct(structure) = &specifier.ty.content {
+            for field in &structure.fields {
+                self.type_specifier(&field.ty);
+                for identifier in &field.identifiers {
+                    self.arrayed(identifier);
+                }
+            }
+            if let Some(name) = &structure.name {
+                self.declare(&name.0, SymbolKind::Struct, span_of(name));
+            }
+        }
+        if let Some(array) = &specifier.array_specifier {
+            self.array_specifier(array);
+        }
+    }
+
+    fn arrayed(&mut self, identifier: &ast::ArrayedIdentifier) {
+        if let Some(array) = &identifier.array_spec {
+            self.array_specifier(array);
+        }
+    }
+
+    fn array_specifier(&mut self, array: &ast::ArraySpecifier) {
+        for dimension in &array.dimensions {
+            if let ast::ArraySpecifierDimensionData::ExplicitlySized(expr) = &dimension.content {
+                self.expr(expr);
+            }
+        }
+    }
+
+    fn initializer(&mut self, initializer: &ast::Initializer) {
+        match &initializer.content {
+            ast::InitializerData::Simple(expr) => self.expr(expr),
+            ast::InitializerData::List(list) => {
+                for item in list {
+                    self.initializer(item);
+                }
+            }
+        }
+    }
+
+    fn statement(&mut self, statement: &ast::Statement) {
+        match &statement.content {
+            ast::StatementData::Declaration(declaration) => self.declaration(declaration),
+            ast::StatementData::Expression(expression) => {
+                if let Some(expr) = &expression.0 {
+                    self.expr(expr);
+                }
+            }
+            ast::StatementData::Selection(selection) => {
+                self.expr(&selection.cond);
+                match &selection.rest.content {
+                    ast::SelectionRestStatementData::Statement(then) => self.scoped_statement(then),
+                    ast::SelectionRestStatementData::Else(then, otherwise) => {
+                        self.scoped_statement(then);
+                        self.scoped_statement(otherwise);
+                    }
+                }
+            }
+            ast::StatementData::Switch(switch) => {
+                self.expr(&switch.head);
+                self.push();
+                for statement in &switch.body {
+                    self.statement(statement);
+                }
+                self.pop();
+            }
+            ast::StatementData::CaseLabel(label) => {
+                if let ast::CaseLabelData::Case(expr) = &label.content {
+                    self.expr(expr);
+                }
+            }
+            ast::StatementData::Iteration(iteration) => {
+                self.push();
+                match &iteration.content {
+                    ast::IterationStatementData::While(condition, body) => {
+                        self.condition(condition);
+                        self.scoped_statement(body);
+                    }
+                    ast::IterationStatementData::DoWhile(body, condition) => {
+                        self.scoped_statement(body);
+                        self.expr(condition);
+                    }
+                    ast::IterationStatementData::For(init, rest, body) => {
+                        match &init.content {
+                            ast::ForInitStatementData::Expression(Some(expr)) => self.expr(expr),
+                            ast::ForInitStatementData::Expression(None) => {}
+                            ast::ForInitStatementData::Declaration(declaration) => self.declaration(declaration),
+                        }
+                        if let Some(condition) = &rest.condition {
+                            self.condition(condition);
+                        }
+                        if let Some(post) = &rest.post_expr {
+                            self.expr(post);
+                        }
+                        self.scoped_statement(body);
+                    }
+                }
+                self.pop();
+            }
+            ast::StatementData::Jump(jump) => {
+                if let ast::JumpStatementData::Return(Some(expr)) = &jump.content {
+                    self.expr(expr);
+                }
+            }
+            ast::StatementData::Compound(compound) => {
+                self.push();
+                for statement in &compound.statement_list {
+                    self.statement(statement);
+                }
+                self.pop();
+            }
+        }
+    }
+
+    /// The body of an `if`, loop or `else` is a scope of its own even without braces.
+    fn scoped_statement(&mut self, statement: &ast::Statement) {
+        self.push();
+        self.statement(statement);
+        self.pop();
+    }
+
+    fn condition(&mut self, condition: &ast::Condition) {
+        match &condition.content {
+            ast::ConditionData::Expr(expr) => self.expr(expr),
+            ast::ConditionData::Assignment(ty, name, initializer) => {
+                self.fully_specified_type(ty);
+                self.initializer(initializer);
+                self.declare(&name.0, SymbolKind::Variable, span_of(name));
+            }
+        }
+    }
+
+    fn expr(&mut self, expr: &ast::Expr) {
+        // Long operator chains nest deeply; walk the left spine with a loop.
+        let mut current = expr;
+        loop {
+            match &current.content {
+                ast::ExprData::Variable(name) => {
+                    let original = self.original(&name.0);
+                    if self.lookup(&original).is_none() {
+                        self.out.unresolved.push(Unresolved {
+                            name: original,
+                            span: span_of(name),
+                            kind: UseKind::Variable,
+                        });
+                    }
+                    return;
+                }
+                ast::ExprData::IntConst(_)
+                | ast::ExprData::UIntConst(_)
+                | ast::ExprData::BoolConst(_)
+                | ast::ExprData::FloatConst(_)
+                | ast::ExprData::DoubleConst(_) => return,
+                ast::ExprData::Unary(_, operand)
+                | ast::ExprData::PostInc(operand)
+                | ast::ExprData::PostDec(operand)
+                | ast::ExprData::Dot(operand, _) => current = operand,
+                ast::ExprData::Binary(_, left, right)
+                | ast::ExprData::Assignment(left, _, right)
+                | ast::ExprData::Bracket(left, right)
+                | ast::ExprData::Comma(left, right) => {
+                    self.expr(right);
+                    current = left;
+                }
+                ast::ExprData::Ternary(condition, then, otherwise) => {
+                    self.expr(then);
+                    self.expr(otherwise);
+                    current = condition;
+                }
+                ast::ExprData::FunCall(function, arguments) => {
+                    for argument in arguments {
+                        self.expr(argument);
+                    }
+                    match &function.content {
+                        ast::FunIdentifierData::TypeSpecifier(specifier) => {
+                            self.type_specifier(specifier);
+                            return;
+                        }
+                        ast::FunIdentifierData::Expr(callee) => match &callee.content {
+                            ast::ExprData::Variable(name) => {
+                                let original = self.original(&name.0);
+                                let declared = matches!(self.lookup(&original), Some(SymbolKind::Function | SymbolKind::Struct));
+                                if !declared {
+                                    self.out.unresolved.push(Unresolved {
+                                        name: original,
+                                        span: span_of(name),
+                                        kind: UseKind::Function,
+                                    });
+                                }
+                                return;
+                            }
+                            // `array.length()` and other method forms: resolve the object.
+                            _ => current = callee,
+                        },
+                    }
+                }
+            }
+        }
+    }
+}
