@@ -166,10 +166,12 @@ def optional_variants(ptext):
     opt = re.compile(r"(?:,\s*)?\[\s*,?([^\[\]]*[A-Za-z][^\[\]]*)\]")
     m = opt.search(ptext)
     if not m:
-        return [ptext]
+        return [(ptext, False)]
     without = ptext[:m.start()] + ptext[m.end():]
     with_ = ptext[:m.start()] + "," + m.group(1) + ptext[m.end():]
-    return optional_variants(without) + optional_variants(with_)
+    bias = bool(re.search(r"\bbias\b", m.group(1)))
+    return (optional_variants(without) +
+            [(t, b or bias) for t, b in optional_variants(with_)])
 
 
 TYPE_WORD = (r"(?:%s|g?(?:sampler|image|isampler|usampler|iimage|uimage)[0-9A-Za-z]+)"
@@ -281,7 +283,7 @@ def scan(es, v):
                     sec = section_at(lsecs, q)
                     break
         ok = False
-        for var in optional_variants(ptext):
+        for var, bias in optional_variants(ptext):
             pls = parse_params(var, image_params)
             if pls is None:
                 pls = parse_params(repair_params(var), image_params)
@@ -289,7 +291,7 @@ def scan(es, v):
                     continue
                 repaired.append("%s %s(%s)  <=  %s" % (ret, name, ", ".join(pls[0]), text))
             for pl in pls:
-                found.setdefault((name, ret, tuple(pl)), sec)
+                found.setdefault((name, ret, tuple(pl)), (sec, bias))
                 ok = True
         if not ok:
             rejected.append(text)

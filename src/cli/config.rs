@@ -30,6 +30,9 @@ pub struct ConfigFile {
     pub include: Vec<PathBuf>,
     #[serde(default)]
     pub allow_include_outside_roots: bool,
+    /// The target supports `GL_ARB_compatibility` (matters for `#version 140`).
+    #[serde(default)]
+    pub arb_compatibility: bool,
     /// Macro name → value (`""` for a plain `#define NAME`).
     #[serde(default)]
     pub defines: BTreeMap<String, String>,
@@ -187,6 +190,7 @@ pub fn apply(
         .include_roots
         .extend(config.include.iter().map(|p| base.join(p)));
     settings.allow_include_outside_roots |= config.allow_include_outside_roots;
+    settings.arb_compatibility |= config.arb_compatibility;
     for (name, value) in &config.defines {
         let value = (!value.is_empty()).then(|| value.clone());
         settings.defines.push((name.clone(), value));

@@ -103,6 +103,9 @@ pub struct Settings {
     pub stage_patterns: Vec<(globset::GlobMatcher, Stage)>,
     pub combined: Vec<CombinedStages>,
     pub max_syntax_errors: usize,
+    /// The target supports `GL_ARB_compatibility`, so `#version 140` keeps the
+    /// compatibility builtins.
+    pub arb_compatibility: bool,
 }
 
 impl Default for Settings {
@@ -118,6 +121,7 @@ impl Default for Settings {
             stage_patterns: Vec::new(),
             combined: Vec::new(),
             max_syntax_errors: 20,
+            arb_compatibility: false,
         }
     }
 }

@@ -1,0 +1,111 @@
+//! Rules about names: identifiers and functions that nothing declares, and
+//! builtins that exist, but not in this version, profile or stage.
+
+pub mod undeclared_function;
+pub mod undeclared_identifier;
+
+use std::collections::HashSet;
+
+use crate::lint::context::LintContext;
+use crate::lint::diagnostic::Diagnostic;
+use crate::sema::builtins::{Missing, Target};
+use crate::sema::tables::tables;
+
+/// The extensions a shader enables (`require`, `enable` or `warn`).
+pub fn enabled_extensions(context: &LintContext<'_>) -> HashSet<String> {
+    context
+        .scan
+        .extensions
+        .iter()
+        .filter(|d| !d.masked)
+        .filter(|d| d.behavior.as_ref().is_some_and(|b| matches!(b.text.as_str(), "require" | "enable" | "warn")))
+        .filter_map(|d| d.name.as_ref().map(|n| n.text.clone()))
+        .collect()
+}
+
+pub fn target<'a>(context: &LintContext<'_>, extensions: &'a HashSet<String>) -> Target<'a> {
+    Target {
+        version: context.version,
+        stage: context.stage,
+        extensions,
+        arb_compatibility: context.settings.arb_compatibility,
+    }
+}
+
+/// `GLSL 1.50 core`, `GLSL ES 3.00`, `GLSL 1.20`.
+pub fn spelled(context: &LintContext<'_>) -> String {
+    let version = context.version;
+    let number = format!("{}.{:02}", version.number / 100, version.number % 100);
+    if version.is_es() {
+        format!("GLSL ES {number}")
+    } else if tables().version(version.number, false).is_some_and(|row| !row.profiles.is_empty()) {
+        format!("GLSL {number} {}", version.profile.name())
+    } else {
+        format!("GLSL {number}")
+    }
+}
+
+fn dotted(number: u16) -> String {
+    format!("{}.{:02}", number / 100, number % 100)
+}
+
+/// Notes and help that say where a builtin does exist.
+pub fn explain_missing(
+    mut diagnostic: Diagnostic,
+    name: &str,
+    reasons: &[Missing],
+    context: &LintContext<'_>,
+    extensions: &[String],
+) -> Diagnostic {
+    let es = context.version.is_es();
+    let family = if es { "GLSL ES " } else { "GLSL " };
+    let mut help: Option<String> = None;
+    for reason in reasons {
+        let note = match reason {
+            Missing::NotInCore { since } => {
+                if tables().version(context.version.number, false).is_some_and(|r| r.profiles.is_empty()) {
+                    help = Some(format!(
+                        "under `#version {}` it exists only where the implementation supports `GL_ARB_compatibility` \
+                         (set `arb-compatibility = true` in `glint.toml` if your target does), or use `#version 150 compatibility`",
+                        context.version.number
+                    ));
+                    format!("GLSL {} removed `{name}` (it is part of `GL_ARB_compatibility`)", dotted(*since))
+                } else {
+                    help = Some(format!("use `#version {} compatibility`, or replace it with a declaration of your own", context.version.number));
+                    format!("`{name}` exists in the compatibility profile, not in core (removed in GLSL {})", dotted(*since))
+                }
+            }
+            Missing::TooOld { from } => {
+                help.get_or_insert_with(|| format!("use `#version {from}{}` or later", if es { " es" } else { "" }));
+                format!("`{name}` exists from {family}{}", dotted(*from))
+            }
+            Missing::Gone { since } => format!("`{name}` was removed in {family}{}", dotted(*since)),
+            Missing::NotInFamily => {
+                if es {
+                    format!("`{name}` does not exist in GLSL ES")
+                } else {
+                    format!("`{name}` exists only in GLSL ES")
+                }
+            }
+            Missing::WrongStage { stages } => {
+                let list: Vec<String> = stages.iter().map(|s| format!("{s}")).collect();
+                format!("`{name}` exists only in {} shaders", list.join(" and "))
+            }
+        };
+        if !diagnostic.notes.contains(&note) {
+            diagnostic = diagnostic.note(note);
+        }
+    }
+    if !extensions.is_empty() {
+        let list: Vec<String> = extensions.iter().map(|e| format!("`#extension {e} : enable`")).collect();
+        let text = format!("or add {}", list.join(" or "));
+        help = Some(match help {
+            Some(existing) => format!("{existing}; {text}"),
+            None => text.trim_start_matches("or ").to_owned(),
+        });
+    }
+    match help {
+        Some(help) => diagnostic.help(help),
+        None => diagnostic,
+    }
+}

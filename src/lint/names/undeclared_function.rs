@@ -1,0 +1,101 @@
+use crate::declare_rule;
+use crate::lint::context::LintContext;
+use crate::lint::diagnostic::Diagnostic;
+use crate::sema::builtins::{builtins, Lookup};
+use crate::sema::resolve::UseKind;
+use crate::sema::suggest;
+
+declare_rule! {
+    /// ## What it does
+    /// Reports a call to a function that is not declared at that point: not a
+    /// builtin of this version, profile and stage, and not declared or defined
+    /// earlier in the shader.
+    ///
+    /// ## Why is this bad?
+    /// A function must be declared before it is called; the compiler rejects the
+    /// call otherwise. A library function defined in another shader of the same
+    /// stage still needs a prototype in the shader that calls it.
+    ///
+    /// ## Example
+    /// ```glsl
+    /// #version 330 core
+    /// out vec4 color;
+    /// void main() { color = vec4(shade(0.5)); }
+    /// float shade(float x) { return x; }
+    /// ```
+    ///
+    /// ## Use instead
+    /// ```glsl
+    /// #version 330 core
+    /// out vec4 color;
+    /// float shade(float x) { return x; }
+    /// void main() { color = vec4(shade(0.5)); }
+    /// ```
+    ///
+    /// ## References
+    /// GLSL 4.60 §6.1 "Function Definitions" (declare before call), §8 "Built-in Functions".
+    pub static UNDECLARED_FUNCTION = {
+        code: "GL0202",
+        name: "undeclared-function",
+        category: Semantic,
+        stages: None,
+        fix: None,
+        check: check,
+    }
+}
+
+fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
+    let Some(resolution) = context.resolution else {
+        return;
+    };
+    let extensions = super::enabled_extensions(context);
+    let target = super::target(context, &extensions);
+    let tables = builtins();
+    for unresolved in resolution.unresolved.iter().filter(|u| u.kind == UseKind::Function) {
+        let name = unresolved.name.as_str();
+        let diagnostic = match tables.function(name, &target) {
+            Lookup::Available => continue,
+            Lookup::Unavailable(reasons) => {
+                let mut extension_names: Vec<String> = tables
+                    .functions
+                    .iter()
+                    .filter(|f| f.name == name)
+                    .flat_map(|f| f.presence.extensions.iter().cloned())
+                    .collect();
+                extension_names.sort();
+                extension_names.dedup();
+                let diagnostic = Diagnostic::new(
+                    &UNDECLARED_FUNCTION,
+                    unresolved.span,
+                    format!("`{name}` is not available in {}", super::spelled(context)),
+                );
+                super::explain_missing(diagnostic, name, &reasons, context, &extension_names)
+            }
+            Lookup::Unknown => {
+                let mut diagnostic = Diagnostic::new(
+                    &UNDECLARED_FUNCTION,
+                    unresolved.span,
+                    format!("no function `{name}` is declared here"),
+                );
+                if let Some(&declared) = resolution.functions_anywhere.get(name) {
+                    diagnostic = diagnostic
+                        .label(declared, "declared later here")
+                        .note("a function must be declared before it is called")
+                        .help(format!("move `{name}` above its first call, or add a prototype before it"));
+                } else {
+                    let user = resolution.functions_anywhere.keys().map(String::as_str);
+                    let candidates: Vec<&str> = user.chain(tables.available_functions(&target)).collect();
+                    if let Some(closest) = suggest::closest(name, candidates.into_iter()) {
+                        diagnostic = diagnostic.help(format!("did you mean `{closest}`?"));
+                    } else {
+                        diagnostic = diagnostic.help(format!(
+                            "declare it, for example with a prototype `float {name}(float x);` if another shader of this stage defines it"
+                        ));
+                    }
+                }
+                diagnostic
+            }
+        };
+        out.push(diagnostic);
+    }
+}

@@ -1,0 +1,108 @@
+use crate::declare_rule;
+use crate::lint::context::LintContext;
+use crate::lint::diagnostic::Diagnostic;
+use crate::sema::builtins::{builtins, Lookup};
+use crate::sema::resolve::{SymbolKind, UseKind};
+use crate::sema::suggest;
+
+declare_rule! {
+    /// ## What it does
+    /// Reports a name that no declaration covers: a variable used before (or
+    /// without) its declaration, a typo, or a builtin variable that does not exist
+    /// in this version, profile or stage, with where it does exist.
+    ///
+    /// ## Why is this bad?
+    /// The specification makes the use of an undeclared identifier a compile
+    /// error. Builtins are declared by the version, profile and stage: a shader
+    /// that reads `gl_FragColor` under `#version 150 core` does not compile.
+    ///
+    /// ## Example
+    /// ```glsl
+    /// #version 150 core
+    /// void main() { gl_FragColor = vec4(1.0); }
+    /// ```
+    ///
+    /// ## Use instead
+    /// ```glsl
+    /// #version 150 core
+    /// out vec4 fragColor;
+    /// void main() { fragColor = vec4(1.0); }
+    /// ```
+    ///
+    /// ## References
+    /// GLSL 4.60 §4.2.2 "Scoping" (declare before use), §7 "Built-in Variables"; GLSL 1.10 §4.2.
+    pub static UNDECLARED_IDENTIFIER = {
+        code: "GL0201",
+        name: "undeclared-identifier",
+        category: Semantic,
+        stages: None,
+        fix: None,
+        check: check,
+    }
+}
+
+fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
+    let Some(resolution) = context.resolution else {
+        return;
+    };
+    let extensions = super::enabled_extensions(context);
+    let target = super::target(context, &extensions);
+    let tables = builtins();
+    for unresolved in resolution.unresolved.iter().filter(|u| u.kind == UseKind::Variable) {
+        let name = unresolved.name.as_str();
+        let lookup = tables.variable(name, &target);
+        let diagnostic = match lookup {
+            Lookup::Available => continue,
+            Lookup::Unavailable(reasons) => {
+                let mut extension_names: Vec<String> = tables
+                    .variable_rows(name)
+                    .flat_map(|row| row.presence.extensions.iter().cloned())
+                    .collect();
+                extension_names.sort();
+                extension_names.dedup();
+                let diagnostic = Diagnostic::new(
+                    &UNDECLARED_IDENTIFIER,
+                    unresolved.span,
+                    format!("`{name}` is not available in {}", super::spelled(context)),
+                );
+                super::explain_missing(diagnostic, name, &reasons, context, &extension_names)
+            }
+            Lookup::Unknown => {
+                let mut diagnostic = Diagnostic::new(
+                    &UNDECLARED_IDENTIFIER,
+                    unresolved.span,
+                    format!("`{name}` is not declared"),
+                );
+                let later = resolution
+                    .symbols
+                    .iter()
+                    .find(|s| s.name == name && matches!(s.kind, SymbolKind::Variable | SymbolKind::Parameter));
+                if let Some(symbol) = later {
+                    diagnostic = diagnostic
+                        .label(symbol.span, "declared here")
+                        .note("a name must be declared before it is used, in a scope that contains the use");
+                } else {
+                    let user = resolution.names_anywhere.iter().map(String::as_str);
+                    let candidates: Vec<&str> = user.chain(tables.available_variables(&target)).collect();
+                    // `gl.FragColor`: a damaged `gl_` reads as a member access on `gl`.
+                    let spelled_with_dot = name == "gl" && context.text().get(unresolved.span.end as usize..).is_some_and(|rest| rest.starts_with('.'));
+                    let closest = if spelled_with_dot {
+                        let member: String = context.text()[unresolved.span.end as usize + 1..]
+                            .chars()
+                            .take_while(|c| c.is_alphanumeric() || *c == '_')
+                            .collect();
+                        let fixed = format!("gl_{member}");
+                        candidates.iter().find(|c| **c == fixed).map(|c| c.to_string())
+                    } else {
+                        suggest::closest(name, candidates.iter().copied()).map(str::to_owned)
+                    };
+                    if let Some(closest) = closest {
+                        diagnostic = diagnostic.help(format!("did you mean `{closest}`?"));
+                    }
+                }
+                diagnostic
+            }
+        };
+        out.push(diagnostic);
+    }
+}

@@ -1,0 +1,261 @@
+//! The builtin tables under `rules/builtins/`: types, variables (inputs, outputs,
+//! uniform state, constants) and functions, each row with the versions, profiles,
+//! stages and extensions in which it exists. Loaded once.
+
+use std::collections::{BTreeMap, HashMap, HashSet};
+use std::sync::OnceLock;
+
+use serde::Deserialize;
+
+use super::tables::tables;
+use super::version::{Profile, ShaderVersion};
+use crate::syntax::Stage;
+
+/// When a builtin exists: the columns every builtin table shares.
+#[derive(Debug, Clone, Default, Deserialize)]
+pub struct Presence {
+    #[serde(default)]
+    pub stages: Vec<String>,
+    #[serde(default)]
+    pub desktop: Option<u16>,
+    #[serde(default)]
+    pub desktop_until: Option<u16>,
+    #[serde(default)]
+    pub removed_in_core: Option<u16>,
+    #[serde(default)]
+    pub deprecated_in: Option<u16>,
+    #[serde(default)]
+    pub es: Option<u16>,
+    #[serde(default)]
+    pub es_until: Option<u16>,
+    #[serde(default)]
+    pub extensions: Vec<String>,
+    #[serde(default)]
+    pub spec: String,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+pub struct TypeRow {
+    pub name: String,
+    #[serde(default)]
+    pub kind: String,
+    #[serde(flatten)]
+    pub presence: Presence,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+pub struct VariableRow {
+    pub name: String,
+    #[serde(rename = "type", default)]
+    pub ty: String,
+    #[serde(default)]
+    pub storage: String,
+    #[serde(flatten)]
+    pub presence: Presence,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+pub struct FunctionRow {
+    pub name: String,
+    #[serde(default)]
+    pub returns: String,
+    #[serde(default)]
+    pub params: Vec<String>,
+    #[serde(flatten)]
+    pub presence: Presence,
+}
+
+#[derive(Deserialize)]
+struct TypeFile {
+    #[serde(rename = "type", default)]
+    types: Vec<TypeRow>,
+}
+
+#[derive(Deserialize)]
+struct VariableFile {
+    #[serde(rename = "variable", default)]
+    variables: Vec<VariableRow>,
+}
+
+#[derive(Deserialize)]
+struct FunctionFile {
+    #[serde(default)]
+    generic: BTreeMap<String, toml::Value>,
+    #[serde(rename = "function", default)]
+    functions: Vec<FunctionRow>,
+}
+
+pub struct Builtins {
+    pub types: Vec<TypeRow>,
+    pub variables: Vec<VariableRow>,
+    pub functions: Vec<FunctionRow>,
+    pub generic: BTreeMap<String, toml::Value>,
+    variables_by_name: HashMap<String, Vec<usize>>,
+    functions_by_name: HashMap<String, Vec<usize>>,
+}
+
+const TYPES: &str = include_str!("../../rules/builtins/types.toml");
+const VARIABLES: &str = include_str!("../../rules/builtins/variables.toml");
+const FUNCTIONS: &str = include_str!("../../rules/builtins/functions.toml");
+
+pub fn builtins() -> &'static Builtins {
+    static BUILTINS: OnceLock<Builtins> = OnceLock::new();
+    BUILTINS.get_or_init(|| {
+        let types: TypeFile = toml::from_str(TYPES).expect("rules/builtins/types.toml");
+        let variables: VariableFile = toml::from_str(VARIABLES).expect("rules/builtins/variables.toml");
+        let functions: FunctionFile = toml::from_str(FUNCTIONS).expect("rules/builtins/functions.toml");
+        let mut variables_by_name: HashMap<String, Vec<usize>> = HashMap::new();
+        for (index, row) in variables.variables.iter().enumerate() {
+            variables_by_name.entry(row.name.clone()).or_default().push(index);
+        }
+        let mut functions_by_name: HashMap<String, Vec<usize>> = HashMap::new();
+        for (index, row) in functions.functions.iter().enumerate() {
+            functions_by_name.entry(row.name.clone()).or_default().push(index);
+        }
+        Builtins {
+            types: types.types,
+            variables: variables.variables,
+            functions: functions.functions,
+            generic: functions.generic,
+            variables_by_name,
+            functions_by_name,
+        }
+    })
+}
+
+/// What a shader has enabled and is compiled as: what availability depends on.
+#[derive(Debug, Clone)]
+pub struct Target<'a> {
+    pub version: ShaderVersion,
+    pub stage: Option<Stage>,
+    pub extensions: &'a HashSet<String>,
+    /// Whether the compatibility builtins are there under `#version 140`
+    /// (`GL_ARB_compatibility` on the target; the config can say so).
+    pub arb_compatibility: bool,
+}
+
+/// Why a builtin is not available; the rules turn this into notes.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Missing {
+    /// Not in this language family (desktop or ES) at all.
+    NotInFamily,
+    /// Arrives in a later version.
+    TooOld { from: u16 },
+    /// Gone from this version on.
+    Gone { since: u16 },
+    /// Not in the core profile from `since`.
+    NotInCore { since: u16 },
+    /// Not in this stage.
+    WrongStage { stages: Vec<String> },
+}
+
+impl Presence {
+    fn in_family(&self, target: &Target<'_>) -> Result<(), Missing> {
+        let number = target.version.number;
+        let (from, until) = if target.version.is_es() {
+            (self.es, self.es_until)
+        } else {
+            (self.desktop, self.desktop_until)
+        };
+        let by_extension = self.extensions.iter().any(|e| target.extensions.contains(e));
+        match from {
+            Some(from) if number >= from => {}
+            Some(from) if !by_extension => return Err(Missing::TooOld { from }),
+            None if !by_extension => return Err(Missing::NotInFamily),
+            _ => {}
+        }
+        if let Some(until) = until {
+            if number >= until {
+                return Err(Missing::Gone { since: until });
+            }
+        }
+        if !target.version.is_es() {
+            if let Some(removed) = self.removed_in_core {
+                let without_profiles = tables()
+                    .version(number, false)
+                    .is_some_and(|row| row.profiles.is_empty());
+                let core = target.version.profile == Profile::Core
+                    || without_profiles && !target.arb_compatibility;
+                if number >= removed && core {
+                    return Err(Missing::NotInCore { since: removed });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn in_stage(&self, target: &Target<'_>) -> Result<(), Missing> {
+        match target.stage {
+            Some(stage) if !self.stages.is_empty() && !self.stages.iter().any(|s| s == stage.name()) => {
+                Err(Missing::WrongStage { stages: self.stages.clone() })
+            }
+            _ => Ok(()),
+        }
+    }
+
+    pub fn available(&self, target: &Target<'_>) -> Result<(), Missing> {
+        self.in_family(target)?;
+        self.in_stage(target)
+    }
+}
+
+/// The answer for one name: some row available, or the reasons none is.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Lookup {
+    Available,
+    /// Known to the tables but not available here; one reason per row.
+    Unavailable(Vec<Missing>),
+    /// Not a builtin name at all.
+    Unknown,
+}
+
+fn lookup<'r>(rows: impl Iterator<Item = &'r Presence>, target: &Target<'_>) -> Lookup {
+    let mut reasons = Vec::new();
+    for presence in rows {
+        match presence.available(target) {
+            Ok(()) => return Lookup::Available,
+            Err(missing) => reasons.push(missing),
+        }
+    }
+    if reasons.is_empty() {
+        Lookup::Unknown
+    } else {
+        reasons.dedup();
+        Lookup::Unavailable(reasons)
+    }
+}
+
+impl Builtins {
+    pub fn variable(&self, name: &str, target: &Target<'_>) -> Lookup {
+        let rows = self.variables_by_name.get(name).into_iter().flatten().map(|&i| &self.variables[i].presence);
+        lookup(rows, target)
+    }
+
+    pub fn function(&self, name: &str, target: &Target<'_>) -> Lookup {
+        let rows = self.functions_by_name.get(name).into_iter().flatten().map(|&i| &self.functions[i].presence);
+        lookup(rows, target)
+    }
+
+    pub fn variable_rows(&self, name: &str) -> impl Iterator<Item = &VariableRow> {
+        self.variables_by_name.get(name).into_iter().flatten().map(|&i| &self.variables[i])
+    }
+
+    /// Builtin variable names available to `target`, for suggestions.
+    pub fn available_variables<'s>(&'s self, target: &'s Target<'_>) -> impl Iterator<Item = &'s str> {
+        self.variables_by_name
+            .keys()
+            .filter(|name| self.variable(name, target) == Lookup::Available)
+            .map(String::as_str)
+    }
+
+    pub fn available_functions<'s>(&'s self, target: &'s Target<'_>) -> impl Iterator<Item = &'s str> {
+        self.functions_by_name
+            .keys()
+            .filter(|name| self.function(name, target) == Lookup::Available)
+            .map(String::as_str)
+    }
+
+    pub fn is_type(&self, name: &str) -> bool {
+        self.types.iter().any(|t| t.name == name)
+    }
+}
