@@ -9,8 +9,8 @@ mod common;
 use glint::lint::{Settings, Verdict};
 use glint::sema::version::Profile;
 
-/// The agreement reached so far (243 of 328). Raise it as glint improves; never lower it.
-const FLOOR: f64 = 0.74;
+/// The agreement reached so far (249 of 328). Raise it as glint improves; never lower it.
+const FLOOR: f64 = 0.759;
 
 /// Files glint rejects that the labels accept, each justified in `docs/accuracy.md`.
 const KNOWN_FALSE_REJECTS: &[&str] = &[

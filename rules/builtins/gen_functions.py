@@ -3,7 +3,7 @@
 specification texts in /work/shared/specs (chapter 8, "Built-in Functions").
 
 Deterministic, standard library only.  Usage:
-    python3 rules/builtins/gen_functions.py [--specs DIR] [--check]
+    python3 rules/builtins/gen_functions.py [--specs DIR]
 Prototype lines are scanned from every language spec (see PROTOTYPES.md);
 version ranges come from where each prototype appears; stage, profile,
 deprecation and extension facts that the prototype lists cannot carry are
@@ -280,7 +280,8 @@ def scan(es, v):
             pat = re.compile(r"^\s*(?:(?:highp|mediump|lowp)\s+)?\S+\s+%s\s*\(" % re.escape(name))
             for q in range(llo, lhi):
                 if pat.match(ll[q]):
-                    sec = section_at(lsecs, q)
+                    if section_at(lsecs, q) != "8":
+                        sec = section_at(lsecs, q)
                     break
         ok = False
         for var, bias in optional_variants(ptext):
@@ -299,12 +300,512 @@ def scan(es, v):
     return found, rejected, repaired
 
 
-if __name__ == "__main__" and "--dump" in sys.argv:
+# ---------------------------------------------------------------- errata
+# Spec text that a later revision of the same prototype list corrects.  The
+# scanned prototype (name, returns, params) on the left is read as the one on
+# the right (None: dropped).  Each was seen only in the versions named.
+ERRATA = {
+    # 1.30: "bvec isnan/isinf(genType)", "mix(genType, genType, bvec)"; 1.40+ say genBType
+    ("isnan", "bvec", ("genType",)): ("isnan", "genBType", ("genType",)),
+    ("isinf", "bvec", ("genType",)): ("isinf", "genBType", ("genType",)),
+    ("mix", "genType", ("genType", "genType", "bvec")): ("mix", "genType", ("genType", "genType", "genBType")),
+    # 1.30-1.50 list a samplerCubeShadow textureGradOffset; 3.30+ do not (no cube offsets exist)
+    ("textureGradOffset", "float", ("samplerCubeShadow", "vec4", "vec3", "vec3", "ivec2")): None,
+    # 4.00-4.10 (4.00-4.30 for Offsets): 2DRect gather with vec3 P; 4.20/4.40+ say vec2
+    ("textureGather", "gvec4", ("gsampler2DRect", "vec3")): ("textureGather", "gvec4", ("gsampler2DRect", "vec2")),
+    ("textureGather", "gvec4", ("gsampler2DRect", "vec3", "int")): ("textureGather", "gvec4", ("gsampler2DRect", "vec2", "int")),
+    ("textureGatherOffset", "gvec4", ("gsampler2DRect", "vec3", "ivec2")): ("textureGatherOffset", "gvec4", ("gsampler2DRect", "vec2", "ivec2")),
+    ("textureGatherOffset", "gvec4", ("gsampler2DRect", "vec3", "ivec2", "int")): ("textureGatherOffset", "gvec4", ("gsampler2DRect", "vec2", "ivec2", "int")),
+    ("textureGatherOffsets", "gvec4", ("gsampler2DRect", "vec3", "ivec2[4]")): ("textureGatherOffsets", "gvec4", ("gsampler2DRect", "vec2", "ivec2[4]")),
+    ("textureGatherOffsets", "gvec4", ("gsampler2DRect", "vec3", "ivec2[4]", "int")): ("textureGatherOffsets", "gvec4", ("gsampler2DRect", "vec2", "ivec2[4]", "int")),
+    # 1.30-4.10: textureProjGradOffset offsets typed vec2/vec3; 4.20+ ivec2/ivec3
+    ("textureProjGradOffset", "float", ("sampler2DShadow", "vec4", "vec2", "vec2", "vec2")): ("textureProjGradOffset", "float", ("sampler2DShadow", "vec4", "vec2", "vec2", "ivec2")),
+    ("textureProjGradOffset", "gvec4", ("gsampler2D", "vec3", "vec2", "vec2", "vec2")): ("textureProjGradOffset", "gvec4", ("gsampler2D", "vec3", "vec2", "vec2", "ivec2")),
+    ("textureProjGradOffset", "gvec4", ("gsampler2D", "vec4", "vec2", "vec2", "vec2")): ("textureProjGradOffset", "gvec4", ("gsampler2D", "vec4", "vec2", "vec2", "ivec2")),
+    ("textureProjGradOffset", "gvec4", ("gsampler3D", "vec4", "vec3", "vec3", "vec3")): ("textureProjGradOffset", "gvec4", ("gsampler3D", "vec4", "vec3", "vec3", "ivec3")),
+    # 1.50-4.10: "ivec2 textureSize(gsampler2DMSArray)"; 4.20+ ivec3
+    ("textureSize", "ivec2", ("gsampler2DMSArray",)): ("textureSize", "ivec3", ("gsampler2DMSArray",)),
+    # 4.00-4.10: samplerCubeArray without g; 4.20+ gsamplerCubeArray
+    ("textureSize", "ivec3", ("samplerCubeArray", "int")): ("textureSize", "ivec3", ("gsamplerCubeArray", "int")),
+    # 4.30: textureOffset(sampler2DArrayShadow, vec4, vec2 offset [, float bias]); 4.40+ ivec2, no bias
+    ("textureOffset", "float", ("sampler2DArrayShadow", "vec4", "vec2")): ("textureOffset", "float", ("sampler2DArrayShadow", "vec4", "ivec2")),
+    ("textureOffset", "float", ("sampler2DArrayShadow", "vec4", "vec2", "float")): None,
+    # 4.30: textureQueryLevels(gsampler*Shadow); 4.40+ sampler*Shadow
+    ("textureQueryLevels", "int", ("gsampler1DShadow",)): ("textureQueryLevels", "int", ("sampler1DShadow",)),
+    ("textureQueryLevels", "int", ("gsampler2DShadow",)): ("textureQueryLevels", "int", ("sampler2DShadow",)),
+    ("textureQueryLevels", "int", ("gsamplerCubeShadow",)): ("textureQueryLevels", "int", ("samplerCubeShadow",)),
+    ("textureQueryLevels", "int", ("gsampler1DArrayShadow",)): ("textureQueryLevels", "int", ("sampler1DArrayShadow",)),
+    ("textureQueryLevels", "int", ("gsampler2DArrayShadow",)): ("textureQueryLevels", "int", ("sampler2DArrayShadow",)),
+    ("textureQueryLevels", "int", ("gsamplerCubeArrayShadow",)): ("textureQueryLevels", "int", ("samplerCubeArrayShadow",)),
+    # 4.00-4.50: texture(gsamplerCubeArrayShadow, vec4, float); 4.60 samplerCubeArrayShadow
+    ("texture", "float", ("gsamplerCubeArrayShadow", "vec4", "float")): ("texture", "float", ("samplerCubeArrayShadow", "vec4", "float")),
+    # 4.30-4.50: imageSize(gimageRect); 4.60 gimage2DRect
+    ("imageSize", "ivec2", ("gimageRect",)): ("imageSize", "ivec2", ("gimage2DRect",)),
+}
+# 4.50: float-data imageAtomicExchange written with an int return; 4.60 float.
+for _ip in (("gimage1D", "int"), ("gimage2D", "ivec2"), ("gimage3D", "ivec3"), ("gimage2DRect", "ivec2"),
+            ("gimageCube", "ivec3"), ("gimageBuffer", "int"), ("gimage1DArray", "ivec2"),
+            ("gimage2DArray", "ivec3"), ("gimageCubeArray", "ivec3"), ("gimage2DMS", "ivec2", "int"),
+            ("gimage2DMSArray", "ivec3", "int")):
+    ERRATA[("imageAtomicExchange", "int", _ip + ("float",))] = ("imageAtomicExchange", "float", _ip + ("float",))
+
+# 4.00-4.50 write "genDType refract(genDType I, genDType N, float eta)"; 4.60 writes
+# double eta, as glslang's Initialize.cpp does for every version: read as double.
+ERRATA[("refract", "genDType", ("genDType", "genDType", "float"))] = \
+    ("refract", "genDType", ("genDType", "genDType", "double"))
+
+# Prototypes missing from one spec text although listed before it and in its
+# newer source revision: (key, (es, version)) taken as present.
+KNOWN_OMISSIONS = [
+    # ESSL 3.20 rev 8 HTML lacks it; essl-3.20.rev9-asciidoc.txt lists it.
+    (("textureGrad", "gvec4", ("gsampler2DArray", "vec3", "vec2", "vec2")), (True, 320)),
+]
+
+DOUBLE_RE = re.compile(r"\b(genDType|double|dvec\d?|dmat\w*)\b")
+
+# ---------------------------------------------------------------- facts
+LEGACY_TEX = set()
+for _d in ("1D", "2D", "3D"):
+    LEGACY_TEX |= {"texture" + _d, "texture%sProj" % _d, "texture%sLod" % _d, "texture%sProjLod" % _d}
+LEGACY_TEX |= {"textureCube", "textureCubeLod"}
+for _d in ("1D", "2D"):
+    LEGACY_TEX |= {"shadow" + _d, "shadow%sProj" % _d, "shadow%sLod" % _d, "shadow%sProjLod" % _d}
+
+STAGES = {  # name -> stages (spec sections cited in the comments of the output)
+    "ftransform": ["vertex"],
+    "EmitVertex": ["geometry"], "EndPrimitive": ["geometry"],
+    "EmitStreamVertex": ["geometry"], "EndStreamPrimitive": ["geometry"],
+    "barrier": ["tess-control", "compute"],
+    "memoryBarrierShared": ["compute"], "groupMemoryBarrier": ["compute"],
+    "textureQueryLod": ["fragment"],
+    "interpolateAtCentroid": ["fragment"], "interpolateAtSample": ["fragment"],
+    "interpolateAtOffset": ["fragment"],
+}
+for _n in ("dFdx", "dFdy", "fwidth"):
+    for _s in ("", "Fine", "Coarse"):
+        STAGES[_n + _s] = ["fragment"]
+
+GPU5 = ["GL_ARB_gpu_shader5"]
+EXT_BY_NAME = {
+    "floatBitsToInt": ["GL_ARB_shader_bit_encoding"], "floatBitsToUint": ["GL_ARB_shader_bit_encoding"],
+    "intBitsToFloat": ["GL_ARB_shader_bit_encoding"], "uintBitsToFloat": ["GL_ARB_shader_bit_encoding"],
+    "fma": GPU5 + ["GL_EXT_gpu_shader5", "GL_OES_gpu_shader5"],
+    "frexp": GPU5, "ldexp": GPU5,
+    "uaddCarry": GPU5, "usubBorrow": GPU5, "umulExtended": GPU5, "imulExtended": GPU5,
+    "bitfieldExtract": GPU5, "bitfieldInsert": GPU5, "bitfieldReverse": GPU5, "bitCount": GPU5,
+    "findLSB": GPU5, "findMSB": GPU5,
+    "packUnorm4x8": GPU5, "packSnorm4x8": GPU5, "unpackUnorm4x8": GPU5, "unpackSnorm4x8": GPU5,
+    "packUnorm2x16": GPU5 + ["GL_ARB_shading_language_packing"],
+    "unpackUnorm2x16": GPU5 + ["GL_ARB_shading_language_packing"],
+    "packSnorm2x16": ["GL_ARB_shading_language_packing"], "unpackSnorm2x16": ["GL_ARB_shading_language_packing"],
+    "packHalf2x16": ["GL_ARB_shading_language_packing"], "unpackHalf2x16": ["GL_ARB_shading_language_packing"],
+    "packDouble2x32": ["GL_ARB_gpu_shader_fp64"], "unpackDouble2x32": ["GL_ARB_gpu_shader_fp64"],
+    "textureGather": ["GL_ARB_texture_gather"] + GPU5 + ["GL_EXT_gpu_shader5", "GL_OES_gpu_shader5"],
+    "textureGatherOffset": GPU5 + ["GL_EXT_gpu_shader5", "GL_OES_gpu_shader5"],
+    "textureGatherOffsets": GPU5 + ["GL_EXT_gpu_shader5", "GL_OES_gpu_shader5"],
+    "interpolateAtCentroid": GPU5 + ["GL_OES_shader_multisample_interpolation"],
+    "interpolateAtSample": GPU5 + ["GL_OES_shader_multisample_interpolation"],
+    "interpolateAtOffset": GPU5 + ["GL_OES_shader_multisample_interpolation"],
+    "EmitStreamVertex": GPU5, "EndStreamPrimitive": GPU5,
+    "EmitVertex": ["GL_EXT_geometry_shader4", "GL_ARB_geometry_shader4", "GL_EXT_geometry_shader", "GL_OES_geometry_shader"],
+    "EndPrimitive": ["GL_EXT_geometry_shader4", "GL_ARB_geometry_shader4", "GL_EXT_geometry_shader", "GL_OES_geometry_shader"],
+    "barrier": ["GL_ARB_compute_shader", "GL_ARB_tessellation_shader", "GL_EXT_tessellation_shader",
+                "GL_OES_tessellation_shader"],
+    "textureQueryLod": ["GL_ARB_texture_query_lod"],
+    "textureQueryLevels": ["GL_ARB_texture_query_levels"],
+    "textureSamples": ["GL_ARB_shader_texture_image_samples"],
+    "imageSamples": ["GL_ARB_shader_texture_image_samples"],
+    "imageSize": ["GL_ARB_shader_image_size"],
+    "imageLoad": ["GL_ARB_shader_image_load_store"], "imageStore": ["GL_ARB_shader_image_load_store"],
+    "memoryBarrier": ["GL_ARB_shader_image_load_store"],
+    "memoryBarrierAtomicCounter": ["GL_ARB_compute_shader"], "memoryBarrierBuffer": ["GL_ARB_compute_shader"],
+    "memoryBarrierImage": ["GL_ARB_compute_shader"], "memoryBarrierShared": ["GL_ARB_compute_shader"],
+    "groupMemoryBarrier": ["GL_ARB_compute_shader"],
+    "atomicCounter": ["GL_ARB_shader_atomic_counters"],
+    "atomicCounterIncrement": ["GL_ARB_shader_atomic_counters"],
+    "atomicCounterDecrement": ["GL_ARB_shader_atomic_counters"],
+    "dFdxFine": ["GL_ARB_derivative_control"], "dFdyFine": ["GL_ARB_derivative_control"],
+    "fwidthFine": ["GL_ARB_derivative_control"], "dFdxCoarse": ["GL_ARB_derivative_control"],
+    "dFdyCoarse": ["GL_ARB_derivative_control"], "fwidthCoarse": ["GL_ARB_derivative_control"],
+    "dFdx": ["GL_OES_standard_derivatives"], "dFdy": ["GL_OES_standard_derivatives"],
+    "fwidth": ["GL_OES_standard_derivatives"],
+    "anyInvocation": ["GL_ARB_shader_group_vote"], "allInvocations": ["GL_ARB_shader_group_vote"],
+    "allInvocationsEqual": ["GL_ARB_shader_group_vote"],
+}
+for _n in ("Add", "Subtract", "Min", "Max", "And", "Or", "Xor", "Exchange", "CompSwap"):
+    EXT_BY_NAME["atomicCounter" + _n] = ["GL_ARB_shader_atomic_counter_ops"]
+for _n in ("Add", "Min", "Max", "And", "Or", "Xor", "Exchange", "CompSwap"):
+    EXT_BY_NAME["atomic" + _n] = ["GL_ARB_compute_shader", "GL_ARB_shader_storage_buffer_object"]
+    EXT_BY_NAME["imageAtomic" + _n] = ["GL_ARB_shader_image_load_store", "GL_OES_shader_image_atomic"]
+EXT_BY_TYPE = [  # (regex on params, extensions)
+    (re.compile(r"CubeArray"), ["GL_ARB_texture_cube_map_array", "GL_EXT_texture_cube_map_array",
+                               "GL_OES_texture_cube_map_array"]),
+    (re.compile(r"2DMSArray"), ["GL_OES_texture_storage_multisample_2d_array"]),
+    (re.compile(r"sampler2DMS\b"), ["GL_ARB_texture_multisample"]),
+    (re.compile(r"(sampler|image)Buffer"), ["GL_EXT_texture_buffer", "GL_OES_texture_buffer"]),
+    (DOUBLE_RE, ["GL_ARB_gpu_shader_fp64"]),
+]
+
+
+def extensions_for(name, ret, params):
+    out = list(EXT_BY_NAME.get(name, []))
+    sig = " ".join((ret,) + params)
+    for rx, exts in EXT_BY_TYPE:
+        if rx.search(sig):
+            out += exts
+    if name == "mix" and params and params[-1] == "genBType" and params[0] != "genType" \
+            and params[0] != "genDType":
+        out += ["GL_EXT_shader_integer_mix"]
+    return sorted(set(out))
+
+
+# Functions that no chapter 8 lists but extensions define (checked against the
+# named extension spec text in /work/shared/specs/extensions/).
+EXT_ONLY = []
+
+
+def _ext(names_sigs, exts, spec, desktop=None, es=None, stages=(), removed_in_core=None, deprecated_in=None):
+    for name, ret, params in names_sigs:
+        EXT_ONLY.append(dict(name=name, returns=ret, params=list(params), stages=list(stages),
+                             extensions=exts, spec=spec, desktop_ext=desktop, es_ext=es,
+                             removed_in_core=removed_in_core, deprecated_in=deprecated_in))
+
+
+_ext([("texture2DRect", "vec4", ("sampler2DRect", "vec2")),
+      ("texture2DRectProj", "vec4", ("sampler2DRect", "vec3")),
+      ("texture2DRectProj", "vec4", ("sampler2DRect", "vec4")),
+      ("shadow2DRect", "vec4", ("sampler2DRectShadow", "vec3")),
+      ("shadow2DRectProj", "vec4", ("sampler2DRectShadow", "vec4"))],
+     ["GL_ARB_texture_rectangle"], "ARB_texture_rectangle.txt", desktop=110)
+_grad = [("texture1DGradARB", ("sampler1D", "float", "float", "float")),
+         ("texture1DProjGradARB", ("sampler1D", "vec2", "float", "float")),
+         ("texture1DProjGradARB", ("sampler1D", "vec4", "float", "float")),
+         ("texture2DGradARB", ("sampler2D", "vec2", "vec2", "vec2")),
+         ("texture2DProjGradARB", ("sampler2D", "vec3", "vec2", "vec2")),
+         ("texture2DProjGradARB", ("sampler2D", "vec4", "vec2", "vec2")),
+         ("texture3DGradARB", ("sampler3D", "vec3", "vec3", "vec3")),
+         ("texture3DProjGradARB", ("sampler3D", "vec4", "vec3", "vec3")),
+         ("textureCubeGradARB", ("samplerCube", "vec3", "vec3", "vec3")),
+         ("shadow1DGradARB", ("sampler1DShadow", "vec3", "float", "float")),
+         ("shadow1DProjGradARB", ("sampler1DShadow", "vec4", "float", "float")),
+         ("shadow2DGradARB", ("sampler2DShadow", "vec3", "vec2", "vec2")),
+         ("shadow2DProjGradARB", ("sampler2DShadow", "vec4", "vec2", "vec2")),
+         ("texture2DRectGradARB", ("sampler2DRect", "vec2", "vec2", "vec2")),
+         ("texture2DRectProjGradARB", ("sampler2DRect", "vec3", "vec2", "vec2")),
+         ("texture2DRectProjGradARB", ("sampler2DRect", "vec4", "vec2", "vec2")),
+         ("shadow2DRectGradARB", ("sampler2DRectShadow", "vec3", "vec2", "vec2")),
+         ("shadow2DRectProjGradARB", ("sampler2DRectShadow", "vec4", "vec2", "vec2"))]
+# return types are not written in ARB_shader_texture_lod's list; vec4 as for the Lod forms
+_ext([(n, "vec4", p) for n, p in _grad], ["GL_ARB_shader_texture_lod"], "ARB_shader_texture_lod.txt",
+     desktop=110)
+_ext([("texture2DLodEXT", "vec4", ("sampler2D", "vec2", "float")),
+      ("texture2DProjLodEXT", "vec4", ("sampler2D", "vec3", "float")),
+      ("texture2DProjLodEXT", "vec4", ("sampler2D", "vec4", "float")),
+      ("textureCubeLodEXT", "vec4", ("samplerCube", "vec3", "float"))],
+     ["GL_EXT_shader_texture_lod"], "EXT_shader_texture_lod.txt", es=100, stages=["fragment"])
+_ext([("texture2DGradEXT", "vec4", ("sampler2D", "vec2", "vec2", "vec2")),
+      ("texture2DProjGradEXT", "vec4", ("sampler2D", "vec3", "vec2", "vec2")),
+      ("texture2DProjGradEXT", "vec4", ("sampler2D", "vec4", "vec2", "vec2")),
+      ("textureCubeGradEXT", "vec4", ("samplerCube", "vec3", "vec3", "vec3"))],
+     ["GL_EXT_shader_texture_lod"], "EXT_shader_texture_lod.txt", es=100)
+_ext([("texture3D", "vec4", ("sampler3D", "vec3")), ("texture3D", "vec4", ("sampler3D", "vec3", "float")),
+      ("texture3DProj", "vec4", ("sampler3D", "vec4")), ("texture3DProj", "vec4", ("sampler3D", "vec4", "float")),
+      ("texture3DLod", "vec4", ("sampler3D", "vec3", "float")),
+      ("texture3DProjLod", "vec4", ("sampler3D", "vec4", "float"))],
+     ["GL_OES_texture_3D"], "OES_texture_3D.txt", es=100)
+_ext([("shadow2DEXT", "float", ("sampler2DShadow", "vec3")),
+      ("shadow2DProjEXT", "float", ("sampler2DShadow", "vec4"))],
+     ["GL_EXT_shadow_samplers"], "EXT_shadow_samplers.txt", es=100)
+_ext([("texture2D", "vec4", ("samplerExternalOES", "vec2")),
+      ("texture2DProj", "vec4", ("samplerExternalOES", "vec3")),
+      ("texture2DProj", "vec4", ("samplerExternalOES", "vec4"))],
+     ["GL_OES_EGL_image_external"], "OES_EGL_image_external.txt", es=100)
+
+
+# ---------------------------------------------------------------- build
+def collect():
+    """{key: {(es, v): (section, bias)}}, plus notes."""
+    table = {}
+    notes = []
     for es, vs in ((False, DESKTOP), (True, ES)):
         for v in vs:
-            f, r, rp = scan(es, v)
-            print("==", label(es, v), len(f), "rejected", len(r))
-            for x in r:
-                print("   REJ", x)
-            for x in rp:
-                print("   FIX", x)
+            found, rejected, repaired = scan(es, v)
+            for r in rejected:
+                notes.append("%s: prototype not parsed: %s" % (label(es, v), r))
+            for key, val in found.items():
+                if key in ERRATA:
+                    key = ERRATA[key]
+                    if key is None:
+                        continue
+                if es and DOUBLE_RE.search(" ".join((key[1],) + key[2])):
+                    notes.append("%s: double-typed prototype dropped (ES has no double): %s %s%s"
+                                 % (label(es, v), key[1], key[0], key[2]))
+                    continue
+                table.setdefault(key, {}).setdefault((es, v), val)
+    for key, where in KNOWN_OMISSIONS:
+        if key in table and where not in table[key]:
+            table[key][where] = table[key][max(w for w in table[key] if w[0] == where[0])]
+            notes.append("%s %s%s: missing from %s text, taken as present (see KNOWN_OMISSIONS)"
+                         % (key[1], key[0], key[2], label(*where)))
+    # GLSL 4.00+ §8.6 (prose): every matrix function also has a double-precision
+    # version "where all arguments and return values are double precision".
+    mat_fns = {"matrixCompMult", "outerProduct", "transpose", "determinant", "inverse"}
+
+    def dbl(t):
+        t = re.sub(r"^mat", "dmat", t)
+        t = re.sub(r"^vec", "dvec", t)
+        return "double" if t == "float" else t
+    for key in sorted(k for k in table if k[0] in mat_fns):
+        occ = {w: val for w, val in table[key].items() if not w[0] and w[1] >= 400}
+        dkey = (key[0], dbl(key[1]), tuple(dbl(t) for t in key[2]))
+        if occ and dkey not in table:
+            table[dkey] = {w: (sec, False) for w, (sec, _) in occ.items()}
+    return table, notes
+
+
+def vrange(vs, allv):
+    first = min(vs)
+    last = max(vs)
+    until = None
+    if last != allv[-1]:
+        until = allv[allv.index(last) + 1]
+    gaps = [v for v in allv if first <= v <= last and v not in vs]
+    return first, until, gaps
+
+
+def toml_str(s):
+    return '"' + s.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def toml_list(xs):
+    return "[" + ", ".join(toml_str(x) for x in xs) + "]"
+
+
+def build_rows():
+    table, notes = collect()
+    rows = []
+    for key in sorted(table, key=lambda k: (k[0], k[2], k[1])):
+        name, ret, params = key
+        occ = table[key]
+        dv = sorted(v for (es, v) in occ if not es)
+        ev = sorted(v for (es, v) in occ if es)
+        bias = any(b for (_, b) in occ.values())
+        row = dict(name=name, returns=ret, params=list(params))
+        stages = STAGES.get(name, [])
+        if bias:
+            stages = ["fragment"]
+        row["stages"] = stages
+        spec = []
+        if dv:
+            d0, du, gaps = vrange(dv, DESKTOP)
+            row["desktop"] = d0
+            if du:
+                row["desktop_until"] = du
+            if gaps:
+                notes.append("%s %s%s: absent from the text of GLSL %s (kept: present before and after)"
+                             % (ret, name, params, ", ".join(map(str, gaps))))
+            spec.append("%s \u00a7%s" % (label(False, d0), occ[(False, d0)][0]))
+        if ev:
+            e0, eu, gaps = vrange(ev, ES)
+            row["es"] = e0
+            if eu:
+                row["es_until"] = eu
+            if gaps:
+                notes.append("%s %s%s: absent from the text of GLSL ES %s (kept: present before and after)"
+                             % (ret, name, params, ", ".join(map(str, gaps))))
+            spec.append("%s \u00a7%s" % (label(True, e0), occ[(True, e0)][0]))
+        if name in LEGACY_TEX:
+            row["deprecated_in"] = 130
+            row["removed_in_core"] = 420
+        if name == "ftransform":
+            row["deprecated_in"] = 130
+            row["removed_in_core"] = 140
+        if name.startswith("noise"):
+            row["deprecated_in"] = 440
+        row["extensions"] = extensions_for(name, ret, params)
+        row["spec"] = "; ".join(spec)
+        if name in LEGACY_TEX and name.endswith("Lod"):
+            # 1.10/1.20 and ES 1.00: "Lod" built-ins only in a vertex shader
+            # (fragment with GL_ARB_shader_texture_lod); 1.30+ no stage limit.
+            early = dict(row)
+            early["stages"] = ["vertex"]
+            early["extensions"] = ["GL_ARB_shader_texture_lod"]
+            early.pop("deprecated_in", None)
+            early.pop("removed_in_core", None)
+            if "desktop" in early:
+                early["desktop_until"] = 130
+            late = None
+            if "desktop" in row:
+                late = dict(row)
+                late.pop("es", None)
+                late.pop("es_until", None)
+                late["desktop"] = 130
+                late["spec"] = "%s \u00a7%s" % (label(False, 130), occ[(False, 130)][0])
+            rows.append(early)
+            if late:
+                rows.append(late)
+            continue
+        rows.append(row)
+    known = {(r["name"], r["returns"], tuple(r["params"])) for r in rows}
+    for e in EXT_ONLY:
+        key = (e["name"], e["returns"], tuple(e["params"]))
+        if key in known:
+            # core row exists (e.g. texture3D on desktop): add the extension to the
+            # first (earliest) such row and record where the extension reaches
+            for r in rows:
+                if (r["name"], r["returns"], tuple(r["params"])) == key:
+                    r["extensions"] = sorted(set(r["extensions"]) | set(e["extensions"]))
+                    if e["es_ext"] and "es" not in r:
+                        r["ext_es"] = e["es_ext"]
+                    if e["desktop_ext"] and "desktop" not in r:
+                        r["ext_desktop"] = e["desktop_ext"]
+                    r["spec"] += "; extension " + e["spec"]
+                    break
+            continue
+        row = dict(name=e["name"], returns=e["returns"], params=e["params"], stages=e["stages"])
+        row["extensions"] = e["extensions"]
+        row["ext_desktop"] = e["desktop_ext"]
+        row["ext_es"] = e["es_ext"]
+        row["spec"] = "extension " + e["spec"]
+        rows.append(row)
+    return rows, notes
+
+
+FIELD_ORDER = ["name", "returns", "params", "stages", "desktop", "desktop_until", "removed_in_core",
+               "deprecated_in", "es", "es_until", "ext_desktop", "ext_es", "extensions", "spec"]
+
+
+def spec_label(s):
+    return s.replace("\\u00a7", "\u00a7")
+
+
+HEADER = """\
+# Built-in functions of GLSL (desktop 1.10-4.60) and GLSL ES (1.00-3.20).
+# GENERATED by rules/builtins/gen_functions.py from /work/shared/specs (chapter 8
+# "Built-in Functions" of every language spec); do not edit by hand: edit the
+# generator's tables (ERRATA, KNOWN_OMISSIONS, STAGES, EXT_BY_NAME, EXT_ONLY) and rerun.
+#
+# One [[function]] row per prototype as the spec writes it (generic type names
+# kept) and per version range.  Parameter names are dropped; parameter
+# qualifiers kept are "out" and "inout" ("in", "const", precision and memory
+# qualifiers such as readonly/writeonly/coherent are dropped).  Optional
+# arguments written "[, float bias]" / "[, int comp]" give two rows.  IMAGE_PARAMS
+# is expanded into one row per image type the spec lists for that version.
+#
+# Fields:
+#   name, returns, params  the prototype (params: type names, "out T" / "inout T")
+#   stages           [] = every stage that exists in that version; else the only stages
+#                    (vertex, tess-control, tess-evaluation, geometry, fragment, compute)
+#   desktop          first desktop GLSL version whose chapter 8 lists it
+#   desktop_until    first desktop version that no longer has it (only legacy "Lod"
+#                    rows that are split at 130 because their stage rule changes)
+#   removed_in_core  first version whose core profile lacks it (still in compatibility)
+#   deprecated_in    version that deprecates it
+#   es / es_until    same for GLSL ES
+#   ext_desktop / ext_es  only on rows no core spec lists (or lists only on the other
+#                    side): the lowest version the extension is written against;
+#                    such rows are available only with one of `extensions` enabled
+#   extensions       extensions that provide it before its core version (or in other
+#                    stages / on the other API); not a requirement inside the core range
+#   spec             first spec (and section) that lists it
+#
+# Stage facts: bias variants are fragment-only in every version ("the bias parameter
+# is not accepted in a vertex shader" / "in any other shader stage", texture section);
+# in 1.10/1.20 and ES 1.00 the legacy *Lod functions are vertex-only ("The built-ins
+# suffixed with Lod are allowed only in a vertex shader"; fragment needs
+# GL_ARB_shader_texture_lod); from 1.30 the texture section puts no stage limit on them.
+# Derivative and interpolateAt* functions: "Fragment processing functions are only
+# available in fragment shaders".  textureQueryLod: "available only in a fragment
+# shader".  Geometry shader functions: "only available in geometry shaders".
+# barrier: "only available in tessellation control and compute shaders" (4.60/3.20
+# wording; compute arrives in 4.30 / ES 3.10).  memoryBarrierShared and
+# groupMemoryBarrier: "Only available in compute shaders".  ftransform: "For vertex
+# shaders only".
+# Legacy texture functions (texture1D..., shadow2DProjLod): deprecated in 1.30, listed
+# as deprecated in 1.30-4.10, "only in the compatibility profile" from 4.20.
+# ftransform: deprecated 1.30, removed 1.40 (kept under ARB_compatibility / the
+# compatibility profile).  noise1..noise4: deprecated in 4.40 (not removed).
+# Vulkan-only subpassLoad (4.60/3.20 "Subpass-Input Functions") is omitted.
+"""
+
+GENERIC = """\
+# Generic type families.  A row's generic names are expanded together:
+#  * genType/genFType, genIType, genUType, genBType, genDType: one size for the whole
+#    prototype; every generic of the prototype takes the same component count
+#    (genType x with genIType y -> vec3 with ivec3); a scalar type written
+#    plainly (float, int) stays scalar.
+#  * vec, ivec, uvec, bvec, dvec (vector relational functions): vectors of 2..4, same
+#    size across the prototype.
+#  * mat / dmat: any float / double matrix, the same type in every position
+#    (matrixCompMult).
+#  * g prefix (gvec4, gsampler*, gimage*): the prefix expands to "", "i" or "u" for the
+#    whole prototype at once: gvec4 texture(gsampler2D, vec2) means
+#    vec4 texture(sampler2D, vec2), ivec4 texture(isampler2D, vec2),
+#    uvec4 texture(usampler2D, vec2).  gvec4 pairs with gsampler/gimage by the
+#    same prefix (the g_prefix table).  Non-g types (vec2 P, ivec2 offset, float
+#    data) do not change.  Shadow samplers are never written with g in a
+#    correct prototype (see ERRATA in the generator).
+[generic]
+genType = ["float", "vec2", "vec3", "vec4"]
+genFType = ["float", "vec2", "vec3", "vec4"]
+genIType = ["int", "ivec2", "ivec3", "ivec4"]
+genUType = ["uint", "uvec2", "uvec3", "uvec4"]
+genBType = ["bool", "bvec2", "bvec3", "bvec4"]
+genDType = ["double", "dvec2", "dvec3", "dvec4"]
+vec = ["vec2", "vec3", "vec4"]
+ivec = ["ivec2", "ivec3", "ivec4"]
+uvec = ["uvec2", "uvec3", "uvec4"]
+bvec = ["bvec2", "bvec3", "bvec4"]
+dvec = ["dvec2", "dvec3", "dvec4"]
+mat = ["mat2", "mat3", "mat4", "mat2x2", "mat2x3", "mat2x4", "mat3x2", "mat3x3", "mat3x4", "mat4x2", "mat4x3", "mat4x4"]
+dmat = ["dmat2", "dmat3", "dmat4", "dmat2x2", "dmat2x3", "dmat2x4", "dmat3x2", "dmat3x3", "dmat3x4", "dmat4x2", "dmat4x3", "dmat4x4"]
+gvec4 = ["vec4", "ivec4", "uvec4"]
+g_prefix = ["", "i", "u"]
+# gsamplerX = ["samplerX", "isamplerX", "usamplerX"], gimageX = ["imageX", "iimageX", "uimageX"]
+"""
+
+
+def write_toml(rows, path):
+    out = [HEADER, GENERIC]
+    for r in rows:
+        out.append("[[function]]")
+        for f in FIELD_ORDER:
+            if f not in r or r[f] is None:
+                continue
+            v = r[f]
+            if isinstance(v, list):
+                out.append("%s = %s" % (f, toml_list(v)))
+            elif isinstance(v, int):
+                out.append("%s = %d" % (f, v))
+            else:
+                out.append("%s = %s" % (f, toml_str(v)))
+        out.append("")
+    with open(path, "w", encoding="utf-8", newline="\n") as fh:
+        fh.write("\n".join(out))
+
+
+def write_spec_prototypes(path):
+    lines = set()
+    for v in (120, 330, 400):
+        found, _, _ = scan(False, v)
+        for (name, ret, params) in found:
+            lines.add("%d %s %d" % (v, name, len(params)))
+    with open(path, "w", encoding="utf-8", newline="\n") as fh:
+        fh.write("\n".join(sorted(lines, key=lambda l: (int(l.split()[0]), l.split()[1],
+                                                          int(l.split()[2])))) + "\n")
+
+
+def main(argv):
+    global SPECS
+    if "--specs" in argv:
+        SPECS = argv[argv.index("--specs") + 1]
+    rows, notes = build_rows()
+    write_toml(rows, os.path.join(HERE, "functions.toml"))
+    write_spec_prototypes(os.path.join(HERE, "spec_prototypes.txt"))
+    for n in notes:
+        print("note:", n, file=sys.stderr)
+    print("%d rows" % len(rows), file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])

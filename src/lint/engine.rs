@@ -473,7 +473,10 @@ pub fn debug_symbols(input: &Input, settings: &Settings) -> String {
     let resolution = crate::sema::resolve::resolve(unit, &parsed.renames);
     let mut out = String::new();
     for symbol in &resolution.symbols {
-        let at = parsed.sources.get(symbol.span.file).line_col(symbol.span.start as usize);
+        let at = parsed
+            .sources
+            .get(symbol.span.file)
+            .line_col(symbol.span.start as usize);
         out.push_str(&format!(
             "{}:{} {}{:?} {}\n",
             at.line,
@@ -485,8 +488,14 @@ pub fn debug_symbols(input: &Input, settings: &Settings) -> String {
     }
     out.push_str("\nunresolved (left to the builtin tables):\n");
     for unresolved in &resolution.unresolved {
-        let at = parsed.sources.get(unresolved.span.file).line_col(unresolved.span.start as usize);
-        out.push_str(&format!("{}:{} {:?} {}\n", at.line, at.column, unresolved.kind, unresolved.name));
+        let at = parsed
+            .sources
+            .get(unresolved.span.file)
+            .line_col(unresolved.span.start as usize);
+        out.push_str(&format!(
+            "{}:{} {:?} {}\n",
+            at.line, at.column, unresolved.kind, unresolved.name
+        ));
     }
     out
 }

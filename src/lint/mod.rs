@@ -10,6 +10,7 @@ pub mod suppression;
 
 mod extensions;
 mod meta;
+mod names;
 
 mod syntax_rules;
 mod version;

@@ -11,6 +11,9 @@ use super::meta::{
     internal_error::INTERNAL_ERROR, unknown_stage::UNKNOWN_STAGE,
     unused_suppression::UNUSED_SUPPRESSION,
 };
+use super::names::{
+    undeclared_function::UNDECLARED_FUNCTION, undeclared_identifier::UNDECLARED_IDENTIFIER,
+};
 use super::rule::Rule;
 use super::syntax_rules::{
     byte_order_mark::BYTE_ORDER_MARK, include_cycle::INCLUDE_CYCLE,
@@ -42,6 +45,8 @@ pub static RULES: &[&Rule] = &[
     &MISPLACED_EXTENSION,
     &INVALID_EXTENSION_BEHAVIOR,
     &EXTENSION_ALL_BEHAVIOR,
+    &UNDECLARED_IDENTIFIER,
+    &UNDECLARED_FUNCTION,
     &UNUSED_SUPPRESSION,
     &UNKNOWN_STAGE,
     &INTERNAL_ERROR,

@@ -102,15 +102,23 @@ pub fn builtins() -> &'static Builtins {
     static BUILTINS: OnceLock<Builtins> = OnceLock::new();
     BUILTINS.get_or_init(|| {
         let types: TypeFile = toml::from_str(TYPES).expect("rules/builtins/types.toml");
-        let variables: VariableFile = toml::from_str(VARIABLES).expect("rules/builtins/variables.toml");
-        let functions: FunctionFile = toml::from_str(FUNCTIONS).expect("rules/builtins/functions.toml");
+        let variables: VariableFile =
+            toml::from_str(VARIABLES).expect("rules/builtins/variables.toml");
+        let functions: FunctionFile =
+            toml::from_str(FUNCTIONS).expect("rules/builtins/functions.toml");
         let mut variables_by_name: HashMap<String, Vec<usize>> = HashMap::new();
         for (index, row) in variables.variables.iter().enumerate() {
-            variables_by_name.entry(row.name.clone()).or_default().push(index);
+            variables_by_name
+                .entry(row.name.clone())
+                .or_default()
+                .push(index);
         }
         let mut functions_by_name: HashMap<String, Vec<usize>> = HashMap::new();
         for (index, row) in functions.functions.iter().enumerate() {
-            functions_by_name.entry(row.name.clone()).or_default().push(index);
+            functions_by_name
+                .entry(row.name.clone())
+                .or_default()
+                .push(index);
         }
         Builtins {
             types: types.types,
@@ -157,7 +165,10 @@ impl Presence {
         } else {
             (self.desktop, self.desktop_until)
         };
-        let by_extension = self.extensions.iter().any(|e| target.extensions.contains(e));
+        let by_extension = self
+            .extensions
+            .iter()
+            .any(|e| target.extensions.contains(e));
         match from {
             Some(from) if number >= from => {}
             Some(from) if !by_extension => return Err(Missing::TooOld { from }),
@@ -186,8 +197,12 @@ impl Presence {
 
     fn in_stage(&self, target: &Target<'_>) -> Result<(), Missing> {
         match target.stage {
-            Some(stage) if !self.stages.is_empty() && !self.stages.iter().any(|s| s == stage.name()) => {
-                Err(Missing::WrongStage { stages: self.stages.clone() })
+            Some(stage)
+                if !self.stages.is_empty() && !self.stages.iter().any(|s| s == stage.name()) =>
+            {
+                Err(Missing::WrongStage {
+                    stages: self.stages.clone(),
+                })
             }
             _ => Ok(()),
         }
@@ -227,28 +242,48 @@ fn lookup<'r>(rows: impl Iterator<Item = &'r Presence>, target: &Target<'_>) -> 
 
 impl Builtins {
     pub fn variable(&self, name: &str, target: &Target<'_>) -> Lookup {
-        let rows = self.variables_by_name.get(name).into_iter().flatten().map(|&i| &self.variables[i].presence);
+        let rows = self
+            .variables_by_name
+            .get(name)
+            .into_iter()
+            .flatten()
+            .map(|&i| &self.variables[i].presence);
         lookup(rows, target)
     }
 
     pub fn function(&self, name: &str, target: &Target<'_>) -> Lookup {
-        let rows = self.functions_by_name.get(name).into_iter().flatten().map(|&i| &self.functions[i].presence);
+        let rows = self
+            .functions_by_name
+            .get(name)
+            .into_iter()
+            .flatten()
+            .map(|&i| &self.functions[i].presence);
         lookup(rows, target)
     }
 
     pub fn variable_rows(&self, name: &str) -> impl Iterator<Item = &VariableRow> {
-        self.variables_by_name.get(name).into_iter().flatten().map(|&i| &self.variables[i])
+        self.variables_by_name
+            .get(name)
+            .into_iter()
+            .flatten()
+            .map(|&i| &self.variables[i])
     }
 
     /// Builtin variable names available to `target`, for suggestions.
-    pub fn available_variables<'s>(&'s self, target: &'s Target<'_>) -> impl Iterator<Item = &'s str> {
+    pub fn available_variables<'s>(
+        &'s self,
+        target: &'s Target<'_>,
+    ) -> impl Iterator<Item = &'s str> {
         self.variables_by_name
             .keys()
             .filter(|name| self.variable(name, target) == Lookup::Available)
             .map(String::as_str)
     }
 
-    pub fn available_functions<'s>(&'s self, target: &'s Target<'_>) -> impl Iterator<Item = &'s str> {
+    pub fn available_functions<'s>(
+        &'s self,
+        target: &'s Target<'_>,
+    ) -> impl Iterator<Item = &'s str> {
         self.functions_by_name
             .keys()
             .filter(|name| self.function(name, target) == Lookup::Available)

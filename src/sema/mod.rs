@@ -1,7 +1,7 @@
 //! The semantic layer: the version and extension tables (loaded from `rules/`),
 //! the shader's resolved version, and the preprocessor registry built from them.
 
-
+pub mod builtins;
 pub mod registry;
 pub mod resolve;
 pub mod suggest;

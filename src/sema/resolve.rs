@@ -88,7 +88,11 @@ fn collect_functions(external: &ast::ExternalDeclaration, resolver: &mut Resolve
         _ => return,
     };
     let name = resolver.original(&prototype.name.0);
-    resolver.out.functions_anywhere.entry(name).or_insert_with(|| span_of(&prototype.name));
+    resolver
+        .out
+        .functions_anywhere
+        .entry(name)
+        .or_insert_with(|| span_of(&prototype.name));
 }
 
 struct Resolver<'a> {
@@ -118,7 +122,10 @@ impl Resolver<'_> {
     }
 
     fn lookup(&self, name: &str) -> Option<SymbolKind> {
-        self.scopes.iter().rev().find_map(|scope| scope.get(name).copied())
+        self.scopes
+            .iter()
+            .rev()
+            .find_map(|scope| scope.get(name).copied())
     }
 
     fn push(&mut self) {
@@ -159,9 +166,15 @@ impl Resolver<'_> {
                     self.type_specifier(&declarator.ty);
                     self.arrayed(&declarator.ident);
                     let name = declarator.ident.ident.0.to_string();
-                    self.declare(&name, SymbolKind::Parameter, span_of(&declarator.ident.ident));
+                    self.declare(
+                        &name,
+                        SymbolKind::Parameter,
+                        span_of(&declarator.ident.ident),
+                    );
                 }
-                ast::FunctionParameterDeclarationData::Unnamed(_, specifier) => self.type_specifier(specifier),
+                ast::FunctionParameterDeclarationData::Unnamed(_, specifier) => {
+                    self.type_specifier(specifier)
+                }
             }
         }
     }
@@ -193,7 +206,11 @@ impl Resolver<'_> {
                     if let Some(initializer) = &rest.initializer {
                         self.initializer(initializer);
                     }
-                    self.declare(&rest.ident.ident.0, SymbolKind::Variable, span_of(&rest.ident.ident));
+                    self.declare(
+                        &rest.ident.ident.0,
+                        SymbolKind::Variable,
+                        span_of(&rest.ident.ident),
+                    );
                 }
             }
             ast::DeclarationData::Precision(_, _) => {}
@@ -208,13 +225,21 @@ impl Resolver<'_> {
                 match &block.identifier {
                     Some(instance) => {
                         self.arrayed(instance);
-                        self.declare(&instance.ident.0, SymbolKind::Variable, span_of(&instance.ident));
+                        self.declare(
+                            &instance.ident.0,
+                            SymbolKind::Variable,
+                            span_of(&instance.ident),
+                        );
                     }
                     None => {
                         // An anonymous block's members are names of the enclosing scope.
                         for field in &block.fields {
                             for identifier in &field.identifiers {
-                                self.declare(&identifier.ident.0, SymbolKind::Variable, span_of(&identifier.ident));
+                                self.declare(
+                                    &identifier.ident.0,
+                                    SymbolKind::Variable,
+                                    span_of(&identifier.ident),
+                                );
                             }
                         }
                     }
@@ -316,7 +341,9 @@ impl Resolver<'_> {
                         match &init.content {
                             ast::ForInitStatementData::Expression(Some(expr)) => self.expr(expr),
                             ast::ForInitStatementData::Expression(None) => {}
-                            ast::ForInitStatementData::Declaration(declaration) => self.declaration(declaration),
+                            ast::ForInitStatementData::Declaration(declaration) => {
+                                self.declaration(declaration)
+                            }
                         }
                         if let Some(condition) = &rest.condition {
                             self.condition(condition);
@@ -411,7 +438,15 @@ impl Resolver<'_> {
                         ast::FunIdentifierData::Expr(callee) => match &callee.content {
                             ast::ExprData::Variable(name) => {
                                 let original = self.original(&name.0);
-                                let declared = matches!(self.lookup(&original), Some(SymbolKind::Function | SymbolKind::Struct));
+                                // A subroutine uniform is a variable that is called.
+                                let declared = matches!(
+                                    self.lookup(&original),
+                                    Some(
+                                        SymbolKind::Function
+                                            | SymbolKind::Struct
+                                            | SymbolKind::Variable
+                                    )
+                                );
                                 if !declared {
                                     self.out.unresolved.push(Unresolved {
                                         name: original,

@@ -54,6 +54,9 @@ pub struct ExtensionRow {
     /// Words the extension makes keywords (`patch` for tessellation).
     #[serde(default)]
     pub keywords: Vec<String>,
+    /// `none` or `complete`; absent when glint does not catalogue its builtins.
+    #[serde(default)]
+    pub builtins: Option<String>,
 }
 
 #[derive(Debug, Deserialize)]

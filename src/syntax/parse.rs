@@ -73,6 +73,9 @@ pub struct ParseOutput {
     pub renames: Renames,
     /// The text given to the parser for each file (after masking and recovery blanks).
     pub parsed_texts: Vec<String>,
+    /// Identifiers in regions that recovery blanked: a later "not declared" for one
+    /// of them is a consequence of the syntax error, not a finding of its own.
+    pub recovered_names: HashSet<String>,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -453,12 +456,42 @@ fn finish(
             }
         }
     }
+    let mut recovered_names = HashSet::new();
+    for (file, parsed) in sources.files().iter().zip(&parsed_texts) {
+        collect_blanked_names(&file.text, parsed, &mut recovered_names);
+    }
     ParseOutput {
         sources,
         unit,
         errors,
         renames,
         parsed_texts,
+        recovered_names,
+    }
+}
+
+/// Identifiers of `original` whose bytes recovery replaced by spaces in `parsed`.
+fn collect_blanked_names(original: &str, parsed: &str, names: &mut HashSet<String>) {
+    let (original_bytes, parsed_bytes) = (original.as_bytes(), parsed.as_bytes());
+    if original_bytes.len() != parsed_bytes.len() {
+        return;
+    }
+    let mut index = 0;
+    while index < original_bytes.len() {
+        let byte = original_bytes[index];
+        if byte.is_ascii_alphabetic() || byte == b'_' {
+            let start = index;
+            while index < original_bytes.len()
+                && (original_bytes[index].is_ascii_alphanumeric() || original_bytes[index] == b'_')
+            {
+                index += 1;
+            }
+            if parsed_bytes[start..index].iter().all(|&b| b == b' ') {
+                names.insert(original[start..index].to_owned());
+            }
+        } else {
+            index += 1;
+        }
     }
 }
 

@@ -18,9 +18,38 @@ pub fn enabled_extensions(context: &LintContext<'_>) -> HashSet<String> {
         .extensions
         .iter()
         .filter(|d| !d.masked)
-        .filter(|d| d.behavior.as_ref().is_some_and(|b| matches!(b.text.as_str(), "require" | "enable" | "warn")))
+        .filter(|d| {
+            d.behavior
+                .as_ref()
+                .is_some_and(|b| matches!(b.text.as_str(), "require" | "enable" | "warn"))
+        })
         .filter_map(|d| d.name.as_ref().map(|n| n.text.clone()))
         .collect()
+}
+
+/// An enabled extension whose builtins glint does not catalogue: a name glint
+/// does not know may come from it, so glint does not call it undeclared.
+pub fn uncatalogued_extension(extensions: &HashSet<String>) -> Option<&str> {
+    let mut names: Vec<&String> = extensions.iter().collect();
+    names.sort();
+    names.into_iter().map(String::as_str).find(|name| {
+        tables()
+            .extension(name)
+            .is_none_or(|row| !matches!(row.builtins.as_deref(), Some("none" | "complete")))
+    })
+}
+
+/// Whether a lookup's failure could be explained by an uncatalogued extension.
+pub fn extension_may_provide(reasons: Option<&[Missing]>, extensions: &HashSet<String>) -> bool {
+    let version_lacks = reasons.is_none_or(|reasons| {
+        reasons.iter().any(|r| {
+            matches!(
+                r,
+                Missing::TooOld { .. } | Missing::NotInFamily | Missing::WrongStage { .. }
+            )
+        })
+    });
+    version_lacks && uncatalogued_extension(extensions).is_some()
 }
 
 pub fn target<'a>(context: &LintContext<'_>, extensions: &'a HashSet<String>) -> Target<'a> {
@@ -38,7 +67,10 @@ pub fn spelled(context: &LintContext<'_>) -> String {
     let number = format!("{}.{:02}", version.number / 100, version.number % 100);
     if version.is_es() {
         format!("GLSL ES {number}")
-    } else if tables().version(version.number, false).is_some_and(|row| !row.profiles.is_empty()) {
+    } else if tables()
+        .version(version.number, false)
+        .is_some_and(|row| !row.profiles.is_empty())
+    {
         format!("GLSL {number} {}", version.profile.name())
     } else {
         format!("GLSL {number}")
@@ -60,26 +92,55 @@ pub fn explain_missing(
     let es = context.version.is_es();
     let family = if es { "GLSL ES " } else { "GLSL " };
     let mut help: Option<String> = None;
+    // "Only in GLSL ES" says nothing when a row of this family exists.
+    let in_family = reasons.iter().any(|r| !matches!(r, Missing::NotInFamily));
+    let reasons: Vec<&Missing> = reasons
+        .iter()
+        .filter(|r| !(in_family && matches!(r, Missing::NotInFamily)))
+        .collect();
+    // An extension helps only where the version lacks the builtin, and only an
+    // extension written for this family (no ES-only extension on desktop).
+    let version_lacks = reasons
+        .iter()
+        .any(|r| matches!(r, Missing::TooOld { .. } | Missing::NotInFamily));
+    let extensions: Vec<&String> = extensions
+        .iter()
+        .filter(|_| version_lacks)
+        .filter(|name| es || !tables().extension(name).is_some_and(|row| row.es_only))
+        .collect();
     for reason in reasons {
         let note = match reason {
             Missing::NotInCore { since } => {
-                if tables().version(context.version.number, false).is_some_and(|r| r.profiles.is_empty()) {
+                if tables()
+                    .version(context.version.number, false)
+                    .is_some_and(|r| r.profiles.is_empty())
+                {
                     help = Some(format!(
                         "under `#version {}` it exists only where the implementation supports `GL_ARB_compatibility` \
                          (set `arb-compatibility = true` in `glint.toml` if your target does), or use `#version 150 compatibility`",
                         context.version.number
                     ));
-                    format!("GLSL {} removed `{name}` (it is part of `GL_ARB_compatibility`)", dotted(*since))
+                    format!(
+                        "GLSL {} removed `{name}` (it is part of `GL_ARB_compatibility`)",
+                        dotted(*since)
+                    )
                 } else {
                     help = Some(format!("use `#version {} compatibility`, or replace it with a declaration of your own", context.version.number));
                     format!("`{name}` exists in the compatibility profile, not in core (removed in GLSL {})", dotted(*since))
                 }
             }
             Missing::TooOld { from } => {
-                help.get_or_insert_with(|| format!("use `#version {from}{}` or later", if es { " es" } else { "" }));
+                help.get_or_insert_with(|| {
+                    format!(
+                        "use `#version {from}{}` or later",
+                        if es { " es" } else { "" }
+                    )
+                });
                 format!("`{name}` exists from {family}{}", dotted(*from))
             }
-            Missing::Gone { since } => format!("`{name}` was removed in {family}{}", dotted(*since)),
+            Missing::Gone { since } => {
+                format!("`{name}` was removed in {family}{}", dotted(*since))
+            }
             Missing::NotInFamily => {
                 if es {
                     format!("`{name}` does not exist in GLSL ES")
@@ -88,7 +149,7 @@ pub fn explain_missing(
                 }
             }
             Missing::WrongStage { stages } => {
-                let list: Vec<String> = stages.iter().map(|s| format!("{s}")).collect();
+                let list: Vec<String> = stages.to_vec();
                 format!("`{name}` exists only in {} shaders", list.join(" and "))
             }
         };
@@ -97,7 +158,10 @@ pub fn explain_missing(
         }
     }
     if !extensions.is_empty() {
-        let list: Vec<String> = extensions.iter().map(|e| format!("`#extension {e} : enable`")).collect();
+        let list: Vec<String> = extensions
+            .iter()
+            .map(|e| format!("`#extension {e} : enable`"))
+            .collect();
         let text = format!("or add {}", list.join(" or "));
         help = Some(match help {
             Some(existing) => format!("{existing}; {text}"),

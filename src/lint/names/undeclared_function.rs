@@ -51,10 +51,23 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let extensions = super::enabled_extensions(context);
     let target = super::target(context, &extensions);
     let tables = builtins();
-    for unresolved in resolution.unresolved.iter().filter(|u| u.kind == UseKind::Function) {
+    for unresolved in resolution
+        .unresolved
+        .iter()
+        .filter(|u| u.kind == UseKind::Function)
+    {
         let name = unresolved.name.as_str();
+        if context.parse.recovered_names.contains(name) {
+            continue; // declared in a region that syntax-error recovery removed
+        }
         let diagnostic = match tables.function(name, &target) {
             Lookup::Available => continue,
+            Lookup::Unavailable(reasons)
+                if super::extension_may_provide(Some(&reasons), &extensions) =>
+            {
+                continue
+            }
+            Lookup::Unknown if super::extension_may_provide(None, &extensions) => continue,
             Lookup::Unavailable(reasons) => {
                 let mut extension_names: Vec<String> = tables
                     .functions
@@ -81,10 +94,13 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                     diagnostic = diagnostic
                         .label(declared, "declared later here")
                         .note("a function must be declared before it is called")
-                        .help(format!("move `{name}` above its first call, or add a prototype before it"));
+                        .help(format!(
+                            "move `{name}` above its first call, or add a prototype before it"
+                        ));
                 } else {
                     let user = resolution.functions_anywhere.keys().map(String::as_str);
-                    let candidates: Vec<&str> = user.chain(tables.available_functions(&target)).collect();
+                    let candidates: Vec<&str> =
+                        user.chain(tables.available_functions(&target)).collect();
                     if let Some(closest) = suggest::closest(name, candidates.into_iter()) {
                         diagnostic = diagnostic.help(format!("did you mean `{closest}`?"));
                     } else {

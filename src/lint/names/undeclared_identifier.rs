@@ -14,17 +14,18 @@ declare_rule! {
     /// ## Why is this bad?
     /// The specification makes the use of an undeclared identifier a compile
     /// error. Builtins are declared by the version, profile and stage: a shader
-    /// that reads `gl_FragColor` under `#version 150 core` does not compile.
+    /// that writes `gl_FragColor` under `#version 420 core` does not compile
+    /// (1.30–4.10 keep it, deprecated; 4.20 moves it to the compatibility profile).
     ///
     /// ## Example
     /// ```glsl
-    /// #version 150 core
+    /// #version 420 core
     /// void main() { gl_FragColor = vec4(1.0); }
     /// ```
     ///
     /// ## Use instead
     /// ```glsl
-    /// #version 150 core
+    /// #version 420 core
     /// out vec4 fragColor;
     /// void main() { fragColor = vec4(1.0); }
     /// ```
@@ -48,11 +49,24 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let extensions = super::enabled_extensions(context);
     let target = super::target(context, &extensions);
     let tables = builtins();
-    for unresolved in resolution.unresolved.iter().filter(|u| u.kind == UseKind::Variable) {
+    for unresolved in resolution
+        .unresolved
+        .iter()
+        .filter(|u| u.kind == UseKind::Variable)
+    {
         let name = unresolved.name.as_str();
+        if context.parse.recovered_names.contains(name) {
+            continue; // declared in a region that syntax-error recovery removed
+        }
         let lookup = tables.variable(name, &target);
         let diagnostic = match lookup {
             Lookup::Available => continue,
+            Lookup::Unavailable(reasons)
+                if super::extension_may_provide(Some(&reasons), &extensions) =>
+            {
+                continue
+            }
+            Lookup::Unknown if super::extension_may_provide(None, &extensions) => continue,
             Lookup::Unavailable(reasons) => {
                 let mut extension_names: Vec<String> = tables
                     .variable_rows(name)
@@ -73,26 +87,33 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                     unresolved.span,
                     format!("`{name}` is not declared"),
                 );
-                let later = resolution
-                    .symbols
-                    .iter()
-                    .find(|s| s.name == name && matches!(s.kind, SymbolKind::Variable | SymbolKind::Parameter));
+                let later = resolution.symbols.iter().find(|s| {
+                    s.name == name && matches!(s.kind, SymbolKind::Variable | SymbolKind::Parameter)
+                });
                 if let Some(symbol) = later {
                     diagnostic = diagnostic
                         .label(symbol.span, "declared here")
                         .note("a name must be declared before it is used, in a scope that contains the use");
                 } else {
                     let user = resolution.names_anywhere.iter().map(String::as_str);
-                    let candidates: Vec<&str> = user.chain(tables.available_variables(&target)).collect();
+                    let candidates: Vec<&str> =
+                        user.chain(tables.available_variables(&target)).collect();
                     // `gl.FragColor`: a damaged `gl_` reads as a member access on `gl`.
-                    let spelled_with_dot = name == "gl" && context.text().get(unresolved.span.end as usize..).is_some_and(|rest| rest.starts_with('.'));
+                    let spelled_with_dot = name == "gl"
+                        && context
+                            .text()
+                            .get(unresolved.span.end as usize..)
+                            .is_some_and(|rest| rest.starts_with('.'));
                     let closest = if spelled_with_dot {
                         let member: String = context.text()[unresolved.span.end as usize + 1..]
                             .chars()
                             .take_while(|c| c.is_alphanumeric() || *c == '_')
                             .collect();
                         let fixed = format!("gl_{member}");
-                        candidates.iter().find(|c| **c == fixed).map(|c| c.to_string())
+                        candidates
+                            .iter()
+                            .find(|c| **c == fixed)
+                            .map(|c| c.to_string())
                     } else {
                         suggest::closest(name, candidates.iter().copied()).map(str::to_owned)
                     };
