@@ -47,6 +47,11 @@ fn time(
 }
 
 fn main() {
+    // `cargo test --all-targets` runs this binary without `--bench`: do not time then.
+    if !std::env::args().any(|a| a == "--bench") {
+        println!("benchmark: run with `cargo bench --bench check`");
+        return;
+    }
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let mut suites = vec![("corpus", root.join("corpus"), Settings::default())];
     let glslang = root.join("../shared/corpus-glslang/files");
