@@ -7,17 +7,20 @@ mod common;
 use glint::sema::builtins::builtins;
 
 const RETURN_TYPES: &[&str] = &[
-    "genType", "genIType", "genUType", "genBType", "genDType", "float", "int", "uint", "bool", "double", "void",
-    "vec2", "vec3", "vec4", "ivec2", "ivec3", "ivec4", "uvec2", "uvec3", "uvec4", "bvec2", "bvec3", "bvec4",
-    "dvec2", "dvec3", "dvec4", "mat2", "mat3", "mat4", "mat2x2", "mat2x3", "mat2x4", "mat3x2", "mat3x3",
-    "mat3x4", "mat4x2", "mat4x3", "mat4x4", "dmat2", "dmat3", "dmat4", "mat", "dmat", "gvec4", "bvec", "ivec",
-    "uvec", "vec", "dvec",
+    "genType", "genIType", "genUType", "genBType", "genDType", "float", "int", "uint", "bool",
+    "double", "void", "vec2", "vec3", "vec4", "ivec2", "ivec3", "ivec4", "uvec2", "uvec3", "uvec4",
+    "bvec2", "bvec3", "bvec4", "dvec2", "dvec3", "dvec4", "mat2", "mat3", "mat4", "mat2x2",
+    "mat2x3", "mat2x4", "mat3x2", "mat3x3", "mat3x4", "mat4x2", "mat4x3", "mat4x4", "dmat2",
+    "dmat3", "dmat4", "mat", "dmat", "gvec4", "bvec", "ivec", "uvec", "vec", "dvec",
 ];
 
 /// (name, arity) of each prototype line in chapter 8 of a `nolayout` spec text.
 fn prototypes(text: &str) -> Vec<(String, usize)> {
     let lines: Vec<&str> = text.lines().collect();
-    let start = lines.iter().position(|l| l.trim() == "8 Built-in Functions").expect("chapter 8");
+    let start = lines
+        .iter()
+        .position(|l| l.trim() == "8 Built-in Functions")
+        .expect("chapter 8");
     let end = lines[start..]
         .iter()
         .position(|l| l.starts_with("9 ") && l.contains("Grammar"))
@@ -26,24 +29,35 @@ fn prototypes(text: &str) -> Vec<(String, usize)> {
     for line in &lines[start..end] {
         let line = line.trim();
         let mut words = line.splitn(2, char::is_whitespace);
-        let (Some(ty), Some(rest)) = (words.next(), words.next()) else { continue };
+        let (Some(ty), Some(rest)) = (words.next(), words.next()) else {
+            continue;
+        };
         if !RETURN_TYPES.contains(&ty) {
             continue;
         }
         let rest = rest.trim_start();
-        let name: String = rest.chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '_').collect();
+        let name: String = rest
+            .chars()
+            .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
+            .collect();
         let after = rest[name.len()..].trim_start();
         if name.is_empty() || !after.starts_with('(') {
             continue;
         }
-        let Some(close) = after.find(')') else { continue };
+        let Some(close) = after.find(')') else {
+            continue;
+        };
         let params = after[1..close].trim();
         let (required, optional) = match params.find('[') {
             Some(bracket) => (&params[..bracket], params[bracket..].matches(',').count()),
             None => (params, 0),
         };
         let required = required.trim().trim_end_matches(',');
-        let arity = if required.is_empty() || required == "void" { 0 } else { required.split(',').count() };
+        let arity = if required.is_empty() || required == "void" {
+            0
+        } else {
+            required.split(',').count()
+        };
         found.push((name.clone(), arity));
         if optional > 0 {
             found.push((name, arity + optional));
@@ -59,7 +73,10 @@ fn covered(name: &str, arity: usize, version: u16) -> bool {
         row.name == name
             && row.params.len() == arity
             && row.presence.desktop.is_some_and(|from| from <= version)
-            && row.presence.desktop_until.is_none_or(|until| version < until)
+            && row
+                .presence
+                .desktop_until
+                .is_none_or(|until| version < until)
     })
 }
 
@@ -78,10 +95,17 @@ fn every_spec_prototype_is_in_the_table() {
         let path = shared.join(format!("specs/nolayout/{file}.nolayout.txt"));
         let text = std::fs::read_to_string(&path).unwrap();
         let found = prototypes(&text);
-        assert!(found.len() > 50, "{file}: only {} prototypes found; the scan is broken", found.len());
+        assert!(
+            found.len() > 50,
+            "{file}: only {} prototypes found; the scan is broken",
+            found.len()
+        );
         // Names from the specs' example code and pseudocode, not builtins.
         const EXAMPLES: &[&str] = &["foo", "main", "ComputeAccessedLod"];
-        for (name, arity) in found.into_iter().filter(|(n, _)| !EXAMPLES.contains(&n.as_str())) {
+        for (name, arity) in found
+            .into_iter()
+            .filter(|(n, _)| !EXAMPLES.contains(&n.as_str()))
+        {
             checked += 1;
             if !covered(&name, arity, version) {
                 missing.push(format!("{version} {name}/{arity}"));
@@ -89,22 +113,40 @@ fn every_spec_prototype_is_in_the_table() {
         }
     }
     eprintln!("checked {checked} spec prototypes");
-    assert!(missing.is_empty(), "prototypes missing from rules/builtins/functions.toml:\n{}", missing.join("\n"));
+    assert!(
+        missing.is_empty(),
+        "prototypes missing from rules/builtins/functions.toml:\n{}",
+        missing.join("\n")
+    );
 }
 
 #[test]
 fn every_row_cites_its_source() {
     let tables = builtins();
     for row in &tables.functions {
-        assert!(!row.presence.spec.is_empty(), "function {} has no citation", row.name);
+        assert!(
+            !row.presence.spec.is_empty(),
+            "function {} has no citation",
+            row.name
+        );
     }
     for row in &tables.variables {
-        assert!(!row.presence.spec.is_empty(), "variable {} has no citation", row.name);
+        assert!(
+            !row.presence.spec.is_empty(),
+            "variable {} has no citation",
+            row.name
+        );
     }
     for row in &tables.types {
-        assert!(!row.presence.spec.is_empty(), "type {} has no citation", row.name);
+        assert!(
+            !row.presence.spec.is_empty(),
+            "type {} has no citation",
+            row.name
+        );
     }
-    assert!(tables.functions.len() > 500 && tables.variables.len() > 200 && tables.types.len() > 100);
+    assert!(
+        tables.functions.len() > 500 && tables.variables.len() > 200 && tables.types.len() > 100
+    );
 }
 
 #[test]
@@ -114,28 +156,65 @@ fn known_facts() {
     use glint::syntax::Stage;
     let none = std::collections::HashSet::new();
     let at = |number, profile, stage| Target {
-        version: ShaderVersion { number, profile, source: VersionSource::Directive },
+        version: ShaderVersion {
+            number,
+            profile,
+            source: VersionSource::Directive,
+        },
         stage: Some(stage),
         extensions: &none,
         arb_compatibility: false,
     };
     let tables = builtins();
     // gl_FragColor: deprecated but present through 4.10; compatibility only from 4.20 (GLSL 4.20 §7.1).
-    assert_eq!(tables.variable("gl_FragColor", &at(150, Profile::Core, Stage::Fragment)), Lookup::Available);
-    assert!(matches!(tables.variable("gl_FragColor", &at(420, Profile::Core, Stage::Fragment)), Lookup::Unavailable(_)));
-    assert_eq!(tables.variable("gl_FragColor", &at(420, Profile::Compatibility, Stage::Fragment)), Lookup::Available);
+    assert_eq!(
+        tables.variable("gl_FragColor", &at(150, Profile::Core, Stage::Fragment)),
+        Lookup::Available
+    );
+    assert!(matches!(
+        tables.variable("gl_FragColor", &at(420, Profile::Core, Stage::Fragment)),
+        Lookup::Unavailable(_)
+    ));
+    assert_eq!(
+        tables.variable(
+            "gl_FragColor",
+            &at(420, Profile::Compatibility, Stage::Fragment)
+        ),
+        Lookup::Available
+    );
     // gl_ModelViewMatrix: removed by 1.40 (GLSL 1.40 §7.5), compatibility profile from 1.50.
-    assert_eq!(tables.variable("gl_ModelViewMatrix", &at(120, Profile::Compatibility, Stage::Vertex)), Lookup::Available);
+    assert_eq!(
+        tables.variable(
+            "gl_ModelViewMatrix",
+            &at(120, Profile::Compatibility, Stage::Vertex)
+        ),
+        Lookup::Available
+    );
     assert!(matches!(
         tables.variable("gl_ModelViewMatrix", &at(140, Profile::Compatibility, Stage::Vertex)),
         Lookup::Unavailable(ref r) if r.contains(&Missing::NotInCore { since: 140 })
     ));
     // Derivatives are fragment-only (GLSL 4.60 §8.14).
-    assert!(matches!(tables.function("dFdx", &at(330, Profile::Core, Stage::Vertex)), Lookup::Unavailable(_)));
-    assert_eq!(tables.function("dFdx", &at(330, Profile::Core, Stage::Fragment)), Lookup::Available);
+    assert!(matches!(
+        tables.function("dFdx", &at(330, Profile::Core, Stage::Vertex)),
+        Lookup::Unavailable(_)
+    ));
+    assert_eq!(
+        tables.function("dFdx", &at(330, Profile::Core, Stage::Fragment)),
+        Lookup::Available
+    );
     // inverse arrives in 1.40, transpose in 1.20 (GLSL 1.40 §8.5, 1.20 §8.5).
-    assert!(matches!(tables.function("inverse", &at(130, Profile::Compatibility, Stage::Vertex)), Lookup::Unavailable(_)));
-    assert_eq!(tables.function("transpose", &at(120, Profile::Compatibility, Stage::Vertex)), Lookup::Available);
+    assert!(matches!(
+        tables.function("inverse", &at(130, Profile::Compatibility, Stage::Vertex)),
+        Lookup::Unavailable(_)
+    ));
+    assert_eq!(
+        tables.function("transpose", &at(120, Profile::Compatibility, Stage::Vertex)),
+        Lookup::Available
+    );
     // texture2D is gone from ES 3.00 (ESSL 3.00 §8.8).
-    assert!(matches!(tables.function("texture2D", &at(300, Profile::Es, Stage::Fragment)), Lookup::Unavailable(_)));
+    assert!(matches!(
+        tables.function("texture2D", &at(300, Profile::Es, Stage::Fragment)),
+        Lookup::Unavailable(_)
+    ));
 }

@@ -11,6 +11,7 @@ pub mod suppression;
 mod extensions;
 mod meta;
 mod names;
+mod semantic;
 
 mod syntax_rules;
 mod version;

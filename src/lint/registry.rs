@@ -15,6 +15,10 @@ use super::names::{
     undeclared_function::UNDECLARED_FUNCTION, undeclared_identifier::UNDECLARED_IDENTIFIER,
 };
 use super::rule::Rule;
+use super::semantic::{
+    bool_interface::BOOL_INTERFACE, discard_outside_fragment::DISCARD_OUTSIDE_FRAGMENT,
+    main_signature::MAIN_SIGNATURE, redefinition::REDEFINITION,
+};
 use super::syntax_rules::{
     byte_order_mark::BYTE_ORDER_MARK, include_cycle::INCLUDE_CYCLE,
     include_not_found::INCLUDE_NOT_FOUND, include_outside_roots::INCLUDE_OUTSIDE_ROOTS,
@@ -47,6 +51,10 @@ pub static RULES: &[&Rule] = &[
     &EXTENSION_ALL_BEHAVIOR,
     &UNDECLARED_IDENTIFIER,
     &UNDECLARED_FUNCTION,
+    &REDEFINITION,
+    &DISCARD_OUTSIDE_FRAGMENT,
+    &MAIN_SIGNATURE,
+    &BOOL_INTERFACE,
     &UNUSED_SUPPRESSION,
     &UNKNOWN_STAGE,
     &INTERNAL_ERROR,

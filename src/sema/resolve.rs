@@ -42,8 +42,19 @@ pub struct Unresolved {
     pub kind: UseKind,
 }
 
+/// A name declared twice where the specification allows it once.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Redefinition {
+    pub name: String,
+    pub span: Span,
+    pub previous: Span,
+    /// Two function bodies with the same parameter types.
+    pub function_body: bool,
+}
+
 #[derive(Debug, Clone, Default)]
 pub struct Resolution {
+    pub redefinitions: Vec<Redefinition>,
     pub symbols: Vec<Symbol>,
     pub unresolved: Vec<Unresolved>,
     /// Every function the shader declares or defines, wherever (for "declared later" notes).
@@ -57,6 +68,7 @@ pub fn resolve(unit: &ast::TranslationUnit, renames: &Renames) -> Resolution {
         renames,
         scopes: vec![HashMap::new()],
         out: Resolution::default(),
+        bodies: HashMap::new(),
     };
     for external in &unit.0 {
         collect_functions(external, &mut resolver);
@@ -65,6 +77,11 @@ pub fn resolve(unit: &ast::TranslationUnit, renames: &Renames) -> Resolution {
         resolver.external(external);
     }
     resolver.out
+}
+
+/// The span of a tree node in the source map's numbering.
+pub fn node_span<T: lang_util::NodeContent>(node: &lang_util::node::Node<T>) -> Span {
+    span_of(node)
 }
 
 fn span_of<T: lang_util::NodeContent>(node: &lang_util::node::Node<T>) -> Span {
@@ -97,9 +114,39 @@ fn collect_functions(external: &ast::ExternalDeclaration, resolver: &mut Resolve
 
 struct Resolver<'a> {
     renames: &'a Renames,
-    /// Innermost last: name → kind.
-    scopes: Vec<HashMap<String, SymbolKind>>,
+    /// Innermost last: name → kind and where it was declared.
+    scopes: Vec<HashMap<String, (SymbolKind, Span)>>,
     out: Resolution,
+    /// Function bodies by name and parameter types.
+    bodies: HashMap<(String, Vec<String>), Span>,
+}
+
+/// The parameter types of a prototype, as GLSL text (`vec3`, `float[4]`).
+fn parameter_types(prototype: &ast::FunctionPrototype) -> Vec<String> {
+    prototype
+        .parameters
+        .iter()
+        .map(|parameter| {
+            let (qualifier, specifier, array) = match &parameter.content {
+                ast::FunctionParameterDeclarationData::Named(q, d) => {
+                    (q, &d.ty, d.ident.array_spec.as_ref())
+                }
+                ast::FunctionParameterDeclarationData::Unnamed(q, t) => (q, t, None),
+            };
+            let mut text = String::new();
+            let mut state = glsl_lang::transpiler::glsl::FormattingState::default();
+            let _ =
+                glsl_lang::transpiler::glsl::show_type_specifier(&mut text, specifier, &mut state);
+            if let Some(array) = array {
+                let _ = glsl_lang::transpiler::glsl::show_array_spec(&mut text, array, &mut state);
+            }
+            // `out` and `inout` are part of the signature for redefinition purposes? They
+            // are not (GLSL 4.60 §6.1: overloads differ by type); `in`/`const` neither.
+            let _ = qualifier;
+            text
+        })
+        .filter(|t| t != "void")
+        .collect()
 }
 
 impl Resolver<'_> {
@@ -112,20 +159,44 @@ impl Resolver<'_> {
         if matches!(kind, SymbolKind::Variable | SymbolKind::Parameter) {
             self.out.names_anywhere.insert(name.clone());
         }
+        // Functions overload one another; anything else may be declared once per scope
+        // (GLSL 4.60 §4.2.2; parameters share the body's outermost scope). Names of
+        // the builtin namespace (`gl_PerVertex` members, redeclared builtins) are the
+        // builtin rules' business.
+        if !name.starts_with("gl_") {
+            if let Some(&(previous_kind, previous)) = self.scopes.last().and_then(|s| s.get(&name))
+            {
+                let both_functions =
+                    previous_kind == SymbolKind::Function && kind == SymbolKind::Function;
+                // Block names live in a namespace of their own for this purpose.
+                let block = previous_kind == SymbolKind::Block || kind == SymbolKind::Block;
+                if !both_functions && !block {
+                    self.out.redefinitions.push(Redefinition {
+                        name: name.clone(),
+                        span,
+                        previous,
+                        function_body: false,
+                    });
+                }
+            }
+        }
         self.out.symbols.push(Symbol {
             name: name.clone(),
             kind,
             span,
             depth: self.scopes.len() - 1,
         });
-        self.scopes.last_mut().expect("a scope").insert(name, kind);
+        self.scopes
+            .last_mut()
+            .expect("a scope")
+            .insert(name, (kind, span));
     }
 
     fn lookup(&self, name: &str) -> Option<SymbolKind> {
         self.scopes
             .iter()
             .rev()
-            .find_map(|scope| scope.get(name).copied())
+            .find_map(|scope| scope.get(name).map(|&(kind, _)| kind))
     }
 
     fn push(&mut self) {
@@ -141,6 +212,19 @@ impl Resolver<'_> {
             ast::ExternalDeclarationData::Preprocessor(_) => {}
             ast::ExternalDeclarationData::Declaration(declaration) => self.declaration(declaration),
             ast::ExternalDeclarationData::FunctionDefinition(definition) => {
+                let name = self.original(&definition.prototype.name.0);
+                let key = (name.clone(), parameter_types(&definition.prototype));
+                let span = span_of(&definition.prototype.name);
+                if let Some(&previous) = self.bodies.get(&key) {
+                    self.out.redefinitions.push(Redefinition {
+                        name,
+                        span,
+                        previous,
+                        function_body: true,
+                    });
+                } else {
+                    self.bodies.insert(key, span);
+                }
                 self.prototype_header(&definition.prototype);
                 self.push();
                 self.parameters(&definition.prototype);

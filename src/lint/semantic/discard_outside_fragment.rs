@@ -1,0 +1,101 @@
+use crate::declare_rule;
+use crate::lint::context::LintContext;
+use crate::lint::diagnostic::Diagnostic;
+use crate::syntax::ast;
+use crate::syntax::Stage;
+
+declare_rule! {
+    /// ## What it does
+    /// Reports a `discard` statement in a shader that is not a fragment shader.
+    ///
+    /// ## Why is this bad?
+    /// `discard` exists only in fragment shaders; anywhere else the specification
+    /// makes it a compile error.
+    ///
+    /// ## Example
+    /// ```glsl
+    /// // file: example.vert
+    /// #version 330 core
+    /// in vec4 position;
+    /// void main() {
+    ///     if (position.w == 0.0) discard;
+    ///     gl_Position = position;
+    /// }
+    /// ```
+    ///
+    /// ## Use instead
+    /// ```glsl
+    /// // file: example.vert
+    /// #version 330 core
+    /// in vec4 position;
+    /// void main() {
+    ///     gl_Position = position.w == 0.0 ? vec4(2.0, 2.0, 2.0, 1.0) : position;
+    /// }
+    /// ```
+    ///
+    /// ## References
+    /// GLSL 4.60 §6.4 "Jumps" ("only allowed within fragment shaders"); GLSL 1.10 §6.4.
+    pub static DISCARD_OUTSIDE_FRAGMENT = {
+        code: "GL0204",
+        name: "discard-outside-fragment",
+        category: Semantic,
+        stages: Some(&[Stage::Vertex, Stage::TessControl, Stage::TessEvaluation, Stage::Geometry, Stage::Compute]),
+        fix: None,
+        check: check,
+    }
+}
+
+fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
+    let Some(unit) = &context.parse.unit else {
+        return;
+    };
+    let stage = context.stage.map_or("this", |s| s.name());
+    let mut spans = Vec::new();
+    for external in &unit.0 {
+        if let ast::ExternalDeclarationData::FunctionDefinition(definition) = &external.content {
+            for statement in &definition.statement.statement_list {
+                find_discards(statement, &mut spans);
+            }
+        }
+    }
+    for span in spans {
+        out.push(
+            Diagnostic::new(&DISCARD_OUTSIDE_FRAGMENT, span, format!("`discard` in a {stage} shader"))
+                .note("`discard` is only allowed in fragment shaders")
+                .help("remove it; to drop a primitive, move it out of the clip volume or skip `EmitVertex()` in a geometry shader"),
+        );
+    }
+}
+
+fn find_discards(statement: &ast::Statement, spans: &mut Vec<crate::syntax::Span>) {
+    match &statement.content {
+        ast::StatementData::Jump(jump) => {
+            if matches!(jump.content, ast::JumpStatementData::Discard) {
+                spans.push(crate::sema::resolve::node_span(jump));
+            }
+        }
+        ast::StatementData::Selection(selection) => match &selection.rest.content {
+            ast::SelectionRestStatementData::Statement(then) => find_discards(then, spans),
+            ast::SelectionRestStatementData::Else(then, otherwise) => {
+                find_discards(then, spans);
+                find_discards(otherwise, spans);
+            }
+        },
+        ast::StatementData::Switch(switch) => {
+            for statement in &switch.body {
+                find_discards(statement, spans);
+            }
+        }
+        ast::StatementData::Iteration(iteration) => match &iteration.content {
+            ast::IterationStatementData::While(_, body)
+            | ast::IterationStatementData::DoWhile(body, _)
+            | ast::IterationStatementData::For(_, _, body) => find_discards(body, spans),
+        },
+        ast::StatementData::Compound(compound) => {
+            for statement in &compound.statement_list {
+                find_discards(statement, spans);
+            }
+        }
+        _ => {}
+    }
+}

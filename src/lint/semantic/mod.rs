@@ -1,0 +1,6 @@
+//! Semantic rules beyond names: declarations, statements and entry points.
+
+pub mod bool_interface;
+pub mod discard_outside_fragment;
+pub mod main_signature;
+pub mod redefinition;
