@@ -17,7 +17,8 @@ use super::names::{
 use super::rule::Rule;
 use super::semantic::{
     bool_interface::BOOL_INTERFACE, discard_outside_fragment::DISCARD_OUTSIDE_FRAGMENT,
-    main_signature::MAIN_SIGNATURE, redefinition::REDEFINITION,
+    main_signature::MAIN_SIGNATURE, missing_default_precision::MISSING_DEFAULT_PRECISION,
+    redefinition::REDEFINITION,
 };
 use super::syntax_rules::{
     byte_order_mark::BYTE_ORDER_MARK, include_cycle::INCLUDE_CYCLE,
@@ -55,6 +56,7 @@ pub static RULES: &[&Rule] = &[
     &DISCARD_OUTSIDE_FRAGMENT,
     &MAIN_SIGNATURE,
     &BOOL_INTERFACE,
+    &MISSING_DEFAULT_PRECISION,
     &UNUSED_SUPPRESSION,
     &UNKNOWN_STAGE,
     &INTERNAL_ERROR,

@@ -3,4 +3,5 @@
 pub mod bool_interface;
 pub mod discard_outside_fragment;
 pub mod main_signature;
+pub mod missing_default_precision;
 pub mod redefinition;
