@@ -17,8 +17,8 @@ use super::names::{
 use super::rule::Rule;
 use super::semantic::{
     bool_interface::BOOL_INTERFACE, discard_outside_fragment::DISCARD_OUTSIDE_FRAGMENT,
-    main_signature::MAIN_SIGNATURE, missing_default_precision::MISSING_DEFAULT_PRECISION,
-    redefinition::REDEFINITION,
+    jump_outside_loop::JUMP_OUTSIDE_LOOP, main_signature::MAIN_SIGNATURE,
+    missing_default_precision::MISSING_DEFAULT_PRECISION, redefinition::REDEFINITION,
 };
 use super::syntax_rules::{
     byte_order_mark::BYTE_ORDER_MARK, include_cycle::INCLUDE_CYCLE,
@@ -57,6 +57,7 @@ pub static RULES: &[&Rule] = &[
     &MAIN_SIGNATURE,
     &BOOL_INTERFACE,
     &MISSING_DEFAULT_PRECISION,
+    &JUMP_OUTSIDE_LOOP,
     &UNUSED_SUPPRESSION,
     &UNKNOWN_STAGE,
     &INTERNAL_ERROR,
