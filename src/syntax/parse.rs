@@ -118,7 +118,7 @@ impl FileSystem for GlintFs {
     type Error = IncludeError;
 
     fn canonicalize(&self, path: &Path) -> Result<PathBuf, Self::Error> {
-        let shown = path.display().to_string();
+        let shown = shown_path(path);
         let mut candidates = vec![path.to_path_buf()];
         // Windows-style separators in an include name.
         if shown.contains('\\') {
@@ -160,8 +160,8 @@ impl FileSystem for GlintFs {
         if let Some(&index) = files.by_path.get(path) {
             return Ok(files.order[index].parse_text.clone().into());
         }
-        let bytes = std::fs::read(path)
-            .map_err(|e| IncludeError::Read(path.display().to_string(), e.to_string()))?;
+        let bytes =
+            std::fs::read(path).map_err(|e| IncludeError::Read(shown_path(path), e.to_string()))?;
         let source = SourceFile::from_bytes(path, &bytes);
         let parse_text = match self.overrides.get(path) {
             Some(text) => text.clone(),
@@ -181,6 +181,19 @@ impl FileSystem for GlintFs {
         });
         Ok(parse_text.into())
     }
+}
+
+/// A path for messages: relative to the working directory when it is under it,
+/// so that messages do not depend on where a checkout lives.
+pub fn shown_path(path: &Path) -> String {
+    if let Ok(cwd) = std::env::current_dir() {
+        for base in [cwd.clone(), std::fs::canonicalize(&cwd).unwrap_or(cwd)] {
+            if let Ok(relative) = path.strip_prefix(&base) {
+                return relative.display().to_string();
+            }
+        }
+    }
+    path.display().to_string()
 }
 
 /// Replaces what the lexer must not see (a BOM, NUL bytes, replacement characters)
@@ -324,11 +337,7 @@ pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
 
     let mut errors: Vec<SyntaxError> = Vec::new();
     for cycle in super::includes::find_cycles(&main_text, &request.main_directory, &roots) {
-        let chain: Vec<String> = cycle
-            .chain
-            .iter()
-            .map(|p| p.display().to_string())
-            .collect();
+        let chain: Vec<String> = cycle.chain.iter().map(|p| shown_path(p)).collect();
         errors.push(SyntaxError {
             kind: SyntaxErrorKind::IncludeCycle,
             span: Span::new(0, cycle.directive.start, cycle.directive.end),
