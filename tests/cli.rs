@@ -196,3 +196,39 @@ fn config_show_prints_the_resolved_settings() {
     let shown = stdout.replace(config.to_str().unwrap(), "CONFIG");
     insta::assert_snapshot!("config_show", shown);
 }
+
+#[test]
+fn output_does_not_depend_on_the_thread_count() {
+    let one = glint(
+        &[
+            "check",
+            "--no-config",
+            "--format",
+            "json",
+            "--jobs",
+            "1",
+            "corpus",
+            "tests/fixtures",
+        ],
+        None,
+    );
+    let two = glint(
+        &[
+            "check",
+            "--no-config",
+            "--format",
+            "json",
+            "--jobs",
+            "2",
+            "corpus",
+            "tests/fixtures",
+        ],
+        None,
+    );
+    assert_eq!(one.0, two.0);
+    assert!(
+        one.1 == two.1,
+        "JSON output differs between --jobs 1 and --jobs 2"
+    );
+    assert!(one.1.len() > 1000);
+}

@@ -10,7 +10,7 @@ pub mod suppression;
 
 mod extensions;
 mod meta;
-mod names;
+pub(crate) mod names;
 mod semantic;
 
 mod syntax_rules;

@@ -18,7 +18,8 @@ use super::rule::Rule;
 use super::semantic::{
     bool_interface::BOOL_INTERFACE, discard_outside_fragment::DISCARD_OUTSIDE_FRAGMENT,
     jump_outside_loop::JUMP_OUTSIDE_LOOP, main_signature::MAIN_SIGNATURE,
-    missing_default_precision::MISSING_DEFAULT_PRECISION, redefinition::REDEFINITION,
+    missing_default_precision::MISSING_DEFAULT_PRECISION,
+    qualifier_not_available::QUALIFIER_NOT_AVAILABLE, redefinition::REDEFINITION,
 };
 use super::syntax_rules::{
     byte_order_mark::BYTE_ORDER_MARK, include_cycle::INCLUDE_CYCLE,
@@ -58,6 +59,7 @@ pub static RULES: &[&Rule] = &[
     &BOOL_INTERFACE,
     &MISSING_DEFAULT_PRECISION,
     &JUMP_OUTSIDE_LOOP,
+    &QUALIFIER_NOT_AVAILABLE,
     &UNUSED_SUPPRESSION,
     &UNKNOWN_STAGE,
     &INTERNAL_ERROR,

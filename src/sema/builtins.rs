@@ -65,6 +65,19 @@ pub struct FunctionRow {
     pub presence: Presence,
 }
 
+#[derive(Debug, Clone, Deserialize)]
+pub struct QualifierRow {
+    pub name: String,
+    #[serde(flatten)]
+    pub presence: Presence,
+}
+
+#[derive(Deserialize)]
+struct QualifierFile {
+    #[serde(rename = "qualifier", default)]
+    qualifiers: Vec<QualifierRow>,
+}
+
 #[derive(Deserialize)]
 struct TypeFile {
     #[serde(rename = "type", default)]
@@ -86,6 +99,7 @@ struct FunctionFile {
 }
 
 pub struct Builtins {
+    pub qualifiers: Vec<QualifierRow>,
     pub types: Vec<TypeRow>,
     pub variables: Vec<VariableRow>,
     pub functions: Vec<FunctionRow>,
@@ -94,6 +108,7 @@ pub struct Builtins {
     functions_by_name: HashMap<String, Vec<usize>>,
 }
 
+const QUALIFIERS: &str = include_str!("../../rules/qualifiers.toml");
 const TYPES: &str = include_str!("../../rules/builtins/types.toml");
 const VARIABLES: &str = include_str!("../../rules/builtins/variables.toml");
 const FUNCTIONS: &str = include_str!("../../rules/builtins/functions.toml");
@@ -101,6 +116,7 @@ const FUNCTIONS: &str = include_str!("../../rules/builtins/functions.toml");
 pub fn builtins() -> &'static Builtins {
     static BUILTINS: OnceLock<Builtins> = OnceLock::new();
     BUILTINS.get_or_init(|| {
+        let qualifiers: QualifierFile = toml::from_str(QUALIFIERS).expect("rules/qualifiers.toml");
         let types: TypeFile = toml::from_str(TYPES).expect("rules/builtins/types.toml");
         let variables: VariableFile =
             toml::from_str(VARIABLES).expect("rules/builtins/variables.toml");
@@ -121,6 +137,7 @@ pub fn builtins() -> &'static Builtins {
                 .push(index);
         }
         Builtins {
+            qualifiers: qualifiers.qualifiers,
             types: types.types,
             variables: variables.variables,
             functions: functions.functions,
@@ -288,6 +305,22 @@ impl Builtins {
             .keys()
             .filter(|name| self.function(name, target) == Lookup::Available)
             .map(String::as_str)
+    }
+
+    /// A storage or interpolation qualifier of a global declaration; `Unknown` when
+    /// the table does not judge it. An enabled extension of the row makes it available
+    /// in any version and stage.
+    pub fn qualifier(&self, name: &str, target: &Target<'_>) -> Lookup {
+        let rows: Vec<&QualifierRow> = self.qualifiers.iter().filter(|q| q.name == name).collect();
+        if rows.iter().any(|row| {
+            row.presence
+                .extensions
+                .iter()
+                .any(|e| target.extensions.contains(e))
+        }) {
+            return Lookup::Available;
+        }
+        lookup(rows.into_iter().map(|row| &row.presence), target)
     }
 
     pub fn is_type(&self, name: &str) -> bool {

@@ -5,4 +5,5 @@ pub mod discard_outside_fragment;
 pub mod jump_outside_loop;
 pub mod main_signature;
 pub mod missing_default_precision;
+pub mod qualifier_not_available;
 pub mod redefinition;
