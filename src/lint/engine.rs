@@ -302,7 +302,29 @@ fn check_one(
         .unit
         .as_ref()
         .map(|unit| crate::sema::resolve::resolve(unit, &parsed.renames));
+    // Extensions such as GL_ARB_gpu_shader5 bring a later version's implicit conversions.
+    let conversions = scan
+        .extensions
+        .iter()
+        .filter(|d| !d.masked && d.behavior.as_ref().is_some_and(|b| b.text != "disable"))
+        .filter_map(|d| d.name.as_ref().and_then(|n| tables().extension(&n.text)))
+        .filter_map(|row| row.implicit_conversions)
+        .max()
+        .map_or((version.number, version.is_es()), |from| {
+            (version.number.max(from), false)
+        });
+    let type_problems = match (&parsed.unit, &resolution) {
+        (Some(unit), Some(resolution)) => crate::sema::typecheck::check(
+            unit,
+            resolution,
+            &parsed.renames,
+            conversions.0,
+            conversions.1,
+        ),
+        _ => Vec::new(),
+    };
     let context = LintContext {
+        type_problems: &type_problems,
         resolution: resolution.as_ref(),
         path: &input.path,
         stage: stage.map(|s| s.0),

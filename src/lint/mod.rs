@@ -12,6 +12,7 @@ mod extensions;
 mod meta;
 pub(crate) mod names;
 mod semantic;
+mod types;
 
 mod syntax_rules;
 mod version;

@@ -27,6 +27,10 @@ use super::syntax_rules::{
     invalid_encoding::INVALID_ENCODING, preprocessor_error::PREPROCESSOR_ERROR,
     syntax_error::SYNTAX_ERROR,
 };
+use super::types::{
+    invalid_member::INVALID_MEMBER, invalid_operands::INVALID_OPERANDS,
+    type_mismatch::TYPE_MISMATCH,
+};
 use super::version::{
     invalid_profile::INVALID_PROFILE, missing_version::MISSING_VERSION,
     repeated_version::REPEATED_VERSION, unknown_version::UNKNOWN_VERSION,
@@ -60,6 +64,9 @@ pub static RULES: &[&Rule] = &[
     &MISSING_DEFAULT_PRECISION,
     &JUMP_OUTSIDE_LOOP,
     &QUALIFIER_NOT_AVAILABLE,
+    &TYPE_MISMATCH,
+    &INVALID_OPERANDS,
+    &INVALID_MEMBER,
     &UNUSED_SUPPRESSION,
     &UNKNOWN_STAGE,
     &INTERNAL_ERROR,

@@ -6,4 +6,6 @@ pub mod registry;
 pub mod resolve;
 pub mod suggest;
 pub mod tables;
+pub mod typecheck;
+pub mod types;
 pub mod version;

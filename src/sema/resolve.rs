@@ -5,6 +5,7 @@
 
 use std::collections::{HashMap, HashSet};
 
+use super::types::{self, Ty};
 use crate::syntax::ast;
 use crate::syntax::keywords::Renames;
 use crate::syntax::Span;
@@ -23,6 +24,8 @@ pub enum SymbolKind {
 pub struct Symbol {
     pub name: String,
     pub kind: SymbolKind,
+    /// The declared type (a function's return type); `Unknown` when glint does not model it.
+    pub ty: Ty,
     pub span: Span,
     /// 0 for globals.
     pub depth: usize,
@@ -55,6 +58,10 @@ pub struct Redefinition {
 #[derive(Debug, Clone, Default)]
 pub struct Resolution {
     pub redefinitions: Vec<Redefinition>,
+    /// For each resolved variable use (by its span), the symbol it refers to.
+    pub uses: HashMap<Span, usize>,
+    /// Members of user structs and interface blocks, by type name.
+    pub members: HashMap<String, Vec<(String, Ty)>>,
     pub symbols: Vec<Symbol>,
     pub unresolved: Vec<Unresolved>,
     /// Every function the shader declares or defines, wherever (for "declared later" notes).
@@ -114,8 +121,8 @@ fn collect_functions(external: &ast::ExternalDeclaration, resolver: &mut Resolve
 
 struct Resolver<'a> {
     renames: &'a Renames,
-    /// Innermost last: name → kind and where it was declared.
-    scopes: Vec<HashMap<String, (SymbolKind, Span)>>,
+    /// Innermost last: name → kind, where it was declared, and its symbol index.
+    scopes: Vec<HashMap<String, (SymbolKind, Span, usize)>>,
     out: Resolution,
     /// Function bodies by name and parameter types.
     bodies: HashMap<(String, Vec<String>), Span>,
@@ -155,6 +162,10 @@ impl Resolver<'_> {
     }
 
     fn declare(&mut self, name: &str, kind: SymbolKind, span: Span) {
+        self.declare_typed(name, kind, span, Ty::Unknown);
+    }
+
+    fn declare_typed(&mut self, name: &str, kind: SymbolKind, span: Span, ty: Ty) {
         let name = self.original(name);
         if matches!(kind, SymbolKind::Variable | SymbolKind::Parameter) {
             self.out.names_anywhere.insert(name.clone());
@@ -164,7 +175,8 @@ impl Resolver<'_> {
         // the builtin namespace (`gl_PerVertex` members, redeclared builtins) are the
         // builtin rules' business.
         if !name.starts_with("gl_") {
-            if let Some(&(previous_kind, previous)) = self.scopes.last().and_then(|s| s.get(&name))
+            if let Some(&(previous_kind, previous, _)) =
+                self.scopes.last().and_then(|s| s.get(&name))
             {
                 let both_functions =
                     previous_kind == SymbolKind::Function && kind == SymbolKind::Function;
@@ -180,23 +192,29 @@ impl Resolver<'_> {
                 }
             }
         }
+        let index = self.out.symbols.len();
         self.out.symbols.push(Symbol {
             name: name.clone(),
             kind,
+            ty,
             span,
             depth: self.scopes.len() - 1,
         });
         self.scopes
             .last_mut()
             .expect("a scope")
-            .insert(name, (kind, span));
+            .insert(name, (kind, span, index));
     }
 
     fn lookup(&self, name: &str) -> Option<SymbolKind> {
+        self.lookup_index(name).map(|(kind, _)| kind)
+    }
+
+    fn lookup_index(&self, name: &str) -> Option<(SymbolKind, usize)> {
         self.scopes
             .iter()
             .rev()
-            .find_map(|scope| scope.get(name).map(|&(kind, _)| kind))
+            .find_map(|scope| scope.get(name).map(|&(kind, _, index)| (kind, index)))
     }
 
     fn push(&mut self) {
@@ -240,7 +258,8 @@ impl Resolver<'_> {
     fn prototype_header(&mut self, prototype: &ast::FunctionPrototype) {
         self.fully_specified_type(&prototype.ty);
         let name = prototype.name.0.to_string();
-        self.declare(&name, SymbolKind::Function, span_of(&prototype.name));
+        let ty = types::from_specifier(&prototype.ty.ty);
+        self.declare_typed(&name, SymbolKind::Function, span_of(&prototype.name), ty);
     }
 
     fn parameters(&mut self, prototype: &ast::FunctionPrototype) {
@@ -250,11 +269,12 @@ impl Resolver<'_> {
                     self.type_specifier(&declarator.ty);
                     self.arrayed(&declarator.ident);
                     let name = declarator.ident.ident.0.to_string();
-                    self.declare(
-                        &name,
-                        SymbolKind::Parameter,
-                        span_of(&declarator.ident.ident),
-                    );
+                    let mut ty = types::from_specifier(&declarator.ty);
+                    if let Some(array) = &declarator.ident.array_spec {
+                        ty = types::with_array(ty, array);
+                    }
+                    let span = span_of(&declarator.ident.ident);
+                    self.declare_typed(&name, SymbolKind::Parameter, span, ty);
                 }
                 ast::FunctionParameterDeclarationData::Unnamed(_, specifier) => {
                     self.type_specifier(specifier)
@@ -282,24 +302,32 @@ impl Resolver<'_> {
                 if let Some(initializer) = &head.initializer {
                     self.initializer(initializer);
                 }
+                let base = types::from_specifier(&head.ty.ty);
                 if let Some(name) = &head.name {
-                    self.declare(&name.0, SymbolKind::Variable, span_of(name));
+                    let ty = match &head.array_specifier {
+                        Some(array) => types::with_array(base.clone(), array),
+                        None => base.clone(),
+                    };
+                    self.declare_typed(&name.0, SymbolKind::Variable, span_of(name), ty);
                 }
                 for rest in &list.tail {
                     self.arrayed(&rest.ident);
                     if let Some(initializer) = &rest.initializer {
                         self.initializer(initializer);
                     }
-                    self.declare(
-                        &rest.ident.ident.0,
-                        SymbolKind::Variable,
-                        span_of(&rest.ident.ident),
-                    );
+                    let ty = match &rest.ident.array_spec {
+                        Some(array) => types::with_array(base.clone(), array),
+                        None => base.clone(),
+                    };
+                    let span = span_of(&rest.ident.ident);
+                    self.declare_typed(&rest.ident.ident.0, SymbolKind::Variable, span, ty);
                 }
             }
             ast::DeclarationData::Precision(_, _) => {}
             ast::DeclarationData::Block(block) => {
+                let block_name = self.original(&block.name.0);
                 self.declare(&block.name.0, SymbolKind::Block, span_of(&block.name));
+                let members = self.members_of(&block.fields);
                 for field in &block.fields {
                     self.type_specifier(&field.ty);
                     for identifier in &field.identifiers {
@@ -309,25 +337,28 @@ impl Resolver<'_> {
                 match &block.identifier {
                     Some(instance) => {
                         self.arrayed(instance);
-                        self.declare(
-                            &instance.ident.0,
-                            SymbolKind::Variable,
-                            span_of(&instance.ident),
-                        );
+                        let mut ty = Ty::Named(block_name.clone());
+                        if let Some(array) = &instance.array_spec {
+                            ty = types::with_array(ty, array);
+                        }
+                        let span = span_of(&instance.ident);
+                        self.declare_typed(&instance.ident.0, SymbolKind::Variable, span, ty);
                     }
                     None => {
                         // An anonymous block's members are names of the enclosing scope.
-                        for field in &block.fields {
-                            for identifier in &field.identifiers {
-                                self.declare(
-                                    &identifier.ident.0,
-                                    SymbolKind::Variable,
-                                    span_of(&identifier.ident),
-                                );
-                            }
+                        let fields = block.fields.iter().flat_map(|f| f.identifiers.iter());
+                        for (field, (_, ty)) in fields.zip(members.iter()) {
+                            let span = span_of(&field.ident);
+                            self.declare_typed(
+                                &field.ident.0,
+                                SymbolKind::Variable,
+                                span,
+                                ty.clone(),
+                            );
                         }
                     }
                 }
+                self.out.members.entry(block_name).or_insert(members);
             }
             ast::DeclarationData::Invariant(_) | ast::DeclarationData::TypeOnly(_) => {}
         }
@@ -346,12 +377,34 @@ impl Resolver<'_> {
                 }
             }
             if let Some(name) = &structure.name {
-                self.declare(&name.0, SymbolKind::Struct, span_of(name));
+                let members = self.members_of(&structure.fields);
+                self.out.members.insert(name.0.to_string(), members);
+                self.declare_typed(
+                    &name.0,
+                    SymbolKind::Struct,
+                    span_of(name),
+                    Ty::Named(name.0.to_string()),
+                );
             }
         }
         if let Some(array) = &specifier.array_specifier {
             self.array_specifier(array);
         }
+    }
+
+    fn members_of(&self, fields: &[ast::StructFieldSpecifier]) -> Vec<(String, Ty)> {
+        let mut members = Vec::new();
+        for field in fields {
+            let base = types::from_specifier(&field.ty);
+            for identifier in &field.identifiers {
+                let ty = match &identifier.array_spec {
+                    Some(array) => types::with_array(base.clone(), array),
+                    None => base.clone(),
+                };
+                members.push((self.original(&identifier.ident.0), ty));
+            }
+        }
+        members
     }
 
     fn arrayed(&mut self, identifier: &ast::ArrayedIdentifier) {
@@ -480,7 +533,9 @@ impl Resolver<'_> {
             match &current.content {
                 ast::ExprData::Variable(name) => {
                     let original = self.original(&name.0);
-                    if self.lookup(&original).is_none() {
+                    if let Some((_, index)) = self.lookup_index(&original) {
+                        self.out.uses.insert(span_of(name), index);
+                    } else {
                         self.out.unresolved.push(Unresolved {
                             name: original,
                             span: span_of(name),

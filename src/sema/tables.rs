@@ -57,6 +57,9 @@ pub struct ExtensionRow {
     /// `none` or `complete`; absent when glint does not catalogue its builtins.
     #[serde(default)]
     pub builtins: Option<String>,
+    /// The desktop version whose implicit conversions the extension brings.
+    #[serde(default)]
+    pub implicit_conversions: Option<u16>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -1,0 +1,26 @@
+//! Rules that report what expression typing (`sema::typecheck`) found.
+
+pub mod invalid_member;
+pub mod invalid_operands;
+pub mod type_mismatch;
+
+use crate::lint::context::LintContext;
+use crate::lint::diagnostic::Diagnostic;
+use crate::lint::rule::Rule;
+use crate::sema::typecheck::ProblemKind;
+
+fn report(
+    context: &LintContext<'_>,
+    out: &mut Vec<Diagnostic>,
+    rule: &'static Rule,
+    kind: ProblemKind,
+    help: &str,
+) {
+    for problem in context.type_problems.iter().filter(|p| p.kind == kind) {
+        let mut diagnostic = Diagnostic::new(rule, problem.span, problem.message.clone());
+        if let Some(note) = &problem.note {
+            diagnostic = diagnostic.note(note.clone());
+        }
+        out.push(diagnostic.help(help));
+    }
+}

@@ -1,0 +1,546 @@
+//! Expression typing over the tree, conservatively: where every type involved is
+//! known (user declarations, literals, constructors, the builtin variables the
+//! tables type), it finds assignments and initializers that do not convert,
+//! operators with no matching operands, bad swizzles and missing members, and
+//! `return`s and conditions of the wrong type. Everything else is `Unknown`.
+
+use std::collections::HashMap;
+
+use super::builtins::builtins;
+use super::resolve::{node_span, Resolution, SymbolKind};
+use super::types::{self, arithmetic, assignable, common_base, swizzle, Base, Ty};
+use crate::syntax::ast;
+use crate::syntax::keywords::Renames;
+use crate::syntax::Span;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ProblemKind {
+    /// A value of one type where another is required.
+    Mismatch,
+    /// An operator applied to operands it has no form for.
+    Operands,
+    /// A swizzle or member that does not exist.
+    Member,
+}
+
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct TypeProblem {
+    pub kind: ProblemKind,
+    pub span: Span,
+    pub message: String,
+    pub note: Option<String>,
+}
+
+pub fn check(
+    unit: &ast::TranslationUnit,
+    resolution: &Resolution,
+    renames: &Renames,
+    number: u16,
+    es: bool,
+) -> Vec<TypeProblem> {
+    let mut by_span = HashMap::new();
+    for (index, symbol) in resolution.symbols.iter().enumerate() {
+        by_span.insert(symbol.span, index);
+    }
+    // A function's return type, when every declaration of the name agrees.
+    let mut returns: HashMap<String, Option<Ty>> = HashMap::new();
+    for symbol in resolution
+        .symbols
+        .iter()
+        .filter(|s| s.kind == SymbolKind::Function)
+    {
+        let entry = returns
+            .entry(symbol.name.clone())
+            .or_insert_with(|| Some(symbol.ty.clone()));
+        if entry.as_ref() != Some(&symbol.ty) {
+            *entry = None;
+        }
+    }
+    let mut checker = Checker {
+        resolution,
+        renames,
+        by_span,
+        returns,
+        number,
+        es,
+        problems: Vec::new(),
+        return_type: None,
+    };
+    for external in &unit.0 {
+        match &external.content {
+            ast::ExternalDeclarationData::Declaration(declaration) => {
+                checker.declaration(declaration)
+            }
+            ast::ExternalDeclarationData::FunctionDefinition(definition) => {
+                checker.return_type = Some(types::from_specifier(&definition.prototype.ty.ty));
+                for statement in &definition.statement.statement_list {
+                    checker.statement(statement);
+                }
+                checker.return_type = None;
+            }
+            ast::ExternalDeclarationData::Preprocessor(_) => {}
+        }
+    }
+    checker.problems
+}
+
+struct Checker<'a> {
+    resolution: &'a Resolution,
+    renames: &'a Renames,
+    by_span: HashMap<Span, usize>,
+    returns: HashMap<String, Option<Ty>>,
+    number: u16,
+    es: bool,
+    problems: Vec<TypeProblem>,
+    return_type: Option<Ty>,
+}
+
+impl Checker<'_> {
+    fn problem(&mut self, kind: ProblemKind, span: Span, message: String, note: Option<String>) {
+        self.problems.push(TypeProblem {
+            kind,
+            span,
+            message,
+            note,
+        });
+    }
+
+    fn declared(&self, name: &ast::Identifier) -> Ty {
+        self.by_span
+            .get(&node_span(name))
+            .map_or(Ty::Unknown, |&index| {
+                self.resolution.symbols[index].ty.clone()
+            })
+    }
+
+    fn check_initializer(&mut self, target: Ty, initializer: &ast::Initializer) {
+        let ast::InitializerData::Simple(expr) = &initializer.content else {
+            return;
+        };
+        let value = self.expr(expr);
+        if target.is_known()
+            && value.is_known()
+            && !assignable(&value, &target, self.number, self.es)
+        {
+            self.problem(
+                ProblemKind::Mismatch,
+                node_span(expr),
+                format!("cannot initialise a `{target}` with a `{value}`"),
+                self.conversion_note(&value, &target),
+            );
+        }
+    }
+
+    fn conversion_note(&self, from: &Ty, to: &Ty) -> Option<String> {
+        let same_shape = from.width().is_some() && from.width() == to.width();
+        if !same_shape {
+            return None;
+        }
+        Some(if self.es {
+            "GLSL ES has no implicit conversions: convert explicitly, for example with a constructor".to_owned()
+        } else {
+            format!(
+                "no implicit conversion from `{from}` to `{to}` in GLSL {}.{:02}",
+                self.number / 100,
+                self.number % 100
+            )
+        })
+    }
+
+    fn declaration(&mut self, declaration: &ast::Declaration) {
+        let ast::DeclarationData::InitDeclaratorList(list) = &declaration.content else {
+            return;
+        };
+        if let (Some(name), Some(initializer)) = (&list.head.name, &list.head.initializer) {
+            let target = self.declared(name);
+            self.check_initializer(target, initializer);
+        }
+        for rest in &list.tail {
+            if let Some(initializer) = &rest.initializer {
+                let target = self.declared(&rest.ident.ident);
+                self.check_initializer(target, initializer);
+            }
+        }
+    }
+
+    fn condition(&mut self, expr: &ast::Expr, what: &str) {
+        let ty = self.expr(expr);
+        if ty.is_known() && ty != Ty::Scalar(Base::Bool) {
+            self.problem(
+                ProblemKind::Mismatch,
+                node_span(expr),
+                format!("the condition of `{what}` must be a `bool`, not a `{ty}`"),
+                Some("GLSL converts nothing to `bool` implicitly".into()),
+            );
+        }
+    }
+
+    fn statement(&mut self, statement: &ast::Statement) {
+        match &statement.content {
+            ast::StatementData::Declaration(declaration) => self.declaration(declaration),
+            ast::StatementData::Expression(expression) => {
+                if let Some(expr) = &expression.0 {
+                    self.expr(expr);
+                }
+            }
+            ast::StatementData::Selection(selection) => {
+                self.condition(&selection.cond, "if");
+                match &selection.rest.content {
+                    ast::SelectionRestStatementData::Statement(then) => self.statement(then),
+                    ast::SelectionRestStatementData::Else(then, otherwise) => {
+                        self.statement(then);
+                        self.statement(otherwise);
+                    }
+                }
+            }
+            ast::StatementData::Switch(switch) => {
+                self.expr(&switch.head);
+                for statement in &switch.body {
+                    self.statement(statement);
+                }
+            }
+            ast::StatementData::Iteration(iteration) => match &iteration.content {
+                ast::IterationStatementData::While(condition, body) => {
+                    if let ast::ConditionData::Expr(expr) = &condition.content {
+                        self.condition(expr, "while");
+                    }
+                    self.statement(body);
+                }
+                ast::IterationStatementData::DoWhile(body, condition) => {
+                    self.statement(body);
+                    self.condition(condition, "do-while");
+                }
+                ast::IterationStatementData::For(init, rest, body) => {
+                    match &init.content {
+                        ast::ForInitStatementData::Declaration(declaration) => {
+                            self.declaration(declaration)
+                        }
+                        ast::ForInitStatementData::Expression(Some(expr)) => {
+                            self.expr(expr);
+                        }
+                        ast::ForInitStatementData::Expression(None) => {}
+                    }
+                    if let Some(condition) = &rest.condition {
+                        if let ast::ConditionData::Expr(expr) = &condition.content {
+                            self.condition(expr, "for");
+                        }
+                    }
+                    if let Some(post) = &rest.post_expr {
+                        self.expr(post);
+                    }
+                    self.statement(body);
+                }
+            },
+            ast::StatementData::Jump(jump) => {
+                if let ast::JumpStatementData::Return(value) = &jump.content {
+                    self.return_statement(node_span(jump), value.as_deref());
+                }
+            }
+            ast::StatementData::Compound(compound) => {
+                for statement in &compound.statement_list {
+                    self.statement(statement);
+                }
+            }
+            ast::StatementData::CaseLabel(_) => {}
+        }
+    }
+
+    fn return_statement(&mut self, span: Span, value: Option<&ast::Expr>) {
+        let expected = self.return_type.clone().unwrap_or(Ty::Unknown);
+        match value {
+            Some(expr) => {
+                let ty = self.expr(expr);
+                if expected == Ty::Void {
+                    self.problem(
+                        ProblemKind::Mismatch,
+                        node_span(expr),
+                        "a `void` function cannot return a value".into(),
+                        None,
+                    );
+                } else if expected.is_known()
+                    && ty.is_known()
+                    && !assignable(&ty, &expected, self.number, self.es)
+                {
+                    self.problem(
+                        ProblemKind::Mismatch,
+                        node_span(expr),
+                        format!("returns a `{ty}` from a function that returns `{expected}`"),
+                        self.conversion_note(&ty, &expected),
+                    );
+                }
+            }
+            None => {
+                if expected.is_known() && expected != Ty::Void {
+                    self.problem(
+                        ProblemKind::Mismatch,
+                        span,
+                        format!("`return` without a value in a function that returns `{expected}`"),
+                        None,
+                    );
+                }
+            }
+        }
+    }
+
+    fn variable(&self, name: &ast::Identifier) -> Ty {
+        if let Some(&index) = self.resolution.uses.get(&node_span(name)) {
+            let symbol = &self.resolution.symbols[index];
+            return match symbol.kind {
+                SymbolKind::Variable | SymbolKind::Parameter => symbol.ty.clone(),
+                _ => Ty::Unknown,
+            };
+        }
+        let original = self.renames.original(&name.0);
+        let mut rows = builtins().variable_rows(original);
+        match (rows.next(), rows.next()) {
+            // One spelling of the type for every version: trust it.
+            (Some(row), None) => types::from_table(&row.ty),
+            (Some(row), Some(other))
+                if row.ty == other.ty
+                    && builtins().variable_rows(original).all(|r| r.ty == row.ty) =>
+            {
+                types::from_table(&row.ty)
+            }
+            _ => Ty::Unknown,
+        }
+    }
+
+    fn expr(&mut self, expr: &ast::Expr) -> Ty {
+        match &expr.content {
+            ast::ExprData::Variable(name) => self.variable(name),
+            ast::ExprData::IntConst(_) => Ty::Scalar(Base::Int),
+            ast::ExprData::UIntConst(_) => Ty::Scalar(Base::UInt),
+            ast::ExprData::BoolConst(_) => Ty::Scalar(Base::Bool),
+            ast::ExprData::FloatConst(_) => Ty::Scalar(Base::Float),
+            ast::ExprData::DoubleConst(_) => Ty::Scalar(Base::Double),
+            ast::ExprData::Unary(op, operand) => {
+                let ty = self.expr(operand);
+                match op.content {
+                    ast::UnaryOpData::Not => {
+                        if ty.is_known() && ty != Ty::Scalar(Base::Bool) {
+                            self.problem(
+                                ProblemKind::Operands,
+                                node_span(expr),
+                                format!("`!` needs a `bool`, not a `{ty}`"),
+                                Some("use `not()` for boolean vectors".into()),
+                            );
+                            return Ty::Unknown;
+                        }
+                        Ty::Scalar(Base::Bool)
+                    }
+                    _ => ty,
+                }
+            }
+            ast::ExprData::PostInc(operand) | ast::ExprData::PostDec(operand) => self.expr(operand),
+            ast::ExprData::Binary(op, left, right) => {
+                let (l, r) = (self.expr(left), self.expr(right));
+                self.binary(expr, &op.content, l, r)
+            }
+            ast::ExprData::Ternary(condition, then, otherwise) => {
+                self.condition(condition, "?:");
+                let (a, b) = (self.expr(then), self.expr(otherwise));
+                if a == b {
+                    a
+                } else {
+                    Ty::Unknown
+                }
+            }
+            ast::ExprData::Assignment(target, op, value) => {
+                let (t, v) = (self.expr(target), self.expr(value));
+                if matches!(op.content, ast::AssignmentOpData::Equal)
+                    && t.is_known()
+                    && v.is_known()
+                    && !assignable(&v, &t, self.number, self.es)
+                {
+                    let note = self.conversion_note(&v, &t);
+                    self.problem(
+                        ProblemKind::Mismatch,
+                        node_span(value),
+                        format!("cannot assign a `{v}` to a `{t}`"),
+                        note,
+                    );
+                }
+                t
+            }
+            ast::ExprData::Bracket(base, index) => {
+                let ty = self.expr(base);
+                self.expr(index);
+                match ty {
+                    Ty::Array(element, _) => *element,
+                    Ty::Vector(b, _) => Ty::Scalar(b),
+                    Ty::Matrix(_, rows) => Ty::Vector(Base::Float, rows),
+                    _ => Ty::Unknown,
+                }
+            }
+            ast::ExprData::Dot(base, field) => {
+                let ty = self.expr(base);
+                let field_name = self.renames.original(&field.0).to_owned();
+                match &ty {
+                    Ty::Vector(b, n) => match swizzle(*b, *n, &field_name) {
+                        Ok(result) => result,
+                        Err(why) => {
+                            self.problem(
+                                ProblemKind::Member,
+                                node_span(field),
+                                format!("`.{field_name}` is not a swizzle of `{ty}`"),
+                                Some(why),
+                            );
+                            Ty::Unknown
+                        }
+                    },
+                    Ty::Named(name) => match self.resolution.members.get(name) {
+                        Some(members) => match members.iter().find(|(m, _)| *m == field_name) {
+                            Some((_, member)) => member.clone(),
+                            None => {
+                                let list: Vec<String> =
+                                    members.iter().map(|(m, _)| format!("`{m}`")).collect();
+                                self.problem(
+                                    ProblemKind::Member,
+                                    node_span(field),
+                                    format!("`{name}` has no member `{field_name}`"),
+                                    Some(format!("its members are {}", list.join(", "))),
+                                );
+                                Ty::Unknown
+                            }
+                        },
+                        None => Ty::Unknown,
+                    },
+                    _ => Ty::Unknown,
+                }
+            }
+            ast::ExprData::FunCall(function, arguments) => {
+                for argument in arguments {
+                    self.expr(argument);
+                }
+                match &function.content {
+                    ast::FunIdentifierData::TypeSpecifier(specifier) => {
+                        types::from_specifier(specifier)
+                    }
+                    ast::FunIdentifierData::Expr(callee) => match &callee.content {
+                        ast::ExprData::Variable(name) => {
+                            let original = self.renames.original(&name.0);
+                            self.returns
+                                .get(original)
+                                .cloned()
+                                .flatten()
+                                .unwrap_or(Ty::Unknown)
+                        }
+                        ast::ExprData::Dot(object, method)
+                            if self.renames.original(&method.0) == "length" =>
+                        {
+                            self.expr(object);
+                            Ty::Scalar(Base::Int)
+                        }
+                        _ => Ty::Unknown,
+                    },
+                }
+            }
+            ast::ExprData::Comma(left, right) => {
+                self.expr(left);
+                self.expr(right)
+            }
+        }
+    }
+
+    fn binary(&mut self, expr: &ast::Expr, op: &ast::BinaryOpData, l: Ty, r: Ty) -> Ty {
+        use ast::BinaryOpData as B;
+        let symbol = match op {
+            B::Or => "||",
+            B::Xor => "^^",
+            B::And => "&&",
+            B::BitOr => "|",
+            B::BitXor => "^",
+            B::BitAnd => "&",
+            B::Equal => "==",
+            B::NonEqual => "!=",
+            B::Lt => "<",
+            B::Gt => ">",
+            B::Lte => "<=",
+            B::Gte => ">=",
+            B::LShift => "<<",
+            B::RShift => ">>",
+            B::Add => "+",
+            B::Sub => "-",
+            B::Mult => "*",
+            B::Div => "/",
+            B::Mod => "%",
+        };
+        let known = l.is_known() && r.is_known();
+        let operands = |checker: &mut Self, note: Option<String>| {
+            checker.problem(
+                ProblemKind::Operands,
+                node_span(expr),
+                format!("no `{symbol}` for a `{l}` and a `{r}`"),
+                note,
+            );
+            Ty::Unknown
+        };
+        match op {
+            B::Add | B::Sub | B::Mult | B::Div => {
+                if !known {
+                    return Ty::Unknown;
+                }
+                match arithmetic(&l, &r, matches!(op, B::Mult), self.number, self.es) {
+                    Some(ty) => ty,
+                    None => {
+                        let note = if l.width().is_some()
+                            && r.width().is_some()
+                            && l.width() != r.width()
+                            && l.width() != Some(1)
+                            && r.width() != Some(1)
+                        {
+                            Some(
+                                "component-wise operators need vectors of the same size".to_owned(),
+                            )
+                        } else if self.es && l.base() != r.base() {
+                            Some("GLSL ES has no implicit conversions".to_owned())
+                        } else {
+                            None
+                        };
+                        operands(self, note)
+                    }
+                }
+            }
+            B::Lt | B::Gt | B::Lte | B::Gte => {
+                if known {
+                    let scalar_numbers = matches!((&l, &r), (Ty::Scalar(a), Ty::Scalar(b))
+                        if *a != Base::Bool && *b != Base::Bool && common_base(*a, *b, self.number, self.es).is_some());
+                    if !scalar_numbers {
+                        let note = (l.width().unwrap_or(1) > 1 || r.width().unwrap_or(1) > 1).then(
+                            || {
+                                "compare vectors with `lessThan()`, `greaterThan()` and their kin"
+                                    .to_owned()
+                            },
+                        );
+                        return operands(self, note);
+                    }
+                }
+                Ty::Scalar(Base::Bool)
+            }
+            B::Or | B::Xor | B::And => {
+                if known && (l != Ty::Scalar(Base::Bool) || r != Ty::Scalar(Base::Bool)) {
+                    return operands(self, Some("logical operators take `bool` operands".into()));
+                }
+                Ty::Scalar(Base::Bool)
+            }
+            B::Equal | B::NonEqual => {
+                if known
+                    && !(assignable(&l, &r, self.number, self.es)
+                        || assignable(&r, &l, self.number, self.es))
+                {
+                    return operands(self, None);
+                }
+                Ty::Scalar(Base::Bool)
+            }
+            B::BitOr | B::BitXor | B::BitAnd | B::LShift | B::RShift | B::Mod => {
+                let integer = |t: &Ty| {
+                    matches!(t.base(), Some(Base::Int | Base::UInt)) && !matches!(t, Ty::Matrix(..))
+                };
+                if known && (!integer(&l) || !integer(&r)) {
+                    return operands(self, Some(format!("`{symbol}` takes integer operands")));
+                }
+                Ty::Unknown
+            }
+        }
+    }
+}
