@@ -161,8 +161,12 @@ pub fn resolve_version(scan: &DirectiveScan, settings: &Settings) -> ShaderVersi
         return fallback;
     };
     let profile_word = directive.profile.as_ref().map(|w| w.text.as_str());
+    // A profile word the version does not allow is reported by `invalid-profile`;
+    // the rest of the file is checked as the version the number names.
     let row = match profile_word {
-        Some("es") => tables().version(number, true),
+        Some("es") => tables()
+            .version(number, true)
+            .or_else(|| tables().version(number, false)),
         _ => tables()
             .version(number, false)
             .or_else(|| tables().version(number, true)),
