@@ -9,8 +9,8 @@ mod common;
 use glint::lint::{Settings, Verdict};
 use glint::sema::version::Profile;
 
-/// The agreement reached so far (273 of 328). Raise it as glint improves; never lower it.
-const FLOOR: f64 = 0.832;
+/// The agreement reached so far (277 of 328). Raise it as glint improves; never lower it.
+const FLOOR: f64 = 0.844;
 
 /// Files glint rejects that the labels accept, each justified in `docs/accuracy.md`.
 const KNOWN_FALSE_REJECTS: &[&str] = &[

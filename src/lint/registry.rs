@@ -28,6 +28,7 @@ use super::syntax_rules::{
     syntax_error::SYNTAX_ERROR,
 };
 use super::types::{
+    index_out_of_range::INDEX_OUT_OF_RANGE, invalid_array_size::INVALID_ARRAY_SIZE,
     invalid_member::INVALID_MEMBER, invalid_operands::INVALID_OPERANDS,
     type_mismatch::TYPE_MISMATCH,
 };
@@ -67,6 +68,8 @@ pub static RULES: &[&Rule] = &[
     &TYPE_MISMATCH,
     &INVALID_OPERANDS,
     &INVALID_MEMBER,
+    &INDEX_OUT_OF_RANGE,
+    &INVALID_ARRAY_SIZE,
     &UNUSED_SUPPRESSION,
     &UNKNOWN_STAGE,
     &INTERNAL_ERROR,

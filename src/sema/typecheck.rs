@@ -21,6 +21,10 @@ pub enum ProblemKind {
     Operands,
     /// A swizzle or member that does not exist.
     Member,
+    /// A constant index outside a vector, matrix or sized array.
+    Index,
+    /// An array declared with a size that is not positive.
+    ArraySize,
 }
 
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -147,10 +151,44 @@ impl Checker<'_> {
         })
     }
 
+    fn array_sizes(&mut self, array: Option<&ast::ArraySpecifier>) {
+        let Some(array) = array else { return };
+        for dimension in &array.dimensions {
+            if let ast::ArraySpecifierDimensionData::ExplicitlySized(expr) = &dimension.content {
+                let value = match &expr.content {
+                    ast::ExprData::IntConst(n) => Some(*n as i64),
+                    ast::ExprData::UIntConst(n) => Some(*n as i64),
+                    ast::ExprData::Unary(op, operand)
+                        if matches!(op.content, ast::UnaryOpData::Minus) =>
+                    {
+                        match operand.content {
+                            ast::ExprData::IntConst(n) => Some(-(n as i64)),
+                            _ => None,
+                        }
+                    }
+                    _ => None,
+                };
+                if let Some(value) = value.filter(|v| *v <= 0) {
+                    self.problem(
+                        ProblemKind::ArraySize,
+                        node_span(expr),
+                        format!("an array size must be positive, not {value}"),
+                        None,
+                    );
+                }
+            }
+        }
+    }
+
     fn declaration(&mut self, declaration: &ast::Declaration) {
         let ast::DeclarationData::InitDeclaratorList(list) = &declaration.content else {
             return;
         };
+        self.array_sizes(list.head.array_specifier.as_ref());
+        self.array_sizes(list.head.ty.ty.array_specifier.as_ref());
+        for rest in &list.tail {
+            self.array_sizes(rest.ident.array_spec.as_ref());
+        }
         if let (Some(name), Some(initializer)) = (&list.head.name, &list.head.initializer) {
             let target = self.declared(name);
             self.check_initializer(target, initializer);
@@ -365,6 +403,39 @@ impl Checker<'_> {
             ast::ExprData::Bracket(base, index) => {
                 let ty = self.expr(base);
                 self.expr(index);
+                let constant = match index.content {
+                    ast::ExprData::IntConst(n) => Some(n as i64),
+                    ast::ExprData::UIntConst(n) => Some(n as i64),
+                    ast::ExprData::Unary(ref op, ref operand)
+                        if matches!(op.content, ast::UnaryOpData::Minus) =>
+                    {
+                        match operand.content {
+                            ast::ExprData::IntConst(n) => Some(-(n as i64)),
+                            _ => None,
+                        }
+                    }
+                    _ => None,
+                };
+                let size = match &ty {
+                    Ty::Vector(_, n) => Some(*n as i64),
+                    Ty::Matrix(columns, _) => Some(*columns as i64),
+                    Ty::Array(_, Some(n)) => Some(*n as i64),
+                    _ => None,
+                };
+                if let Some(value) = constant {
+                    if value < 0 || size.is_some_and(|size| value >= size) {
+                        let range = size.map_or("indices are never negative".to_owned(), |size| {
+                            format!("`{ty}` has indices 0 to {}", size - 1)
+                        });
+                        self.problem(
+                            ProblemKind::Index,
+                            node_span(index),
+                            format!("index {value} is out of range"),
+                            Some(range),
+                        );
+                        return Ty::Unknown;
+                    }
+                }
                 match ty {
                     Ty::Array(element, _) => *element,
                     Ty::Vector(b, _) => Ty::Scalar(b),
@@ -388,6 +459,15 @@ impl Checker<'_> {
                             Ty::Unknown
                         }
                     },
+                    Ty::Opaque(name) => {
+                        self.problem(
+                            ProblemKind::Member,
+                            node_span(field),
+                            format!("a `{name}` has no components or members"),
+                            None,
+                        );
+                        Ty::Unknown
+                    }
                     Ty::Named(name) => match self.resolution.members.get(name) {
                         Some(members) => match members.iter().find(|(m, _)| *m == field_name) {
                             Some((_, member)) => member.clone(),
@@ -506,12 +586,11 @@ impl Checker<'_> {
                     let scalar_numbers = matches!((&l, &r), (Ty::Scalar(a), Ty::Scalar(b))
                         if *a != Base::Bool && *b != Base::Bool && common_base(*a, *b, self.number, self.es).is_some());
                     if !scalar_numbers {
-                        let note = (l.width().unwrap_or(1) > 1 || r.width().unwrap_or(1) > 1).then(
-                            || {
+                        let note =
+                            (l.width().unwrap_or(1) > 1 || r.width().unwrap_or(1) > 1).then(|| {
                                 "compare vectors with `lessThan()`, `greaterThan()` and their kin"
                                     .to_owned()
-                            },
-                        );
+                            });
                         return operands(self, note);
                     }
                 }

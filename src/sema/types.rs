@@ -49,6 +49,9 @@ pub enum Ty {
     Named(String),
     /// An array of known element type; the size when it is a literal.
     Array(Box<Ty>, Option<u32>),
+    /// Samplers, images and `atomic_uint`, by name: known, but with no operators,
+    /// components or conversions.
+    Opaque(String),
     Void,
     /// Samplers, images, builtin structs, anything glint does not model.
     Unknown,
@@ -61,7 +64,7 @@ impl fmt::Display for Ty {
             Ty::Vector(base, n) => write!(f, "{}vec{n}", base.prefix()),
             Ty::Matrix(c, r) if c == r => write!(f, "mat{c}"),
             Ty::Matrix(c, r) => write!(f, "mat{c}x{r}"),
-            Ty::Named(name) => f.write_str(name),
+            Ty::Named(name) | Ty::Opaque(name) => f.write_str(name),
             Ty::Array(element, Some(n)) => write!(f, "{element}[{n}]"),
             Ty::Array(element, None) => write!(f, "{element}[]"),
             Ty::Void => f.write_str("void"),
@@ -107,7 +110,30 @@ impl Ty {
 
 /// The type a type specifier names, with an optional extra array dimension.
 pub fn from_specifier(specifier: &ast::TypeSpecifier) -> Ty {
-    let base = from_non_array(&specifier.ty.content);
+    let mut base = from_non_array(&specifier.ty.content);
+    if base == Ty::Unknown {
+        let mut name = String::new();
+        let mut state = glsl_lang::transpiler::glsl::FormattingState::default();
+        let _ = glsl_lang::transpiler::glsl::show_type_specifier_non_array(
+            &mut name,
+            &specifier.ty,
+            &mut state,
+        );
+        let opaque = [
+            "sampler",
+            "isampler",
+            "usampler",
+            "image",
+            "iimage",
+            "uimage",
+            "atomic_uint",
+        ];
+        if opaque.iter().any(|prefix| name.starts_with(prefix))
+            && !name.contains(char::is_whitespace)
+        {
+            base = Ty::Opaque(name);
+        }
+    }
     match &specifier.array_specifier {
         Some(array) => with_array(base, array),
         None => base,

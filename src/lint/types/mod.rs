@@ -1,5 +1,7 @@
 //! Rules that report what expression typing (`sema::typecheck`) found.
 
+pub mod index_out_of_range;
+pub mod invalid_array_size;
 pub mod invalid_member;
 pub mod invalid_operands;
 pub mod type_mismatch;
