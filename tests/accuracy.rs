@@ -9,8 +9,8 @@ mod common;
 use glint::lint::{Settings, Verdict};
 use glint::sema::version::Profile;
 
-/// The agreement reached so far (277 of 328). Raise it as glint improves; never lower it.
-const FLOOR: f64 = 0.844;
+/// The agreement reached so far (278 of 328). Raise it as glint improves; never lower it.
+const FLOOR: f64 = 0.847;
 
 /// Files glint rejects that the labels accept, each justified in `docs/accuracy.md`.
 const KNOWN_FALSE_REJECTS: &[&str] = &[
@@ -23,6 +23,7 @@ const KNOWN_FALSE_REJECTS: &[&str] = &[
     "files/include.vert",
     "files/link2.frag",
     "files/link3.frag",
+    "files/recurse1.vert",
     "files/stringToDouble.vert",
 ];
 

@@ -19,7 +19,8 @@ use super::semantic::{
     bool_interface::BOOL_INTERFACE, discard_outside_fragment::DISCARD_OUTSIDE_FRAGMENT,
     jump_outside_loop::JUMP_OUTSIDE_LOOP, main_signature::MAIN_SIGNATURE,
     missing_default_precision::MISSING_DEFAULT_PRECISION,
-    qualifier_not_available::QUALIFIER_NOT_AVAILABLE, redefinition::REDEFINITION,
+    qualifier_not_available::QUALIFIER_NOT_AVAILABLE, recursion::RECURSION,
+    redefinition::REDEFINITION,
 };
 use super::syntax_rules::{
     byte_order_mark::BYTE_ORDER_MARK, include_cycle::INCLUDE_CYCLE,
@@ -30,7 +31,7 @@ use super::syntax_rules::{
 use super::types::{
     index_out_of_range::INDEX_OUT_OF_RANGE, invalid_array_size::INVALID_ARRAY_SIZE,
     invalid_member::INVALID_MEMBER, invalid_operands::INVALID_OPERANDS,
-    type_mismatch::TYPE_MISMATCH,
+    no_matching_overload::NO_MATCHING_OVERLOAD, type_mismatch::TYPE_MISMATCH,
 };
 use super::version::{
     invalid_profile::INVALID_PROFILE, missing_version::MISSING_VERSION,
@@ -70,6 +71,8 @@ pub static RULES: &[&Rule] = &[
     &INVALID_MEMBER,
     &INDEX_OUT_OF_RANGE,
     &INVALID_ARRAY_SIZE,
+    &NO_MATCHING_OVERLOAD,
+    &RECURSION,
     &UNUSED_SUPPRESSION,
     &UNKNOWN_STAGE,
     &INTERNAL_ERROR,

@@ -2,6 +2,7 @@
 //! the shader's resolved version, and the preprocessor registry built from them.
 
 pub mod builtins;
+pub mod calls;
 pub mod registry;
 pub mod resolve;
 pub mod suggest;

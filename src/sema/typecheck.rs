@@ -25,6 +25,8 @@ pub enum ProblemKind {
     Index,
     /// An array declared with a size that is not positive.
     ArraySize,
+    /// A call no declared overload of a user function accepts.
+    Overload,
 }
 
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -60,7 +62,9 @@ pub fn check(
             *entry = None;
         }
     }
+    let signatures = signatures(unit, renames);
     let mut checker = Checker {
+        signatures,
         resolution,
         renames,
         by_span,
@@ -88,7 +92,59 @@ pub fn check(
     checker.problems
 }
 
+/// One declared overload of a user function.
+#[derive(Debug, Clone)]
+struct Signature {
+    parameters: Vec<Ty>,
+    returns: Ty,
+}
+
+/// The user functions' overloads by name, from prototypes and definitions
+/// (duplicates, a prototype and its definition, collapse).
+fn signatures(unit: &ast::TranslationUnit, renames: &Renames) -> HashMap<String, Vec<Signature>> {
+    let mut out: HashMap<String, Vec<Signature>> = HashMap::new();
+    for external in &unit.0 {
+        let prototype = match &external.content {
+            ast::ExternalDeclarationData::FunctionDefinition(definition) => &definition.prototype,
+            ast::ExternalDeclarationData::Declaration(declaration) => match &declaration.content {
+                ast::DeclarationData::FunctionPrototype(prototype) => prototype,
+                _ => continue,
+            },
+            _ => continue,
+        };
+        let parameters: Vec<Ty> = prototype
+            .parameters
+            .iter()
+            .filter_map(|parameter| match &parameter.content {
+                ast::FunctionParameterDeclarationData::Named(_, declarator) => {
+                    let ty = types::from_specifier(&declarator.ty);
+                    Some(match &declarator.ident.array_spec {
+                        Some(array) => types::with_array(ty, array),
+                        None => ty,
+                    })
+                }
+                ast::FunctionParameterDeclarationData::Unnamed(_, specifier) => {
+                    let ty = types::from_specifier(specifier);
+                    (ty != Ty::Void).then_some(ty)
+                }
+            })
+            .collect();
+        let signature = Signature {
+            parameters,
+            returns: types::from_specifier(&prototype.ty.ty),
+        };
+        let entry = out
+            .entry(renames.original(&prototype.name.0).to_owned())
+            .or_default();
+        if !entry.iter().any(|s| s.parameters == signature.parameters) {
+            entry.push(signature);
+        }
+    }
+    out
+}
+
 struct Checker<'a> {
+    signatures: HashMap<String, Vec<Signature>>,
     resolution: &'a Resolution,
     renames: &'a Renames,
     by_span: HashMap<Span, usize>,
@@ -489,8 +545,13 @@ impl Checker<'_> {
                 }
             }
             ast::ExprData::FunCall(function, arguments) => {
-                for argument in arguments {
-                    self.expr(argument);
+                let argument_types: Vec<Ty> = arguments.iter().map(|a| self.expr(a)).collect();
+                if let ast::FunIdentifierData::Expr(callee) = &function.content {
+                    if let ast::ExprData::Variable(name) = &callee.content {
+                        if let Some(ty) = self.user_call(name, &argument_types) {
+                            return ty;
+                        }
+                    }
                 }
                 match &function.content {
                     ast::FunIdentifierData::TypeSpecifier(specifier) => {
@@ -519,6 +580,60 @@ impl Checker<'_> {
                 self.expr(left);
                 self.expr(right)
             }
+        }
+    }
+
+    /// Overload resolution among a user function's declarations, when every type
+    /// is known and no builtin shares the name: the return type of the match, or
+    /// `Unknown` after reporting that nothing matches.
+    fn user_call(&mut self, name: &ast::Identifier, arguments: &[Ty]) -> Option<Ty> {
+        let original = self.renames.original(&name.0).to_owned();
+        let resolved = self.resolution.uses.contains_key(&node_span(name))
+            || self.resolution.functions_anywhere.contains_key(&original);
+        let candidates = self.signatures.get(&original)?.clone();
+        let builtin = builtins().functions.iter().any(|f| f.name == original);
+        let all_known = arguments.iter().all(Ty::is_known)
+            && candidates
+                .iter()
+                .all(|c| c.parameters.iter().all(Ty::is_known));
+        if !resolved || builtin || !all_known {
+            return None;
+        }
+        if let Some(exact) = candidates.iter().find(|c| c.parameters == arguments) {
+            return Some(exact.returns.clone());
+        }
+        let convertible: Vec<&Signature> = candidates
+            .iter()
+            .filter(|c| {
+                c.parameters.len() == arguments.len()
+                    && c.parameters
+                        .iter()
+                        .zip(arguments)
+                        .all(|(p, a)| assignable(a, p, self.number, self.es))
+            })
+            .collect();
+        match convertible.len() {
+            1 => Some(convertible[0].returns.clone()),
+            0 => {
+                let shown: Vec<String> = arguments.iter().map(|a| format!("`{a}`")).collect();
+                let list: Vec<String> = candidates
+                    .iter()
+                    .map(|c| {
+                        let parameters: Vec<String> =
+                            c.parameters.iter().map(Ty::to_string).collect();
+                        format!("`{original}({})`", parameters.join(", "))
+                    })
+                    .collect();
+                self.problem(
+                    ProblemKind::Overload,
+                    node_span(name),
+                    format!("no overload of `{original}` takes ({})", shown.join(", ")),
+                    Some(format!("declared: {}", list.join(", "))),
+                );
+                Some(Ty::Unknown)
+            }
+            // Several overloads need conversions: the version's ranking decides; not modelled.
+            _ => Some(Ty::Unknown),
         }
     }
 

@@ -6,4 +6,5 @@ pub mod jump_outside_loop;
 pub mod main_signature;
 pub mod missing_default_precision;
 pub mod qualifier_not_available;
+pub mod recursion;
 pub mod redefinition;

@@ -1,0 +1,75 @@
+use crate::declare_rule;
+use crate::lint::context::LintContext;
+use crate::lint::diagnostic::Diagnostic;
+use crate::sema::calls::{call_graph, recursions};
+
+declare_rule! {
+    /// ## What it does
+    /// Reports a function that calls itself, directly or through other functions
+    /// of the same shader, and shows the cycle.
+    ///
+    /// ## Why is this bad?
+    /// GLSL has no call stack: recursion is not allowed, not even statically, and
+    /// a cycle in the static call graph is a compile-time or link-time error (the
+    /// specification lets the implementation choose; glslang reports it at link
+    /// time). glint reports it at once.
+    ///
+    /// ## Example
+    /// ```glsl
+    /// #version 330 core
+    /// out vec4 color;
+    /// float factorial(float n) { return n <= 1.0 ? 1.0 : n * factorial(n - 1.0); }
+    /// void main() { color = vec4(factorial(4.0)); }
+    /// ```
+    ///
+    /// ## Use instead
+    /// ```glsl
+    /// #version 330 core
+    /// out vec4 color;
+    /// float factorial(float n) {
+    ///     float result = 1.0;
+    ///     for (float i = 2.0; i <= n; i += 1.0) result *= i;
+    ///     return result;
+    /// }
+    /// void main() { color = vec4(factorial(4.0)); }
+    /// ```
+    ///
+    /// ## References
+    /// GLSL 4.60 §6.1 "Function Definitions" ("Recursion is not allowed, not even statically"); GLSL 1.10 §6.1.
+    pub static RECURSION = {
+        code: "GL0216",
+        name: "recursion",
+        category: Link,
+        stages: None,
+        fix: None,
+        check: check,
+    }
+}
+
+fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
+    let Some(unit) = &context.parse.unit else {
+        return;
+    };
+    let graph = call_graph(unit, &context.parse.renames);
+    for recursion in recursions(&graph) {
+        let first = &recursion.cycle[0];
+        let message = if recursion.cycle.len() == 2 {
+            format!("`{first}` calls itself")
+        } else {
+            format!(
+                "`{first}` calls itself through {}",
+                recursion.cycle[1..recursion.cycle.len() - 1]
+                    .iter()
+                    .map(|f| format!("`{f}`"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )
+        };
+        out.push(
+            Diagnostic::new(&RECURSION, recursion.call, message)
+                .note(format!("the cycle: {}", recursion.cycle.join(" → ")))
+                .note("GLSL has no call stack, so recursion is not allowed, not even statically")
+                .help("rewrite the recursion as a loop with a bounded number of iterations"),
+        );
+    }
+}
