@@ -317,6 +317,20 @@ fn check_one(
         .map_or((version.number, version.is_es()), |from| {
             (version.number.max(from), false)
         });
+    let enabled: HashSet<String> = scan
+        .extensions
+        .iter()
+        .filter(|d| !d.masked && d.behavior.as_ref().is_some_and(|b| b.text != "disable"))
+        .filter_map(|d| d.name.as_ref().map(|n| n.text.clone()))
+        .collect();
+    // Builtin overloads are judged only when no enabled extension may add overloads.
+    let builtins_judged = crate::lint::names::uncatalogued_extension(&enabled).is_none();
+    let target = crate::sema::builtins::Target {
+        version,
+        stage: stage.map(|s| s.0),
+        extensions: &enabled,
+        arb_compatibility: settings.arb_compatibility,
+    };
     let type_problems = match (&parsed.unit, &resolution) {
         (Some(unit), Some(resolution)) => crate::sema::typecheck::check(
             unit,
@@ -324,6 +338,7 @@ fn check_one(
             &parsed.renames,
             conversions.0,
             conversions.1,
+            builtins_judged.then_some(&target),
         ),
         _ => Vec::new(),
     };

@@ -3,6 +3,7 @@
 
 pub mod builtins;
 pub mod calls;
+pub mod overloads;
 pub mod registry;
 pub mod resolve;
 pub mod suggest;

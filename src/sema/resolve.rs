@@ -182,7 +182,14 @@ impl Resolver<'_> {
                     previous_kind == SymbolKind::Function && kind == SymbolKind::Function;
                 // Block names live in a namespace of their own for this purpose.
                 let block = previous_kind == SymbolKind::Block || kind == SymbolKind::Block;
-                if !both_functions && !block {
+                // An unsized array may be redeclared with a size (GLSL 4.60 §4.1.9).
+                let previous_ty = self
+                    .scopes
+                    .last()
+                    .and_then(|s| s.get(&name))
+                    .map(|&(_, _, i)| &self.out.symbols[i].ty);
+                let sizing = matches!(previous_ty, Some(Ty::Array(_, None)));
+                if !both_functions && !block && !sizing {
                     self.out.redefinitions.push(Redefinition {
                         name: name.clone(),
                         span,

@@ -43,6 +43,7 @@ pub fn check(
     renames: &Renames,
     number: u16,
     es: bool,
+    target: Option<&super::builtins::Target<'_>>,
 ) -> Vec<TypeProblem> {
     let mut by_span = HashMap::new();
     for (index, symbol) in resolution.symbols.iter().enumerate() {
@@ -64,6 +65,7 @@ pub fn check(
     }
     let signatures = signatures(unit, renames);
     let mut checker = Checker {
+        target,
         signatures,
         resolution,
         renames,
@@ -96,7 +98,36 @@ pub fn check(
 #[derive(Debug, Clone)]
 struct Signature {
     parameters: Vec<Ty>,
+    /// Per parameter: copied in, copied out.
+    directions: Vec<(bool, bool)>,
     returns: Ty,
+}
+
+/// (in, out) for a parameter's qualifiers: `out` copies out only, `inout` both ways.
+fn direction(qualifier: Option<&ast::TypeQualifier>) -> (bool, bool) {
+    let mut result = (true, false);
+    for spec in qualifier.into_iter().flat_map(|q| q.qualifiers.iter()) {
+        if let ast::TypeQualifierSpecData::Storage(storage) = &spec.content {
+            match storage.content {
+                ast::StorageQualifierData::Out => result = (false, true),
+                ast::StorageQualifierData::InOut => result = (true, true),
+                _ => {}
+            }
+        }
+    }
+    result
+}
+
+/// Whether an argument fits a parameter in the directions it is copied.
+pub(crate) fn fits(
+    argument: &Ty,
+    parameter: &Ty,
+    copy: (bool, bool),
+    number: u16,
+    es: bool,
+) -> bool {
+    (!copy.0 || assignable(argument, parameter, number, es))
+        && (!copy.1 || assignable(parameter, argument, number, es))
 }
 
 /// The user functions' overloads by name, from prototypes and definitions
@@ -112,25 +143,31 @@ fn signatures(unit: &ast::TranslationUnit, renames: &Renames) -> HashMap<String,
             },
             _ => continue,
         };
-        let parameters: Vec<Ty> = prototype
-            .parameters
-            .iter()
-            .filter_map(|parameter| match &parameter.content {
-                ast::FunctionParameterDeclarationData::Named(_, declarator) => {
+        let mut parameters = Vec::new();
+        let mut directions = Vec::new();
+        for parameter in &prototype.parameters {
+            let (qualifier, ty) = match &parameter.content {
+                ast::FunctionParameterDeclarationData::Named(qualifier, declarator) => {
                     let ty = types::from_specifier(&declarator.ty);
-                    Some(match &declarator.ident.array_spec {
+                    let ty = match &declarator.ident.array_spec {
                         Some(array) => types::with_array(ty, array),
                         None => ty,
-                    })
+                    };
+                    (qualifier.as_ref(), ty)
                 }
-                ast::FunctionParameterDeclarationData::Unnamed(_, specifier) => {
-                    let ty = types::from_specifier(specifier);
-                    (ty != Ty::Void).then_some(ty)
+                ast::FunctionParameterDeclarationData::Unnamed(qualifier, specifier) => {
+                    (qualifier.as_ref(), types::from_specifier(specifier))
                 }
-            })
-            .collect();
+            };
+            if ty == Ty::Void {
+                continue;
+            }
+            parameters.push(ty);
+            directions.push(direction(qualifier));
+        }
         let signature = Signature {
             parameters,
+            directions,
             returns: types::from_specifier(&prototype.ty.ty),
         };
         let entry = out
@@ -144,6 +181,7 @@ fn signatures(unit: &ast::TranslationUnit, renames: &Renames) -> HashMap<String,
 }
 
 struct Checker<'a> {
+    target: Option<&'a super::builtins::Target<'a>>,
     signatures: HashMap<String, Vec<Signature>>,
     resolution: &'a Resolution,
     renames: &'a Renames,
@@ -169,8 +207,21 @@ impl Checker<'_> {
         self.by_span
             .get(&node_span(name))
             .map_or(Ty::Unknown, |&index| {
-                self.resolution.symbols[index].ty.clone()
+                self.known(self.resolution.symbols[index].ty.clone())
             })
+    }
+
+    /// A named type is modelled only when it is a struct or block of the shader;
+    /// other type names (extension types such as `float16_t`) are `Unknown`.
+    fn known(&self, ty: Ty) -> Ty {
+        match ty {
+            Ty::Named(ref name) if !self.resolution.members.contains_key(name) => Ty::Unknown,
+            Ty::Array(element, size) => match self.known(*element) {
+                Ty::Unknown => Ty::Unknown,
+                element => Ty::Array(Box::new(element), size),
+            },
+            other => other,
+        }
     }
 
     fn check_initializer(&mut self, target: Ty, initializer: &ast::Initializer) {
@@ -380,7 +431,7 @@ impl Checker<'_> {
         if let Some(&index) = self.resolution.uses.get(&node_span(name)) {
             let symbol = &self.resolution.symbols[index];
             return match symbol.kind {
-                SymbolKind::Variable | SymbolKind::Parameter => symbol.ty.clone(),
+                SymbolKind::Variable | SymbolKind::Parameter => self.known(symbol.ty.clone()),
                 _ => Ty::Unknown,
             };
         }
@@ -551,11 +602,14 @@ impl Checker<'_> {
                         if let Some(ty) = self.user_call(name, &argument_types) {
                             return ty;
                         }
+                        if let Some(ty) = self.builtin_call(name, &argument_types) {
+                            return ty;
+                        }
                     }
                 }
                 match &function.content {
                     ast::FunIdentifierData::TypeSpecifier(specifier) => {
-                        types::from_specifier(specifier)
+                        self.known(types::from_specifier(specifier))
                     }
                     ast::FunIdentifierData::Expr(callee) => match &callee.content {
                         ast::ExprData::Variable(name) => {
@@ -609,7 +663,8 @@ impl Checker<'_> {
                     && c.parameters
                         .iter()
                         .zip(arguments)
-                        .all(|(p, a)| assignable(a, p, self.number, self.es))
+                        .zip(&c.directions)
+                        .all(|((p, a), copy)| fits(a, p, *copy, self.number, self.es))
             })
             .collect();
         match convertible.len() {
@@ -634,6 +689,41 @@ impl Checker<'_> {
             }
             // Several overloads need conversions: the version's ranking decides; not modelled.
             _ => Some(Ty::Unknown),
+        }
+    }
+
+    /// A call of a builtin function (a name the shader does not declare).
+    fn builtin_call(&mut self, name: &ast::Identifier, arguments: &[Ty]) -> Option<Ty> {
+        let original = self.renames.original(&name.0).to_owned();
+        if self.resolution.uses.contains_key(&node_span(name))
+            || self.resolution.functions_anywhere.contains_key(&original)
+        {
+            return None;
+        }
+        let target = self.target?;
+        match super::overloads::resolve_builtin(&original, arguments, target, self.number, self.es)
+        {
+            super::overloads::CallResult::Matched(ty) => Some(ty),
+            super::overloads::CallResult::Unknown => None,
+            super::overloads::CallResult::NoMatch { candidates } => {
+                let shown: Vec<String> = arguments.iter().map(|a| format!("`{a}`")).collect();
+                let mut list = candidates
+                    .iter()
+                    .take(6)
+                    .cloned()
+                    .collect::<Vec<_>>()
+                    .join(", ");
+                if candidates.len() > 6 {
+                    list.push_str(&format!(" and {} more", candidates.len() - 6));
+                }
+                self.problem(
+                    ProblemKind::Overload,
+                    node_span(name),
+                    format!("no overload of `{original}` takes ({})", shown.join(", ")),
+                    Some(format!("the overloads here: {list}")),
+                );
+                Some(Ty::Unknown)
+            }
         }
     }
 

@@ -112,25 +112,7 @@ impl Ty {
 pub fn from_specifier(specifier: &ast::TypeSpecifier) -> Ty {
     let mut base = from_non_array(&specifier.ty.content);
     if base == Ty::Unknown {
-        let mut name = String::new();
-        let mut state = glsl_lang::transpiler::glsl::FormattingState::default();
-        let _ = glsl_lang::transpiler::glsl::show_type_specifier_non_array(
-            &mut name,
-            &specifier.ty,
-            &mut state,
-        );
-        let opaque = [
-            "sampler",
-            "isampler",
-            "usampler",
-            "image",
-            "iimage",
-            "uimage",
-            "atomic_uint",
-        ];
-        if opaque.iter().any(|prefix| name.starts_with(prefix))
-            && !name.contains(char::is_whitespace)
-        {
+        if let Some(name) = opaque_name(&specifier.ty.content) {
             base = Ty::Opaque(name);
         }
     }
@@ -138,6 +120,41 @@ pub fn from_specifier(specifier: &ast::TypeSpecifier) -> Ty {
         Some(array) => with_array(base, array),
         None => base,
     }
+}
+
+/// The GLSL spelling of a sampler, image or `atomic_uint` type, from the tree's
+/// variant name (`ISampler2DMS` → `isampler2DMS`).
+fn opaque_name(ty: &ast::TypeSpecifierNonArrayData) -> Option<String> {
+    let variant = format!("{ty:?}");
+    if variant == "AtomicUInt" {
+        return Some("atomic_uint".into());
+    }
+    let (prefix, rest) = match variant.as_bytes() {
+        [b'I', b'S' | b'I', ..]
+            if variant[1..].starts_with("Sampler") || variant[1..].starts_with("Image") =>
+        {
+            ("i", &variant[1..])
+        }
+        [b'U', b'S' | b'I', ..]
+            if variant[1..].starts_with("Sampler") || variant[1..].starts_with("Image") =>
+        {
+            ("u", &variant[1..])
+        }
+        _ => ("", variant.as_str()),
+    };
+    let lowered = if let Some(tail) = rest.strip_prefix("Sampler") {
+        format!("sampler{tail}")
+    } else if let Some(tail) = rest.strip_prefix("Image") {
+        format!("image{tail}")
+    } else {
+        return None;
+    };
+    // The tree spells multisample `Ms`; GLSL spells it `MS`.
+    let lowered = lowered.replace("DMs", "DMS");
+    lowered
+        .chars()
+        .all(|c| c.is_ascii_alphanumeric())
+        .then(|| format!("{prefix}{lowered}"))
 }
 
 pub fn with_array(element: Ty, array: &ast::ArraySpecifier) -> Ty {
@@ -193,7 +210,17 @@ fn from_non_array(ty: &ast::TypeSpecifierNonArrayData) -> Ty {
             Some(name) => Ty::Named(name.0.to_string()),
             None => Ty::Unknown,
         },
-        T::TypeName(name) => Ty::Named(name.0.to_string()),
+        T::TypeName(name) => {
+            // Extension types the preprocessor registered (`samplerExternalOES`) are opaque.
+            let opaque = [
+                "sampler", "isampler", "usampler", "image", "iimage", "uimage",
+            ];
+            if opaque.iter().any(|p| name.0.starts_with(p)) {
+                Ty::Opaque(name.0.to_string())
+            } else {
+                Ty::Named(name.0.to_string())
+            }
+        }
         _ => Ty::Unknown,
     }
 }

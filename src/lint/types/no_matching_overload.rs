@@ -5,14 +5,15 @@ use crate::sema::typecheck::ProblemKind;
 
 declare_rule! {
     /// ## What it does
-    /// Reports a call to a user-defined function that none of its declared
-    /// overloads accepts, even with the version's implicit conversions, and
-    /// lists the overloads that exist.
+    /// Reports a call that no overload accepts, even with the version's implicit
+    /// conversions: a user function's declared overloads, or a builtin's overloads
+    /// for this version and stage (from `rules/builtins/functions.toml`, generic
+    /// families bound consistently). Lists the overloads, closest first.
     ///
     /// ## Why is this bad?
     /// A call must match one declared prototype; otherwise the compiler rejects
-    /// it. The classic case is a library function called with the prototype of
-    /// another version of the library.
+    /// it. The classic cases: a library function called with the prototype of
+    /// another version of the library, and `texture(sampler, float)`.
     ///
     /// ## Example
     /// ```glsl
