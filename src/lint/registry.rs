@@ -31,7 +31,8 @@ use super::syntax_rules::{
 use super::types::{
     index_out_of_range::INDEX_OUT_OF_RANGE, invalid_array_size::INVALID_ARRAY_SIZE,
     invalid_member::INVALID_MEMBER, invalid_operands::INVALID_OPERANDS,
-    no_matching_overload::NO_MATCHING_OVERLOAD, type_mismatch::TYPE_MISMATCH,
+    no_matching_overload::NO_MATCHING_OVERLOAD, read_only_assignment::READ_ONLY_ASSIGNMENT,
+    type_mismatch::TYPE_MISMATCH,
 };
 use super::version::{
     invalid_profile::INVALID_PROFILE, missing_version::MISSING_VERSION,
@@ -73,6 +74,7 @@ pub static RULES: &[&Rule] = &[
     &INVALID_ARRAY_SIZE,
     &NO_MATCHING_OVERLOAD,
     &RECURSION,
+    &READ_ONLY_ASSIGNMENT,
     &UNUSED_SUPPRESSION,
     &UNKNOWN_STAGE,
     &INTERNAL_ERROR,

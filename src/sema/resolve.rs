@@ -58,6 +58,8 @@ pub struct Redefinition {
 #[derive(Debug, Clone, Default)]
 pub struct Resolution {
     pub redefinitions: Vec<Redefinition>,
+    /// Symbols that cannot be written, by index, with the qualifier that says so.
+    pub read_only: HashMap<usize, &'static str>,
     /// For each resolved variable use (by its span), the symbol it refers to.
     pub uses: HashMap<Span, usize>,
     /// Members of user structs and interface blocks, by type name.
@@ -100,6 +102,23 @@ fn span_of<T: lang_util::NodeContent>(node: &lang_util::node::Node<T>) -> Span {
         ),
         None => Span::new(0, 0, 0),
     }
+}
+
+/// The qualifier that makes a declared variable read-only, if any.
+fn read_only_reason(qualifier: Option<&ast::TypeQualifier>) -> Option<&'static str> {
+    qualifier?
+        .qualifiers
+        .iter()
+        .find_map(|spec| match &spec.content {
+            ast::TypeQualifierSpecData::Storage(storage) => match storage.content {
+                ast::StorageQualifierData::Const => Some("const"),
+                ast::StorageQualifierData::Uniform => Some("uniform"),
+                ast::StorageQualifierData::In => Some("in"),
+                ast::StorageQualifierData::Attribute => Some("attribute"),
+                _ => None,
+            },
+            _ => None,
+        })
 }
 
 fn collect_functions(external: &ast::ExternalDeclaration, resolver: &mut Resolver<'_>) {
@@ -213,6 +232,12 @@ impl Resolver<'_> {
             .insert(name, (kind, span, index));
     }
 
+    /// Marks the symbol declared last as read-only.
+    fn mark_read_only(&mut self, reason: &'static str) {
+        let index = self.out.symbols.len() - 1;
+        self.out.read_only.insert(index, reason);
+    }
+
     fn lookup(&self, name: &str) -> Option<SymbolKind> {
         self.lookup_index(name).map(|(kind, _)| kind)
     }
@@ -282,6 +307,13 @@ impl Resolver<'_> {
                     }
                     let span = span_of(&declarator.ident.ident);
                     self.declare_typed(&name, SymbolKind::Parameter, span, ty);
+                    if let ast::FunctionParameterDeclarationData::Named(Some(qualifier), _) =
+                        &parameter.content
+                    {
+                        if read_only_reason(Some(qualifier)) == Some("const") {
+                            self.mark_read_only("const");
+                        }
+                    }
                 }
                 ast::FunctionParameterDeclarationData::Unnamed(_, specifier) => {
                     self.type_specifier(specifier)
@@ -316,6 +348,9 @@ impl Resolver<'_> {
                         None => base.clone(),
                     };
                     self.declare_typed(&name.0, SymbolKind::Variable, span_of(name), ty);
+                    if let Some(reason) = read_only_reason(head.ty.qualifier.as_ref()) {
+                        self.mark_read_only(reason);
+                    }
                 }
                 for rest in &list.tail {
                     self.arrayed(&rest.ident);
@@ -328,6 +363,9 @@ impl Resolver<'_> {
                     };
                     let span = span_of(&rest.ident.ident);
                     self.declare_typed(&rest.ident.ident.0, SymbolKind::Variable, span, ty);
+                    if let Some(reason) = read_only_reason(head.ty.qualifier.as_ref()) {
+                        self.mark_read_only(reason);
+                    }
                 }
             }
             ast::DeclarationData::Precision(_, _) => {}
@@ -350,6 +388,9 @@ impl Resolver<'_> {
                         }
                         let span = span_of(&instance.ident);
                         self.declare_typed(&instance.ident.0, SymbolKind::Variable, span, ty);
+                        if let Some(reason) = read_only_reason(Some(&block.qualifier)) {
+                            self.mark_read_only(reason);
+                        }
                     }
                     None => {
                         // An anonymous block's members are names of the enclosing scope.
@@ -362,6 +403,9 @@ impl Resolver<'_> {
                                 span,
                                 ty.clone(),
                             );
+                            if let Some(reason) = read_only_reason(Some(&block.qualifier)) {
+                                self.mark_read_only(reason);
+                            }
                         }
                     }
                 }

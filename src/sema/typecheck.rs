@@ -27,6 +27,8 @@ pub enum ProblemKind {
     ArraySize,
     /// A call no declared overload of a user function accepts.
     Overload,
+    /// A write to something that cannot be written.
+    ReadOnly,
 }
 
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -459,6 +461,9 @@ impl Checker<'_> {
             ast::ExprData::FloatConst(_) => Ty::Scalar(Base::Float),
             ast::ExprData::DoubleConst(_) => Ty::Scalar(Base::Double),
             ast::ExprData::Unary(op, operand) => {
+                if matches!(op.content, ast::UnaryOpData::Inc | ast::UnaryOpData::Dec) {
+                    self.check_lvalue(operand);
+                }
                 let ty = self.expr(operand);
                 match op.content {
                     ast::UnaryOpData::Not => {
@@ -476,7 +481,10 @@ impl Checker<'_> {
                     _ => ty,
                 }
             }
-            ast::ExprData::PostInc(operand) | ast::ExprData::PostDec(operand) => self.expr(operand),
+            ast::ExprData::PostInc(operand) | ast::ExprData::PostDec(operand) => {
+                self.check_lvalue(operand);
+                self.expr(operand)
+            }
             ast::ExprData::Binary(op, left, right) => {
                 let (l, r) = (self.expr(left), self.expr(right));
                 self.binary(expr, &op.content, l, r)
@@ -491,6 +499,7 @@ impl Checker<'_> {
                 }
             }
             ast::ExprData::Assignment(target, op, value) => {
+                self.check_lvalue(target);
                 let (t, v) = (self.expr(target), self.expr(value));
                 if matches!(op.content, ast::AssignmentOpData::Equal)
                     && t.is_known()
@@ -689,6 +698,64 @@ impl Checker<'_> {
             }
             // Several overloads need conversions: the version's ranking decides; not modelled.
             _ => Some(Ty::Unknown),
+        }
+    }
+
+    /// Reports a write to a read-only variable (`const`, `uniform`, an input, a
+    /// builtin input) or through a swizzle that repeats a component.
+    fn check_lvalue(&mut self, target: &ast::Expr) {
+        let mut current = target;
+        loop {
+            match &current.content {
+                ast::ExprData::Dot(base, field) => {
+                    let field_name = self.renames.original(&field.0).to_owned();
+                    let base_ty = self.expr(base);
+                    if matches!(base_ty, Ty::Vector(..)) {
+                        let mut seen = std::collections::HashSet::new();
+                        if field_name.chars().any(|c| !seen.insert(c)) {
+                            self.problem(
+                                ProblemKind::ReadOnly,
+                                node_span(field),
+                                format!("cannot assign to `.{field_name}`: it repeats a component"),
+                                Some(
+                                    "a swizzle that is written must name each component once"
+                                        .into(),
+                                ),
+                            );
+                            return;
+                        }
+                    }
+                    current = base;
+                }
+                ast::ExprData::Bracket(base, _) => current = base,
+                ast::ExprData::Variable(name) => {
+                    let shown = self.renames.original(&name.0).to_owned();
+                    let reason = match self.resolution.uses.get(&node_span(name)) {
+                        Some(index) => self.resolution.read_only.get(index).map(|r| match *r {
+                            "in" | "attribute" => "a stage input".to_owned(),
+                            other => format!("`{other}`"),
+                        }),
+                        None => {
+                            let rows: Vec<_> = builtins().variable_rows(&shown).collect();
+                            let read_only = !rows.is_empty()
+                                && rows.iter().all(|r| {
+                                    matches!(r.storage.as_str(), "in" | "uniform" | "const")
+                                });
+                            read_only.then(|| "a builtin input".to_owned())
+                        }
+                    };
+                    if let Some(reason) = reason {
+                        self.problem(
+                            ProblemKind::ReadOnly,
+                            node_span(name),
+                            format!("cannot assign to `{shown}`: it is {reason}"),
+                            Some("uniforms, constants and inputs are read-only".into()),
+                        );
+                    }
+                    return;
+                }
+                _ => return,
+            }
         }
     }
 

@@ -5,6 +5,7 @@ pub mod invalid_array_size;
 pub mod invalid_member;
 pub mod invalid_operands;
 pub mod no_matching_overload;
+pub mod read_only_assignment;
 pub mod type_mismatch;
 
 use crate::lint::context::LintContext;
