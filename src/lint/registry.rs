@@ -31,8 +31,8 @@ use super::syntax_rules::{
 use super::types::{
     index_out_of_range::INDEX_OUT_OF_RANGE, invalid_array_size::INVALID_ARRAY_SIZE,
     invalid_member::INVALID_MEMBER, invalid_operands::INVALID_OPERANDS,
-    no_matching_overload::NO_MATCHING_OVERLOAD, read_only_assignment::READ_ONLY_ASSIGNMENT,
-    type_mismatch::TYPE_MISMATCH,
+    invalid_switch::INVALID_SWITCH, no_matching_overload::NO_MATCHING_OVERLOAD,
+    read_only_assignment::READ_ONLY_ASSIGNMENT, type_mismatch::TYPE_MISMATCH,
 };
 use super::version::{
     invalid_profile::INVALID_PROFILE, missing_version::MISSING_VERSION,
@@ -75,6 +75,7 @@ pub static RULES: &[&Rule] = &[
     &NO_MATCHING_OVERLOAD,
     &RECURSION,
     &READ_ONLY_ASSIGNMENT,
+    &INVALID_SWITCH,
     &UNUSED_SUPPRESSION,
     &UNKNOWN_STAGE,
     &INTERNAL_ERROR,

@@ -29,6 +29,8 @@ pub enum ProblemKind {
     Overload,
     /// A write to something that cannot be written.
     ReadOnly,
+    /// A `switch` on a non-integer, a repeated `case`, or a second `default`.
+    Switch,
 }
 
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -341,8 +343,54 @@ impl Checker<'_> {
                 }
             }
             ast::StatementData::Switch(switch) => {
-                self.expr(&switch.head);
+                let head = self.expr(&switch.head);
+                let integer = matches!(head, Ty::Scalar(Base::Int | Base::UInt));
+                if head.is_known() && !integer {
+                    self.problem(
+                        ProblemKind::Switch,
+                        node_span(&switch.head),
+                        format!("`switch` needs an `int` or `uint`, not a `{head}`"),
+                        None,
+                    );
+                }
+                let mut labels: HashMap<i64, Span> = HashMap::new();
+                let mut default: Option<Span> = None;
                 for statement in &switch.body {
+                    if let ast::StatementData::CaseLabel(label) = &statement.content {
+                        match &label.content {
+                            ast::CaseLabelData::Case(expr) => {
+                                let value = match expr.content {
+                                    ast::ExprData::IntConst(n) => Some(n as i64),
+                                    ast::ExprData::UIntConst(n) => Some(n as i64),
+                                    _ => None,
+                                };
+                                if let Some(value) = value {
+                                    let span = node_span(label);
+                                    if labels.insert(value, span).is_some() {
+                                        self.problem(
+                                            ProblemKind::Switch,
+                                            span,
+                                            format!(
+                                                "`case {value}` appears twice in this `switch`"
+                                            ),
+                                            None,
+                                        );
+                                    }
+                                }
+                            }
+                            ast::CaseLabelData::Def => {
+                                let span = node_span(label);
+                                if default.replace(span).is_some() {
+                                    self.problem(
+                                        ProblemKind::Switch,
+                                        span,
+                                        "a second `default` in this `switch`".into(),
+                                        None,
+                                    );
+                                }
+                            }
+                        }
+                    }
                     self.statement(statement);
                 }
             }

@@ -4,6 +4,7 @@ pub mod index_out_of_range;
 pub mod invalid_array_size;
 pub mod invalid_member;
 pub mod invalid_operands;
+pub mod invalid_switch;
 pub mod no_matching_overload;
 pub mod read_only_assignment;
 pub mod type_mismatch;
