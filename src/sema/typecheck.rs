@@ -107,6 +107,18 @@ struct Signature {
     returns: Ty,
 }
 
+/// The value of an integer literal, or of `-` applied to one.
+fn int_constant(expr: &ast::Expr) -> Option<i64> {
+    match &expr.content {
+        ast::ExprData::IntConst(n) => Some(*n as i64),
+        ast::ExprData::UIntConst(n) => Some(*n as i64),
+        ast::ExprData::Unary(op, operand) if matches!(op.content, ast::UnaryOpData::Minus) => {
+            int_constant(operand).map(|n| -n)
+        }
+        _ => None,
+    }
+}
+
 /// (in, out) for a parameter's qualifiers: `out` copies out only, `inout` both ways.
 fn direction(qualifier: Option<&ast::TypeQualifier>) -> (bool, bool) {
     let mut result = (true, false);
@@ -266,19 +278,7 @@ impl Checker<'_> {
         let Some(array) = array else { return };
         for dimension in &array.dimensions {
             if let ast::ArraySpecifierDimensionData::ExplicitlySized(expr) = &dimension.content {
-                let value = match &expr.content {
-                    ast::ExprData::IntConst(n) => Some(*n as i64),
-                    ast::ExprData::UIntConst(n) => Some(*n as i64),
-                    ast::ExprData::Unary(op, operand)
-                        if matches!(op.content, ast::UnaryOpData::Minus) =>
-                    {
-                        match operand.content {
-                            ast::ExprData::IntConst(n) => Some(-(n as i64)),
-                            _ => None,
-                        }
-                    }
-                    _ => None,
-                };
+                let value = int_constant(expr);
                 if let Some(value) = value.filter(|v| *v <= 0) {
                     self.problem(
                         ProblemKind::ArraySize,
@@ -567,19 +567,7 @@ impl Checker<'_> {
             ast::ExprData::Bracket(base, index) => {
                 let ty = self.expr(base);
                 self.expr(index);
-                let constant = match index.content {
-                    ast::ExprData::IntConst(n) => Some(n as i64),
-                    ast::ExprData::UIntConst(n) => Some(n as i64),
-                    ast::ExprData::Unary(ref op, ref operand)
-                        if matches!(op.content, ast::UnaryOpData::Minus) =>
-                    {
-                        match operand.content {
-                            ast::ExprData::IntConst(n) => Some(-(n as i64)),
-                            _ => None,
-                        }
-                    }
-                    _ => None,
-                };
+                let constant = int_constant(index);
                 let size = match &ty {
                     Ty::Vector(_, n) => Some(*n as i64),
                     Ty::Matrix(columns, _) => Some(*columns as i64),

@@ -81,6 +81,27 @@ fn dotted(number: u16) -> String {
     format!("{}.{:02}", number / 100, number % 100)
 }
 
+/// "`name` is not available in GLSL x.yz", with where it does exist. `extensions`
+/// are the extensions of the builtin's rows (or the qualifier's), in any order.
+pub fn not_available(
+    rule: &'static crate::lint::rule::Rule,
+    span: crate::syntax::Span,
+    name: &str,
+    reasons: &[Missing],
+    context: &LintContext<'_>,
+    extensions: impl Iterator<Item = String>,
+) -> Diagnostic {
+    let mut extensions: Vec<String> = extensions.collect();
+    extensions.sort();
+    extensions.dedup();
+    let diagnostic = Diagnostic::new(
+        rule,
+        span,
+        format!("`{name}` is not available in {}", spelled(context)),
+    );
+    explain_missing(diagnostic, name, reasons, context, &extensions)
+}
+
 /// Notes and help that say where a builtin does exist.
 pub fn explain_missing(
     mut diagnostic: Diagnostic,

@@ -69,20 +69,16 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             }
             Lookup::Unknown if super::extension_may_provide(None, &extensions) => continue,
             Lookup::Unavailable(reasons) => {
-                let mut extension_names: Vec<String> = tables
-                    .functions
-                    .iter()
-                    .filter(|f| f.name == name)
-                    .flat_map(|f| f.presence.extensions.iter().cloned())
-                    .collect();
-                extension_names.sort();
-                extension_names.dedup();
-                let diagnostic = Diagnostic::new(
+                let rows = tables.functions.iter().filter(|f| f.name == name);
+                let extensions = rows.flat_map(|f| f.presence.extensions.iter().cloned());
+                super::not_available(
                     &UNDECLARED_FUNCTION,
                     unresolved.span,
-                    format!("`{name}` is not available in {}", super::spelled(context)),
-                );
-                super::explain_missing(diagnostic, name, &reasons, context, &extension_names)
+                    name,
+                    &reasons,
+                    context,
+                    extensions,
+                )
             }
             Lookup::Unknown => {
                 let mut diagnostic = Diagnostic::new(

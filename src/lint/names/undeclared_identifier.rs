@@ -68,18 +68,17 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             }
             Lookup::Unknown if super::extension_may_provide(None, &extensions) => continue,
             Lookup::Unavailable(reasons) => {
-                let mut extension_names: Vec<String> = tables
+                let extensions = tables
                     .variable_rows(name)
-                    .flat_map(|row| row.presence.extensions.iter().cloned())
-                    .collect();
-                extension_names.sort();
-                extension_names.dedup();
-                let diagnostic = Diagnostic::new(
+                    .flat_map(|row| row.presence.extensions.iter().cloned());
+                super::not_available(
                     &UNDECLARED_IDENTIFIER,
                     unresolved.span,
-                    format!("`{name}` is not available in {}", super::spelled(context)),
-                );
-                super::explain_missing(diagnostic, name, &reasons, context, &extension_names)
+                    name,
+                    &reasons,
+                    context,
+                    extensions,
+                )
             }
             Lookup::Unknown => {
                 let mut diagnostic = Diagnostic::new(

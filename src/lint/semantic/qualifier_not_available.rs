@@ -97,25 +97,15 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             let Lookup::Unavailable(reasons) = builtins().qualifier(word, &target) else {
                 continue;
             };
-            let mut extension_names: Vec<String> = builtins()
-                .qualifiers
-                .iter()
-                .filter(|q| q.name == word)
-                .flat_map(|q| q.presence.extensions.iter().cloned())
-                .collect();
-            extension_names.sort();
-            extension_names.dedup();
-            let diagnostic = Diagnostic::new(
+            let rows = builtins().qualifiers.iter().filter(|q| q.name == word);
+            let extensions = rows.flat_map(|q| q.presence.extensions.iter().cloned());
+            out.push(names::not_available(
                 &QUALIFIER_NOT_AVAILABLE,
                 node_span(spec),
-                format!("`{word}` is not available in {}", names::spelled(context)),
-            );
-            out.push(names::explain_missing(
-                diagnostic,
                 word,
                 &reasons,
                 context,
-                &extension_names,
+                extensions,
             ));
         }
     }
