@@ -147,17 +147,19 @@ struct Resolver<'a> {
     bodies: HashMap<(String, Vec<String>), Span>,
 }
 
-/// The parameter types of a prototype, as GLSL text (`vec3`, `float[4]`).
+/// The parameter types of a prototype, as GLSL text (`vec3`, `float[4]`). Parameter
+/// qualifiers are left out: two bodies that differ only in them are still one
+/// signature defined twice (GLSL 4.60 §6.1, overloads differ by parameter type).
 fn parameter_types(prototype: &ast::FunctionPrototype) -> Vec<String> {
     prototype
         .parameters
         .iter()
         .map(|parameter| {
-            let (qualifier, specifier, array) = match &parameter.content {
-                ast::FunctionParameterDeclarationData::Named(q, d) => {
-                    (q, &d.ty, d.ident.array_spec.as_ref())
+            let (specifier, array) = match &parameter.content {
+                ast::FunctionParameterDeclarationData::Named(_, d) => {
+                    (&d.ty, d.ident.array_spec.as_ref())
                 }
-                ast::FunctionParameterDeclarationData::Unnamed(q, t) => (q, t, None),
+                ast::FunctionParameterDeclarationData::Unnamed(_, t) => (t, None),
             };
             let mut text = String::new();
             let mut state = glsl_lang::transpiler::glsl::FormattingState::default();
@@ -166,9 +168,6 @@ fn parameter_types(prototype: &ast::FunctionPrototype) -> Vec<String> {
             if let Some(array) = array {
                 let _ = glsl_lang::transpiler::glsl::show_array_spec(&mut text, array, &mut state);
             }
-            // `out` and `inout` are part of the signature for redefinition purposes? They
-            // are not (GLSL 4.60 §6.1: overloads differ by type); `in`/`const` neither.
-            let _ = qualifier;
             text
         })
         .filter(|t| t != "void")
