@@ -19,6 +19,7 @@ use super::semantic::{
     bool_interface::BOOL_INTERFACE, discard_outside_fragment::DISCARD_OUTSIDE_FRAGMENT,
     jump_outside_loop::JUMP_OUTSIDE_LOOP, main_signature::MAIN_SIGNATURE,
     missing_default_precision::MISSING_DEFAULT_PRECISION,
+    missing_sampler_precision::MISSING_SAMPLER_PRECISION,
     qualifier_not_available::QUALIFIER_NOT_AVAILABLE, recursion::RECURSION,
     redefinition::REDEFINITION,
 };
@@ -76,6 +77,7 @@ pub static RULES: &[&Rule] = &[
     &RECURSION,
     &READ_ONLY_ASSIGNMENT,
     &INVALID_SWITCH,
+    &MISSING_SAMPLER_PRECISION,
     &UNUSED_SUPPRESSION,
     &UNKNOWN_STAGE,
     &INTERNAL_ERROR,

@@ -97,6 +97,23 @@ impl WordRow {
     }
 }
 
+/// A default precision GLSL ES predeclares (`rules/precision.toml`).
+#[derive(Debug, Deserialize)]
+pub struct PrecisionDefault {
+    #[serde(rename = "type")]
+    pub ty: String,
+    pub precision: String,
+    /// `[]`: every stage.
+    #[serde(default)]
+    pub stages: Vec<String>,
+    pub spec: String,
+}
+
+#[derive(Deserialize)]
+struct PrecisionFile {
+    default: Vec<PrecisionDefault>,
+}
+
 #[derive(Deserialize)]
 struct VersionFile {
     version: Vec<VersionRow>,
@@ -113,6 +130,7 @@ struct WordFile {
 }
 
 pub struct Tables {
+    pub precision_defaults: Vec<PrecisionDefault>,
     pub versions: Vec<VersionRow>,
     pub extensions: Vec<ExtensionRow>,
     pub words: Vec<WordRow>,
@@ -123,6 +141,7 @@ pub struct Tables {
 const VERSIONS: &str = include_str!("../../rules/versions.toml");
 const EXTENSIONS: &str = include_str!("../../rules/extensions.toml");
 const KEYWORDS: &str = include_str!("../../rules/keywords.toml");
+const PRECISION: &str = include_str!("../../rules/precision.toml");
 
 /// The tables, parsed on first use. A malformed table is a bug in glint and is
 /// caught by the test suite, so parsing here may panic.
@@ -132,6 +151,7 @@ pub fn tables() -> &'static Tables {
         let versions: VersionFile = toml::from_str(VERSIONS).expect("rules/versions.toml");
         let extensions: ExtensionFile = toml::from_str(EXTENSIONS).expect("rules/extensions.toml");
         let words: WordFile = toml::from_str(KEYWORDS).expect("rules/keywords.toml");
+        let precision: PrecisionFile = toml::from_str(PRECISION).expect("rules/precision.toml");
         let extension_index = extensions
             .extension
             .iter()
@@ -139,6 +159,7 @@ pub fn tables() -> &'static Tables {
             .map(|(i, e)| (e.name.clone(), i))
             .collect();
         Tables {
+            precision_defaults: precision.default,
             versions: versions.version,
             extensions: extensions.extension,
             words: words.word,

@@ -1,8 +1,7 @@
+use super::precision::{float_type, Walker};
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::{Applicability, Diagnostic, Edit, Fix};
-use crate::sema::resolve::node_span;
-use crate::syntax::ast;
 use crate::syntax::{Span, Stage};
 
 declare_rule! {
@@ -51,26 +50,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let Some(unit) = &context.parse.unit else {
         return;
     };
-    let mut walker = Walker {
-        scopes: vec![false],
-        found: Vec::new(),
-    };
-    for external in &unit.0 {
-        match &external.content {
-            ast::ExternalDeclarationData::Declaration(declaration) => {
-                walker.declaration(declaration)
-            }
-            ast::ExternalDeclarationData::FunctionDefinition(definition) => {
-                walker.prototype(&definition.prototype);
-                walker.scopes.push(walker.current());
-                for statement in &definition.statement.statement_list {
-                    walker.statement(statement);
-                }
-                walker.scopes.pop();
-            }
-            ast::ExternalDeclarationData::Preprocessor(_) => {}
-        }
-    }
+    let found = Walker::run(unit, &float_type);
     // Insert the default right after `#version` (and its `#extension` lines).
     let insert_at = context
         .scan
@@ -86,7 +66,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 .find('\n')
                 .map_or(text.len(), |i| end as usize + i + 1)
         });
-    for (index, (span, type_name)) in walker.found.into_iter().enumerate() {
+    for (index, (span, type_name)) in found.into_iter().enumerate() {
         let mut diagnostic = Diagnostic::new(
             &MISSING_DEFAULT_PRECISION,
             span,
@@ -105,131 +85,5 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             });
         }
         out.push(diagnostic);
-    }
-}
-
-struct Walker {
-    /// Whether a default float precision is in scope, per scope.
-    scopes: Vec<bool>,
-    found: Vec<(Span, &'static str)>,
-}
-
-fn float_type_name(specifier: &ast::TypeSpecifier) -> Option<&'static str> {
-    use ast::TypeSpecifierNonArrayData as T;
-    Some(match specifier.ty.content {
-        T::Float => "float",
-        T::Vec2 => "vec2",
-        T::Vec3 => "vec3",
-        T::Vec4 => "vec4",
-        T::Mat2 | T::Mat22 => "mat2",
-        T::Mat3 | T::Mat33 => "mat3",
-        T::Mat4 | T::Mat44 => "mat4",
-        T::Mat23 => "mat2x3",
-        T::Mat24 => "mat2x4",
-        T::Mat32 => "mat3x2",
-        T::Mat34 => "mat3x4",
-        T::Mat42 => "mat4x2",
-        T::Mat43 => "mat4x3",
-        _ => return None,
-    })
-}
-
-fn has_precision(qualifier: Option<&ast::TypeQualifier>) -> bool {
-    qualifier.is_some_and(|q| {
-        q.qualifiers
-            .iter()
-            .any(|s| matches!(s.content, ast::TypeQualifierSpecData::Precision(_)))
-    })
-}
-
-impl Walker {
-    fn current(&self) -> bool {
-        *self.scopes.last().unwrap_or(&false)
-    }
-
-    fn check_type(
-        &mut self,
-        qualifier: Option<&ast::TypeQualifier>,
-        specifier: &ast::TypeSpecifier,
-    ) {
-        if self.current() || has_precision(qualifier) {
-            return;
-        }
-        if let Some(name) = float_type_name(specifier) {
-            self.found.push((node_span(specifier), name));
-        }
-    }
-
-    fn prototype(&mut self, prototype: &ast::FunctionPrototype) {
-        self.check_type(prototype.ty.qualifier.as_ref(), &prototype.ty.ty);
-        for parameter in &prototype.parameters {
-            match &parameter.content {
-                ast::FunctionParameterDeclarationData::Named(qualifier, declarator) => {
-                    self.check_type(qualifier.as_ref(), &declarator.ty)
-                }
-                ast::FunctionParameterDeclarationData::Unnamed(qualifier, specifier) => {
-                    self.check_type(qualifier.as_ref(), specifier)
-                }
-            }
-        }
-    }
-
-    fn declaration(&mut self, declaration: &ast::Declaration) {
-        match &declaration.content {
-            ast::DeclarationData::Precision(_, specifier) => {
-                if matches!(specifier.ty.content, ast::TypeSpecifierNonArrayData::Float) {
-                    if let Some(scope) = self.scopes.last_mut() {
-                        *scope = true;
-                    }
-                }
-            }
-            ast::DeclarationData::InitDeclaratorList(list) => {
-                let ty = &list.head.ty;
-                // A struct declaration's members are checked where the struct is used.
-                if !matches!(ty.ty.ty.content, ast::TypeSpecifierNonArrayData::Struct(_)) {
-                    self.check_type(ty.qualifier.as_ref(), &ty.ty);
-                }
-            }
-            ast::DeclarationData::FunctionPrototype(prototype) => self.prototype(prototype),
-            _ => {}
-        }
-    }
-
-    fn statement(&mut self, statement: &ast::Statement) {
-        match &statement.content {
-            ast::StatementData::Declaration(declaration) => self.declaration(declaration),
-            ast::StatementData::Compound(compound) => {
-                self.scopes.push(self.current());
-                for statement in &compound.statement_list {
-                    self.statement(statement);
-                }
-                self.scopes.pop();
-            }
-            ast::StatementData::Selection(selection) => match &selection.rest.content {
-                ast::SelectionRestStatementData::Statement(then) => self.statement(then),
-                ast::SelectionRestStatementData::Else(then, otherwise) => {
-                    self.statement(then);
-                    self.statement(otherwise);
-                }
-            },
-            ast::StatementData::Iteration(iteration) => match &iteration.content {
-                ast::IterationStatementData::For(init, _, body) => {
-                    self.scopes.push(self.current());
-                    if let ast::ForInitStatementData::Declaration(declaration) = &init.content {
-                        self.declaration(declaration);
-                    }
-                    self.statement(body);
-                    self.scopes.pop();
-                }
-                ast::IterationStatementData::While(_, body)
-                | ast::IterationStatementData::DoWhile(body, _) => self.statement(body),
-            },
-            ast::StatementData::Switch(switch) => {
-                for statement in &switch.body {
-                    self.statement(statement);
-                }
-            }
-            _ => {}
-        }
     }
 }

@@ -5,6 +5,8 @@ pub mod discard_outside_fragment;
 pub mod jump_outside_loop;
 pub mod main_signature;
 pub mod missing_default_precision;
+pub mod missing_sampler_precision;
+mod precision;
 pub mod qualifier_not_available;
 pub mod recursion;
 pub mod redefinition;
