@@ -218,3 +218,61 @@ fn known_facts() {
         Lookup::Unavailable(_)
     ));
 }
+
+/// `functions.toml` and `spec_prototypes.txt` are generated from the spec texts;
+/// the generator's `--check` mode fails when either is stale.
+#[test]
+fn generated_function_table_is_current() {
+    let Some(shared) = common::shared() else {
+        eprintln!("../shared not found: the generated-table check did not run");
+        return;
+    };
+    let generator = common::root().join("rules/builtins/gen_functions.py");
+    let output = match std::process::Command::new("python3")
+        .arg(&generator)
+        .arg("--check")
+        .arg("--specs")
+        .arg(shared.join("specs"))
+        .output()
+    {
+        Ok(output) => output,
+        Err(_) if std::env::var("CI").is_ok_and(|v| v == "true") => {
+            panic!("CI=true but python3 is missing")
+        }
+        Err(_) => {
+            eprintln!("python3 not found: the generated-table check did not run");
+            return;
+        }
+    };
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+}
+
+/// Every prototype the generator's own scan found in the 1.20, 3.30 and 4.00 texts
+/// (`spec_prototypes.txt`, `version name arity`) has a row available at that version.
+#[test]
+fn generator_scan_is_covered_by_the_table() {
+    let text =
+        std::fs::read_to_string(common::root().join("rules/builtins/spec_prototypes.txt")).unwrap();
+    let mut missing = Vec::new();
+    for line in text.lines() {
+        let fields: Vec<&str> = line.split_whitespace().collect();
+        let (version, name, arity) = (
+            fields[0].parse().unwrap(),
+            fields[1],
+            fields[2].parse().unwrap(),
+        );
+        if !covered(name, arity, version) {
+            missing.push(line.to_owned());
+        }
+    }
+    assert!(text.lines().count() > 300);
+    assert!(
+        missing.is_empty(),
+        "scanned prototypes missing from the table:\n{}",
+        missing.join("\n")
+    );
+}

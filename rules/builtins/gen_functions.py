@@ -3,7 +3,8 @@
 specification texts in /work/shared/specs (chapter 8, "Built-in Functions").
 
 Deterministic, standard library only.  Usage:
-    python3 rules/builtins/gen_functions.py [--specs DIR]
+    python3 rules/builtins/gen_functions.py [--specs DIR] [--check]
+    (--check writes nothing and exits 1 when a generated file is stale)
 Prototype lines are scanned from every language spec (see PROTOTYPES.md);
 version ranges come from where each prototype appears; stage, profile,
 deprecation and extension facts that the prototype lists cannot carry are
@@ -14,7 +15,8 @@ import re
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SPECS = "/work/shared/specs"
+# The shared/ folder beside the checkout (override with --specs DIR).
+SPECS = os.path.join(HERE, "..", "..", "..", "shared", "specs")
 
 DESKTOP = [110, 120, 130, 140, 150, 330, 400, 410, 420, 430, 440, 450, 460]
 ES = [100, 300, 310, 320]
@@ -780,8 +782,21 @@ def write_toml(rows, path):
             else:
                 out.append("%s = %s" % (f, toml_str(v)))
         out.append("")
+    return emit(path, "\n".join(out))
+
+
+def emit(path, text):
+    """Write `text` to `path`; under --check, only say whether it differs."""
+    if CHECK:
+        with open(path, encoding="utf-8", newline="") as fh:
+            current = fh.read()
+        if current != text:
+            print("stale: %s (rerun rules/builtins/gen_functions.py)" % path, file=sys.stderr)
+            return False
+        return True
     with open(path, "w", encoding="utf-8", newline="\n") as fh:
-        fh.write("\n".join(out))
+        fh.write(text)
+    return True
 
 
 def write_spec_prototypes(path):
@@ -790,18 +805,23 @@ def write_spec_prototypes(path):
         found, _, _ = scan(False, v)
         for (name, ret, params) in found:
             lines.add("%d %s %d" % (v, name, len(params)))
-    with open(path, "w", encoding="utf-8", newline="\n") as fh:
-        fh.write("\n".join(sorted(lines, key=lambda l: (int(l.split()[0]), l.split()[1],
-                                                          int(l.split()[2])))) + "\n")
+    ordered = sorted(lines, key=lambda l: (int(l.split()[0]), l.split()[1], int(l.split()[2])))
+    return emit(path, "\n".join(ordered) + "\n")
+
+
+CHECK = False
 
 
 def main(argv):
-    global SPECS
+    global SPECS, CHECK
     if "--specs" in argv:
         SPECS = argv[argv.index("--specs") + 1]
+    CHECK = "--check" in argv
     rows, notes = build_rows()
-    write_toml(rows, os.path.join(HERE, "functions.toml"))
-    write_spec_prototypes(os.path.join(HERE, "spec_prototypes.txt"))
+    current = write_toml(rows, os.path.join(HERE, "functions.toml"))
+    current = write_spec_prototypes(os.path.join(HERE, "spec_prototypes.txt")) and current
+    if CHECK:
+        sys.exit(0 if current else 1)
     for n in notes:
         print("note:", n, file=sys.stderr)
     print("%d rows" % len(rows), file=sys.stderr)

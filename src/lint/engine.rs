@@ -15,7 +15,7 @@ use crate::sema::registry::{registry, registry_with};
 use crate::sema::tables::tables;
 use crate::sema::version::{parse_version_spec, Profile, ShaderVersion, VersionSource};
 use crate::syntax::directives::{self, DirectiveScan};
-use crate::syntax::parse::{parse, ParseOutput, ParseRequest};
+use crate::syntax::parse::{parse, ParseRequest};
 use crate::syntax::stage::StageSource;
 use crate::syntax::{SourceFile, SourceMap, Stage};
 
@@ -366,7 +366,6 @@ fn check_one(
         Verdict::Accept
     };
     let diagnostics = finish_diagnostics(found, &input.path, settings, &scan, &sources);
-    drop_parse(parsed);
     FileReport {
         path: input.path.clone(),
         stage: stage.map(|s| s.0),
@@ -377,12 +376,6 @@ fn check_one(
         sources,
         stage_macro,
     }
-}
-
-/// Deep trees are dropped on a thread with a large stack (see `cli::run_parallel`);
-/// this keeps the drop in one visible place.
-fn drop_parse(parsed: ParseOutput) {
-    drop(parsed);
 }
 
 fn blank_range(text: &mut String, range: std::ops::Range<usize>) {

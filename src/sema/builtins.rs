@@ -322,8 +322,4 @@ impl Builtins {
         }
         lookup(rows.into_iter().map(|row| &row.presence), target)
     }
-
-    pub fn is_type(&self, name: &str) -> bool {
-        self.types.iter().any(|t| t.name == name)
-    }
 }

@@ -98,14 +98,6 @@ impl Ty {
             _ => None,
         }
     }
-
-    fn with_base(&self, base: Base) -> Ty {
-        match self {
-            Ty::Scalar(_) => Ty::Scalar(base),
-            Ty::Vector(_, n) => Ty::Vector(base, *n),
-            other => other.clone(),
-        }
-    }
 }
 
 /// The type a type specifier names, with an optional extra array dimension.
@@ -389,11 +381,4 @@ pub fn swizzle(base: Base, width: u8, fields: &str) -> Result<Ty, String> {
     } else {
         Ty::Vector(base, count)
     })
-}
-
-impl Ty {
-    /// The scalar or vector type of the same shape with another base.
-    pub fn rebased(&self, base: Base) -> Ty {
-        self.with_base(base)
-    }
 }
