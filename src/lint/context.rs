@@ -24,6 +24,8 @@ pub struct LintContext<'a> {
     pub settings: &'a Settings,
     /// Name resolution, when the file parsed.
     pub resolution: Option<&'a Resolution>,
+    /// The extensions the shader enables (`DirectiveScan::enabled_extensions`).
+    pub enabled_extensions: std::collections::HashSet<String>,
     /// What expression typing found, when the file parsed.
     pub type_problems: &'a [crate::sema::typecheck::TypeProblem],
 }

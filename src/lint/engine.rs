@@ -226,23 +226,13 @@ fn lines_rules_report(
 
 /// The words to rename for this shader: those its version leaves free, minus those
 /// that an enabled extension makes keywords.
-fn masked_words_for(scan: &DirectiveScan, version: &ShaderVersion) -> HashSet<&'static str> {
+fn masked_words_for(enabled: &HashSet<String>, version: &ShaderVersion) -> HashSet<&'static str> {
     let mut masked = tables()
         .masked_words(version.number, version.is_es())
         .clone();
-    for directive in scan.extensions.iter().filter(|d| !d.masked) {
-        let enabled = directive
-            .behavior
-            .as_ref()
-            .is_some_and(|b| b.text != "disable");
-        let row = directive
-            .name
-            .as_ref()
-            .and_then(|n| tables().extension(&n.text));
-        if let (true, Some(row)) = (enabled, row) {
-            for keyword in &row.keywords {
-                masked.remove(keyword.as_str());
-            }
+    for row in enabled.iter().filter_map(|name| tables().extension(name)) {
+        for keyword in &row.keywords {
+            masked.remove(keyword.as_str());
         }
     }
     masked
@@ -258,6 +248,7 @@ fn check_one(
     let scan = directives::scan(0, &main.text);
     let stage = forced_stage.or_else(|| resolve_stage(input, settings, &scan));
     let version = resolve_version(&scan, settings);
+    let enabled = scan.enabled_extensions();
 
     let unknown: Vec<&str> = scan
         .extensions
@@ -282,7 +273,7 @@ fn check_one(
     for range in lines_rules_report(&scan, &version) {
         blank_range(&mut main_for_parse.text, range);
     }
-    let masked = masked_words_for(&scan, &version);
+    let masked = masked_words_for(&enabled, &version);
     let request = ParseRequest {
         main: main_for_parse,
         main_directory: input.directory.clone(),
@@ -307,22 +298,14 @@ fn check_one(
         .as_ref()
         .map(|unit| crate::sema::resolve::resolve(unit, &parsed.renames));
     // Extensions such as GL_ARB_gpu_shader5 bring a later version's implicit conversions.
-    let conversions = scan
-        .extensions
+    let conversions = enabled
         .iter()
-        .filter(|d| !d.masked && d.behavior.as_ref().is_some_and(|b| b.text != "disable"))
-        .filter_map(|d| d.name.as_ref().and_then(|n| tables().extension(&n.text)))
+        .filter_map(|name| tables().extension(name))
         .filter_map(|row| row.implicit_conversions)
         .max()
         .map_or((version.number, version.is_es()), |from| {
             (version.number.max(from), false)
         });
-    let enabled: HashSet<String> = scan
-        .extensions
-        .iter()
-        .filter(|d| !d.masked && d.behavior.as_ref().is_some_and(|b| b.text != "disable"))
-        .filter_map(|d| d.name.as_ref().map(|n| n.text.clone()))
-        .collect();
     // Builtin overloads are judged only when no enabled extension may add overloads.
     let builtins_judged = crate::lint::names::uncatalogued_extension(&enabled).is_none();
     let target = crate::sema::builtins::Target {
@@ -343,6 +326,7 @@ fn check_one(
         _ => Vec::new(),
     };
     let context = LintContext {
+        enabled_extensions: enabled.clone(),
         type_problems: &type_problems,
         resolution: resolution.as_ref(),
         path: &input.path,
@@ -444,7 +428,7 @@ fn debug_request<'a>(
         main,
         main_directory: input.directory.clone(),
         default_version: version.number,
-        masked_words: masked_words_for(&scan, &version),
+        masked_words: masked_words_for(&scan.enabled_extensions(), &version),
         registry,
         defines: &settings.defines,
         include_roots: &settings.include_roots,

@@ -278,6 +278,15 @@ impl Builtins {
         lookup(rows, target)
     }
 
+    /// Every row of builtin function `name`, through the name index.
+    pub fn function_rows(&self, name: &str) -> impl Iterator<Item = &FunctionRow> {
+        self.functions_by_name
+            .get(name)
+            .into_iter()
+            .flatten()
+            .map(|&i| &self.functions[i])
+    }
+
     pub fn variable_rows(&self, name: &str) -> impl Iterator<Item = &VariableRow> {
         self.variables_by_name
             .get(name)

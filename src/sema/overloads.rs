@@ -209,9 +209,8 @@ pub fn resolve_builtin(
     es: bool,
 ) -> CallResult {
     let rows: Vec<&FunctionRow> = builtins()
-        .functions
-        .iter()
-        .filter(|row| row.name == name && row.presence.available(target).is_ok())
+        .function_rows(name)
+        .filter(|row| row.presence.available(target).is_ok())
         .collect();
     if rows.is_empty() || !arguments.iter().all(Ty::is_known) {
         return CallResult::Unknown;

@@ -690,7 +690,7 @@ impl Checker<'_> {
         let resolved = self.resolution.uses.contains_key(&node_span(name))
             || self.resolution.functions_anywhere.contains_key(&original);
         let candidates = self.signatures.get(&original)?.clone();
-        let builtin = builtins().functions.iter().any(|f| f.name == original);
+        let builtin = builtins().function_rows(&original).next().is_some();
         let all_known = arguments.iter().all(Ty::is_known)
             && candidates
                 .iter()

@@ -84,6 +84,23 @@ pub struct SuppressionComment {
     pub line: usize,
 }
 
+impl DirectiveScan {
+    /// The extensions the shader enables: named with `require`, `enable` or `warn`,
+    /// outside `#if 0`.
+    pub fn enabled_extensions(&self) -> std::collections::HashSet<String> {
+        self.extensions
+            .iter()
+            .filter(|d| !d.masked)
+            .filter(|d| {
+                d.behavior
+                    .as_ref()
+                    .is_some_and(|b| matches!(b.text.as_str(), "require" | "enable" | "warn"))
+            })
+            .filter_map(|d| d.name.as_ref().map(|n| n.text.clone()))
+            .collect()
+    }
+}
+
 /// Scans `text` (file `file` of the source map).
 pub fn scan(file: u32, text: &str) -> DirectiveScan {
     Scanner {

@@ -11,22 +11,6 @@ use crate::lint::diagnostic::Diagnostic;
 use crate::sema::builtins::{Missing, Target};
 use crate::sema::tables::tables;
 
-/// The extensions a shader enables (`require`, `enable` or `warn`).
-pub fn enabled_extensions(context: &LintContext<'_>) -> HashSet<String> {
-    context
-        .scan
-        .extensions
-        .iter()
-        .filter(|d| !d.masked)
-        .filter(|d| {
-            d.behavior
-                .as_ref()
-                .is_some_and(|b| matches!(b.text.as_str(), "require" | "enable" | "warn"))
-        })
-        .filter_map(|d| d.name.as_ref().map(|n| n.text.clone()))
-        .collect()
-}
-
 /// An enabled extension whose builtins glint does not catalogue: a name glint
 /// does not know may come from it, so glint does not call it undeclared.
 pub fn uncatalogued_extension(extensions: &HashSet<String>) -> Option<&str> {
@@ -37,6 +21,44 @@ pub fn uncatalogued_extension(extensions: &HashSet<String>) -> Option<&str> {
             .extension(name)
             .is_none_or(|row| !matches!(row.builtins.as_deref(), Some("none" | "complete")))
     })
+}
+
+/// What a rule must judge about the unresolved uses of `kind`: each use with
+/// `Some(reasons)` when the builtin exists elsewhere, or `None` when nothing of
+/// the name exists. Uses that recovery explains, that resolve to an available
+/// builtin, or that an uncatalogued extension may provide are left out.
+pub fn to_judge<'r>(
+    context: &LintContext<'r>,
+    kind: crate::sema::resolve::UseKind,
+    lookup: impl Fn(&str, &Target<'_>) -> crate::sema::builtins::Lookup,
+) -> Vec<(&'r crate::sema::resolve::Unresolved, Option<Vec<Missing>>)> {
+    use crate::sema::builtins::Lookup;
+    let Some(resolution) = context.resolution else {
+        return Vec::new();
+    };
+    let extensions = &context.enabled_extensions;
+    let target = target(context, extensions);
+    let mut out = Vec::new();
+    for unresolved in resolution.unresolved.iter().filter(|u| u.kind == kind) {
+        // Declared in a region that syntax-error recovery removed.
+        if context.parse.recovered_names.contains(&unresolved.name) {
+            continue;
+        }
+        match lookup(&unresolved.name, &target) {
+            Lookup::Available => {}
+            Lookup::Unavailable(reasons) => {
+                if !extension_may_provide(Some(&reasons), extensions) {
+                    out.push((unresolved, Some(reasons)));
+                }
+            }
+            Lookup::Unknown => {
+                if !extension_may_provide(None, extensions) {
+                    out.push((unresolved, None));
+                }
+            }
+        }
+    }
+    out
 }
 
 /// Whether a lookup's failure could be explained by an uncatalogued extension.

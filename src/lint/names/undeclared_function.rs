@@ -1,7 +1,7 @@
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
-use crate::sema::builtins::{builtins, Lookup};
+use crate::sema::builtins::builtins;
 use crate::sema::resolve::UseKind;
 use crate::sema::suggest;
 
@@ -48,29 +48,17 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let Some(resolution) = context.resolution else {
         return;
     };
-    let extensions = super::enabled_extensions(context);
-    let target = super::target(context, &extensions);
     let tables = builtins();
-    for unresolved in resolution
-        .unresolved
-        .iter()
-        .filter(|u| u.kind == UseKind::Function)
-    {
+    let judged = super::to_judge(context, UseKind::Function, |name, target| {
+        tables.function(name, target)
+    });
+    for (unresolved, reasons) in judged {
         let name = unresolved.name.as_str();
-        if context.parse.recovered_names.contains(name) {
-            continue; // declared in a region that syntax-error recovery removed
-        }
-        let diagnostic = match tables.function(name, &target) {
-            Lookup::Available => continue,
-            Lookup::Unavailable(reasons)
-                if super::extension_may_provide(Some(&reasons), &extensions) =>
-            {
-                continue
-            }
-            Lookup::Unknown if super::extension_may_provide(None, &extensions) => continue,
-            Lookup::Unavailable(reasons) => {
-                let rows = tables.functions.iter().filter(|f| f.name == name);
-                let extensions = rows.flat_map(|f| f.presence.extensions.iter().cloned());
+        let diagnostic = match reasons {
+            Some(reasons) => {
+                let extensions = tables
+                    .function_rows(name)
+                    .flat_map(|f| f.presence.extensions.iter().cloned());
                 super::not_available(
                     &UNDECLARED_FUNCTION,
                     unresolved.span,
@@ -80,7 +68,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                     extensions,
                 )
             }
-            Lookup::Unknown => {
+            None => {
                 let mut diagnostic = Diagnostic::new(
                     &UNDECLARED_FUNCTION,
                     unresolved.span,
@@ -94,16 +82,16 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                             "move `{name}` above its first call, or add a prototype before it"
                         ));
                 } else {
+                    let target = super::target(context, &context.enabled_extensions);
                     let user = resolution.functions_anywhere.keys().map(String::as_str);
                     let candidates: Vec<&str> =
                         user.chain(tables.available_functions(&target)).collect();
-                    if let Some(closest) = suggest::closest(name, candidates.into_iter()) {
-                        diagnostic = diagnostic.help(format!("did you mean `{closest}`?"));
-                    } else {
-                        diagnostic = diagnostic.help(format!(
+                    diagnostic = match suggest::closest(name, candidates.into_iter()) {
+                        Some(closest) => diagnostic.help(format!("did you mean `{closest}`?")),
+                        None => diagnostic.help(format!(
                             "declare it, for example with a prototype `float {name}(float x);` if another shader of this stage defines it"
-                        ));
-                    }
+                        )),
+                    };
                 }
                 diagnostic
             }

@@ -1,7 +1,7 @@
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
-use crate::sema::builtins::{builtins, Lookup};
+use crate::sema::builtins::builtins;
 use crate::sema::resolve::{SymbolKind, UseKind};
 use crate::sema::suggest;
 
@@ -46,28 +46,14 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let Some(resolution) = context.resolution else {
         return;
     };
-    let extensions = super::enabled_extensions(context);
-    let target = super::target(context, &extensions);
     let tables = builtins();
-    for unresolved in resolution
-        .unresolved
-        .iter()
-        .filter(|u| u.kind == UseKind::Variable)
-    {
+    let judged = super::to_judge(context, UseKind::Variable, |name, target| {
+        tables.variable(name, target)
+    });
+    for (unresolved, reasons) in judged {
         let name = unresolved.name.as_str();
-        if context.parse.recovered_names.contains(name) {
-            continue; // declared in a region that syntax-error recovery removed
-        }
-        let lookup = tables.variable(name, &target);
-        let diagnostic = match lookup {
-            Lookup::Available => continue,
-            Lookup::Unavailable(reasons)
-                if super::extension_may_provide(Some(&reasons), &extensions) =>
-            {
-                continue
-            }
-            Lookup::Unknown if super::extension_may_provide(None, &extensions) => continue,
-            Lookup::Unavailable(reasons) => {
+        let diagnostic = match reasons {
+            Some(reasons) => {
                 let extensions = tables
                     .variable_rows(name)
                     .flat_map(|row| row.presence.extensions.iter().cloned());
@@ -80,7 +66,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                     extensions,
                 )
             }
-            Lookup::Unknown => {
+            None => {
                 let mut diagnostic = Diagnostic::new(
                     &UNDECLARED_IDENTIFIER,
                     unresolved.span,
@@ -94,6 +80,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                         .label(symbol.span, "declared here")
                         .note("a name must be declared before it is used, in a scope that contains the use");
                 } else {
+                    let target = super::target(context, &context.enabled_extensions);
                     let user = resolution.names_anywhere.iter().map(String::as_str);
                     let candidates: Vec<&str> =
                         user.chain(tables.available_variables(&target)).collect();

@@ -77,8 +77,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let Some(unit) = &context.parse.unit else {
         return;
     };
-    let extensions = names::enabled_extensions(context);
-    let target = names::target(context, &extensions);
+    let target = names::target(context, &context.enabled_extensions);
     for external in &unit.0 {
         let ast::ExternalDeclarationData::Declaration(declaration) = &external.content else {
             continue;
