@@ -2,6 +2,8 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
+use glsl_lang::visitor::{Host, Visit, Visitor};
+
 use super::resolve::node_span;
 use crate::syntax::ast;
 use crate::syntax::keywords::Renames;
@@ -19,7 +21,6 @@ pub fn call_graph(
     unit: &ast::TranslationUnit,
     renames: &Renames,
 ) -> BTreeMap<String, Vec<(String, Span)>> {
-    let mut graph: BTreeMap<String, Vec<(String, Span)>> = BTreeMap::new();
     let defined: BTreeSet<String> = unit
         .0
         .iter()
@@ -30,17 +31,43 @@ pub fn call_graph(
             _ => None,
         })
         .collect();
+    let mut graph: BTreeMap<String, Vec<(String, Span)>> = BTreeMap::new();
     for external in &unit.0 {
         if let ast::ExternalDeclarationData::FunctionDefinition(definition) = &external.content {
+            let mut collector = Calls {
+                renames,
+                defined: &defined,
+                found: Vec::new(),
+            };
+            definition.statement.visit(&mut collector);
             let name = renames.original(&definition.prototype.name.0).to_owned();
-            let mut calls = Vec::new();
-            for statement in &definition.statement.statement_list {
-                statement_calls(statement, renames, &defined, &mut calls);
-            }
-            graph.entry(name).or_default().extend(calls);
+            graph.entry(name).or_default().extend(collector.found);
         }
     }
     graph
+}
+
+/// Collects the calls of a function body to the shader's own functions.
+struct Calls<'a> {
+    renames: &'a Renames,
+    defined: &'a BTreeSet<String>,
+    found: Vec<(String, Span)>,
+}
+
+impl Visitor for Calls<'_> {
+    fn visit_expr(&mut self, expr: &ast::Expr) -> Visit {
+        if let ast::ExprData::FunCall(function, _) = &expr.content {
+            if let ast::FunIdentifierData::Expr(callee) = &function.content {
+                if let ast::ExprData::Variable(name) = &callee.content {
+                    let original = self.renames.original(&name.0);
+                    if self.defined.contains(original) {
+                        self.found.push((original.to_owned(), node_span(name)));
+                    }
+                }
+            }
+        }
+        Visit::Children
+    }
 }
 
 /// Each cycle once, reported at the call that closes it.
@@ -84,155 +111,5 @@ fn walk(
         stack.push(callee.clone());
         walk(graph, stack, found, reported, done);
         stack.pop();
-    }
-}
-
-fn statement_calls(
-    statement: &ast::Statement,
-    renames: &Renames,
-    defined: &BTreeSet<String>,
-    out: &mut Vec<(String, Span)>,
-) {
-    match &statement.content {
-        ast::StatementData::Declaration(declaration) => {
-            if let ast::DeclarationData::InitDeclaratorList(list) = &declaration.content {
-                let initializers = list
-                    .head
-                    .initializer
-                    .iter()
-                    .chain(list.tail.iter().filter_map(|t| t.initializer.as_ref()));
-                for initializer in initializers {
-                    initializer_calls(initializer, renames, defined, out);
-                }
-            }
-        }
-        ast::StatementData::Expression(expression) => {
-            if let Some(expr) = &expression.0 {
-                expr_calls(expr, renames, defined, out);
-            }
-        }
-        ast::StatementData::Selection(selection) => {
-            expr_calls(&selection.cond, renames, defined, out);
-            match &selection.rest.content {
-                ast::SelectionRestStatementData::Statement(then) => {
-                    statement_calls(then, renames, defined, out)
-                }
-                ast::SelectionRestStatementData::Else(then, otherwise) => {
-                    statement_calls(then, renames, defined, out);
-                    statement_calls(otherwise, renames, defined, out);
-                }
-            }
-        }
-        ast::StatementData::Switch(switch) => {
-            expr_calls(&switch.head, renames, defined, out);
-            for statement in &switch.body {
-                statement_calls(statement, renames, defined, out);
-            }
-        }
-        ast::StatementData::Iteration(iteration) => match &iteration.content {
-            ast::IterationStatementData::While(condition, body) => {
-                if let ast::ConditionData::Expr(expr) = &condition.content {
-                    expr_calls(expr, renames, defined, out);
-                }
-                statement_calls(body, renames, defined, out);
-            }
-            ast::IterationStatementData::DoWhile(body, condition) => {
-                statement_calls(body, renames, defined, out);
-                expr_calls(condition, renames, defined, out);
-            }
-            ast::IterationStatementData::For(init, rest, body) => {
-                match &init.content {
-                    ast::ForInitStatementData::Expression(Some(expr)) => {
-                        expr_calls(expr, renames, defined, out)
-                    }
-                    ast::ForInitStatementData::Declaration(declaration) => {
-                        let statement = ast::StatementData::Declaration((**declaration).clone());
-                        statement_calls(
-                            &ast::Statement::new(statement, None),
-                            renames,
-                            defined,
-                            out,
-                        );
-                    }
-                    _ => {}
-                }
-                if let Some(condition) = &rest.condition {
-                    if let ast::ConditionData::Expr(expr) = &condition.content {
-                        expr_calls(expr, renames, defined, out);
-                    }
-                }
-                if let Some(post) = &rest.post_expr {
-                    expr_calls(post, renames, defined, out);
-                }
-                statement_calls(body, renames, defined, out);
-            }
-        },
-        ast::StatementData::Jump(jump) => {
-            if let ast::JumpStatementData::Return(Some(expr)) = &jump.content {
-                expr_calls(expr, renames, defined, out);
-            }
-        }
-        ast::StatementData::Compound(compound) => {
-            for statement in &compound.statement_list {
-                statement_calls(statement, renames, defined, out);
-            }
-        }
-        ast::StatementData::CaseLabel(_) => {}
-    }
-}
-
-fn initializer_calls(
-    initializer: &ast::Initializer,
-    renames: &Renames,
-    defined: &BTreeSet<String>,
-    out: &mut Vec<(String, Span)>,
-) {
-    match &initializer.content {
-        ast::InitializerData::Simple(expr) => expr_calls(expr, renames, defined, out),
-        ast::InitializerData::List(items) => {
-            for item in items {
-                initializer_calls(item, renames, defined, out);
-            }
-        }
-    }
-}
-
-fn expr_calls(
-    expr: &ast::Expr,
-    renames: &Renames,
-    defined: &BTreeSet<String>,
-    out: &mut Vec<(String, Span)>,
-) {
-    match &expr.content {
-        ast::ExprData::FunCall(function, arguments) => {
-            if let ast::FunIdentifierData::Expr(callee) = &function.content {
-                if let ast::ExprData::Variable(name) = &callee.content {
-                    let original = renames.original(&name.0);
-                    if defined.contains(original) {
-                        out.push((original.to_owned(), node_span(name)));
-                    }
-                }
-            }
-            for argument in arguments {
-                expr_calls(argument, renames, defined, out);
-            }
-        }
-        ast::ExprData::Unary(_, e)
-        | ast::ExprData::PostInc(e)
-        | ast::ExprData::PostDec(e)
-        | ast::ExprData::Dot(e, _) => expr_calls(e, renames, defined, out),
-        ast::ExprData::Binary(_, a, b)
-        | ast::ExprData::Assignment(a, _, b)
-        | ast::ExprData::Bracket(a, b)
-        | ast::ExprData::Comma(a, b) => {
-            expr_calls(a, renames, defined, out);
-            expr_calls(b, renames, defined, out);
-        }
-        ast::ExprData::Ternary(a, b, c) => {
-            expr_calls(a, renames, defined, out);
-            expr_calls(b, renames, defined, out);
-            expr_calls(c, renames, defined, out);
-        }
-        _ => {}
     }
 }

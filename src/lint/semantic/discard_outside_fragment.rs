@@ -1,6 +1,8 @@
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
+use glsl_lang::visitor::{Host, Visit, Visitor};
+
 use crate::syntax::ast;
 use crate::syntax::Stage;
 
@@ -50,15 +52,9 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         return;
     };
     let stage = context.stage.map_or("this", |s| s.name());
-    let mut spans = Vec::new();
-    for external in &unit.0 {
-        if let ast::ExternalDeclarationData::FunctionDefinition(definition) = &external.content {
-            for statement in &definition.statement.statement_list {
-                find_discards(statement, &mut spans);
-            }
-        }
-    }
-    for span in spans {
+    let mut discards = Discards(Vec::new());
+    unit.visit(&mut discards);
+    for span in discards.0 {
         out.push(
             Diagnostic::new(&DISCARD_OUTSIDE_FRAGMENT, span, format!("`discard` in a {stage} shader"))
                 .note("`discard` is only allowed in fragment shaders")
@@ -67,35 +63,14 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     }
 }
 
-fn find_discards(statement: &ast::Statement, spans: &mut Vec<crate::syntax::Span>) {
-    match &statement.content {
-        ast::StatementData::Jump(jump) => {
-            if matches!(jump.content, ast::JumpStatementData::Discard) {
-                spans.push(crate::sema::resolve::node_span(jump));
-            }
+/// The spans of every `discard` statement.
+struct Discards(Vec<crate::syntax::Span>);
+
+impl Visitor for Discards {
+    fn visit_jump_statement(&mut self, jump: &ast::JumpStatement) -> Visit {
+        if matches!(jump.content, ast::JumpStatementData::Discard) {
+            self.0.push(crate::sema::resolve::node_span(jump));
         }
-        ast::StatementData::Selection(selection) => match &selection.rest.content {
-            ast::SelectionRestStatementData::Statement(then) => find_discards(then, spans),
-            ast::SelectionRestStatementData::Else(then, otherwise) => {
-                find_discards(then, spans);
-                find_discards(otherwise, spans);
-            }
-        },
-        ast::StatementData::Switch(switch) => {
-            for statement in &switch.body {
-                find_discards(statement, spans);
-            }
-        }
-        ast::StatementData::Iteration(iteration) => match &iteration.content {
-            ast::IterationStatementData::While(_, body)
-            | ast::IterationStatementData::DoWhile(body, _)
-            | ast::IterationStatementData::For(_, _, body) => find_discards(body, spans),
-        },
-        ast::StatementData::Compound(compound) => {
-            for statement in &compound.statement_list {
-                find_discards(statement, spans);
-            }
-        }
-        _ => {}
+        Visit::Children
     }
 }
