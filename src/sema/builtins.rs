@@ -2,7 +2,7 @@
 //! uniform state, constants) and functions, each row with the versions, profiles,
 //! stages and extensions in which it exists. Loaded once.
 
-use std::collections::{BTreeMap, HashMap, HashSet};
+use std::collections::{HashMap, HashSet};
 use std::sync::OnceLock;
 
 use serde::Deserialize;
@@ -92,8 +92,6 @@ struct VariableFile {
 
 #[derive(Deserialize)]
 struct FunctionFile {
-    #[serde(default)]
-    generic: BTreeMap<String, toml::Value>,
     #[serde(rename = "function", default)]
     functions: Vec<FunctionRow>,
 }
@@ -103,25 +101,25 @@ pub struct Builtins {
     pub types: Vec<TypeRow>,
     pub variables: Vec<VariableRow>,
     pub functions: Vec<FunctionRow>,
-    pub generic: BTreeMap<String, toml::Value>,
     variables_by_name: HashMap<String, Vec<usize>>,
     functions_by_name: HashMap<String, Vec<usize>>,
 }
 
-const QUALIFIERS: &str = include_str!("../../rules/qualifiers.toml");
-const TYPES: &str = include_str!("../../rules/builtins/types.toml");
-const VARIABLES: &str = include_str!("../../rules/builtins/variables.toml");
-const FUNCTIONS: &str = include_str!("../../rules/builtins/functions.toml");
+const QUALIFIERS: &str = include_str!(concat!(env!("OUT_DIR"), "/qualifiers.json"));
+const TYPES: &str = include_str!(concat!(env!("OUT_DIR"), "/builtins_types.json"));
+const VARIABLES: &str = include_str!(concat!(env!("OUT_DIR"), "/builtins_variables.json"));
+const FUNCTIONS: &str = include_str!(concat!(env!("OUT_DIR"), "/builtins_functions.json"));
 
 pub fn builtins() -> &'static Builtins {
     static BUILTINS: OnceLock<Builtins> = OnceLock::new();
     BUILTINS.get_or_init(|| {
-        let qualifiers: QualifierFile = toml::from_str(QUALIFIERS).expect("rules/qualifiers.toml");
-        let types: TypeFile = toml::from_str(TYPES).expect("rules/builtins/types.toml");
+        let qualifiers: QualifierFile =
+            serde_json::from_str(QUALIFIERS).expect("rules/qualifiers.toml");
+        let types: TypeFile = serde_json::from_str(TYPES).expect("rules/builtins/types.toml");
         let variables: VariableFile =
-            toml::from_str(VARIABLES).expect("rules/builtins/variables.toml");
+            serde_json::from_str(VARIABLES).expect("rules/builtins/variables.toml");
         let functions: FunctionFile =
-            toml::from_str(FUNCTIONS).expect("rules/builtins/functions.toml");
+            serde_json::from_str(FUNCTIONS).expect("rules/builtins/functions.toml");
         let mut variables_by_name: HashMap<String, Vec<usize>> = HashMap::new();
         for (index, row) in variables.variables.iter().enumerate() {
             variables_by_name
@@ -141,7 +139,6 @@ pub fn builtins() -> &'static Builtins {
             types: types.types,
             variables: variables.variables,
             functions: functions.functions,
-            generic: functions.generic,
             variables_by_name,
             functions_by_name,
         }

@@ -138,20 +138,22 @@ pub struct Tables {
     masked_words: OnceLock<HashMap<(u16, bool), HashSet<&'static str>>>,
 }
 
-const VERSIONS: &str = include_str!("../../rules/versions.toml");
-const EXTENSIONS: &str = include_str!("../../rules/extensions.toml");
-const KEYWORDS: &str = include_str!("../../rules/keywords.toml");
-const PRECISION: &str = include_str!("../../rules/precision.toml");
+const VERSIONS: &str = include_str!(concat!(env!("OUT_DIR"), "/versions.json"));
+const EXTENSIONS: &str = include_str!(concat!(env!("OUT_DIR"), "/extensions.json"));
+const KEYWORDS: &str = include_str!(concat!(env!("OUT_DIR"), "/keywords.json"));
+const PRECISION: &str = include_str!(concat!(env!("OUT_DIR"), "/precision.json"));
 
 /// The tables, parsed on first use. A malformed table is a bug in glint and is
 /// caught by the test suite, so parsing here may panic.
 pub fn tables() -> &'static Tables {
     static TABLES: OnceLock<Tables> = OnceLock::new();
     TABLES.get_or_init(|| {
-        let versions: VersionFile = toml::from_str(VERSIONS).expect("rules/versions.toml");
-        let extensions: ExtensionFile = toml::from_str(EXTENSIONS).expect("rules/extensions.toml");
-        let words: WordFile = toml::from_str(KEYWORDS).expect("rules/keywords.toml");
-        let precision: PrecisionFile = toml::from_str(PRECISION).expect("rules/precision.toml");
+        let versions: VersionFile = serde_json::from_str(VERSIONS).expect("rules/versions.toml");
+        let extensions: ExtensionFile =
+            serde_json::from_str(EXTENSIONS).expect("rules/extensions.toml");
+        let words: WordFile = serde_json::from_str(KEYWORDS).expect("rules/keywords.toml");
+        let precision: PrecisionFile =
+            serde_json::from_str(PRECISION).expect("rules/precision.toml");
         let extension_index = extensions
             .extension
             .iter()
