@@ -11,6 +11,7 @@ const TABLES: &[&str] = &[
     "keywords.toml",
     "qualifiers.toml",
     "precision.toml",
+    "language.toml",
     "builtins/types.toml",
     "builtins/variables.toml",
     "builtins/functions.toml",

@@ -144,6 +144,13 @@ fn every_row_cites_its_source() {
             row.name
         );
     }
+    for row in &tables.features {
+        assert!(
+            !row.presence.spec.is_empty(),
+            "feature {} has no citation",
+            row.name
+        );
+    }
     assert!(
         tables.functions.len() > 500 && tables.variables.len() > 200 && tables.types.len() > 100
     );

@@ -33,7 +33,8 @@ use super::types::{
     index_out_of_range::INDEX_OUT_OF_RANGE, invalid_array_size::INVALID_ARRAY_SIZE,
     invalid_member::INVALID_MEMBER, invalid_operands::INVALID_OPERANDS,
     invalid_switch::INVALID_SWITCH, no_matching_overload::NO_MATCHING_OVERLOAD,
-    read_only_assignment::READ_ONLY_ASSIGNMENT, type_mismatch::TYPE_MISMATCH,
+    non_constant_initializer::NON_CONSTANT_INITIALIZER, read_only_assignment::READ_ONLY_ASSIGNMENT,
+    type_mismatch::TYPE_MISMATCH,
 };
 use super::version::{
     invalid_profile::INVALID_PROFILE, missing_version::MISSING_VERSION,
@@ -78,6 +79,7 @@ pub static RULES: &[&Rule] = &[
     &READ_ONLY_ASSIGNMENT,
     &INVALID_SWITCH,
     &MISSING_SAMPLER_PRECISION,
+    &NON_CONSTANT_INITIALIZER,
     &UNUSED_SUPPRESSION,
     &UNKNOWN_STAGE,
     &INTERNAL_ERROR,

@@ -65,6 +65,20 @@ pub struct FunctionRow {
     pub presence: Presence,
 }
 
+/// A language feature that some versions have (`rules/language.toml`).
+#[derive(Debug, Clone, Deserialize)]
+pub struct FeatureRow {
+    pub name: String,
+    #[serde(flatten)]
+    pub presence: Presence,
+}
+
+#[derive(Deserialize)]
+struct FeatureFile {
+    #[serde(rename = "feature", default)]
+    features: Vec<FeatureRow>,
+}
+
 #[derive(Debug, Clone, Deserialize)]
 pub struct QualifierRow {
     pub name: String,
@@ -98,6 +112,7 @@ struct FunctionFile {
 
 pub struct Builtins {
     pub qualifiers: Vec<QualifierRow>,
+    pub features: Vec<FeatureRow>,
     pub types: Vec<TypeRow>,
     pub variables: Vec<VariableRow>,
     pub functions: Vec<FunctionRow>,
@@ -105,6 +120,7 @@ pub struct Builtins {
     functions_by_name: HashMap<String, Vec<usize>>,
 }
 
+const FEATURES: &str = include_str!(concat!(env!("OUT_DIR"), "/language.json"));
 const QUALIFIERS: &str = include_str!(concat!(env!("OUT_DIR"), "/qualifiers.json"));
 const TYPES: &str = include_str!(concat!(env!("OUT_DIR"), "/builtins_types.json"));
 const VARIABLES: &str = include_str!(concat!(env!("OUT_DIR"), "/builtins_variables.json"));
@@ -115,6 +131,7 @@ pub fn builtins() -> &'static Builtins {
     BUILTINS.get_or_init(|| {
         let qualifiers: QualifierFile =
             serde_json::from_str(QUALIFIERS).expect("rules/qualifiers.toml");
+        let features: FeatureFile = serde_json::from_str(FEATURES).expect("rules/language.toml");
         let types: TypeFile = serde_json::from_str(TYPES).expect("rules/builtins/types.toml");
         let variables: VariableFile =
             serde_json::from_str(VARIABLES).expect("rules/builtins/variables.toml");
@@ -136,6 +153,7 @@ pub fn builtins() -> &'static Builtins {
         }
         Builtins {
             qualifiers: qualifiers.qualifiers,
+            features: features.features,
             types: types.types,
             variables: variables.variables,
             functions: functions.functions,
@@ -327,5 +345,18 @@ impl Builtins {
             return Lookup::Available;
         }
         lookup(rows.into_iter().map(|row| &row.presence), target)
+    }
+
+    /// Whether `target` has a language feature of `rules/language.toml`. A name
+    /// the table lacks is a bug in glint, caught by the table test.
+    pub fn feature(&self, name: &str, target: &Target<'_>) -> bool {
+        debug_assert!(
+            self.features.iter().any(|row| row.name == name),
+            "rules/language.toml has no feature {name}"
+        );
+        self.features
+            .iter()
+            .filter(|row| row.name == name)
+            .any(|row| row.presence.available(target).is_ok())
     }
 }

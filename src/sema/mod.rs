@@ -3,6 +3,7 @@
 
 pub mod builtins;
 pub mod calls;
+pub mod consteval;
 pub mod overloads;
 pub mod registry;
 pub mod resolve;

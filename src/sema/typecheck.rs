@@ -7,6 +7,7 @@
 use std::collections::HashMap;
 
 use super::builtins::builtins;
+use super::consteval::{self, Const, Value};
 use super::resolve::{node_span, Resolution, SymbolKind};
 use super::types::{self, arithmetic, assignable, common_base, swizzle, Base, Ty};
 use crate::syntax::ast;
@@ -31,6 +32,8 @@ pub enum ProblemKind {
     ReadOnly,
     /// A `switch` on a non-integer, a repeated `case`, or a second `default`.
     Switch,
+    /// A non-constant expression where the version requires a constant one.
+    NotConstant,
 }
 
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -39,6 +42,8 @@ pub struct TypeProblem {
     pub span: Span,
     pub message: String,
     pub note: Option<String>,
+    /// A second place that explains the problem (the non-constant part of an expression).
+    pub label: Option<(Span, String)>,
 }
 
 pub fn check(
@@ -79,6 +84,7 @@ pub fn check(
         es,
         problems: Vec::new(),
         return_type: None,
+        constants: HashMap::new(),
     };
     for external in &unit.0 {
         match &external.content {
@@ -107,16 +113,29 @@ struct Signature {
     returns: Ty,
 }
 
-/// The value of an integer literal, or of `-` applied to one.
-fn int_constant(expr: &ast::Expr) -> Option<i64> {
-    match &expr.content {
-        ast::ExprData::IntConst(n) => Some(*n as i64),
-        ast::ExprData::UIntConst(n) => Some(*n as i64),
-        ast::ExprData::Unary(op, operand) if matches!(op.content, ast::UnaryOpData::Minus) => {
-            int_constant(operand).map(|n| -n)
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Storage {
+    Const,
+    /// `uniform`, `in`, `out`, `buffer`, `shared`...: not judged for constness.
+    Other,
+}
+
+/// The storage qualifier of a declaration, if any.
+fn storage_of(qualifier: Option<&ast::TypeQualifier>) -> Option<Storage> {
+    let qualifier = qualifier?;
+    let mut found = None;
+    for spec in &qualifier.qualifiers {
+        if let ast::TypeQualifierSpecData::Storage(storage) = &spec.content {
+            found = Some(match storage.content {
+                ast::StorageQualifierData::Const => Storage::Const,
+                _ => Storage::Other,
+            });
+            if found == Some(Storage::Other) {
+                break;
+            }
         }
-        _ => None,
     }
+    found
 }
 
 /// (in, out) for a parameter's qualifiers: `out` copies out only, `inout` both ways.
@@ -207,6 +226,80 @@ struct Checker<'a> {
     es: bool,
     problems: Vec<TypeProblem>,
     return_type: Option<Ty>,
+    /// The constness of each `const` variable's initializer, by symbol index.
+    constants: HashMap<usize, Const>,
+}
+
+impl consteval::Env for Checker<'_> {
+    fn variable(&self, name: &ast::Identifier) -> Const {
+        let span = node_span(name);
+        let shown = self.renames.original(&name.0);
+        if let Some(&index) = self.resolution.uses.get(&span) {
+            let symbol = &self.resolution.symbols[index];
+            if let Some(constness) = self.constants.get(&index) {
+                return match constness {
+                    Const::NotConstant { .. } => Const::NotConstant {
+                        span,
+                        why: format!(
+                            "`{shown}` is `const` but its initializer is not a constant expression"
+                        ),
+                    },
+                    other => other.clone(),
+                };
+            }
+            let why = match symbol.kind {
+                SymbolKind::Parameter => format!(
+                    "`{shown}` is a function parameter, never a constant expression (even when `const`)"
+                ),
+                SymbolKind::Variable => match self.resolution.read_only.get(&index) {
+                    Some(&"const") => return Const::Unknown,
+                    Some(qualifier) => {
+                        let what = match *qualifier {
+                            "uniform" => "a uniform",
+                            "in" => "a stage input",
+                            "attribute" => "a vertex attribute",
+                            _ => "a read-only variable",
+                        };
+                        format!("`{shown}` is {what}, not a constant")
+                    }
+                    None => format!("`{shown}` is not declared `const`"),
+                },
+                _ => return Const::Unknown,
+            };
+            return Const::NotConstant { span, why };
+        }
+        let mut rows = builtins().variable_rows(shown).peekable();
+        if rows.peek().is_none() {
+            return Const::Unknown;
+        }
+        let rows: Vec<_> = rows.collect();
+        if rows.iter().all(|r| r.storage == "const") {
+            Const::Constant
+        } else if rows.iter().all(|r| r.storage != "const") {
+            Const::NotConstant {
+                span,
+                why: format!("`{shown}` is a builtin variable, not a builtin constant"),
+            }
+        } else {
+            Const::Unknown
+        }
+    }
+
+    fn user_function(&self, name: &ast::Identifier) -> bool {
+        let original = self.renames.original(&name.0);
+        self.resolution.functions_anywhere.contains_key(original)
+    }
+
+    fn array_length(&self, expr: &ast::Expr) -> Option<u32> {
+        let ast::ExprData::Variable(name) = &expr.content else {
+            return None;
+        };
+        let &index = self.resolution.uses.get(&node_span(name))?;
+        match &self.resolution.symbols[index].ty {
+            Ty::Array(_, Some(n)) => Some(*n),
+            _ => None,
+        }
+    }
 }
 
 impl Checker<'_> {
@@ -216,7 +309,51 @@ impl Checker<'_> {
             span,
             message,
             note,
+            label: None,
         });
+    }
+
+    fn problem_at(
+        &mut self,
+        kind: ProblemKind,
+        span: Span,
+        message: String,
+        label: (Span, String),
+    ) {
+        self.problems.push(TypeProblem {
+            kind,
+            span,
+            message,
+            note: None,
+            label: Some(label),
+        });
+    }
+
+    /// The constness of `expr`, through this shader's symbols.
+    fn constness(&self, expr: &ast::Expr) -> Const {
+        consteval::eval(expr, self)
+    }
+
+    fn initializer_constness(&self, initializer: &ast::Initializer) -> Const {
+        match &initializer.content {
+            ast::InitializerData::Simple(expr) => self.constness(expr),
+            ast::InitializerData::List(items) => {
+                let mut result = Const::Constant;
+                for item in items {
+                    match self.initializer_constness(item) {
+                        c @ Const::NotConstant { .. } => return c,
+                        Const::Unknown => result = Const::Unknown,
+                        _ => {}
+                    }
+                }
+                result
+            }
+        }
+    }
+
+    fn feature(&self, name: &str) -> bool {
+        self.target
+            .is_none_or(|target| builtins().feature(name, target))
     }
 
     fn declared(&self, name: &ast::Identifier) -> Ty {
@@ -277,17 +414,91 @@ impl Checker<'_> {
     fn array_sizes(&mut self, array: Option<&ast::ArraySpecifier>) {
         let Some(array) = array else { return };
         for dimension in &array.dimensions {
-            if let ast::ArraySpecifierDimensionData::ExplicitlySized(expr) = &dimension.content {
-                let value = int_constant(expr);
-                if let Some(value) = value.filter(|v| *v <= 0) {
-                    self.problem(
+            let ast::ArraySpecifierDimensionData::ExplicitlySized(expr) = &dimension.content else {
+                continue;
+            };
+            let ty = self.expr(expr);
+            let span = node_span(expr);
+            match self.constness(expr) {
+                Const::Value(value) => match value.integer() {
+                    Some(n) if n <= 0 => self.problem(
                         ProblemKind::ArraySize,
-                        node_span(expr),
-                        format!("an array size must be positive, not {value}"),
+                        span,
+                        format!("an array size must be positive, not {n}"),
                         None,
-                    );
-                }
+                    ),
+                    Some(_) => {}
+                    None => self.problem(
+                        ProblemKind::ArraySize,
+                        span,
+                        format!("an array size must be an integer, not `{value}`"),
+                        Some(
+                            "the size is a constant integral expression (GLSL 4.60 §4.1.9)".into(),
+                        ),
+                    ),
+                },
+                Const::NotConstant { span: part, why } => self.problem_at(
+                    ProblemKind::ArraySize,
+                    span,
+                    "an array size must be a constant integer expression".into(),
+                    (part, why),
+                ),
+                Const::Constant if ty.is_known() && !ty.is_integer_scalar() => self.problem(
+                    ProblemKind::ArraySize,
+                    span,
+                    format!("an array size must be an integer, not a `{ty}`"),
+                    Some("the size is a constant integral expression (GLSL 4.60 §4.1.9)".into()),
+                ),
+                _ => {}
             }
+        }
+    }
+
+    /// The symbol a declared name created.
+    fn symbol_of(&self, name: &ast::Identifier) -> Option<usize> {
+        self.by_span.get(&node_span(name)).copied()
+    }
+
+    /// Judge a declarator's initializer for constness, and remember a `const`'s.
+    fn initializer_constness_check(
+        &mut self,
+        qualifier: Option<&ast::TypeQualifier>,
+        name: &ast::Identifier,
+        initializer: &ast::Initializer,
+    ) {
+        let storage = storage_of(qualifier);
+        let Some(index) = self.symbol_of(name) else {
+            return;
+        };
+        let global = self.resolution.symbols[index].depth == 0;
+        let is_const = storage == Some(Storage::Const);
+        let must = match storage {
+            Some(Storage::Const) => global || !self.feature("non-constant-local-const-initializer"),
+            None => global && !self.feature("non-constant-global-initializer"),
+            Some(Storage::Other) => false,
+        };
+        if !is_const && !must {
+            return;
+        }
+        let constness = self.initializer_constness(initializer);
+        if must {
+            if let Const::NotConstant { span, why } = &constness {
+                let shown = self.renames.original(&name.0).to_owned();
+                let message = if is_const {
+                    format!("the initializer of `const` `{shown}` is not a constant expression")
+                } else {
+                    format!("the initializer of global `{shown}` is not a constant expression")
+                };
+                self.problem_at(
+                    ProblemKind::NotConstant,
+                    node_span(initializer),
+                    message,
+                    (*span, why.clone()),
+                );
+            }
+        }
+        if is_const {
+            self.constants.insert(index, constness);
         }
     }
 
@@ -300,14 +511,17 @@ impl Checker<'_> {
         for rest in &list.tail {
             self.array_sizes(rest.ident.array_spec.as_ref());
         }
+        let qualifier = list.head.ty.qualifier.as_ref();
         if let (Some(name), Some(initializer)) = (&list.head.name, &list.head.initializer) {
             let target = self.declared(name);
             self.check_initializer(target, initializer);
+            self.initializer_constness_check(qualifier, name, initializer);
         }
         for rest in &list.tail {
             if let Some(initializer) = &rest.initializer {
                 let target = self.declared(&rest.ident.ident);
                 self.check_initializer(target, initializer);
+                self.initializer_constness_check(qualifier, &rest.ident.ident, initializer);
             }
         }
     }
@@ -567,7 +781,7 @@ impl Checker<'_> {
             ast::ExprData::Bracket(base, index) => {
                 let ty = self.expr(base);
                 self.expr(index);
-                let constant = int_constant(index);
+                let constant = self.constness(index).value().and_then(Value::integer);
                 let size = match &ty {
                     Ty::Vector(_, n) => Some(*n as i64),
                     Ty::Matrix(columns, _) => Some(*columns as i64),

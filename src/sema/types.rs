@@ -74,6 +74,11 @@ impl fmt::Display for Ty {
 }
 
 impl Ty {
+    /// An `int` or `uint` scalar.
+    pub fn is_integer_scalar(&self) -> bool {
+        matches!(self, Ty::Scalar(Base::Int | Base::UInt))
+    }
+
     pub fn is_known(&self) -> bool {
         match self {
             Ty::Unknown => false,

@@ -45,6 +45,6 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         out,
         &INVALID_ARRAY_SIZE,
         ProblemKind::ArraySize,
-        "give the array a positive size",
+        "size the array with a constant integer expression greater than zero",
     );
 }

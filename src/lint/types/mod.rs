@@ -6,6 +6,7 @@ pub mod invalid_member;
 pub mod invalid_operands;
 pub mod invalid_switch;
 pub mod no_matching_overload;
+pub mod non_constant_initializer;
 pub mod read_only_assignment;
 pub mod type_mismatch;
 
@@ -23,6 +24,9 @@ fn report(
 ) {
     for problem in context.type_problems.iter().filter(|p| p.kind == kind) {
         let mut diagnostic = Diagnostic::new(rule, problem.span, problem.message.clone());
+        if let Some((span, why)) = &problem.label {
+            diagnostic = diagnostic.label(*span, why.clone());
+        }
         if let Some(note) = &problem.note {
             diagnostic = diagnostic.note(note.clone());
         }
