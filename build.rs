@@ -12,6 +12,7 @@ const TABLES: &[&str] = &[
     "qualifiers.toml",
     "precision.toml",
     "language.toml",
+    "layout.toml",
     "builtins/types.toml",
     "builtins/variables.toml",
     "builtins/functions.toml",

@@ -33,6 +33,8 @@ pub struct ConfigFile {
     /// The target supports `GL_ARB_compatibility` (matters for `#version 140`).
     #[serde(default)]
     pub arb_compatibility: bool,
+    /// `opengl` (default) or `vulkan`: what the shaders are compiled for.
+    pub target_env: Option<String>,
     /// Macro name → value (`""` for a plain `#define NAME`).
     #[serde(default)]
     pub defines: BTreeMap<String, String>,
@@ -191,6 +193,14 @@ pub fn apply(
         .extend(config.include.iter().map(|p| base.join(p)));
     settings.allow_include_outside_roots |= config.allow_include_outside_roots;
     settings.arb_compatibility |= config.arb_compatibility;
+    if let Some(env) = &config.target_env {
+        settings.vulkan = parse_target_env(env).ok_or_else(|| {
+            error(
+                format!("`{env}` is not a target environment (opengl or vulkan)"),
+                env,
+            )
+        })?;
+    }
     for (name, value) in &config.defines {
         let value = (!value.is_empty()).then(|| value.clone());
         settings.defines.push((name.clone(), value));
@@ -227,4 +237,13 @@ pub fn apply(
         });
     }
     Ok(())
+}
+
+/// `opengl` or `vulkan`: whether shaders target Vulkan.
+pub fn parse_target_env(text: &str) -> Option<bool> {
+    match text {
+        "opengl" | "gl" => Some(false),
+        "vulkan" => Some(true),
+        _ => None,
+    }
 }

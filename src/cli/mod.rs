@@ -110,6 +110,10 @@ pub struct CommonArgs {
     /// The version of shaders without `#version`: `110` (default), `100es`, `330core`...
     #[arg(long, value_name = "VERSION")]
     default_version: Option<String>,
+    /// What the shaders are compiled for: `opengl` (default) or `vulkan`
+    /// (GL_KHR_vulkan_glsl: `set`, `push_constant`, `constant_id`...).
+    #[arg(long, value_name = "ENV")]
+    target_env: Option<String>,
     /// An include root.
     #[arg(short = 'I', value_name = "DIR")]
     include: Vec<PathBuf>,
@@ -264,6 +268,13 @@ pub fn settings(common: &CommonArgs) -> Result<(Settings, Option<PathBuf>), Tool
             ))
         })?;
         settings.default_version_configured = false;
+    }
+    if let Some(env) = &common.target_env {
+        settings.vulkan = config::parse_target_env(env).ok_or_else(|| {
+            ToolError::Usage(format!(
+                "`{env}` is not a target environment (opengl or vulkan)"
+            ))
+        })?;
     }
     settings
         .include_roots

@@ -17,8 +17,8 @@ use super::names::{
 use super::rule::Rule;
 use super::semantic::{
     bool_interface::BOOL_INTERFACE, discard_outside_fragment::DISCARD_OUTSIDE_FRAGMENT,
-    jump_outside_loop::JUMP_OUTSIDE_LOOP, main_signature::MAIN_SIGNATURE,
-    missing_default_precision::MISSING_DEFAULT_PRECISION,
+    invalid_layout_qualifier::INVALID_LAYOUT_QUALIFIER, jump_outside_loop::JUMP_OUTSIDE_LOOP,
+    main_signature::MAIN_SIGNATURE, missing_default_precision::MISSING_DEFAULT_PRECISION,
     missing_sampler_precision::MISSING_SAMPLER_PRECISION,
     qualifier_not_available::QUALIFIER_NOT_AVAILABLE, recursion::RECURSION,
     redefinition::REDEFINITION,
@@ -80,6 +80,7 @@ pub static RULES: &[&Rule] = &[
     &INVALID_SWITCH,
     &MISSING_SAMPLER_PRECISION,
     &NON_CONSTANT_INITIALIZER,
+    &INVALID_LAYOUT_QUALIFIER,
     &UNUSED_SUPPRESSION,
     &UNKNOWN_STAGE,
     &INTERNAL_ERROR,

@@ -106,6 +106,9 @@ pub struct Settings {
     /// The target supports `GL_ARB_compatibility`, so `#version 140` keeps the
     /// compatibility builtins.
     pub arb_compatibility: bool,
+    /// Shaders are compiled to SPIR-V for Vulkan (GL_KHR_vulkan_glsl), which
+    /// allows `set`, `push_constant`, `constant_id`, `input_attachment_index`.
+    pub vulkan: bool,
 }
 
 impl Default for Settings {
@@ -122,6 +125,7 @@ impl Default for Settings {
             combined: Vec::new(),
             max_syntax_errors: 20,
             arb_compatibility: false,
+            vulkan: false,
         }
     }
 }

@@ -65,6 +65,31 @@ pub struct FunctionRow {
     pub presence: Presence,
 }
 
+/// A `layout(...)` qualifier identifier and where it may appear (`rules/layout.toml`).
+#[derive(Debug, Clone, Deserialize)]
+pub struct LayoutRow {
+    pub name: String,
+    /// `none` (a bare word) or `int` (`name = value`).
+    pub value: String,
+    #[serde(default)]
+    pub min: Option<i64>,
+    #[serde(default)]
+    pub max: Option<i64>,
+    /// `in`, `out block`, `uniform member`, `in default`...; empty for a `const`.
+    #[serde(default)]
+    pub positions: Vec<String>,
+    #[serde(default)]
+    pub vulkan_only: bool,
+    #[serde(flatten)]
+    pub presence: Presence,
+}
+
+#[derive(Deserialize)]
+struct LayoutFile {
+    #[serde(rename = "layout", default)]
+    layouts: Vec<LayoutRow>,
+}
+
 /// A language feature that some versions have (`rules/language.toml`).
 #[derive(Debug, Clone, Deserialize)]
 pub struct FeatureRow {
@@ -113,6 +138,7 @@ struct FunctionFile {
 pub struct Builtins {
     pub qualifiers: Vec<QualifierRow>,
     pub features: Vec<FeatureRow>,
+    pub layouts: Vec<LayoutRow>,
     pub types: Vec<TypeRow>,
     pub variables: Vec<VariableRow>,
     pub functions: Vec<FunctionRow>,
@@ -120,6 +146,7 @@ pub struct Builtins {
     functions_by_name: HashMap<String, Vec<usize>>,
 }
 
+const LAYOUTS: &str = include_str!(concat!(env!("OUT_DIR"), "/layout.json"));
 const FEATURES: &str = include_str!(concat!(env!("OUT_DIR"), "/language.json"));
 const QUALIFIERS: &str = include_str!(concat!(env!("OUT_DIR"), "/qualifiers.json"));
 const TYPES: &str = include_str!(concat!(env!("OUT_DIR"), "/builtins_types.json"));
@@ -132,6 +159,7 @@ pub fn builtins() -> &'static Builtins {
         let qualifiers: QualifierFile =
             serde_json::from_str(QUALIFIERS).expect("rules/qualifiers.toml");
         let features: FeatureFile = serde_json::from_str(FEATURES).expect("rules/language.toml");
+        let layouts: LayoutFile = serde_json::from_str(LAYOUTS).expect("rules/layout.toml");
         let types: TypeFile = serde_json::from_str(TYPES).expect("rules/builtins/types.toml");
         let variables: VariableFile =
             serde_json::from_str(VARIABLES).expect("rules/builtins/variables.toml");
@@ -154,6 +182,7 @@ pub fn builtins() -> &'static Builtins {
         Builtins {
             qualifiers: qualifiers.qualifiers,
             features: features.features,
+            layouts: layouts.layouts,
             types: types.types,
             variables: variables.variables,
             functions: functions.functions,
