@@ -18,7 +18,8 @@ use super::rule::Rule;
 use super::semantic::{
     bool_interface::BOOL_INTERFACE, discard_outside_fragment::DISCARD_OUTSIDE_FRAGMENT,
     invalid_layout_qualifier::INVALID_LAYOUT_QUALIFIER, jump_outside_loop::JUMP_OUTSIDE_LOOP,
-    main_signature::MAIN_SIGNATURE, missing_default_precision::MISSING_DEFAULT_PRECISION,
+    location_aliasing::LOCATION_ALIASING, main_signature::MAIN_SIGNATURE,
+    missing_default_precision::MISSING_DEFAULT_PRECISION,
     missing_sampler_precision::MISSING_SAMPLER_PRECISION,
     qualifier_not_available::QUALIFIER_NOT_AVAILABLE, recursion::RECURSION,
     redefinition::REDEFINITION,
@@ -81,6 +82,7 @@ pub static RULES: &[&Rule] = &[
     &MISSING_SAMPLER_PRECISION,
     &NON_CONSTANT_INITIALIZER,
     &INVALID_LAYOUT_QUALIFIER,
+    &LOCATION_ALIASING,
     &UNUSED_SUPPRESSION,
     &UNKNOWN_STAGE,
     &INTERNAL_ERROR,

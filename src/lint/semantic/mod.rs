@@ -4,6 +4,7 @@ pub mod bool_interface;
 pub mod discard_outside_fragment;
 pub mod invalid_layout_qualifier;
 pub mod jump_outside_loop;
+pub mod location_aliasing;
 pub mod main_signature;
 pub mod missing_default_precision;
 pub mod missing_sampler_precision;
