@@ -22,7 +22,7 @@ use super::semantic::{
     missing_default_precision::MISSING_DEFAULT_PRECISION,
     missing_sampler_precision::MISSING_SAMPLER_PRECISION,
     qualifier_not_available::QUALIFIER_NOT_AVAILABLE, recursion::RECURSION,
-    redefinition::REDEFINITION,
+    redefinition::REDEFINITION, unsized_array::UNSIZED_ARRAY,
 };
 use super::syntax_rules::{
     byte_order_mark::BYTE_ORDER_MARK, include_cycle::INCLUDE_CYCLE,
@@ -83,6 +83,7 @@ pub static RULES: &[&Rule] = &[
     &NON_CONSTANT_INITIALIZER,
     &INVALID_LAYOUT_QUALIFIER,
     &LOCATION_ALIASING,
+    &UNSIZED_ARRAY,
     &UNUSED_SUPPRESSION,
     &UNKNOWN_STAGE,
     &INTERNAL_ERROR,

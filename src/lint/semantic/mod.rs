@@ -12,3 +12,4 @@ mod precision;
 pub mod qualifier_not_available;
 pub mod recursion;
 pub mod redefinition;
+pub mod unsized_array;
