@@ -69,10 +69,11 @@ fn unsized_dimensions(
     array: Option<&ast::ArraySpecifier>,
 ) -> impl Iterator<Item = (usize, Span)> + '_ {
     array.into_iter().flat_map(|a| {
-        a.dimensions.iter().enumerate().filter_map(|(i, d)| {
-            matches!(d.content, ast::ArraySpecifierDimensionData::Unsized)
-                .then(|| (i, node_span(d)))
-        })
+        a.dimensions
+            .iter()
+            .enumerate()
+            .filter(|&(i, d)| matches!(d.content, ast::ArraySpecifierDimensionData::Unsized))
+            .map(|(i, d)| (i, node_span(d)))
     })
 }
 
