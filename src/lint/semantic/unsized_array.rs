@@ -72,7 +72,7 @@ fn unsized_dimensions(
         a.dimensions
             .iter()
             .enumerate()
-            .filter(|&(i, d)| matches!(d.content, ast::ArraySpecifierDimensionData::Unsized))
+            .filter(|&(_, d)| matches!(d.content, ast::ArraySpecifierDimensionData::Unsized))
             .map(|(i, d)| (i, node_span(d)))
     })
 }
