@@ -16,6 +16,7 @@ const TABLES: &[&str] = &[
     "builtins/types.toml",
     "builtins/variables.toml",
     "builtins/functions.toml",
+    "builtins/constant_arguments.toml",
 ];
 
 fn main() {

@@ -31,11 +31,11 @@ use super::syntax_rules::{
     syntax_error::SYNTAX_ERROR,
 };
 use super::types::{
-    index_out_of_range::INDEX_OUT_OF_RANGE, invalid_array_size::INVALID_ARRAY_SIZE,
-    invalid_member::INVALID_MEMBER, invalid_operands::INVALID_OPERANDS,
-    invalid_switch::INVALID_SWITCH, no_matching_overload::NO_MATCHING_OVERLOAD,
-    non_constant_initializer::NON_CONSTANT_INITIALIZER, read_only_assignment::READ_ONLY_ASSIGNMENT,
-    type_mismatch::TYPE_MISMATCH,
+    constant_argument::CONSTANT_ARGUMENT, index_out_of_range::INDEX_OUT_OF_RANGE,
+    invalid_array_size::INVALID_ARRAY_SIZE, invalid_member::INVALID_MEMBER,
+    invalid_operands::INVALID_OPERANDS, invalid_switch::INVALID_SWITCH,
+    no_matching_overload::NO_MATCHING_OVERLOAD, non_constant_initializer::NON_CONSTANT_INITIALIZER,
+    read_only_assignment::READ_ONLY_ASSIGNMENT, type_mismatch::TYPE_MISMATCH,
 };
 use super::version::{
     invalid_profile::INVALID_PROFILE, missing_version::MISSING_VERSION,
@@ -84,6 +84,7 @@ pub static RULES: &[&Rule] = &[
     &INVALID_LAYOUT_QUALIFIER,
     &LOCATION_ALIASING,
     &UNSIZED_ARRAY,
+    &CONSTANT_ARGUMENT,
     &UNUSED_SUPPRESSION,
     &UNKNOWN_STAGE,
     &INTERNAL_ERROR,

@@ -90,6 +90,29 @@ struct LayoutFile {
     layouts: Vec<LayoutRow>,
 }
 
+/// A builtin function argument that must be a constant expression
+/// (`rules/builtins/constant_arguments.toml`).
+#[derive(Debug, Clone, Deserialize)]
+pub struct ConstantArgumentRow {
+    pub name: String,
+    /// 0-based; ignored when `last`.
+    #[serde(default)]
+    pub argument: usize,
+    #[serde(default)]
+    pub last: bool,
+    #[serde(default)]
+    pub min: Option<i64>,
+    #[serde(default)]
+    pub power_of_two: bool,
+    pub spec: String,
+}
+
+#[derive(Deserialize)]
+struct ConstantArgumentFile {
+    #[serde(rename = "argument", default)]
+    arguments: Vec<ConstantArgumentRow>,
+}
+
 /// A language feature that some versions have (`rules/language.toml`).
 #[derive(Debug, Clone, Deserialize)]
 pub struct FeatureRow {
@@ -139,6 +162,7 @@ pub struct Builtins {
     pub qualifiers: Vec<QualifierRow>,
     pub features: Vec<FeatureRow>,
     pub layouts: Vec<LayoutRow>,
+    pub constant_arguments: Vec<ConstantArgumentRow>,
     pub types: Vec<TypeRow>,
     pub variables: Vec<VariableRow>,
     pub functions: Vec<FunctionRow>,
@@ -146,6 +170,10 @@ pub struct Builtins {
     functions_by_name: HashMap<String, Vec<usize>>,
 }
 
+const CONSTANT_ARGUMENTS: &str = include_str!(concat!(
+    env!("OUT_DIR"),
+    "/builtins_constant_arguments.json"
+));
 const LAYOUTS: &str = include_str!(concat!(env!("OUT_DIR"), "/layout.json"));
 const FEATURES: &str = include_str!(concat!(env!("OUT_DIR"), "/language.json"));
 const QUALIFIERS: &str = include_str!(concat!(env!("OUT_DIR"), "/qualifiers.json"));
@@ -159,6 +187,8 @@ pub fn builtins() -> &'static Builtins {
         let qualifiers: QualifierFile =
             serde_json::from_str(QUALIFIERS).expect("rules/qualifiers.toml");
         let features: FeatureFile = serde_json::from_str(FEATURES).expect("rules/language.toml");
+        let constant_arguments: ConstantArgumentFile = serde_json::from_str(CONSTANT_ARGUMENTS)
+            .expect("rules/builtins/constant_arguments.toml");
         let layouts: LayoutFile = serde_json::from_str(LAYOUTS).expect("rules/layout.toml");
         let types: TypeFile = serde_json::from_str(TYPES).expect("rules/builtins/types.toml");
         let variables: VariableFile =
@@ -183,6 +213,7 @@ pub fn builtins() -> &'static Builtins {
             qualifiers: qualifiers.qualifiers,
             features: features.features,
             layouts: layouts.layouts,
+            constant_arguments: constant_arguments.arguments,
             types: types.types,
             variables: variables.variables,
             functions: functions.functions,

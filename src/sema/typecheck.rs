@@ -34,6 +34,8 @@ pub enum ProblemKind {
     Switch,
     /// A non-constant expression where the version requires a constant one.
     NotConstant,
+    /// A builtin's argument that must be a constant expression (in a range) and is not.
+    ConstantArgument,
 }
 
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -856,6 +858,7 @@ impl Checker<'_> {
             }
             ast::ExprData::FunCall(function, arguments) => {
                 let argument_types: Vec<Ty> = arguments.iter().map(|a| self.expr(a)).collect();
+                self.constant_arguments(function, arguments);
                 if let ast::FunIdentifierData::Expr(callee) = &function.content {
                     if let ast::ExprData::Variable(name) = &callee.content {
                         if let Some(ty) = self.user_call(name, &argument_types) {
@@ -892,6 +895,70 @@ impl Checker<'_> {
             ast::ExprData::Comma(left, right) => {
                 self.expr(left);
                 self.expr(right)
+            }
+        }
+    }
+
+    /// Arguments of builtins that must be constant expressions, from
+    /// `rules/builtins/constant_arguments.toml`.
+    fn constant_arguments(&mut self, function: &ast::FunIdentifier, arguments: &[ast::Expr]) {
+        let ast::FunIdentifierData::Expr(callee) = &function.content else {
+            return;
+        };
+        let ast::ExprData::Variable(name) = &callee.content else {
+            return;
+        };
+        let original = self.renames.original(&name.0).to_owned();
+        if self.resolution.functions_anywhere.contains_key(&original) {
+            return;
+        }
+        for row in builtins()
+            .constant_arguments
+            .iter()
+            .filter(|r| r.name == original)
+        {
+            let index = if row.last {
+                arguments.len().checked_sub(1)
+            } else {
+                Some(row.argument)
+            };
+            let Some(argument) = index.and_then(|i| arguments.get(i)) else {
+                continue;
+            };
+            let span = node_span(argument);
+            let ordinal = index.map_or(0, |i| i + 1);
+            match self.constness(argument) {
+                Const::NotConstant { span: part, why } => self.problem_at(
+                    ProblemKind::ConstantArgument,
+                    span,
+                    format!("argument {ordinal} of `{original}` must be a constant expression"),
+                    (part, why),
+                ),
+                Const::Value(value) => {
+                    let Some(n) = value.integer() else { continue };
+                    let low = row.min.is_some_and(|min| n < min);
+                    let not_power = row.power_of_two && n > 0 && n & (n - 1) != 0;
+                    if low || not_power {
+                        let mut wanted = Vec::new();
+                        if let Some(min) = row.min {
+                            wanted.push(format!("at least {min}"));
+                        }
+                        if row.power_of_two {
+                            wanted.push("a power of two".to_owned());
+                        }
+                        self.problem(
+                            ProblemKind::ConstantArgument,
+                            span,
+                            format!("argument {ordinal} of `{original}` cannot be {n}"),
+                            Some(format!(
+                                "it must be {} ({})",
+                                wanted.join(" and "),
+                                row.spec
+                            )),
+                        );
+                    }
+                }
+                _ => {}
             }
         }
     }
