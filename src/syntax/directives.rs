@@ -22,6 +22,8 @@ pub struct DirectiveScan {
     pub max_nesting_at: Option<Span>,
     /// Span of the first token that is not part of a preprocessor directive.
     pub first_code_token: Option<Span>,
+    /// `#if`, `#ifdef` and `#ifndef` lines that no `#endif` closes.
+    pub unterminated_conditionals: Vec<Span>,
 }
 
 /// A word of a directive line, with its span.
@@ -124,7 +126,8 @@ struct Scanner<'a> {
     line: usize,
     scan: DirectiveScan,
     /// For each open `#if`: whether it is an `#if 0` (masked).
-    if_stack: Vec<bool>,
+    /// Per open conditional: whether it is an `#if 0` region, and its line.
+    if_stack: Vec<(bool, Span)>,
     depth: usize,
 }
 
@@ -165,11 +168,12 @@ impl Scanner<'_> {
                 }
             }
         }
+        self.scan.unterminated_conditionals = self.if_stack.iter().map(|&(_, span)| span).collect();
         self.scan
     }
 
     fn masked(&self) -> bool {
-        self.if_stack.iter().any(|&m| m)
+        self.if_stack.iter().any(|&(m, _)| m)
     }
 
     fn span(&self, start: usize, end: usize) -> Span {
@@ -418,12 +422,12 @@ impl Scanner<'_> {
         match name.text.as_str() {
             "if" | "ifdef" | "ifndef" => {
                 let is_zero = name.text == "if" && words.len() == 2 && words[1].text == "0";
-                self.if_stack.push(is_zero);
+                self.if_stack.push((is_zero, span));
                 return;
             }
             "else" | "elif" => {
                 if let Some(top) = self.if_stack.last_mut() {
-                    *top = false;
+                    top.0 = false;
                 }
                 return;
             }

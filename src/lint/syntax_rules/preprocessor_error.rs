@@ -6,7 +6,8 @@ use crate::syntax::parse::SyntaxErrorKind;
 declare_rule! {
     /// ## What it does
     /// Reports a preprocessor error: an `#error` directive that is reached, a
-    /// malformed `#define`, `#if` or `#line`, an `#endif` without `#if`.
+    /// malformed `#define`, `#if` or `#line`, an `#endif` without `#if`, an
+    /// `#if` (`#ifdef`, `#ifndef`) that the file never closes with `#endif`.
     ///
     /// ## Why is this bad?
     /// The specification makes these compile errors; `#error` exists to stop compilation.
@@ -46,4 +47,11 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         &[SyntaxErrorKind::Preprocessor],
         None,
     );
+    for &span in &context.scan.unterminated_conditionals {
+        out.push(
+            Diagnostic::new(&PREPROCESSOR_ERROR, span, "this conditional has no matching `#endif`")
+                .note("every `#if`, `#ifdef` and `#ifndef` must be closed by an `#endif` in the same file")
+                .help("add `#endif` where the conditional section ends"),
+        );
+    }
 }
