@@ -15,8 +15,6 @@ const FLOOR: f64 = 0.853;
 /// Files glint rejects that the labels accept, each justified in `docs/accuracy.md`.
 const KNOWN_FALSE_REJECTS: &[&str] = &[
     "files/GL_ARB_bindless_texture.frag",
-    "files/constFoldBitCast64.frag",
-    "files/constFoldIntMin.frag",
     "files/cppMerge.frag",
     "files/glsl.es320.extTextureShadowLod.frag",
     "files/glsl.es320.subgroup.geom",

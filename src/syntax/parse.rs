@@ -202,6 +202,7 @@ fn prepare_text(source: &SourceFile) -> String {
     let mut text = source.text.clone();
     blank_comment_stars(&mut text);
     neutralize_wide_int_literals(&mut text);
+    neutralize_sized_literals(&mut text);
     if text.contains(['\u{feff}', '\u{fffd}', '\0']) {
         text = text
             .chars()
@@ -247,6 +248,105 @@ fn blank_comment_stars(text: &mut String) {
             _ => {}
         }
         index += 1;
+    }
+    *text = String::from_utf8(bytes).expect("ASCII replaced by ASCII");
+}
+
+/// Extensions that define literal suffixes glsl-lang's lexer does not know:
+/// `l`/`L`, `ul`/`UL` (64-bit integers), `s`/`S`, `us`/`US` (16-bit integers),
+/// `hf`/`HF` (16-bit floats).
+const SIZED_LITERAL_EXTENSIONS: &[&str] = &[
+    "GL_ARB_gpu_shader_int64",
+    "GL_AMD_gpu_shader_int64",
+    "GL_AMD_gpu_shader_int16",
+    "GL_AMD_gpu_shader_half_float",
+    "GL_NV_gpu_shader5",
+    "GL_EXT_shader_explicit_arithmetic_types",
+];
+
+/// Where one of [`SIZED_LITERAL_EXTENSIONS`] is named, a sized literal's suffix
+/// becomes spaces (`123L` → `123 `, `7UL` → `7U `, `1.5hf` → `1.5  `) and digits
+/// of a value beyond 32 bits become zeros, so that the lexer reads an ordinary
+/// literal of the same length. glint does not type these literals (their types
+/// are extension types), so nothing is judged from the rewritten value.
+fn neutralize_sized_literals(text: &mut String) {
+    if !SIZED_LITERAL_EXTENSIONS.iter().any(|e| text.contains(e)) {
+        return;
+    }
+    let mut bytes = std::mem::take(text).into_bytes();
+    let mut index = 0;
+    while index < bytes.len() {
+        let byte = bytes[index];
+        if byte == b'/' && bytes.get(index + 1) == Some(&b'/') {
+            while index < bytes.len() && bytes[index] != b'\n' {
+                index += 1;
+            }
+            continue;
+        }
+        if byte == b'/' && bytes.get(index + 1) == Some(&b'*') {
+            index += 2;
+            while index + 1 < bytes.len() && !(bytes[index] == b'*' && bytes[index + 1] == b'/') {
+                index += 1;
+            }
+            index += 2;
+            continue;
+        }
+        let starts_token = index == 0
+            || !(bytes[index - 1].is_ascii_alphanumeric()
+                || bytes[index - 1] == b'_'
+                || bytes[index - 1] == b'.');
+        if !(byte.is_ascii_digit() && starts_token) {
+            index += 1;
+            continue;
+        }
+        let start = index;
+        while index < bytes.len()
+            && (bytes[index].is_ascii_alphanumeric()
+                || bytes[index] == b'_'
+                || bytes[index] == b'.')
+        {
+            index += 1;
+        }
+        let token = std::str::from_utf8(&bytes[start..index])
+            .expect("ASCII token")
+            .to_owned();
+        let hex = token.starts_with("0x") || token.starts_with("0X");
+        let lower = token.to_ascii_lowercase();
+        let suffix = if lower.ends_with("lf") {
+            0
+        } else if !hex && lower.ends_with("hf") {
+            2
+        } else if lower.ends_with('l') || lower.ends_with('s') {
+            // `ul` and `us` keep their `u`.
+            1
+        } else {
+            0
+        };
+        if suffix == 0 {
+            continue;
+        }
+        let keep = index - suffix;
+        for byte in &mut bytes[keep..index] {
+            *byte = b' ';
+        }
+        let digits = std::str::from_utf8(&bytes[start..keep]).expect("ASCII token");
+        let digits = digits.trim_end_matches(['u', 'U']);
+        let wide = if hex {
+            u64::from_str_radix(&digits[2..], 16).map_or(true, |v| v > u64::from(u32::MAX))
+        } else if digits.bytes().all(|b| b.is_ascii_digit()) {
+            digits
+                .parse::<u64>()
+                .map_or(true, |v| v > u64::from(u32::MAX))
+        } else {
+            false
+        };
+        if wide {
+            let first = start + if hex { 2 } else { 0 };
+            let end = start + digits.len();
+            for byte in &mut bytes[first..end] {
+                *byte = b'0';
+            }
+        }
     }
     *text = String::from_utf8(bytes).expect("ASCII replaced by ASCII");
 }
