@@ -17,6 +17,7 @@ const TABLES: &[&str] = &[
     "builtins/variables.toml",
     "builtins/functions.toml",
     "builtins/constant_arguments.toml",
+    "builtins/argument_storage.toml",
 ];
 
 fn main() {

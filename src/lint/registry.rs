@@ -31,11 +31,12 @@ use super::syntax_rules::{
     syntax_error::SYNTAX_ERROR,
 };
 use super::types::{
-    constant_argument::CONSTANT_ARGUMENT, index_out_of_range::INDEX_OUT_OF_RANGE,
-    invalid_array_size::INVALID_ARRAY_SIZE, invalid_member::INVALID_MEMBER,
-    invalid_operands::INVALID_OPERANDS, invalid_switch::INVALID_SWITCH,
-    no_matching_overload::NO_MATCHING_OVERLOAD, non_constant_initializer::NON_CONSTANT_INITIALIZER,
-    read_only_assignment::READ_ONLY_ASSIGNMENT, type_mismatch::TYPE_MISMATCH,
+    argument_storage::ARGUMENT_STORAGE, constant_argument::CONSTANT_ARGUMENT,
+    index_out_of_range::INDEX_OUT_OF_RANGE, invalid_array_size::INVALID_ARRAY_SIZE,
+    invalid_member::INVALID_MEMBER, invalid_operands::INVALID_OPERANDS,
+    invalid_switch::INVALID_SWITCH, no_matching_overload::NO_MATCHING_OVERLOAD,
+    non_constant_initializer::NON_CONSTANT_INITIALIZER, read_only_assignment::READ_ONLY_ASSIGNMENT,
+    type_mismatch::TYPE_MISMATCH,
 };
 use super::version::{
     invalid_profile::INVALID_PROFILE, missing_version::MISSING_VERSION,
@@ -85,6 +86,7 @@ pub static RULES: &[&Rule] = &[
     &LOCATION_ALIASING,
     &UNSIZED_ARRAY,
     &CONSTANT_ARGUMENT,
+    &ARGUMENT_STORAGE,
     &UNUSED_SUPPRESSION,
     &UNKNOWN_STAGE,
     &INTERNAL_ERROR,

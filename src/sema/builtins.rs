@@ -113,6 +113,24 @@ struct ConstantArgumentFile {
     arguments: Vec<ConstantArgumentRow>,
 }
 
+/// A builtin function argument that must name a variable of some storage
+/// (`rules/builtins/argument_storage.toml`).
+#[derive(Debug, Clone, Deserialize)]
+pub struct ArgumentStorageRow {
+    pub name: String,
+    pub argument: usize,
+    pub storage: Vec<String>,
+    #[serde(default)]
+    pub es_no_selection: bool,
+    pub spec: String,
+}
+
+#[derive(Deserialize)]
+struct ArgumentStorageFile {
+    #[serde(rename = "argument", default)]
+    arguments: Vec<ArgumentStorageRow>,
+}
+
 /// A language feature that some versions have (`rules/language.toml`).
 #[derive(Debug, Clone, Deserialize)]
 pub struct FeatureRow {
@@ -163,6 +181,7 @@ pub struct Builtins {
     pub features: Vec<FeatureRow>,
     pub layouts: Vec<LayoutRow>,
     pub constant_arguments: Vec<ConstantArgumentRow>,
+    pub argument_storage: Vec<ArgumentStorageRow>,
     pub types: Vec<TypeRow>,
     pub variables: Vec<VariableRow>,
     pub functions: Vec<FunctionRow>,
@@ -174,6 +193,8 @@ const CONSTANT_ARGUMENTS: &str = include_str!(concat!(
     env!("OUT_DIR"),
     "/builtins_constant_arguments.json"
 ));
+const ARGUMENT_STORAGE: &str =
+    include_str!(concat!(env!("OUT_DIR"), "/builtins_argument_storage.json"));
 const LAYOUTS: &str = include_str!(concat!(env!("OUT_DIR"), "/layout.json"));
 const FEATURES: &str = include_str!(concat!(env!("OUT_DIR"), "/language.json"));
 const QUALIFIERS: &str = include_str!(concat!(env!("OUT_DIR"), "/qualifiers.json"));
@@ -189,6 +210,8 @@ pub fn builtins() -> &'static Builtins {
         let features: FeatureFile = serde_json::from_str(FEATURES).expect("rules/language.toml");
         let constant_arguments: ConstantArgumentFile = serde_json::from_str(CONSTANT_ARGUMENTS)
             .expect("rules/builtins/constant_arguments.toml");
+        let argument_storage: ArgumentStorageFile =
+            serde_json::from_str(ARGUMENT_STORAGE).expect("rules/builtins/argument_storage.toml");
         let layouts: LayoutFile = serde_json::from_str(LAYOUTS).expect("rules/layout.toml");
         let types: TypeFile = serde_json::from_str(TYPES).expect("rules/builtins/types.toml");
         let variables: VariableFile =
@@ -214,6 +237,7 @@ pub fn builtins() -> &'static Builtins {
             features: features.features,
             layouts: layouts.layouts,
             constant_arguments: constant_arguments.arguments,
+            argument_storage: argument_storage.arguments,
             types: types.types,
             variables: variables.variables,
             functions: functions.functions,

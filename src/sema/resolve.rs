@@ -60,6 +60,10 @@ pub struct Resolution {
     pub redefinitions: Vec<Redefinition>,
     /// Symbols that cannot be written, by index, with the qualifier that says so.
     pub read_only: HashMap<usize, &'static str>,
+    /// The storage qualifier of each global variable that has one, by index:
+    /// `in`, `out`, `uniform`, `buffer`, `shared`, `const`, `attribute`, `varying`
+    /// (block members take their block's).
+    pub storage: HashMap<usize, &'static str>,
     /// For each resolved variable use (by its span), the symbol it refers to.
     pub uses: HashMap<Span, usize>,
     /// Members of user structs and interface blocks, by type name.
@@ -102,6 +106,29 @@ fn span_of<T: lang_util::NodeContent>(node: &lang_util::node::Node<T>) -> Span {
         ),
         None => Span::new(0, 0, 0),
     }
+}
+
+/// The storage qualifier of a declaration, if any.
+fn storage_word(qualifier: Option<&ast::TypeQualifier>) -> Option<&'static str> {
+    use ast::StorageQualifierData as S;
+    qualifier?
+        .qualifiers
+        .iter()
+        .find_map(|spec| match &spec.content {
+            ast::TypeQualifierSpecData::Storage(storage) => match storage.content {
+                S::Const => Some("const"),
+                S::In => Some("in"),
+                S::Out => Some("out"),
+                S::InOut => Some("inout"),
+                S::Uniform => Some("uniform"),
+                S::Buffer => Some("buffer"),
+                S::Shared => Some("shared"),
+                S::Attribute => Some("attribute"),
+                S::Varying => Some("varying"),
+                _ => None,
+            },
+            _ => None,
+        })
 }
 
 /// The qualifier that makes a declared variable read-only, if any.
@@ -231,6 +258,14 @@ impl Resolver<'_> {
             .insert(name, (kind, span, index));
     }
 
+    /// Records the storage qualifier of the symbol declared last.
+    fn mark_storage(&mut self, qualifier: Option<&ast::TypeQualifier>) {
+        if let Some(word) = storage_word(qualifier) {
+            let index = self.out.symbols.len() - 1;
+            self.out.storage.insert(index, word);
+        }
+    }
+
     /// Marks the symbol declared last as read-only.
     fn mark_read_only(&mut self, reason: &'static str) {
         let index = self.out.symbols.len() - 1;
@@ -347,6 +382,7 @@ impl Resolver<'_> {
                         None => base.clone(),
                     };
                     self.declare_typed(&name.0, SymbolKind::Variable, span_of(name), ty);
+                    self.mark_storage(head.ty.qualifier.as_ref());
                     if let Some(reason) = read_only_reason(head.ty.qualifier.as_ref()) {
                         self.mark_read_only(reason);
                     }
@@ -362,6 +398,7 @@ impl Resolver<'_> {
                     };
                     let span = span_of(&rest.ident.ident);
                     self.declare_typed(&rest.ident.ident.0, SymbolKind::Variable, span, ty);
+                    self.mark_storage(head.ty.qualifier.as_ref());
                     if let Some(reason) = read_only_reason(head.ty.qualifier.as_ref()) {
                         self.mark_read_only(reason);
                     }
@@ -387,6 +424,7 @@ impl Resolver<'_> {
                         }
                         let span = span_of(&instance.ident);
                         self.declare_typed(&instance.ident.0, SymbolKind::Variable, span, ty);
+                        self.mark_storage(Some(&block.qualifier));
                         if let Some(reason) = read_only_reason(Some(&block.qualifier)) {
                             self.mark_read_only(reason);
                         }
@@ -402,6 +440,7 @@ impl Resolver<'_> {
                                 span,
                                 ty.clone(),
                             );
+                            self.mark_storage(Some(&block.qualifier));
                             if let Some(reason) = read_only_reason(Some(&block.qualifier)) {
                                 self.mark_read_only(reason);
                             }

@@ -36,6 +36,8 @@ pub enum ProblemKind {
     NotConstant,
     /// A builtin's argument that must be a constant expression (in a range) and is not.
     ConstantArgument,
+    /// A builtin's argument that must name a buffer, shared or input variable and does not.
+    ArgumentStorage,
 }
 
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -859,6 +861,7 @@ impl Checker<'_> {
             ast::ExprData::FunCall(function, arguments) => {
                 let argument_types: Vec<Ty> = arguments.iter().map(|a| self.expr(a)).collect();
                 self.constant_arguments(function, arguments);
+                self.argument_storage(function, arguments);
                 if let ast::FunIdentifierData::Expr(callee) = &function.content {
                     if let ast::ExprData::Variable(name) = &callee.content {
                         if let Some(ty) = self.user_call(name, &argument_types) {
@@ -959,6 +962,82 @@ impl Checker<'_> {
                     }
                 }
                 _ => {}
+            }
+        }
+    }
+
+    /// Arguments of builtins that must name a variable of some storage, from
+    /// `rules/builtins/argument_storage.toml`.
+    fn argument_storage(&mut self, function: &ast::FunIdentifier, arguments: &[ast::Expr]) {
+        let ast::FunIdentifierData::Expr(callee) = &function.content else {
+            return;
+        };
+        let ast::ExprData::Variable(name) = &callee.content else {
+            return;
+        };
+        let original = self.renames.original(&name.0).to_owned();
+        if self.resolution.functions_anywhere.contains_key(&original) {
+            return;
+        }
+        for row in builtins()
+            .argument_storage
+            .iter()
+            .filter(|r| r.name == original)
+        {
+            let Some(argument) = arguments.get(row.argument) else {
+                continue;
+            };
+            // The root variable, and whether a field or component is selected on the way.
+            let mut root = argument;
+            let mut selection = None;
+            loop {
+                match &root.content {
+                    ast::ExprData::Bracket(base, _) => root = base,
+                    ast::ExprData::Dot(base, field) => {
+                        selection.get_or_insert(node_span(field));
+                        root = base;
+                    }
+                    _ => break,
+                }
+            }
+            let ordinal = row.argument + 1;
+            let wanted: Vec<String> = row.storage.iter().map(|s| format!("`{s}`")).collect();
+            let wanted = wanted.join(" or ");
+            let article = if wanted.starts_with("`in") { "an" } else { "a" };
+            let ast::ExprData::Variable(variable) = &root.content else {
+                self.problem(
+                    ProblemKind::ArgumentStorage,
+                    node_span(argument),
+                    format!("argument {ordinal} of `{original}` must be {article} {wanted} variable"),
+                    Some(format!("it is a computed value ({})", row.spec)),
+                );
+                continue;
+            };
+            let shown = self.renames.original(&variable.0).to_owned();
+            let Some(&index) = self.resolution.uses.get(&node_span(variable)) else {
+                continue; // a builtin variable or an unresolved name: not judged
+            };
+            let storage = self.resolution.storage.get(&index).copied();
+            let ok = storage.is_some_and(|s| row.storage.iter().any(|w| w == s));
+            if !ok {
+                let what = storage.map_or("has no storage qualifier".to_owned(), |s| {
+                    format!("is a `{s}` variable")
+                });
+                self.problem_at(
+                    ProblemKind::ArgumentStorage,
+                    node_span(argument),
+                    format!("argument {ordinal} of `{original}` must be {article} {wanted} variable"),
+                    (node_span(variable), format!("`{shown}` {what}")),
+                );
+                continue;
+            }
+            if let (true, true, Some(field)) = (row.es_no_selection, self.es, selection) {
+                self.problem_at(
+                    ProblemKind::ArgumentStorage,
+                    node_span(argument),
+                    format!("argument {ordinal} of `{original}` cannot select a component or field in GLSL ES"),
+                    (field, "selected here".to_owned()),
+                );
             }
         }
     }

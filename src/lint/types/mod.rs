@@ -1,5 +1,6 @@
 //! Rules that report what expression typing (`sema::typecheck`) found.
 
+pub mod argument_storage;
 pub mod constant_argument;
 pub mod index_out_of_range;
 pub mod invalid_array_size;
