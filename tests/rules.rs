@@ -119,7 +119,10 @@ fn codes_for(example: &str) -> Vec<&'static str> {
         stage: None,
         directory: dir,
     };
-    check_source(&input, &Settings::default())
+    // Every rule runs, so that off-by-default (pedantic) rules are judged too.
+    let mut settings = Settings::default();
+    settings.selection.extend_select = vec!["ALL".to_owned()];
+    check_source(&input, &settings)
         .into_iter()
         .flat_map(|r| r.diagnostics)
         .map(|d| d.rule.code)

@@ -28,6 +28,8 @@ pub struct LintContext<'a> {
     pub enabled_extensions: std::collections::HashSet<String>,
     /// What expression typing found, when the file parsed.
     pub type_problems: &'a [crate::sema::typecheck::TypeProblem],
+    /// Definite assignment and reachability, when the file parsed.
+    pub flow: &'a crate::sema::definite::Findings,
 }
 
 impl LintContext<'_> {

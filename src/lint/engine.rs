@@ -325,9 +325,18 @@ fn check_one(
         ),
         _ => Vec::new(),
     };
+    // Recovery blanks statements, so paths through a file with syntax errors are
+    // not the author's: no flow findings there.
+    let flow = match (&parsed.unit, &resolution) {
+        (Some(unit), Some(resolution)) if parsed.errors.is_empty() => {
+            crate::sema::definite::analyse(unit, resolution, &parsed.renames)
+        }
+        _ => crate::sema::definite::Findings::default(),
+    };
     let context = LintContext {
         enabled_extensions: enabled.clone(),
         type_problems: &type_problems,
+        flow: &flow,
         resolution: resolution.as_ref(),
         path: &input.path,
         stage: stage.map(|s| s.0),

@@ -9,6 +9,7 @@ pub mod settings;
 pub mod suppression;
 
 mod extensions;
+mod flow;
 mod meta;
 pub(crate) mod names;
 mod semantic;

@@ -7,6 +7,10 @@ use super::extensions::{
     misplaced_extension::MISPLACED_EXTENSION, unknown_extension::UNKNOWN_EXTENSION,
     unknown_extension_required::UNKNOWN_EXTENSION_REQUIRED,
 };
+use super::flow::{
+    missing_return::MISSING_RETURN, uninitialized_variable::UNINITIALIZED_VARIABLE,
+    unused_variable::UNUSED_VARIABLE,
+};
 use super::meta::{
     internal_error::INTERNAL_ERROR, unknown_stage::UNKNOWN_STAGE,
     unused_suppression::UNUSED_SUPPRESSION,
@@ -34,9 +38,9 @@ use super::types::{
     argument_storage::ARGUMENT_STORAGE, constant_argument::CONSTANT_ARGUMENT,
     index_out_of_range::INDEX_OUT_OF_RANGE, invalid_array_size::INVALID_ARRAY_SIZE,
     invalid_member::INVALID_MEMBER, invalid_operands::INVALID_OPERANDS,
-    invalid_switch::INVALID_SWITCH, no_matching_overload::NO_MATCHING_OVERLOAD,
-    non_constant_initializer::NON_CONSTANT_INITIALIZER, read_only_assignment::READ_ONLY_ASSIGNMENT,
-    type_mismatch::TYPE_MISMATCH,
+    invalid_switch::INVALID_SWITCH, lossy_conversion::LOSSY_CONVERSION,
+    no_matching_overload::NO_MATCHING_OVERLOAD, non_constant_initializer::NON_CONSTANT_INITIALIZER,
+    read_only_assignment::READ_ONLY_ASSIGNMENT, type_mismatch::TYPE_MISMATCH,
 };
 use super::version::{
     invalid_profile::INVALID_PROFILE, missing_version::MISSING_VERSION,
@@ -87,6 +91,10 @@ pub static RULES: &[&Rule] = &[
     &UNSIZED_ARRAY,
     &CONSTANT_ARGUMENT,
     &ARGUMENT_STORAGE,
+    &UNINITIALIZED_VARIABLE,
+    &MISSING_RETURN,
+    &UNUSED_VARIABLE,
+    &LOSSY_CONVERSION,
     &UNUSED_SUPPRESSION,
     &UNKNOWN_STAGE,
     &INTERNAL_ERROR,

@@ -64,6 +64,8 @@ pub struct Resolution {
     /// `in`, `out`, `uniform`, `buffer`, `shared`, `const`, `attribute`, `varying`
     /// (block members take their block's).
     pub storage: HashMap<usize, &'static str>,
+    /// Parameters of function definitions (not of prototypes), by index.
+    pub defined_parameters: HashSet<usize>,
     /// For each resolved variable use (by its span), the symbol it refers to.
     pub uses: HashMap<Span, usize>,
     /// Members of user structs and interface blocks, by type name.
@@ -311,7 +313,11 @@ impl Resolver<'_> {
                 }
                 self.prototype_header(&definition.prototype);
                 self.push();
+                let first = self.out.symbols.len();
                 self.parameters(&definition.prototype);
+                self.out
+                    .defined_parameters
+                    .extend(first..self.out.symbols.len());
                 // The body's outermost block shares the parameters' scope.
                 for statement in &definition.statement.statement_list {
                     self.statement(statement);

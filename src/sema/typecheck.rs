@@ -38,6 +38,8 @@ pub enum ProblemKind {
     ConstantArgument,
     /// A builtin's argument that must name a buffer, shared or input variable and does not.
     ArgumentStorage,
+    /// An implicit conversion that can lose the sign or precision (not an error).
+    Lossy,
 }
 
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -396,7 +398,46 @@ impl Checker<'_> {
                 format!("cannot initialise a `{target}` with a `{value}`"),
                 self.conversion_note(&value, &target),
             );
+        } else {
+            self.lossy(&value, &target, expr);
         }
+    }
+
+    /// An implicit conversion that can change the value: `int` to `uint` (the
+    /// sign), `int` or `uint` to `float` (integers above 2^24). A constant whose
+    /// value converts exactly is not reported.
+    fn lossy(&mut self, from: &Ty, to: &Ty, expr: &ast::Expr) {
+        let base = |ty: &Ty| match ty {
+            Ty::Scalar(b) => Some((*b, 1)),
+            Ty::Vector(b, n) => Some((*b, *n)),
+            _ => None,
+        };
+        let (Some((from_base, n)), Some((to_base, m))) = (base(from), base(to)) else {
+            return;
+        };
+        if n != m {
+            return;
+        }
+        let why = match (from_base, to_base) {
+            (Base::Int, Base::UInt) => "a negative value wraps around",
+            (Base::Int | Base::UInt, Base::Float) => "integers above 2^24 (16777216) are rounded",
+            _ => return,
+        };
+        if let Some(value) = self.constness(expr).value().and_then(Value::integer) {
+            let exact = match to_base {
+                Base::UInt => value >= 0,
+                _ => value.abs() <= 1 << 24,
+            };
+            if exact {
+                return;
+            }
+        }
+        self.problem(
+            ProblemKind::Lossy,
+            node_span(expr),
+            format!("implicit conversion from `{from}` to `{to}` may change the value"),
+            Some(why.to_owned()),
+        );
     }
 
     fn conversion_note(&self, from: &Ty, to: &Ty) -> Option<String> {
@@ -779,6 +820,8 @@ impl Checker<'_> {
                         format!("cannot assign a `{v}` to a `{t}`"),
                         note,
                     );
+                } else if matches!(op.content, ast::AssignmentOpData::Equal) {
+                    self.lossy(&v, &t, value);
                 }
                 t
             }
@@ -1008,7 +1051,9 @@ impl Checker<'_> {
                 self.problem(
                     ProblemKind::ArgumentStorage,
                     node_span(argument),
-                    format!("argument {ordinal} of `{original}` must be {article} {wanted} variable"),
+                    format!(
+                        "argument {ordinal} of `{original}` must be {article} {wanted} variable"
+                    ),
                     Some(format!("it is a computed value ({})", row.spec)),
                 );
                 continue;
@@ -1026,7 +1071,9 @@ impl Checker<'_> {
                 self.problem_at(
                     ProblemKind::ArgumentStorage,
                     node_span(argument),
-                    format!("argument {ordinal} of `{original}` must be {article} {wanted} variable"),
+                    format!(
+                        "argument {ordinal} of `{original}` must be {article} {wanted} variable"
+                    ),
                     (node_span(variable), format!("`{shown}` {what}")),
                 );
                 continue;

@@ -7,6 +7,7 @@ pub mod invalid_array_size;
 pub mod invalid_member;
 pub mod invalid_operands;
 pub mod invalid_switch;
+pub mod lossy_conversion;
 pub mod no_matching_overload;
 pub mod non_constant_initializer;
 pub mod read_only_assignment;
