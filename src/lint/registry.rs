@@ -22,11 +22,12 @@ use super::rule::Rule;
 use super::semantic::{
     bool_interface::BOOL_INTERFACE, discard_outside_fragment::DISCARD_OUTSIDE_FRAGMENT,
     invalid_layout_qualifier::INVALID_LAYOUT_QUALIFIER, jump_outside_loop::JUMP_OUTSIDE_LOOP,
-    location_aliasing::LOCATION_ALIASING, main_signature::MAIN_SIGNATURE,
-    missing_default_precision::MISSING_DEFAULT_PRECISION,
+    late_redeclaration::LATE_REDECLARATION, location_aliasing::LOCATION_ALIASING,
+    main_signature::MAIN_SIGNATURE, missing_default_precision::MISSING_DEFAULT_PRECISION,
     missing_sampler_precision::MISSING_SAMPLER_PRECISION,
     qualifier_not_available::QUALIFIER_NOT_AVAILABLE, recursion::RECURSION,
     redefinition::REDEFINITION, unsized_array::UNSIZED_ARRAY,
+    used_before_layout::USED_BEFORE_LAYOUT,
 };
 use super::syntax_rules::{
     byte_order_mark::BYTE_ORDER_MARK, include_cycle::INCLUDE_CYCLE,
@@ -91,6 +92,8 @@ pub static RULES: &[&Rule] = &[
     &UNSIZED_ARRAY,
     &CONSTANT_ARGUMENT,
     &ARGUMENT_STORAGE,
+    &USED_BEFORE_LAYOUT,
+    &LATE_REDECLARATION,
     &UNINITIALIZED_VARIABLE,
     &MISSING_RETURN,
     &UNUSED_VARIABLE,
