@@ -40,6 +40,8 @@ pub enum ProblemKind {
     ArgumentStorage,
     /// An implicit conversion that can lose the sign or precision (not an error).
     Lossy,
+    /// `{ }` where the grammar needs at least one initializer.
+    EmptyInitializer,
 }
 
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -499,6 +501,26 @@ impl Checker<'_> {
         }
     }
 
+    /// `{ }` is not in the grammar (GLSL 4.60 §9: `{ initializer-list }`);
+    /// GL_EXT_null_initializer adds it, as the null value of the type it
+    /// initialises, at any level of a list.
+    fn empty_lists(&mut self, initializer: &ast::Initializer) {
+        let ast::InitializerData::List(items) = &initializer.content else {
+            return;
+        };
+        if items.is_empty() && !self.feature("null-initializer") {
+            self.problem(
+                ProblemKind::EmptyInitializer,
+                node_span(initializer),
+                "an initializer list needs at least one initializer".into(),
+                Some("the grammar is `{ initializer-list }` (GLSL 4.60 §9); `{ }` needs GL_EXT_null_initializer".into()),
+            );
+        }
+        for item in items {
+            self.empty_lists(item);
+        }
+    }
+
     /// The symbol a declared name created.
     fn symbol_of(&self, name: &ast::Identifier) -> Option<usize> {
         self.by_span.get(&node_span(name)).copied()
@@ -557,6 +579,14 @@ impl Checker<'_> {
             self.array_sizes(rest.ident.array_spec.as_ref());
         }
         let qualifier = list.head.ty.qualifier.as_ref();
+        let initializers = list
+            .head
+            .initializer
+            .iter()
+            .chain(list.tail.iter().filter_map(|r| r.initializer.as_ref()));
+        for initializer in initializers {
+            self.empty_lists(initializer);
+        }
         if let (Some(name), Some(initializer)) = (&list.head.name, &list.head.initializer) {
             let target = self.declared(name);
             self.check_initializer(target, initializer);

@@ -19,8 +19,8 @@ declare_rule! {
     ///   geometry shaders (sized by their layout);
     /// - in every version, an inner dimension of an array of arrays
     ///   (`float a[2][]`): only the outermost may lack a size;
-    /// - in every version, an array parameter of a function and an array
-    ///   member of a struct.
+    /// - in every version, an array parameter of a function, an array
+    ///   member of a struct, and an array captured with `xfb_offset`.
     ///
     /// Desktop GLSL lets an outermost dimension stay unsized until a later
     /// redeclaration or constant indexing sizes it (`rules/language.toml`,
@@ -51,7 +51,7 @@ declare_rule! {
     /// ```
     ///
     /// ## References
-    /// GLSL 4.60 §4.1.9 "Arrays" ("only the outer-most dimension can be lacking a size";
+    /// GLSL 4.60 §4.4.2 "Transform Feedback Layout Qualifiers" (`xfb_offset`: "(sized) arrays"); GLSL 4.60 §4.1.9 "Arrays" ("only the outer-most dimension can be lacking a size";
     /// "arrays declared as formal parameters ... must specify a size"); ESSL 3.00 §4.1.9,
     /// ESSL 3.20 §4.1.9 ("an array declaration sized at compile-time which leaves the size of
     /// the array unspecified is an error").
@@ -186,6 +186,29 @@ impl Visitor for Finder<'_> {
         let qualifier = list.head.ty.qualifier.as_ref();
         let exempt = per_vertex(qualifier, self.stage);
         let type_array = list.head.ty.ty.array_specifier.as_ref();
+        let captured = qualifier.is_some_and(|q| {
+            q.qualifiers.iter().any(|spec| match &spec.content {
+                ast::TypeQualifierSpecData::Layout(layout) => layout.ids.iter().any(|id| {
+                    matches!(&id.content, ast::LayoutQualifierSpecData::Identifier(n, _)
+                        if n.0.eq_ignore_ascii_case("xfb_offset"))
+                }),
+                _ => false,
+            })
+        });
+        if let (true, Some(name)) = (captured, &list.head.name) {
+            let arrays = [list.head.array_specifier.as_ref(), type_array];
+            if let Some((_, span)) = unsized_dimensions(arrays[0])
+                .chain(unsized_dimensions(arrays[1]))
+                .next()
+            {
+                self.found.push((
+                    span,
+                    format!("`{}` is captured with `xfb_offset` but has no size", self.renames.original(&name.0)),
+                    "transform feedback captures scalars, vectors, matrices, structures and sized arrays of these (GLSL 4.60 §4.4.2, transform feedback layout qualifiers)".into(),
+                ));
+                return Visit::Children;
+            }
+        }
         if let Some(name) = &list.head.name {
             self.declarator(
                 name,

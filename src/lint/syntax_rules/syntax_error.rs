@@ -47,4 +47,20 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         &[SyntaxErrorKind::Syntax, SyntaxErrorKind::UnexpectedEnd],
         None,
     );
+    // The grammar has no empty `{ }` initializer; the tree does.
+    for problem in context
+        .type_problems
+        .iter()
+        .filter(|p| p.kind == crate::sema::typecheck::ProblemKind::EmptyInitializer)
+    {
+        let mut diagnostic = Diagnostic::new(&SYNTAX_ERROR, problem.span, problem.message.clone());
+        if let Some(note) = &problem.note {
+            diagnostic = diagnostic.note(note.clone());
+        }
+        out.push(
+            diagnostic.help(
+                "write at least one initializer, or enable `GL_EXT_null_initializer` for `{ }`",
+            ),
+        );
+    }
 }
