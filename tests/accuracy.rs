@@ -9,8 +9,8 @@ mod common;
 use glint::lint::{Settings, Verdict};
 use glint::sema::version::Profile;
 
-/// The agreement reached so far (280 of 328). Raise it as glint improves; never lower it.
-const FLOOR: f64 = 0.853;
+/// The agreement reached so far (304 of 328). Raise it as glint improves; never lower it.
+const FLOOR: f64 = 0.926;
 
 /// Files glint rejects that the labels accept, each justified in `docs/accuracy.md`.
 const KNOWN_FALSE_REJECTS: &[&str] = &[

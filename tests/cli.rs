@@ -232,3 +232,22 @@ fn output_does_not_depend_on_the_thread_count() {
     );
     assert!(one.1.len() > 1000);
 }
+
+#[test]
+fn target_env_switches_the_vulkan_layouts() {
+    let vulkan = "tests/fixtures/semantic/layout_vulkan.frag";
+    let (code, out, _) = glint(&["check", "--no-config", "--format", "short", vulkan], None);
+    assert_eq!(code, 1, "{out}");
+    assert!(out.contains("GL0221"), "{out}");
+    let (code, out, _) = glint(
+        &["check", "--no-config", "--target-env", "vulkan", vulkan],
+        None,
+    );
+    assert_eq!(code, 0, "{out}");
+    let (code, _, err) = glint(
+        &["check", "--no-config", "--target-env", "metal", vulkan],
+        None,
+    );
+    assert_eq!(code, 2);
+    assert!(err.contains("not a target environment"), "{err}");
+}
