@@ -21,6 +21,7 @@ use super::names::{
 use super::rule::Rule;
 use super::semantic::{
     bool_interface::BOOL_INTERFACE, discard_outside_fragment::DISCARD_OUTSIDE_FRAGMENT,
+    function_redeclaration::FUNCTION_REDECLARATION,
     invalid_layout_qualifier::INVALID_LAYOUT_QUALIFIER, jump_outside_loop::JUMP_OUTSIDE_LOOP,
     late_redeclaration::LATE_REDECLARATION, location_aliasing::LOCATION_ALIASING,
     main_signature::MAIN_SIGNATURE, missing_default_precision::MISSING_DEFAULT_PRECISION,
@@ -70,6 +71,7 @@ pub static RULES: &[&Rule] = &[
     &UNDECLARED_IDENTIFIER,
     &UNDECLARED_FUNCTION,
     &REDEFINITION,
+    &FUNCTION_REDECLARATION,
     &DISCARD_OUTSIDE_FRAGMENT,
     &MAIN_SIGNATURE,
     &BOOL_INTERFACE,

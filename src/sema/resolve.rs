@@ -179,7 +179,7 @@ struct Resolver<'a> {
 /// The parameter types of a prototype, as GLSL text (`vec3`, `float[4]`). Parameter
 /// qualifiers are left out: two bodies that differ only in them are still one
 /// signature defined twice (GLSL 4.60 §6.1, overloads differ by parameter type).
-fn parameter_types(prototype: &ast::FunctionPrototype) -> Vec<String> {
+pub fn parameter_types(prototype: &ast::FunctionPrototype) -> Vec<String> {
     prototype
         .parameters
         .iter()

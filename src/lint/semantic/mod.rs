@@ -2,6 +2,7 @@
 
 pub mod bool_interface;
 pub mod discard_outside_fragment;
+pub mod function_redeclaration;
 pub mod invalid_layout_qualifier;
 pub mod jump_outside_loop;
 pub mod late_redeclaration;
