@@ -20,7 +20,8 @@ use super::names::{
 };
 use super::rule::Rule;
 use super::semantic::{
-    bool_interface::BOOL_INTERFACE, discard_outside_fragment::DISCARD_OUTSIDE_FRAGMENT,
+    block_not_available::BLOCK_NOT_AVAILABLE, bool_interface::BOOL_INTERFACE,
+    discard_outside_fragment::DISCARD_OUTSIDE_FRAGMENT,
     function_redeclaration::FUNCTION_REDECLARATION,
     invalid_layout_qualifier::INVALID_LAYOUT_QUALIFIER, jump_outside_loop::JUMP_OUTSIDE_LOOP,
     late_redeclaration::LATE_REDECLARATION, location_aliasing::LOCATION_ALIASING,
@@ -72,6 +73,7 @@ pub static RULES: &[&Rule] = &[
     &UNDECLARED_FUNCTION,
     &REDEFINITION,
     &FUNCTION_REDECLARATION,
+    &BLOCK_NOT_AVAILABLE,
     &DISCARD_OUTSIDE_FRAGMENT,
     &MAIN_SIGNATURE,
     &BOOL_INTERFACE,

@@ -433,6 +433,20 @@ impl Builtins {
 
     /// Whether `target` has a language feature of `rules/language.toml`. A name
     /// the table lacks is a bug in glint, caught by the table test.
+    /// Why `target` lacks a feature of `rules/language.toml` (empty when it has it),
+    /// and the extensions that bring it.
+    pub fn feature_missing(&self, name: &str, target: &Target<'_>) -> (Vec<Missing>, Vec<String>) {
+        let rows: Vec<&FeatureRow> = self.features.iter().filter(|r| r.name == name).collect();
+        let extensions = rows
+            .iter()
+            .flat_map(|r| r.presence.extensions.iter().cloned())
+            .collect();
+        match lookup(rows.iter().map(|r| &r.presence), target) {
+            Lookup::Unavailable(reasons) => (reasons, extensions),
+            _ => (Vec::new(), extensions),
+        }
+    }
+
     pub fn feature(&self, name: &str, target: &Target<'_>) -> bool {
         debug_assert!(
             self.features.iter().any(|row| row.name == name),
