@@ -13,6 +13,7 @@ const TABLES: &[&str] = &[
     "precision.toml",
     "language.toml",
     "layout.toml",
+    "deprecations.toml",
     "builtins/types.toml",
     "builtins/variables.toml",
     "builtins/functions.toml",

@@ -8,6 +8,7 @@ pub mod rule;
 pub mod settings;
 pub mod suppression;
 
+mod deprecated;
 mod extensions;
 mod flow;
 mod meta;

@@ -1,6 +1,9 @@
 //! Every registered rule, in code order. A rule is registered here once it works
 //! on its fixtures.
 
+use super::deprecated::{
+    deprecated_builtin::DEPRECATED_BUILTIN, legacy_geometry_extension::LEGACY_GEOMETRY_EXTENSION,
+};
 use super::extensions::{
     extension_all_behavior::EXTENSION_ALL_BEHAVIOR,
     invalid_extension_behavior::INVALID_EXTENSION_BEHAVIOR,
@@ -21,7 +24,7 @@ use super::names::{
 use super::rule::Rule;
 use super::semantic::{
     block_not_available::BLOCK_NOT_AVAILABLE, bool_interface::BOOL_INTERFACE,
-    discard_outside_fragment::DISCARD_OUTSIDE_FRAGMENT,
+    discard_outside_fragment::DISCARD_OUTSIDE_FRAGMENT, fragment_output_mix::FRAGMENT_OUTPUT_MIX,
     function_redeclaration::FUNCTION_REDECLARATION,
     invalid_layout_qualifier::INVALID_LAYOUT_QUALIFIER, jump_outside_loop::JUMP_OUTSIDE_LOOP,
     late_redeclaration::LATE_REDECLARATION, location_aliasing::LOCATION_ALIASING,
@@ -74,6 +77,7 @@ pub static RULES: &[&Rule] = &[
     &REDEFINITION,
     &FUNCTION_REDECLARATION,
     &BLOCK_NOT_AVAILABLE,
+    &FRAGMENT_OUTPUT_MIX,
     &DISCARD_OUTSIDE_FRAGMENT,
     &MAIN_SIGNATURE,
     &BOOL_INTERFACE,
@@ -102,6 +106,8 @@ pub static RULES: &[&Rule] = &[
     &MISSING_RETURN,
     &UNUSED_VARIABLE,
     &LOSSY_CONVERSION,
+    &DEPRECATED_BUILTIN,
+    &LEGACY_GEOMETRY_EXTENSION,
     &UNUSED_SUPPRESSION,
     &UNKNOWN_STAGE,
     &INTERNAL_ERROR,

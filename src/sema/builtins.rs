@@ -131,6 +131,24 @@ struct ArgumentStorageFile {
     arguments: Vec<ArgumentStorageRow>,
 }
 
+/// What replaces deprecated builtins, qualifiers and extensions
+/// (`rules/deprecations.toml`); when they were deprecated is in their own rows.
+#[derive(Debug, Clone, Deserialize)]
+pub struct DeprecationRow {
+    pub names: Vec<String>,
+    pub kind: String,
+    pub replacement: String,
+    /// `rename`, `stage-rename`, `migrate` or `none`.
+    pub fix: String,
+    pub spec: String,
+}
+
+#[derive(Deserialize)]
+struct DeprecationFile {
+    #[serde(rename = "deprecation", default)]
+    deprecations: Vec<DeprecationRow>,
+}
+
 /// A language feature that some versions have (`rules/language.toml`).
 #[derive(Debug, Clone, Deserialize)]
 pub struct FeatureRow {
@@ -180,6 +198,7 @@ pub struct Builtins {
     pub qualifiers: Vec<QualifierRow>,
     pub features: Vec<FeatureRow>,
     pub layouts: Vec<LayoutRow>,
+    pub deprecations: Vec<DeprecationRow>,
     pub constant_arguments: Vec<ConstantArgumentRow>,
     pub argument_storage: Vec<ArgumentStorageRow>,
     pub types: Vec<TypeRow>,
@@ -195,6 +214,7 @@ const CONSTANT_ARGUMENTS: &str = include_str!(concat!(
 ));
 const ARGUMENT_STORAGE: &str =
     include_str!(concat!(env!("OUT_DIR"), "/builtins_argument_storage.json"));
+const DEPRECATIONS: &str = include_str!(concat!(env!("OUT_DIR"), "/deprecations.json"));
 const LAYOUTS: &str = include_str!(concat!(env!("OUT_DIR"), "/layout.json"));
 const FEATURES: &str = include_str!(concat!(env!("OUT_DIR"), "/language.json"));
 const QUALIFIERS: &str = include_str!(concat!(env!("OUT_DIR"), "/qualifiers.json"));
@@ -212,6 +232,8 @@ pub fn builtins() -> &'static Builtins {
             .expect("rules/builtins/constant_arguments.toml");
         let argument_storage: ArgumentStorageFile =
             serde_json::from_str(ARGUMENT_STORAGE).expect("rules/builtins/argument_storage.toml");
+        let deprecations: DeprecationFile =
+            serde_json::from_str(DEPRECATIONS).expect("rules/deprecations.toml");
         let layouts: LayoutFile = serde_json::from_str(LAYOUTS).expect("rules/layout.toml");
         let types: TypeFile = serde_json::from_str(TYPES).expect("rules/builtins/types.toml");
         let variables: VariableFile =
@@ -236,6 +258,7 @@ pub fn builtins() -> &'static Builtins {
             qualifiers: qualifiers.qualifiers,
             features: features.features,
             layouts: layouts.layouts,
+            deprecations: deprecations.deprecations,
             constant_arguments: constant_arguments.arguments,
             argument_storage: argument_storage.arguments,
             types: types.types,
@@ -433,6 +456,13 @@ impl Builtins {
 
     /// Whether `target` has a language feature of `rules/language.toml`. A name
     /// the table lacks is a bug in glint, caught by the table test.
+    /// The migration facts of a deprecated name, if `rules/deprecations.toml` has them.
+    pub fn deprecation(&self, name: &str) -> Option<&DeprecationRow> {
+        self.deprecations
+            .iter()
+            .find(|row| row.names.iter().any(|n| n == name))
+    }
+
     /// Why `target` lacks a feature of `rules/language.toml` (empty when it has it),
     /// and the extensions that bring it.
     pub fn feature_missing(&self, name: &str, target: &Target<'_>) -> (Vec<Missing>, Vec<String>) {

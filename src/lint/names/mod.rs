@@ -168,7 +168,14 @@ pub fn explain_missing(
                         dotted(*since)
                     )
                 } else {
-                    help = Some(format!("use `#version {} compatibility`, or replace it with a declaration of your own", context.version.number));
+                    let instead = crate::lint::deprecated::replacement_help(name).map_or_else(
+                        || "replace it with a declaration of your own".to_owned(),
+                        |(help, _)| help,
+                    );
+                    help = Some(format!(
+                        "use `#version {} compatibility`, or {instead}",
+                        context.version.number
+                    ));
                     format!("`{name}` exists in the compatibility profile, not in core (removed in GLSL {})", dotted(*since))
                 }
             }

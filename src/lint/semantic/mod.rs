@@ -3,6 +3,7 @@
 pub mod block_not_available;
 pub mod bool_interface;
 pub mod discard_outside_fragment;
+pub mod fragment_output_mix;
 pub mod function_redeclaration;
 pub mod invalid_layout_qualifier;
 pub mod jump_outside_loop;
