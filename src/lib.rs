@@ -1,9 +1,10 @@
 //! glint: a GLSL linter and validator. See `docs/architecture.md` for the map.
 //!
 //! Layers, each depending only on those above it: `syntax` → `sema` → `lint` →
-//! `report` → `cli`.
+//! `report` → `cli`; `fix` applies the fixes that `lint` diagnostics carry.
 
 pub mod cli;
+pub mod fix;
 pub mod lint;
 pub mod report;
 pub mod sema;

@@ -251,3 +251,68 @@ fn target_env_switches_the_vulkan_layouts() {
     assert_eq!(code, 2);
     assert!(err.contains("not a target environment"), "{err}");
 }
+
+fn glint_in(dir: &std::path::Path, args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_glint"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn fix_applies_safe_fixes_atomically_and_refuses_broken_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let legacy = "#version 130\n// a comment that must survive\nuniform sampler2D tex;\nin vec2 uv;\nvarying vec4 tint;   /* spacing too */\nvoid main() { gl_FragColor = texture2D(tex, uv) * tint; }\n";
+    let broken = "#version 330\nvoid main() { x = ; }\n";
+    std::fs::write(dir.path().join("legacy.frag"), legacy).unwrap();
+    std::fs::write(dir.path().join("broken.frag"), broken).unwrap();
+
+    // --diff writes nothing and exits 1 when there is something to fix.
+    let (code, out, err) = glint_in(dir.path(), &["fix", "--no-config", "--diff", "."]);
+    assert_eq!(code, 1, "{out}{err}");
+    assert!(
+        out.contains("-varying vec4 tint;") && out.contains("+in vec4 tint;"),
+        "{out}"
+    );
+    assert!(
+        err.contains("not fixing") && err.contains("broken.frag"),
+        "{err}"
+    );
+    assert_eq!(
+        std::fs::read_to_string(dir.path().join("legacy.frag")).unwrap(),
+        legacy
+    );
+
+    let (_, out, _) = glint_in(dir.path(), &["fix", "--no-config", "legacy.frag"]);
+    assert!(out.contains("fixed 2 problems in 1 file"), "{out}");
+    let fixed = std::fs::read_to_string(dir.path().join("legacy.frag")).unwrap();
+    assert_eq!(
+        fixed,
+        legacy
+            .replace("varying vec4", "in vec4")
+            .replace("texture2D(", "texture(")
+    );
+    // Nothing is left over: no temporary file, and a second run changes nothing.
+    let names: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .flatten()
+        .map(|e| e.file_name())
+        .collect();
+    assert_eq!(names.len(), 2, "{names:?}");
+    let (code, out, _) = glint_in(dir.path(), &["fix", "--no-config", "legacy.frag"]);
+    assert_eq!(code, 0, "{out}");
+    assert!(out.contains("fixed 0 problems"), "{out}");
+    // The broken file is untouched.
+    let (code, _, _) = glint_in(dir.path(), &["fix", "--no-config", "broken.frag"]);
+    assert_eq!(code, 1);
+    assert_eq!(
+        std::fs::read_to_string(dir.path().join("broken.frag")).unwrap(),
+        broken
+    );
+}

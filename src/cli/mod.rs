@@ -36,6 +36,8 @@ pub struct Cli {
 enum Command {
     /// Check shaders (the default command).
     Check(CheckArgs),
+    /// Apply the fixes of the diagnostics (safe ones; unsafe too with `--unsafe`).
+    Fix(FixArgs),
     /// Show a rule's documentation.
     Explain { rule: String },
     /// List every rule.
@@ -55,6 +57,23 @@ enum Command {
         #[command(flatten)]
         common: CommonArgs,
     },
+}
+
+#[derive(Args, Debug, Clone, Default)]
+pub struct FixArgs {
+    /// Files and folders to fix.
+    paths: Vec<PathBuf>,
+    /// Also apply fixes that may change the shader's meaning.
+    #[arg(long = "unsafe")]
+    include_unsafe: bool,
+    /// Print a unified diff of the fixes and write nothing (exit 1 when there are any).
+    #[arg(long)]
+    diff: bool,
+    /// The stage of every input.
+    #[arg(long)]
+    stage: Option<String>,
+    #[command(flatten)]
+    common: CommonArgs,
 }
 
 #[derive(Subcommand, Debug)]
@@ -225,6 +244,7 @@ fn run(cli: Cli) -> Result<ExitCode, ToolError> {
     match cli.command {
         None => check(cli.check),
         Some(Command::Check(args)) => check(args),
+        Some(Command::Fix(args)) => fix_command(args),
         Some(Command::Explain { rule }) => explain(&rule),
         Some(Command::Rules { format }) => {
             list_rules(format);
@@ -395,22 +415,34 @@ pub fn run_parallel<T: Sync, R: Send>(
     pool.install(|| items.par_iter().map(job).collect())
 }
 
-fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
-    let (settings, _) = settings(&args.common)?;
-    let stage = match &args.stage {
-        Some(word) => Some(Stage::parse(word).ok_or_else(|| {
+fn parse_stage(word: Option<&String>) -> Result<Option<Stage>, ToolError> {
+    match word {
+        Some(word) => Ok(Some(Stage::parse(word).ok_or_else(|| {
             ToolError::Usage(format!("`{word}` is not a stage (vertex, tess-control, tess-evaluation, geometry, fragment, compute)"))
-        })?),
-        None => None,
-    };
-    let paths = if args.paths.is_empty() {
+        })?)),
+        None => Ok(None),
+    }
+}
+
+/// The shaders under `paths` (`.` when empty), read; `-` is stdin when `stdin_ok`.
+fn collect_inputs(
+    paths: &[PathBuf],
+    stage: Option<Stage>,
+    stdin_ok: bool,
+) -> Result<Vec<Input>, ToolError> {
+    let paths = if paths.is_empty() {
         vec![PathBuf::from(".")]
     } else {
-        args.paths.clone()
+        paths.to_vec()
     };
     let mut inputs = Vec::new();
     for path in &paths {
         if path.as_os_str() == "-" {
+            if !stdin_ok {
+                return Err(ToolError::Usage(
+                    "this command cannot read stdin (`-`)".into(),
+                ));
+            }
             if stage.is_none() {
                 return Err(ToolError::Usage(
                     "reading stdin (`-`) needs `--stage`".into(),
@@ -451,6 +483,66 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
             });
         }
     }
+    Ok(inputs)
+}
+
+fn fix_command(args: FixArgs) -> Result<ExitCode, ToolError> {
+    let (settings, _) = settings(&args.common)?;
+    let stage = parse_stage(args.stage.as_ref())?;
+    let inputs = collect_inputs(&args.paths, stage, false)?;
+    let outcomes = run_parallel(&inputs, None, |input| {
+        crate::fix::fix(input, &settings, args.include_unsafe)
+    });
+    let mut failed = false;
+    let (mut fixed_files, mut fixes) = (0, 0);
+    let mut stdout = std::io::stdout().lock();
+    for (input, outcome) in inputs.iter().zip(outcomes) {
+        let shown = crate::syntax::parse::shown_path(&input.path);
+        match outcome {
+            crate::fix::Outcome::Refused { reason } => {
+                eprintln!("glint: not fixing `{shown}`: {reason}");
+                failed = true;
+            }
+            crate::fix::Outcome::Unchanged => {}
+            crate::fix::Outcome::Fixed { text, applied } => {
+                fixed_files += 1;
+                fixes += applied.len();
+                let before = String::from_utf8_lossy(&input.bytes);
+                if args.diff {
+                    let _ = write!(
+                        stdout,
+                        "{}",
+                        crate::fix::unified_diff(&shown, &before, &text)
+                    );
+                    failed = true;
+                } else {
+                    crate::fix::write_atomically(&input.path, &text)
+                        .map_err(|e| ToolError::Io(format!("cannot write `{shown}`: {e}")))?;
+                    for line in &applied {
+                        let _ = writeln!(stdout, "{shown}: fixed {line}");
+                    }
+                }
+            }
+        }
+    }
+    let verb = if args.diff { "would fix" } else { "fixed" };
+    let _ = writeln!(
+        stdout,
+        "{verb} {fixes} problem{} in {fixed_files} file{}",
+        if fixes == 1 { "" } else { "s" },
+        if fixed_files == 1 { "" } else { "s" }
+    );
+    Ok(if failed {
+        ExitCode::from(1)
+    } else {
+        ExitCode::SUCCESS
+    })
+}
+
+fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
+    let (settings, _) = settings(&args.common)?;
+    let stage = parse_stage(args.stage.as_ref())?;
+    let inputs = collect_inputs(&args.paths, stage, true)?;
     let mut reports: Vec<FileReport> =
         run_parallel(&inputs, args.jobs, |input| check_source(input, &settings))
             .into_iter()
