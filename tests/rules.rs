@@ -102,7 +102,7 @@ fn unescape(text: &str) -> String {
     out
 }
 
-fn codes_for(example: &str) -> Vec<&'static str> {
+fn codes_for(example: &str, min_version: bool) -> Vec<&'static str> {
     let dir = std::env::temp_dir().join(format!("glint-doc-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     // An example may name its file on its first line: `// file: NAME`.
@@ -122,6 +122,7 @@ fn codes_for(example: &str) -> Vec<&'static str> {
     // Every rule runs, so that off-by-default (pedantic) rules are judged too.
     let mut settings = Settings::default();
     settings.selection.extend_select = vec!["ALL".to_owned()];
+    settings.min_version = min_version;
     check_source(&input, &settings)
         .into_iter()
         .flat_map(|r| r.diagnostics)
@@ -135,6 +136,8 @@ fn doc_examples_trigger_and_use_instead_does_not() {
         if rule.code == "GL0999" {
             continue;
         }
+        // The minimum-version rules run only under `--min-version`.
+        let min_version = rule.docs.contains("--min-version");
         let example = rule
             .example("Example")
             .unwrap_or_else(|| panic!("{} has no glsl example", rule.code));
@@ -142,12 +145,12 @@ fn doc_examples_trigger_and_use_instead_does_not() {
             .example("Use instead")
             .unwrap_or_else(|| panic!("{} has no glsl fix", rule.code));
         assert!(
-            codes_for(&example).contains(&rule.code),
+            codes_for(&example, min_version).contains(&rule.code),
             "{}: Example does not trigger it",
             rule.code
         );
         assert!(
-            !codes_for(&fixed).contains(&rule.code),
+            !codes_for(&fixed, min_version).contains(&rule.code),
             "{}: Use instead triggers it",
             rule.code
         );

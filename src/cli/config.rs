@@ -35,6 +35,9 @@ pub struct ConfigFile {
     pub arb_compatibility: bool,
     /// `opengl` (default) or `vulkan`: what the shaders are compiled for.
     pub target_env: Option<String>,
+    /// Report each shader's minimum `#version` and needless extensions.
+    #[serde(default)]
+    pub min_version: bool,
     /// Macro name → value (`""` for a plain `#define NAME`).
     #[serde(default)]
     pub defines: BTreeMap<String, String>,
@@ -193,6 +196,7 @@ pub fn apply(
         .extend(config.include.iter().map(|p| base.join(p)));
     settings.allow_include_outside_roots |= config.allow_include_outside_roots;
     settings.arb_compatibility |= config.arb_compatibility;
+    settings.min_version |= config.min_version;
     if let Some(env) = &config.target_env {
         settings.vulkan = parse_target_env(env).ok_or_else(|| {
             error(

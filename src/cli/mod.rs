@@ -36,6 +36,18 @@ pub struct Cli {
 enum Command {
     /// Check shaders (the default command).
     Check(CheckArgs),
+    /// The lowest `#version` that accepts each shader, and the `#extension` lines it needs.
+    Version {
+        /// Files and folders.
+        paths: Vec<PathBuf>,
+        #[arg(long, value_enum, default_value = "text")]
+        format: ListFormat,
+        /// The stage of every input.
+        #[arg(long)]
+        stage: Option<String>,
+        #[command(flatten)]
+        common: CommonArgs,
+    },
     /// Apply the fixes of the diagnostics (safe ones; unsafe too with `--unsafe`).
     Fix(FixArgs),
     /// Show a rule's documentation.
@@ -170,6 +182,10 @@ pub struct CheckArgs {
     /// Worker threads (default: every core).
     #[arg(long)]
     jobs: Option<usize>,
+    /// Also report each shader's minimum `#version` and needless `#extension`
+    /// lines (re-checks the shader at every version of its family).
+    #[arg(long)]
+    min_version: bool,
     #[command(flatten)]
     common: CommonArgs,
 }
@@ -245,6 +261,12 @@ fn run(cli: Cli) -> Result<ExitCode, ToolError> {
         None => check(cli.check),
         Some(Command::Check(args)) => check(args),
         Some(Command::Fix(args)) => fix_command(args),
+        Some(Command::Version {
+            paths,
+            format,
+            stage,
+            common,
+        }) => version_command(&paths, format, stage.as_ref(), &common),
         Some(Command::Explain { rule }) => explain(&rule),
         Some(Command::Rules { format }) => {
             list_rules(format);
@@ -486,6 +508,77 @@ fn collect_inputs(
     Ok(inputs)
 }
 
+fn version_command(
+    paths: &[PathBuf],
+    format: ListFormat,
+    stage: Option<&String>,
+    common: &CommonArgs,
+) -> Result<ExitCode, ToolError> {
+    let (settings, _) = settings(common)?;
+    let stage = parse_stage(stage)?;
+    let inputs = collect_inputs(paths, stage, false)?;
+    let reports = run_parallel(&inputs, None, |input| {
+        crate::lint::minimum::analyse(input, &settings)
+    });
+    let mut rows = Vec::new();
+    for (input, report) in inputs.iter().zip(reports) {
+        let shown = crate::syntax::parse::shown_path(&input.path);
+        let declared = crate::syntax::directives::scan(0, &String::from_utf8_lossy(&input.bytes))
+            .version
+            .and_then(|v| v.number.map(|n| n.text));
+        rows.push((shown, declared, report));
+    }
+    if format == ListFormat::Json {
+        let files: Vec<serde_json::Value> = rows
+            .iter()
+            .map(|(path, declared, report)| {
+                serde_json::json!({
+                    "path": path,
+                    "declared": declared,
+                    "accepted": report.as_ref().map(|r| r.accepted),
+                    "minimum": report.as_ref().and_then(|r| r.minimum).map(|m| m.directive()),
+                    "extensions_at_minimum": report.as_ref().map(|r| r.needed_at_minimum.clone()),
+                    "needless_extensions": report.as_ref().map(|r| r.needless.iter().map(|e| e.name.clone()).collect::<Vec<_>>()),
+                })
+            })
+            .collect();
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&serde_json::json!({ "files": files }))
+                .unwrap_or_default()
+        );
+        return Ok(ExitCode::SUCCESS);
+    }
+    for (path, declared, report) in rows {
+        let declared = declared.map_or("no #version".to_owned(), |d| format!("#version {d}"));
+        let Some(report) = report else {
+            println!("{path}: not valid UTF-8");
+            continue;
+        };
+        let minimum = match report.minimum {
+            Some(m) => format!("accepted from `{}`", m.directive()),
+            None => "accepted by no version".to_owned(),
+        };
+        let mut line = format!(
+            "{path}: {declared} ({}); {minimum}",
+            if report.accepted {
+                "accepted"
+            } else {
+                "rejected"
+            }
+        );
+        if !report.needed_at_minimum.is_empty() {
+            line += &format!(" with {}", report.needed_at_minimum.join(", "));
+        }
+        if !report.needless.is_empty() {
+            let names: Vec<&str> = report.needless.iter().map(|e| e.name.as_str()).collect();
+            line += &format!("; needless here: {}", names.join(", "));
+        }
+        println!("{line}");
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
 fn fix_command(args: FixArgs) -> Result<ExitCode, ToolError> {
     let (settings, _) = settings(&args.common)?;
     let stage = parse_stage(args.stage.as_ref())?;
@@ -540,7 +633,8 @@ fn fix_command(args: FixArgs) -> Result<ExitCode, ToolError> {
 }
 
 fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
-    let (settings, _) = settings(&args.common)?;
+    let (mut settings, _) = settings(&args.common)?;
+    settings.min_version |= args.min_version;
     let stage = parse_stage(args.stage.as_ref())?;
     let inputs = collect_inputs(&args.paths, stage, true)?;
     let mut reports: Vec<FileReport> =

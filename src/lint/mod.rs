@@ -3,6 +3,7 @@
 pub mod context;
 pub mod diagnostic;
 pub mod engine;
+pub mod minimum;
 pub mod registry;
 pub mod rule;
 pub mod settings;

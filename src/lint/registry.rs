@@ -7,8 +7,8 @@ use super::deprecated::{
 use super::extensions::{
     extension_all_behavior::EXTENSION_ALL_BEHAVIOR,
     invalid_extension_behavior::INVALID_EXTENSION_BEHAVIOR,
-    misplaced_extension::MISPLACED_EXTENSION, unknown_extension::UNKNOWN_EXTENSION,
-    unknown_extension_required::UNKNOWN_EXTENSION_REQUIRED,
+    misplaced_extension::MISPLACED_EXTENSION, needless_extension::NEEDLESS_EXTENSION,
+    unknown_extension::UNKNOWN_EXTENSION, unknown_extension_required::UNKNOWN_EXTENSION_REQUIRED,
 };
 use super::flow::{
     missing_return::MISSING_RETURN, uninitialized_variable::UNINITIALIZED_VARIABLE,
@@ -49,9 +49,9 @@ use super::types::{
     read_only_assignment::READ_ONLY_ASSIGNMENT, type_mismatch::TYPE_MISMATCH,
 };
 use super::version::{
-    invalid_profile::INVALID_PROFILE, missing_version::MISSING_VERSION,
-    repeated_version::REPEATED_VERSION, unknown_version::UNKNOWN_VERSION,
-    version_not_first::VERSION_NOT_FIRST,
+    invalid_profile::INVALID_PROFILE, minimum_version::MINIMUM_VERSION,
+    missing_version::MISSING_VERSION, repeated_version::REPEATED_VERSION,
+    unknown_version::UNKNOWN_VERSION, version_not_first::VERSION_NOT_FIRST,
 };
 
 pub static RULES: &[&Rule] = &[
@@ -67,11 +67,13 @@ pub static RULES: &[&Rule] = &[
     &UNKNOWN_VERSION,
     &INVALID_PROFILE,
     &REPEATED_VERSION,
+    &MINIMUM_VERSION,
     &UNKNOWN_EXTENSION,
     &UNKNOWN_EXTENSION_REQUIRED,
     &MISPLACED_EXTENSION,
     &INVALID_EXTENSION_BEHAVIOR,
     &EXTENSION_ALL_BEHAVIOR,
+    &NEEDLESS_EXTENSION,
     &UNDECLARED_IDENTIFIER,
     &UNDECLARED_FUNCTION,
     &REDEFINITION,

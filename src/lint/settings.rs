@@ -109,6 +109,9 @@ pub struct Settings {
     /// Shaders are compiled to SPIR-V for Vulkan (GL_KHR_vulkan_glsl), which
     /// allows `set`, `push_constant`, `constant_id`, `input_attachment_index`.
     pub vulkan: bool,
+    /// Compute each shader's minimum version and needless extensions
+    /// (`check --min-version`); costs a check per candidate version.
+    pub min_version: bool,
 }
 
 impl Default for Settings {
@@ -126,6 +129,7 @@ impl Default for Settings {
             max_syntax_errors: 20,
             arb_compatibility: false,
             vulkan: false,
+            min_version: false,
         }
     }
 }

@@ -3,6 +3,7 @@
 pub mod extension_all_behavior;
 pub mod invalid_extension_behavior;
 pub mod misplaced_extension;
+pub mod needless_extension;
 pub mod unknown_extension;
 pub mod unknown_extension_required;
 

@@ -1,6 +1,7 @@
 //! Rules about the `#version` directive, driven by `rules/versions.toml`.
 
 pub mod invalid_profile;
+pub mod minimum_version;
 pub mod missing_version;
 pub mod repeated_version;
 pub mod unknown_version;
