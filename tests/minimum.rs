@@ -46,8 +46,14 @@ fn minimum_versions_of_the_corpus() {
         };
         let report = analyse(&input, &settings).unwrap();
         assert!(report.accepted, "{} is rejected as written", path.display());
-        let minimum = report.minimum.expect("an accepted shader has a minimum version");
-        let relative = path.strip_prefix(common::root()).unwrap().display().to_string();
+        let minimum = report
+            .minimum
+            .expect("an accepted shader has a minimum version");
+        let relative = path
+            .strip_prefix(common::root())
+            .unwrap()
+            .display()
+            .to_string();
         lines.push(format!("{relative}: {}", minimum.directive()));
         if glslang {
             // The shader at its minimum version, in a file with the same name.
@@ -58,7 +64,10 @@ fn minimum_versions_of_the_corpus() {
             rewritten.replace_range(span.range(), &minimum.directive());
             let target = scratch.path().join(Path::new(path.file_name().unwrap()));
             std::fs::write(&target, rewritten).unwrap();
-            let out = Command::new("glslangValidator").arg(&target).output().unwrap();
+            let out = Command::new("glslangValidator")
+                .arg(&target)
+                .output()
+                .unwrap();
             assert_eq!(
                 out.status.code(),
                 Some(0),

@@ -5,7 +5,7 @@ use super::deprecated::{
     deprecated_builtin::DEPRECATED_BUILTIN, legacy_geometry_extension::LEGACY_GEOMETRY_EXTENSION,
 };
 use super::extensions::{
-    extension_all_behavior::EXTENSION_ALL_BEHAVIOR,
+    extension_all_behavior::EXTENSION_ALL_BEHAVIOR, extension_warn_use::EXTENSION_WARN_USE,
     invalid_extension_behavior::INVALID_EXTENSION_BEHAVIOR,
     misplaced_extension::MISPLACED_EXTENSION, needless_extension::NEEDLESS_EXTENSION,
     unknown_extension::UNKNOWN_EXTENSION, unknown_extension_required::UNKNOWN_EXTENSION_REQUIRED,
@@ -74,6 +74,7 @@ pub static RULES: &[&Rule] = &[
     &INVALID_EXTENSION_BEHAVIOR,
     &EXTENSION_ALL_BEHAVIOR,
     &NEEDLESS_EXTENSION,
+    &EXTENSION_WARN_USE,
     &UNDECLARED_IDENTIFIER,
     &UNDECLARED_FUNCTION,
     &REDEFINITION,

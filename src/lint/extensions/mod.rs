@@ -1,6 +1,7 @@
 //! Rules about `#extension` directives, driven by `rules/extensions.toml`.
 
 pub mod extension_all_behavior;
+pub mod extension_warn_use;
 pub mod invalid_extension_behavior;
 pub mod misplaced_extension;
 pub mod needless_extension;
