@@ -14,6 +14,7 @@ const TABLES: &[&str] = &[
     "language.toml",
     "layout.toml",
     "deprecations.toml",
+    "migrations.toml",
     "builtins/types.toml",
     "builtins/variables.toml",
     "builtins/functions.toml",

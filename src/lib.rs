@@ -1,11 +1,13 @@
 //! glint: a GLSL linter and validator. See `docs/architecture.md` for the map.
 //!
 //! Layers, each depending only on those above it: `syntax` → `sema` → `lint` →
-//! `report` → `cli`; `fix` applies the fixes that `lint` diagnostics carry.
+//! `report` → `cli`; `fix` applies the fixes that `lint` diagnostics carry, and
+//! `migrate` rewrites whole programs for a core version.
 
 pub mod cli;
 pub mod fix;
 pub mod lint;
+pub mod migrate;
 pub mod report;
 pub mod sema;
 pub mod syntax;

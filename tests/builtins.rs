@@ -144,6 +144,15 @@ fn every_row_cites_its_source() {
             row.name
         );
     }
+    for row in &tables.migrations {
+        assert!(!row.spec.is_empty(), "migration {} has no citation", row.name);
+    }
+    for row in &tables.deprecations {
+        assert!(!row.spec.is_empty(), "deprecation {:?} has no citation", row.names);
+    }
+    for row in &tables.layouts {
+        assert!(!row.presence.spec.is_empty(), "layout {} has no citation", row.name);
+    }
     for row in &tables.features {
         assert!(
             !row.presence.spec.is_empty(),

@@ -48,6 +48,8 @@ enum Command {
         #[command(flatten)]
         common: CommonArgs,
     },
+    /// Rewrite GLSL 1.10/1.20 programs for a core version (a diff unless --write).
+    Migrate(MigrateArgs),
     /// Apply the fixes of the diagnostics (safe ones; unsafe too with `--unsafe`).
     Fix(FixArgs),
     /// Show a rule's documentation.
@@ -69,6 +71,32 @@ enum Command {
         #[command(flatten)]
         common: CommonArgs,
     },
+}
+
+#[derive(Args, Debug, Clone)]
+pub struct MigrateArgs {
+    /// Files and folders; files with the same folder and base name form a program.
+    paths: Vec<PathBuf>,
+    /// The target version.
+    #[arg(long, default_value_t = 400)]
+    to: u16,
+    /// The target profile: `core` or `compatibility`.
+    #[arg(long, default_value = "core")]
+    profile: String,
+    /// Write the migrated files (atomically); without it, print a diff.
+    #[arg(long)]
+    write: bool,
+    /// Print a diff and write nothing (the default).
+    #[arg(long, conflicts_with = "write")]
+    diff: bool,
+    /// Prefix of the names migration declares.
+    #[arg(long, default_value = "glint_")]
+    prefix: String,
+    /// `text` (diffs and the host report) or `json`.
+    #[arg(long, value_enum, default_value = "text")]
+    format: ListFormat,
+    #[command(flatten)]
+    common: CommonArgs,
 }
 
 #[derive(Args, Debug, Clone, Default)]
@@ -261,6 +289,7 @@ fn run(cli: Cli) -> Result<ExitCode, ToolError> {
         None => check(cli.check),
         Some(Command::Check(args)) => check(args),
         Some(Command::Fix(args)) => fix_command(args),
+        Some(Command::Migrate(args)) => migrate_command(args),
         Some(Command::Version {
             paths,
             format,
@@ -577,6 +606,106 @@ fn version_command(
         println!("{line}");
     }
     Ok(ExitCode::SUCCESS)
+}
+
+fn migrate_command(args: MigrateArgs) -> Result<ExitCode, ToolError> {
+    let (settings, _) = settings(&args.common)?;
+    let profile = match args.profile.as_str() {
+        "core" => crate::sema::version::Profile::Core,
+        "compatibility" => crate::sema::version::Profile::Compatibility,
+        other => {
+            return Err(ToolError::Usage(format!(
+                "`{other}` is not a profile (core or compatibility)"
+            )))
+        }
+    };
+    if crate::sema::tables::tables()
+        .version(args.to, false)
+        .is_none()
+    {
+        return Err(ToolError::Usage(format!(
+            "`{}` is not a desktop GLSL version",
+            args.to
+        )));
+    }
+    let options = crate::migrate::Options {
+        to: args.to,
+        profile,
+        prefix: args.prefix.clone(),
+    };
+    let inputs = collect_inputs(&args.paths, None, false)?;
+    let programs = crate::migrate::programs(inputs);
+    let results = run_parallel(&programs, None, |program| {
+        crate::migrate::migrate_program(program, &settings, &options)
+    });
+    let mut refused = false;
+    let mut json_programs = Vec::new();
+    let mut stdout = std::io::stdout().lock();
+    for result in &results {
+        let names: Vec<String> = result
+            .files
+            .iter()
+            .map(|f| crate::syntax::parse::shown_path(&f.path))
+            .collect();
+        if let Some(why) = &result.refused {
+            refused = true;
+            if args.format == ListFormat::Text {
+                let _ = writeln!(stdout, "not migrated: {}: {why}", names.join(" + "));
+            }
+        } else if args.write {
+            for file in &result.files {
+                if let Some(after) = file.after.as_ref().filter(|a| **a != file.before) {
+                    crate::fix::write_atomically(&file.path, after).map_err(|e| {
+                        ToolError::Io(format!("cannot write `{}`: {e}", file.path.display()))
+                    })?;
+                }
+            }
+        }
+        if args.format == ListFormat::Json {
+            json_programs.push(serde_json::json!({
+                "files": names,
+                "migrated": result.refused.is_none(),
+                "reason": result.refused,
+                "outputs": result.files.iter().map(|f| f.after.clone()).collect::<Vec<_>>(),
+                "host": {
+                    "uniforms": result.host.uniforms.iter().map(|(n, t, m)| serde_json::json!({"name": n, "type": t, "meaning": m})).collect::<Vec<_>>(),
+                    "attributes": result.host.attributes.iter().map(|(n, l, m)| serde_json::json!({"name": n, "location": l, "meaning": m})).collect::<Vec<_>>(),
+                    "outputs": result.host.outputs.iter().map(|(n, l, m)| serde_json::json!({"name": n, "location": l, "meaning": m})).collect::<Vec<_>>(),
+                    "notes": result.host.notes,
+                },
+            }));
+            continue;
+        }
+        if result.refused.is_some() {
+            continue;
+        }
+        let _ = writeln!(stdout, "program: {}", names.join(" + "));
+        if !args.write {
+            for (file, name) in result.files.iter().zip(&names) {
+                if let Some(after) = &file.after {
+                    let _ = write!(
+                        stdout,
+                        "{}",
+                        crate::fix::unified_diff(name, &file.before, after)
+                    );
+                }
+            }
+        }
+        let _ = write!(stdout, "{}", crate::migrate::render_host(&result.host));
+    }
+    if args.format == ListFormat::Json {
+        let _ = writeln!(
+            stdout,
+            "{}",
+            serde_json::to_string_pretty(&serde_json::json!({ "programs": json_programs }))
+                .unwrap_or_default()
+        );
+    }
+    Ok(if refused {
+        ExitCode::from(1)
+    } else {
+        ExitCode::SUCCESS
+    })
 }
 
 fn fix_command(args: FixArgs) -> Result<ExitCode, ToolError> {

@@ -489,6 +489,25 @@ pub fn debug_tokens(input: &Input, settings: &Settings) -> String {
     out
 }
 
+/// The tree and name resolution of a file, for tools that rewrite it
+/// (`glint migrate`); `None` when it does not parse.
+pub fn analysis(
+    input: &Input,
+    settings: &Settings,
+) -> Option<(
+    crate::syntax::parse::ParseOutput,
+    crate::sema::resolve::Resolution,
+)> {
+    let unknown = unknown_extensions(input);
+    let registry = registry_with(&unknown.iter().map(String::as_str).collect::<Vec<_>>());
+    let parsed = parse(&debug_request(input, settings, &registry));
+    if !parsed.errors.is_empty() {
+        return None;
+    }
+    let resolution = crate::sema::resolve::resolve(parsed.unit.as_ref()?, &parsed.renames);
+    Some((parsed, resolution))
+}
+
 /// `glint debug symbols`: the declarations glint resolved, and the uses left to the builtins.
 pub fn debug_symbols(input: &Input, settings: &Settings) -> String {
     let unknown = unknown_extensions(input);

@@ -9,7 +9,7 @@ pub mod rule;
 pub mod settings;
 pub mod suppression;
 
-mod deprecated;
+pub(crate) mod deprecated;
 mod extensions;
 mod flow;
 mod meta;

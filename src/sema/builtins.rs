@@ -149,6 +149,26 @@ struct DeprecationFile {
     deprecations: Vec<DeprecationRow>,
 }
 
+/// How `glint migrate` replaces a compatibility builtin (`rules/migrations.toml`).
+#[derive(Debug, Clone, Deserialize)]
+pub struct MigrationRow {
+    pub name: String,
+    pub stage: String,
+    #[serde(rename = "as")]
+    pub becomes: String,
+    #[serde(rename = "type")]
+    pub ty: String,
+    pub rename: String,
+    pub meaning: String,
+    pub spec: String,
+}
+
+#[derive(Deserialize)]
+struct MigrationFile {
+    #[serde(rename = "migration", default)]
+    migrations: Vec<MigrationRow>,
+}
+
 /// A language feature that some versions have (`rules/language.toml`).
 #[derive(Debug, Clone, Deserialize)]
 pub struct FeatureRow {
@@ -186,6 +206,23 @@ struct TypeFile {
 struct VariableFile {
     #[serde(rename = "variable", default)]
     variables: Vec<VariableRow>,
+    #[serde(rename = "struct", default)]
+    structs: Vec<StructRow>,
+}
+
+/// A builtin struct type (`gl_LightSourceParameters`) and its fields.
+#[derive(Debug, Clone, Deserialize)]
+pub struct StructRow {
+    pub name: String,
+    #[serde(default)]
+    pub fields: Vec<StructField>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+pub struct StructField {
+    pub name: String,
+    #[serde(rename = "type")]
+    pub ty: String,
 }
 
 #[derive(Deserialize)]
@@ -199,10 +236,12 @@ pub struct Builtins {
     pub features: Vec<FeatureRow>,
     pub layouts: Vec<LayoutRow>,
     pub deprecations: Vec<DeprecationRow>,
+    pub migrations: Vec<MigrationRow>,
     pub constant_arguments: Vec<ConstantArgumentRow>,
     pub argument_storage: Vec<ArgumentStorageRow>,
     pub types: Vec<TypeRow>,
     pub variables: Vec<VariableRow>,
+    pub structs: Vec<StructRow>,
     pub functions: Vec<FunctionRow>,
     variables_by_name: HashMap<String, Vec<usize>>,
     functions_by_name: HashMap<String, Vec<usize>>,
@@ -214,6 +253,7 @@ const CONSTANT_ARGUMENTS: &str = include_str!(concat!(
 ));
 const ARGUMENT_STORAGE: &str =
     include_str!(concat!(env!("OUT_DIR"), "/builtins_argument_storage.json"));
+const MIGRATIONS: &str = include_str!(concat!(env!("OUT_DIR"), "/migrations.json"));
 const DEPRECATIONS: &str = include_str!(concat!(env!("OUT_DIR"), "/deprecations.json"));
 const LAYOUTS: &str = include_str!(concat!(env!("OUT_DIR"), "/layout.json"));
 const FEATURES: &str = include_str!(concat!(env!("OUT_DIR"), "/language.json"));
@@ -232,6 +272,8 @@ pub fn builtins() -> &'static Builtins {
             .expect("rules/builtins/constant_arguments.toml");
         let argument_storage: ArgumentStorageFile =
             serde_json::from_str(ARGUMENT_STORAGE).expect("rules/builtins/argument_storage.toml");
+        let migrations: MigrationFile =
+            serde_json::from_str(MIGRATIONS).expect("rules/migrations.toml");
         let deprecations: DeprecationFile =
             serde_json::from_str(DEPRECATIONS).expect("rules/deprecations.toml");
         let layouts: LayoutFile = serde_json::from_str(LAYOUTS).expect("rules/layout.toml");
@@ -259,9 +301,11 @@ pub fn builtins() -> &'static Builtins {
             features: features.features,
             layouts: layouts.layouts,
             deprecations: deprecations.deprecations,
+            migrations: migrations.migrations,
             constant_arguments: constant_arguments.arguments,
             argument_storage: argument_storage.arguments,
             types: types.types,
+            structs: variables.structs,
             variables: variables.variables,
             functions: functions.functions,
             variables_by_name,

@@ -1,0 +1,703 @@
+//! `glint migrate`: rewrite a GLSL 1.10/1.20 program (its vertex and fragment
+//! shaders together) for a core version, and report what the application must
+//! now supply. What replaces each builtin comes from `rules/migrations.toml`
+//! and `rules/deprecations.toml`; what the target version lacks, from the
+//! builtin tables. Every migrated shader is checked again by glint at the
+//! target version; a program that would not come out clean is left untouched,
+//! with the reason.
+
+use std::collections::{BTreeMap, BTreeSet, HashMap};
+use std::path::PathBuf;
+
+use glsl_lang::visitor::{Host, Visit, Visitor};
+
+use crate::lint::diagnostic::Edit;
+use crate::lint::{check_source, Input, Settings, Verdict};
+use crate::sema::builtins::{builtins, Lookup, MigrationRow, Target};
+use crate::sema::resolve::{node_span, UseKind};
+use crate::sema::version::{Profile, ShaderVersion, VersionSource};
+use crate::syntax::keywords::Renames;
+use crate::syntax::{ast, directives, Span, Stage};
+
+#[derive(Debug, Clone)]
+pub struct Options {
+    /// The target version (`400`).
+    pub to: u16,
+    /// `core` (default) or `compatibility`.
+    pub profile: Profile,
+    /// Prefix of the names migration declares.
+    pub prefix: String,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            to: 400,
+            profile: Profile::Core,
+            prefix: "glint_".into(),
+        }
+    }
+}
+
+/// One file of a migrated program.
+#[derive(Debug, Clone)]
+pub struct FileResult {
+    pub path: PathBuf,
+    pub stage: Option<Stage>,
+    pub before: String,
+    /// The migrated text, unless the program could not be migrated.
+    pub after: Option<String>,
+}
+
+/// What the application must now do.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct HostReport {
+    /// (name, GLSL type, what to set it to)
+    pub uniforms: Vec<(String, String, String)>,
+    /// (name, location, what it carries)
+    pub attributes: Vec<(String, u32, String)>,
+    /// (name, location, what it is)
+    pub outputs: Vec<(String, u32, String)>,
+    pub notes: Vec<String>,
+}
+
+#[derive(Debug, Clone)]
+pub struct ProgramResult {
+    pub files: Vec<FileResult>,
+    pub host: HostReport,
+    /// Why the program was left untouched, if it was.
+    pub refused: Option<String>,
+}
+
+/// What one file uses, from its tree.
+#[derive(Default)]
+struct Usage {
+    /// Builtin uses left unresolved: (name, span, kind).
+    uses: Vec<(String, Span, UseKind)>,
+    /// Largest constant index per array builtin; `None` when indexed with a variable.
+    indices: HashMap<String, Option<u32>>,
+    /// Struct fields read per struct builtin.
+    fields: HashMap<String, BTreeSet<String>>,
+    /// `gl_FragData[n]` expressions: (whole expression, n).
+    frag_data: Vec<(Span, Option<u32>)>,
+    /// Calls to the `shadow*` functions: (name span, call span).
+    shadow_calls: Vec<(Span, Span)>,
+    /// `ftransform()` calls.
+    ftransform: Vec<Span>,
+    /// `attribute` / `varying` qualifier spans.
+    qualifiers: Vec<(&'static str, Span)>,
+    /// Builtins written (for gl_FrontColor / gl_BackColor).
+    written: BTreeSet<String>,
+}
+
+struct Collector<'a> {
+    renames: &'a Renames,
+    usage: &'a mut Usage,
+}
+
+fn root_name<'e>(expr: &'e ast::Expr, renames: &Renames) -> Option<(String, &'e ast::Expr)> {
+    let mut root = expr;
+    while let ast::ExprData::Bracket(base, _) | ast::ExprData::Dot(base, _) = &root.content {
+        root = base;
+    }
+    match &root.content {
+        ast::ExprData::Variable(name) => Some((renames.original(&name.0).to_owned(), root)),
+        _ => None,
+    }
+}
+
+impl Visitor for Collector<'_> {
+    fn visit_expr(&mut self, expr: &ast::Expr) -> Visit {
+        match &expr.content {
+            ast::ExprData::Bracket(base, index) => {
+                if let ast::ExprData::Variable(name) = &base.content {
+                    let name = self.renames.original(&name.0).to_owned();
+                    let constant = match index.content {
+                        ast::ExprData::IntConst(n) if n >= 0 => Some(n as u32),
+                        ast::ExprData::UIntConst(n) => Some(n),
+                        _ => None,
+                    };
+                    if name == "gl_FragData" {
+                        self.usage.frag_data.push((node_span(expr), constant));
+                    }
+                    let entry = self.usage.indices.entry(name).or_insert(Some(0));
+                    *entry = match (*entry, constant) {
+                        (Some(a), Some(b)) => Some(a.max(b)),
+                        _ => None,
+                    };
+                }
+            }
+            ast::ExprData::Dot(base, field) => {
+                // A field of the builtin itself (`gl_LightSource[i].position`), not of a field.
+                let mut inner = &**base;
+                while let ast::ExprData::Bracket(array, _) = &inner.content {
+                    inner = array;
+                }
+                let direct = match &inner.content {
+                    ast::ExprData::Variable(name) => {
+                        Some((self.renames.original(&name.0).to_owned(), inner))
+                    }
+                    _ => None,
+                };
+                if let Some((name, _)) = direct {
+                    if name.starts_with("gl_") {
+                        self.usage
+                            .fields
+                            .entry(name)
+                            .or_default()
+                            .insert(self.renames.original(&field.0).to_owned());
+                    }
+                }
+            }
+            ast::ExprData::FunCall(function, _) => {
+                if let ast::FunIdentifierData::Expr(callee) = &function.content {
+                    if let ast::ExprData::Variable(name) = &callee.content {
+                        let original = self.renames.original(&name.0);
+                        if original.starts_with("shadow") {
+                            self.usage
+                                .shadow_calls
+                                .push((node_span(name), node_span(expr)));
+                        } else if original == "ftransform" {
+                            self.usage.ftransform.push(node_span(expr));
+                        }
+                    }
+                }
+            }
+            ast::ExprData::Assignment(target, _, _) => {
+                if let Some((name, _)) = root_name(target, self.renames) {
+                    self.usage.written.insert(name);
+                }
+            }
+            _ => {}
+        }
+        Visit::Children
+    }
+
+    fn visit_type_qualifier_spec(&mut self, spec: &ast::TypeQualifierSpec) -> Visit {
+        if let ast::TypeQualifierSpecData::Storage(storage) = &spec.content {
+            match storage.content {
+                ast::StorageQualifierData::Attribute => {
+                    self.usage.qualifiers.push(("attribute", node_span(spec)))
+                }
+                ast::StorageQualifierData::Varying => {
+                    self.usage.qualifiers.push(("varying", node_span(spec)))
+                }
+                _ => {}
+            }
+        }
+        Visit::Children
+    }
+}
+
+fn apply(text: &str, mut edits: Vec<Edit>, insert_at: usize, insertion: &str) -> String {
+    edits.push(Edit {
+        span: Span::new(0, insert_at, insert_at),
+        replacement: insertion.to_owned(),
+    });
+    edits.sort_by_key(|e| (e.span.start, e.span.end));
+    let mut out = String::new();
+    let mut position = 0;
+    for edit in edits {
+        let (start, end) = (edit.span.start as usize, edit.span.end as usize);
+        if start < position {
+            continue;
+        }
+        out.push_str(&text[position..start]);
+        out.push_str(&edit.replacement);
+        position = end;
+    }
+    out.push_str(&text[position..]);
+    out
+}
+
+fn migration_row(name: &str, stage: Option<Stage>) -> Option<&'static MigrationRow> {
+    let stage_name = match stage {
+        Some(Stage::Vertex) => "vertex",
+        Some(Stage::Fragment) => "fragment",
+        _ => "other",
+    };
+    builtins()
+        .migrations
+        .iter()
+        .find(|row| row.name == name && (row.stage == stage_name || row.stage == "any"))
+}
+
+/// The type of field `field` of builtin struct `ty`, from the tables.
+fn field_type(ty: &str, field: &str) -> Option<String> {
+    builtins()
+        .structs
+        .iter()
+        .find(|s| s.name == ty)?
+        .fields
+        .iter()
+        .find(|f| f.name == field)
+        .map(|f| f.ty.clone())
+}
+
+/// Migrates the shaders of one program.
+pub fn migrate_program(inputs: &[Input], settings: &Settings, options: &Options) -> ProgramResult {
+    let refuse = |files: Vec<FileResult>, why: String| ProgramResult {
+        files,
+        host: HostReport::default(),
+        refused: Some(why),
+    };
+    let mut files: Vec<FileResult> = inputs
+        .iter()
+        .map(|input| FileResult {
+            path: input.path.clone(),
+            stage: None,
+            before: String::from_utf8_lossy(&input.bytes).into_owned(),
+            after: None,
+        })
+        .collect();
+    // Analyse every file first: the program is migrated whole, or not at all.
+    let mut analysed = Vec::new();
+    for (index, input) in inputs.iter().enumerate() {
+        let shown = crate::syntax::parse::shown_path(&input.path);
+        let reports = check_source(input, settings);
+        let Some(report) = reports.first() else {
+            return refuse(files, format!("`{shown}` could not be read"));
+        };
+        files[index].stage = report.stage;
+        if report.verdict == Verdict::Reject {
+            let first = report
+                .diagnostics
+                .iter()
+                .find(|d| d.rejects())
+                .map_or(String::new(), |d| format!(": {}", d.message));
+            return refuse(
+                files,
+                format!("`{shown}` is not valid as written{first}; fix it first"),
+            );
+        }
+        let text = String::from_utf8_lossy(&input.bytes);
+        let legacy_geometry = directives::scan(0, &text)
+            .enabled_extensions()
+            .iter()
+            .any(|e| {
+                builtins()
+                    .deprecation(e)
+                    .is_some_and(|d| d.kind == "extension")
+            });
+        if legacy_geometry {
+            return refuse(
+                files,
+                format!("`{shown}` is an EXT/ARB_geometry_shader4 shader; glint does not migrate those to the GLSL 1.50 form yet"),
+            );
+        }
+        let Some((parsed, resolution)) = crate::lint::engine::analysis(input, settings) else {
+            return refuse(files, format!("`{shown}` does not parse"));
+        };
+        let mut usage = Usage::default();
+        if let Some(unit) = &parsed.unit {
+            unit.visit(&mut Collector {
+                renames: &parsed.renames,
+                usage: &mut usage,
+            });
+        }
+        usage.uses = resolution
+            .unresolved
+            .iter()
+            .map(|u| (u.name.clone(), u.span, u.kind))
+            .collect();
+        analysed.push((report.stage, parsed, usage));
+    }
+
+    let p = &options.prefix;
+    let core = ShaderVersion {
+        number: options.to,
+        profile: options.profile,
+        source: VersionSource::Directive,
+    };
+    // Program-wide sizes of the arrays that cross stages.
+    let mut tex_coords: Option<u32> = Some(0);
+    for (_, _, usage) in &analysed {
+        if let Some(index) = usage.indices.get("gl_TexCoord") {
+            tex_coords = match (tex_coords, index) {
+                (Some(a), Some(b)) => Some(a.max(*b)),
+                _ => None,
+            };
+        }
+    }
+    let tex_coord_size = tex_coords.map_or(8, |n| n + 1);
+    let back_color = analysed
+        .iter()
+        .any(|(stage, _, u)| *stage == Some(Stage::Vertex) && u.written.contains("gl_BackColor"));
+
+    let mut host = HostReport::default();
+    let mut uniforms_seen = BTreeSet::new();
+    let mut next_attribute = 0u32;
+    let mut attribute_locations: BTreeMap<String, u32> = BTreeMap::new();
+    let mut results = Vec::new();
+    for (index, (stage, _, usage)) in analysed.iter().enumerate() {
+        let input = &inputs[index];
+        let text = &files[index].before;
+        let shown = crate::syntax::parse::shown_path(&input.path);
+        let scan = directives::scan(0, text);
+        let enabled = scan.enabled_extensions();
+        let declared_version = scan
+            .version
+            .as_ref()
+            .and_then(|v| v.number.as_ref())
+            .and_then(|n| n.text.parse::<u16>().ok())
+            .unwrap_or(110);
+        let file_version = ShaderVersion {
+            number: core.number.max(declared_version),
+            ..core
+        };
+        let target = Target {
+            version: file_version,
+            stage: *stage,
+            extensions: &enabled,
+            arb_compatibility: false,
+        };
+        let mut edits = Vec::new();
+        let mut declarations: Vec<String> = Vec::new();
+        let mut declared: BTreeSet<String> = BTreeSet::new();
+
+        // #version
+        let version_line = options.profile.name();
+        let directive = if options.to >= 150 {
+            format!("#version {} {version_line}", options.to)
+        } else {
+            format!("#version {}", options.to)
+        };
+        let insert_at = match &scan.version {
+            Some(version) => {
+                // Never lower a version: a shader already at the target keeps its line.
+                if declared_version < options.to {
+                    edits.push(Edit {
+                        span: version.span,
+                        replacement: directive,
+                    });
+                }
+                let after_extensions = scan
+                    .extensions
+                    .iter()
+                    .filter(|e| !e.after_code)
+                    .map(|e| e.span.end as usize)
+                    .max()
+                    .unwrap_or(version.span.end as usize);
+                after_extensions.max(version.span.end as usize)
+            }
+            None => {
+                edits.push(Edit {
+                    span: Span::new(0, 0, 0),
+                    replacement: format!("{directive}\n"),
+                });
+                0
+            }
+        };
+
+        // attribute / varying
+        for (word, span) in &usage.qualifiers {
+            let replacement = match (*word, stage) {
+                ("attribute", _) => "in",
+                ("varying", Some(Stage::Vertex)) => "out",
+                ("varying", _) => "in",
+                _ => continue,
+            };
+            edits.push(Edit {
+                span: *span,
+                replacement: replacement.into(),
+            });
+        }
+
+        // shadow*(...) returns a float now: keep the vec4 the old code expects.
+        for (name_span, call_span) in &usage.shadow_calls {
+            let name = &text[name_span.range()];
+            let new = match name {
+                n if n.contains("ProjLod") => "textureProjLod",
+                n if n.contains("Proj") => "textureProj",
+                n if n.contains("Lod") => "textureLod",
+                _ => "texture",
+            };
+            edits.push(Edit {
+                span: *name_span,
+                replacement: format!("vec4({new}"),
+            });
+            edits.push(Edit {
+                span: Span::new(0, call_span.end as usize, call_span.end as usize),
+                replacement: ")".into(),
+            });
+        }
+        for span in &usage.ftransform {
+            edits.push(Edit {
+                span: *span,
+                replacement: format!("({p}ModelViewProjectionMatrix * {p}Vertex)"),
+            });
+            // ftransform() is the MVP matrix times the position: both from the table.
+            if let Some(row) = migration_row("gl_ModelViewProjectionMatrix", *stage) {
+                let name = format!("{p}{}", row.rename);
+                if declared.insert(name.clone()) {
+                    declarations.push(format!("uniform {} {name};", row.ty));
+                }
+                if uniforms_seen.insert(name.clone()) {
+                    host.uniforms
+                        .push((name, row.ty.clone(), row.meaning.clone()));
+                }
+            }
+            if let Some(row) = migration_row("gl_Vertex", *stage) {
+                let name = format!("{p}{}", row.rename);
+                if declared.insert(name.clone()) {
+                    let location = *attribute_locations.entry(name.clone()).or_insert_with(|| {
+                        next_attribute += 1;
+                        next_attribute - 1
+                    });
+                    declarations.push(format!(
+                        "layout(location = {location}) in {} {name};",
+                        row.ty
+                    ));
+                    host.attributes.push((name, location, row.meaning.clone()));
+                }
+            }
+        }
+        // gl_FragData[n] → one output per index
+        for (span, constant) in &usage.frag_data {
+            let Some(n) = constant else {
+                return refuse(files, format!("`{shown}` indexes `gl_FragData` with a variable; give each draw buffer its own output first"));
+            };
+            edits.push(Edit {
+                span: *span,
+                replacement: format!("{p}FragData{n}"),
+            });
+            if declared.insert(format!("{p}FragData{n}")) {
+                declarations.push(format!("layout(location = {n}) out vec4 {p}FragData{n};"));
+                host.outputs.push((
+                    format!("{p}FragData{n}"),
+                    *n,
+                    format!("draw buffer {n} (was gl_FragData[{n}])"),
+                ));
+            }
+        }
+
+        // Builtin names.
+        for (name, span, kind) in &usage.uses {
+            if *kind == UseKind::Function {
+                if name == "ftransform" || name.starts_with("shadow") {
+                    continue;
+                }
+                let rows = builtins().function_rows(name).map(|r| &r.presence);
+                if builtins().function(name, &target) == Lookup::Available
+                    && crate::lint::deprecated::deprecated_row(rows, &target).is_none()
+                {
+                    continue;
+                }
+                match builtins().deprecation(name).filter(|d| d.fix == "rename") {
+                    Some(row) if builtins().function(&row.replacement, &target) == Lookup::Available => {
+                        edits.push(Edit { span: *span, replacement: row.replacement.clone() })
+                    }
+                    _ => {
+                        return refuse(files, format!("`{shown}` calls `{name}`, which GLSL {} lacks and glint cannot replace mechanically", options.to))
+                    }
+                }
+                continue;
+            }
+            let rows = builtins().variable_rows(name).map(|r| &r.presence);
+            let current = builtins().variable(name, &target) == Lookup::Available
+                && crate::lint::deprecated::deprecated_row(rows, &target).is_none();
+            if name == "gl_FragData" || current {
+                continue;
+            }
+            let Some(row) = migration_row(name, *stage) else {
+                let why = builtins().deprecation(name).map_or(String::new(), |d| {
+                    format!(" (use {} instead)", d.replacement)
+                });
+                return refuse(
+                    files,
+                    format!("`{shown}` uses `{name}`, which glint cannot migrate yet{why}"),
+                );
+            };
+            let new_name = if name == "gl_Color" && *stage == Some(Stage::Fragment) && back_color {
+                edits.push(Edit {
+                    span: *span,
+                    replacement: format!("(gl_FrontFacing ? {p}FrontColor : {p}BackColor)"),
+                });
+                for side in ["FrontColor", "BackColor"] {
+                    if declared.insert(format!("{p}{side}")) {
+                        declarations.push(format!("in vec4 {p}{side};"));
+                    }
+                }
+                if !host.notes.iter().any(|n| n.contains("gl_FrontFacing")) {
+                    host.notes.push(format!("the vertex shader writes both colours: the fragment shader now picks `{p}FrontColor` or `{p}BackColor` with `gl_FrontFacing` (two-sided lighting is no longer a fixed-function switch)"));
+                }
+                continue;
+            } else {
+                format!("{p}{}", row.rename)
+            };
+            edits.push(Edit {
+                span: *span,
+                replacement: new_name.clone(),
+            });
+            if !declared.insert(new_name.clone()) {
+                continue;
+            }
+            let array = match name.as_str() {
+                "gl_TexCoord" => Some(tex_coord_size),
+                "gl_TextureMatrix" | "gl_LightSource" => Some(
+                    usage
+                        .indices
+                        .get(name.as_str())
+                        .copied()
+                        .flatten()
+                        .map_or(8, |n| n + 1),
+                ),
+                _ => None,
+            };
+            let suffix = array.map_or(String::new(), |n| format!("[{n}]"));
+            match row.becomes.as_str() {
+                "input" if *stage == Some(Stage::Vertex) => {
+                    let location =
+                        *attribute_locations
+                            .entry(new_name.clone())
+                            .or_insert_with(|| {
+                                next_attribute += 1;
+                                next_attribute - 1
+                            });
+                    declarations.push(format!(
+                        "layout(location = {location}) in {} {new_name};",
+                        row.ty
+                    ));
+                    host.attributes
+                        .push((new_name.clone(), location, row.meaning.clone()));
+                }
+                "input" => declarations.push(format!("in {} {new_name}{suffix};", row.ty)),
+                "output" if *stage == Some(Stage::Fragment) => {
+                    declarations.push(format!("layout(location = 0) out {} {new_name};", row.ty));
+                    host.outputs
+                        .push((new_name.clone(), 0, row.meaning.clone()));
+                }
+                "output" => declarations.push(format!("out {} {new_name}{suffix};", row.ty)),
+                "uniform" => {
+                    declarations.push(format!("uniform {} {new_name}{suffix};", row.ty));
+                    if uniforms_seen.insert(new_name.clone()) {
+                        host.uniforms.push((
+                            new_name.clone(),
+                            format!("{}{suffix}", row.ty),
+                            row.meaning.clone(),
+                        ));
+                    }
+                }
+                "struct-uniform" => {
+                    let fields = usage.fields.get(name.as_str()).cloned().unwrap_or_default();
+                    if fields.is_empty() {
+                        return refuse(files, format!("`{shown}` uses `{name}` as a whole; glint migrates only field reads"));
+                    }
+                    let struct_name = format!("{p}{}", row.ty.trim_start_matches("gl_"));
+                    let mut body = Vec::new();
+                    for field in &fields {
+                        let Some(ty) = field_type(&row.ty, field) else {
+                            return refuse(
+                                files,
+                                format!(
+                                    "`{shown}` reads `{name}.{field}`, which `{}` does not have",
+                                    row.ty
+                                ),
+                            );
+                        };
+                        body.push(format!("    {ty} {field};"));
+                    }
+                    if declared.insert(struct_name.clone()) {
+                        declarations
+                            .push(format!("struct {struct_name} {{\n{}\n}};", body.join("\n")));
+                    }
+                    declarations.push(format!("uniform {struct_name} {new_name}{suffix};"));
+                    if uniforms_seen.insert(new_name.clone()) {
+                        let list: Vec<&str> = fields.iter().map(String::as_str).collect();
+                        host.uniforms.push((
+                            new_name.clone(),
+                            format!("{struct_name}{suffix}"),
+                            format!("{} ({})", row.meaning, list.join(", ")),
+                        ));
+                    }
+                }
+                _ => {}
+            }
+        }
+        let insertion = if declarations.is_empty() {
+            String::new()
+        } else {
+            format!(
+                "\n// Declared by glint migrate (see the host report).\n{}\n",
+                declarations.join("\n")
+            )
+        };
+        results.push(apply(text, edits, insert_at, &insertion));
+    }
+
+    // Every migrated shader must be clean of errors at the target.
+    for (index, after) in results.iter().enumerate() {
+        let probe = Input {
+            bytes: after.clone().into_bytes(),
+            ..inputs[index].clone()
+        };
+        let reports = check_source(&probe, settings);
+        if let Some(error) = reports
+            .iter()
+            .flat_map(|r| &r.diagnostics)
+            .find(|d| d.rejects())
+        {
+            let shown = crate::syntax::parse::shown_path(&inputs[index].path);
+            return refuse(
+                files,
+                format!(
+                    "the migrated `{shown}` would not compile ({}: {}); left untouched",
+                    error.rule.code, error.message
+                ),
+            );
+        }
+    }
+    for (file, after) in files.iter_mut().zip(results) {
+        file.after = Some(after);
+    }
+    host.attributes.sort_by_key(|a| a.1);
+    ProgramResult {
+        files,
+        host,
+        refused: None,
+    }
+}
+
+/// Groups inputs into programs: files in the same folder with the same base name
+/// (`phong.vert` + `phong.frag`), in path order.
+pub fn programs(inputs: Vec<Input>) -> Vec<Vec<Input>> {
+    let mut groups: BTreeMap<(PathBuf, String), Vec<Input>> = BTreeMap::new();
+    for input in inputs {
+        let folder = input.path.parent().map(PathBuf::from).unwrap_or_default();
+        let name = input
+            .path
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let stem = name.split('.').next().unwrap_or("").to_owned();
+        groups.entry((folder, stem)).or_default().push(input);
+    }
+    groups.into_values().collect()
+}
+
+/// The host report as text.
+pub fn render_host(host: &HostReport) -> String {
+    let mut out = String::new();
+    if !host.uniforms.is_empty() {
+        out.push_str("uniforms to set:\n");
+        for (name, ty, meaning) in &host.uniforms {
+            out.push_str(&format!("  {ty} {name}: {meaning}\n"));
+        }
+    }
+    if !host.attributes.is_empty() {
+        out.push_str("attribute locations to bind:\n");
+        for (name, location, meaning) in &host.attributes {
+            out.push_str(&format!("  {location} {name}: {meaning}\n"));
+        }
+    }
+    if !host.outputs.is_empty() {
+        out.push_str("fragment outputs:\n");
+        for (name, location, meaning) in &host.outputs {
+            out.push_str(&format!("  {location} {name}: {meaning}\n"));
+        }
+    }
+    for note in &host.notes {
+        out.push_str(&format!("note: {note}\n"));
+    }
+    out
+}
