@@ -145,13 +145,25 @@ fn every_row_cites_its_source() {
         );
     }
     for row in &tables.migrations {
-        assert!(!row.spec.is_empty(), "migration {} has no citation", row.name);
+        assert!(
+            !row.spec.is_empty(),
+            "migration {} has no citation",
+            row.name
+        );
     }
     for row in &tables.deprecations {
-        assert!(!row.spec.is_empty(), "deprecation {:?} has no citation", row.names);
+        assert!(
+            !row.spec.is_empty(),
+            "deprecation {:?} has no citation",
+            row.names
+        );
     }
     for row in &tables.layouts {
-        assert!(!row.presence.spec.is_empty(), "layout {} has no citation", row.name);
+        assert!(
+            !row.presence.spec.is_empty(),
+            "layout {} has no citation",
+            row.name
+        );
     }
     for row in &tables.features {
         assert!(

@@ -316,3 +316,39 @@ fn fix_applies_safe_fixes_atomically_and_refuses_broken_files() {
         broken
     );
 }
+
+#[test]
+fn migrate_diffs_by_default_and_writes_atomically() {
+    let dir = tempfile::tempdir().unwrap();
+    let source = common::root().join("corpus/migrate/reflection");
+    for name in ["reflection.vert", "reflection.frag"] {
+        std::fs::copy(source.join(name), dir.path().join(name)).unwrap();
+    }
+    let before = std::fs::read_to_string(dir.path().join("reflection.frag")).unwrap();
+    let (code, out, err) = glint_in(dir.path(), &["migrate", "--no-config", "."]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(
+        out.contains("+#version 400 core") && out.contains("textureCube"),
+        "{out}"
+    );
+    assert!(out.contains("uniforms to set:"), "{out}");
+    assert_eq!(
+        std::fs::read_to_string(dir.path().join("reflection.frag")).unwrap(),
+        before
+    );
+
+    let (code, _, _) = glint_in(dir.path(), &["migrate", "--no-config", "--write", "."]);
+    assert_eq!(code, 0);
+    let after = std::fs::read_to_string(dir.path().join("reflection.frag")).unwrap();
+    assert!(
+        after.starts_with("#version 400 core") && after.contains("texture(environment"),
+        "{after}"
+    );
+    let (code, out, _) = glint_in(dir.path(), &["check", "--no-config", "."]);
+    assert_eq!(code, 0, "{out}");
+    // A second migration changes nothing.
+    let (_, out, _) = glint_in(dir.path(), &["migrate", "--no-config", "."]);
+    assert!(!out.contains("+++"), "{out}");
+    let names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().flatten().collect();
+    assert_eq!(names.len(), 2);
+}
