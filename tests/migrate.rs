@@ -29,6 +29,22 @@ fn inputs(dir: &std::path::Path) -> Vec<Input> {
         .collect()
 }
 
+/// The geometry parameters the application used to set (glProgramParameteriEXT):
+/// what a user passes with `--geometry-output` / `--geometry-input`.
+fn options_for(name: &str) -> Options {
+    let mut options = Options::default();
+    if name.contains("passthrough") || name.contains("normals") {
+        options.geometry_output = Some("triangle_strip".into());
+    }
+    if name.contains("silhouette") {
+        options.geometry_output = Some("line_strip".into());
+    }
+    if name.contains("passthrough") {
+        options.geometry_input = Some("triangles".into());
+    }
+    options
+}
+
 fn glslang() -> bool {
     let available = Command::new("glslangValidator")
         .arg("--version")
@@ -50,12 +66,12 @@ fn corpus_programs_migrate_to_400_core() {
         .filter(|p| p.is_dir())
         .collect();
     dirs.sort();
-    assert!(dirs.len() >= 5);
+    assert!(dirs.len() >= 8);
     let settings = Settings::default();
-    let options = Options::default();
     let with_glslang = glslang();
     for dir in dirs {
         let name = dir.file_name().unwrap().to_string_lossy().into_owned();
+        let options = options_for(&name);
         let program = inputs(&dir);
         let result = migrate_program(&program, &settings, &options);
         assert!(result.refused.is_none(), "{name}: {:?}", result.refused);
@@ -126,7 +142,7 @@ fn seed_listings_migrate_or_say_why() {
             .iter()
             .map(|i| i.path.file_name().unwrap().to_string_lossy().into_owned())
             .collect();
-        let result = migrate_program(&program, &settings, &Options::default());
+        let result = migrate_program(&program, &settings, &options_for(&names.join(" ")));
         let verdict = match &result.refused {
             None => "migrated".to_owned(),
             Some(why) => format!(

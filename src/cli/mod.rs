@@ -92,6 +92,15 @@ pub struct MigrateArgs {
     /// Prefix of the names migration declares.
     #[arg(long, default_value = "glint_")]
     prefix: String,
+    /// EXT_geometry_shader4 shaders: the input primitive (default: from the input array sizes).
+    #[arg(long, value_name = "PRIMITIVE")]
+    geometry_input: Option<String>,
+    /// EXT_geometry_shader4 shaders: the output primitive (points, line_strip, triangle_strip).
+    #[arg(long, value_name = "PRIMITIVE")]
+    geometry_output: Option<String>,
+    /// EXT_geometry_shader4 shaders: max_vertices (default: a static count of EmitVertex()).
+    #[arg(long, value_name = "N")]
+    max_vertices: Option<u32>,
     /// `text` (diffs and the host report) or `json`.
     #[arg(long, value_enum, default_value = "text")]
     format: ListFormat,
@@ -632,6 +641,9 @@ fn migrate_command(args: MigrateArgs) -> Result<ExitCode, ToolError> {
         to: args.to,
         profile,
         prefix: args.prefix.clone(),
+        geometry_input: args.geometry_input.clone(),
+        geometry_output: args.geometry_output.clone(),
+        max_vertices: args.max_vertices,
     };
     let inputs = collect_inputs(&args.paths, None, false)?;
     let programs = crate::migrate::programs(inputs);

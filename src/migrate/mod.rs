@@ -27,6 +27,13 @@ pub struct Options {
     pub profile: Profile,
     /// Prefix of the names migration declares.
     pub prefix: String,
+    /// For EXT/ARB_geometry_shader4 shaders: the input primitive (inferred from
+    /// the input array sizes when absent), the output primitive (which the
+    /// application used to set), and `max_vertices` (inferred from a static
+    /// count of `EmitVertex()` calls when absent).
+    pub geometry_input: Option<String>,
+    pub geometry_output: Option<String>,
+    pub max_vertices: Option<u32>,
 }
 
 impl Default for Options {
@@ -35,6 +42,9 @@ impl Default for Options {
             to: 400,
             profile: Profile::Core,
             prefix: "glint_".into(),
+            geometry_input: None,
+            geometry_output: None,
+            max_vertices: None,
         }
     }
 }
@@ -88,6 +98,8 @@ struct Usage {
     qualifiers: Vec<(&'static str, Span)>,
     /// Builtins written (for gl_FrontColor / gl_BackColor).
     written: BTreeSet<String>,
+    /// `name[index]` on builtins: (name, name span, whole expression span).
+    brackets: Vec<(String, Span, Span)>,
 }
 
 struct Collector<'a> {
@@ -110,8 +122,15 @@ impl Visitor for Collector<'_> {
     fn visit_expr(&mut self, expr: &ast::Expr) -> Visit {
         match &expr.content {
             ast::ExprData::Bracket(base, index) => {
-                if let ast::ExprData::Variable(name) = &base.content {
-                    let name = self.renames.original(&name.0).to_owned();
+                if let ast::ExprData::Variable(variable) = &base.content {
+                    let name = self.renames.original(&variable.0).to_owned();
+                    if name.starts_with("gl_") {
+                        self.usage.brackets.push((
+                            name.clone(),
+                            node_span(variable),
+                            node_span(expr),
+                        ));
+                    }
                     let constant = match index.content {
                         ast::ExprData::IntConst(n) if n >= 0 => Some(n as u32),
                         ast::ExprData::UIntConst(n) => Some(n),
@@ -214,6 +233,7 @@ fn migration_row(name: &str, stage: Option<Stage>) -> Option<&'static MigrationR
     let stage_name = match stage {
         Some(Stage::Vertex) => "vertex",
         Some(Stage::Fragment) => "fragment",
+        Some(Stage::Geometry) => "geometry",
         _ => "other",
     };
     builtins()
@@ -232,6 +252,228 @@ fn field_type(ty: &str, field: &str) -> Option<String> {
         .iter()
         .find(|f| f.name == field)
         .map(|f| f.ty.clone())
+}
+
+/// The EXT/ARB_geometry_shader4 `#extension` lines of a shader.
+fn legacy_geometry_lines(scan: &directives::DirectiveScan) -> Vec<Span> {
+    scan.extensions
+        .iter()
+        .filter(|e| !e.masked)
+        .filter(|e| {
+            e.name
+                .as_ref()
+                .and_then(|n| builtins().deprecation(&n.text))
+                .is_some_and(|d| d.kind == "extension")
+        })
+        .map(|e| e.span)
+        .collect()
+}
+
+/// The input primitive whose vertex count is the size of every sized `in` array.
+fn input_primitive(unit: &ast::TranslationUnit) -> Option<&'static str> {
+    let mut sizes = BTreeSet::new();
+    for external in &unit.0 {
+        let ast::ExternalDeclarationData::Declaration(declaration) = &external.content else {
+            continue;
+        };
+        let ast::DeclarationData::InitDeclaratorList(list) = &declaration.content else {
+            continue;
+        };
+        let input = list.head.ty.qualifier.as_ref().is_some_and(|q| {
+            q.qualifiers.iter().any(|spec| {
+                matches!(&spec.content, ast::TypeQualifierSpecData::Storage(s)
+                    if matches!(s.content, ast::StorageQualifierData::In))
+            })
+        });
+        let arrays = list
+            .head
+            .array_specifier
+            .iter()
+            .chain(list.tail.iter().filter_map(|t| t.ident.array_spec.as_ref()));
+        for array in arrays.filter(|_| input) {
+            if let Some(ast::ArraySpecifierDimensionData::ExplicitlySized(size)) =
+                array.dimensions.first().map(|d| &d.content)
+            {
+                if let ast::ExprData::IntConst(n) = size.content {
+                    sizes.insert(n);
+                }
+            }
+        }
+    }
+    let mut sizes = sizes.into_iter();
+    let (Some(size), None) = (sizes.next(), sizes.next()) else {
+        return None;
+    };
+    Some(match size {
+        1 => "points",
+        2 => "lines",
+        3 => "triangles",
+        4 => "lines_adjacency",
+        6 => "triangles_adjacency",
+        _ => return None,
+    })
+}
+
+type Bodies<'a> = HashMap<String, &'a ast::CompoundStatement>;
+
+/// A static upper bound of `EmitVertex()` calls: branches take the larger side,
+/// `for` loops with literal bounds multiply, calls count their callee's bound.
+/// `vin` is the input primitive's vertex count, the value of `gl_VerticesIn`.
+fn emit_bound(unit: &ast::TranslationUnit, renames: &Renames, vin: Option<i32>) -> Option<u32> {
+    let mut bodies: Bodies<'_> = HashMap::new();
+    for external in &unit.0 {
+        if let ast::ExternalDeclarationData::FunctionDefinition(f) = &external.content {
+            bodies.insert(
+                renames.original(&f.prototype.name.0).to_owned(),
+                &f.statement,
+            );
+        }
+    }
+    let main = bodies.get("main")?;
+    compound_bound(main, &bodies, renames, 0, vin)
+}
+
+fn expr_bound(
+    e: &ast::Expr,
+    bodies: &Bodies<'_>,
+    renames: &Renames,
+    depth: u32,
+    vin: Option<i32>,
+) -> Option<u32> {
+    if depth > 16 {
+        return None;
+    }
+    let sub = |x: &ast::Expr| expr_bound(x, bodies, renames, depth, vin);
+    match &e.content {
+        ast::ExprData::FunCall(function, arguments) => {
+            let mut total = 0u32;
+            for argument in arguments {
+                total += sub(argument)?;
+            }
+            if let ast::FunIdentifierData::Expr(callee) = &function.content {
+                if let ast::ExprData::Variable(name) = &callee.content {
+                    let name = renames.original(&name.0);
+                    if name == "EmitVertex" || name == "EmitStreamVertex" {
+                        return Some(total + 1);
+                    }
+                    if let Some(body) = bodies.get(name) {
+                        return Some(
+                            total + compound_bound(body, bodies, renames, depth + 1, vin)?,
+                        );
+                    }
+                }
+            }
+            Some(total)
+        }
+        ast::ExprData::Assignment(a, _, b)
+        | ast::ExprData::Binary(_, a, b)
+        | ast::ExprData::Comma(a, b)
+        | ast::ExprData::Bracket(a, b) => Some(sub(a)? + sub(b)?),
+        ast::ExprData::Ternary(c, a, b) => Some(sub(c)? + sub(a)?.max(sub(b)?)),
+        ast::ExprData::Unary(_, a)
+        | ast::ExprData::PostInc(a)
+        | ast::ExprData::PostDec(a)
+        | ast::ExprData::Dot(a, _) => sub(a),
+        _ => Some(0),
+    }
+}
+
+fn compound_bound(
+    c: &ast::CompoundStatement,
+    bodies: &Bodies<'_>,
+    renames: &Renames,
+    depth: u32,
+    vin: Option<i32>,
+) -> Option<u32> {
+    let mut total = 0;
+    for s in &c.statement_list {
+        total += statement_bound(s, bodies, renames, depth, vin)?;
+    }
+    Some(total)
+}
+
+fn statement_bound(
+    s: &ast::Statement,
+    bodies: &Bodies<'_>,
+    renames: &Renames,
+    depth: u32,
+    vin: Option<i32>,
+) -> Option<u32> {
+    let sub = |x: &ast::Statement| statement_bound(x, bodies, renames, depth, vin);
+    match &s.content {
+        ast::StatementData::Compound(c) => compound_bound(c, bodies, renames, depth, vin),
+        ast::StatementData::Expression(e) => {
+            e.0.as_ref()
+                .map_or(Some(0), |e| expr_bound(e, bodies, renames, depth, vin))
+        }
+        ast::StatementData::Declaration(_)
+        | ast::StatementData::Jump(_)
+        | ast::StatementData::CaseLabel(_) => Some(0),
+        ast::StatementData::Selection(selection) => {
+            let condition = expr_bound(&selection.cond, bodies, renames, depth, vin)?;
+            let branches = match &selection.rest.content {
+                ast::SelectionRestStatementData::Statement(then) => sub(then)?,
+                ast::SelectionRestStatementData::Else(then, otherwise) => {
+                    sub(then)?.max(sub(otherwise)?)
+                }
+            };
+            Some(condition + branches)
+        }
+        ast::StatementData::Switch(_) => None,
+        ast::StatementData::Iteration(iteration) => match &iteration.content {
+            ast::IterationStatementData::For(init, rest, body) => {
+                Some(literal_trips(init, rest, vin, renames)? * sub(body)?)
+            }
+            _ => None,
+        },
+    }
+}
+
+/// The trip count of `for (int i = A; i < B; ++i)` (or `i++`, `<=`) with literals
+/// (or `gl_VerticesIn` for B, when the input primitive is known).
+fn literal_trips(
+    init: &ast::ForInitStatement,
+    rest: &ast::ForRestStatement,
+    vin: Option<i32>,
+    renames: &Renames,
+) -> Option<u32> {
+    let ast::ForInitStatementData::Declaration(declaration) = &init.content else {
+        return None;
+    };
+    let ast::DeclarationData::InitDeclaratorList(list) = &declaration.content else {
+        return None;
+    };
+    let ast::InitializerData::Simple(start) = &list.head.initializer.as_ref()?.content else {
+        return None;
+    };
+    let ast::ExprData::IntConst(start) = start.content else {
+        return None;
+    };
+    let ast::ConditionData::Expr(condition) = &rest.condition.as_ref()?.content else {
+        return None;
+    };
+    let ast::ExprData::Binary(op, _, bound) = &condition.content else {
+        return None;
+    };
+    let bound = match &bound.content {
+        ast::ExprData::IntConst(n) => *n,
+        ast::ExprData::Variable(name) if renames.original(&name.0) == "gl_VerticesIn" => vin?,
+        _ => return None,
+    };
+    let step_is_one = match rest.post_expr.as_deref().map(|e| &e.content) {
+        Some(ast::ExprData::PostInc(_)) => true,
+        Some(ast::ExprData::Unary(op, _)) => matches!(op.content, ast::UnaryOpData::Inc),
+        _ => false,
+    };
+    if !step_is_one {
+        return None;
+    }
+    let trips = match op.content {
+        ast::BinaryOpData::Lt => bound - start,
+        ast::BinaryOpData::Lte => bound - start + 1,
+        _ => return None,
+    };
+    u32::try_from(trips.max(0)).ok()
 }
 
 /// Migrates the shaders of one program.
@@ -268,21 +510,6 @@ pub fn migrate_program(inputs: &[Input], settings: &Settings, options: &Options)
             return refuse(
                 files,
                 format!("`{shown}` is not valid as written{first}; fix it first"),
-            );
-        }
-        let text = String::from_utf8_lossy(&input.bytes);
-        let legacy_geometry = directives::scan(0, &text)
-            .enabled_extensions()
-            .iter()
-            .any(|e| {
-                builtins()
-                    .deprecation(e)
-                    .is_some_and(|d| d.kind == "extension")
-            });
-        if legacy_geometry {
-            return refuse(
-                files,
-                format!("`{shown}` is an EXT/ARB_geometry_shader4 shader; glint does not migrate those to the GLSL 1.50 form yet"),
             );
         }
         let Some((parsed, resolution)) = crate::lint::engine::analysis(input, settings) else {
@@ -322,19 +549,31 @@ pub fn migrate_program(inputs: &[Input], settings: &Settings, options: &Options)
     let tex_coord_size = tex_coords.map_or(8, |n| n + 1);
     let back_color = analysed
         .iter()
-        .any(|(stage, _, u)| *stage == Some(Stage::Vertex) && u.written.contains("gl_BackColor"));
+        .any(|(stage, _, u)| *stage != Some(Stage::Fragment) && u.written.contains("gl_BackColor"));
+    let has_geometry = analysed
+        .iter()
+        .any(|(stage, _, _)| *stage == Some(Stage::Geometry));
 
     let mut host = HostReport::default();
     let mut uniforms_seen = BTreeSet::new();
     let mut next_attribute = 0u32;
     let mut attribute_locations: BTreeMap<String, u32> = BTreeMap::new();
     let mut results = Vec::new();
-    for (index, (stage, _, usage)) in analysed.iter().enumerate() {
+    for (index, (stage, parsed, usage)) in analysed.iter().enumerate() {
         let input = &inputs[index];
         let text = &files[index].before;
         let shown = crate::syntax::parse::shown_path(&input.path);
         let scan = directives::scan(0, text);
-        let enabled = scan.enabled_extensions();
+        // The migrated shader no longer enables EXT/ARB_geometry_shader4.
+        let enabled: std::collections::HashSet<String> = scan
+            .enabled_extensions()
+            .into_iter()
+            .filter(|e| {
+                builtins()
+                    .deprecation(e)
+                    .is_none_or(|d| d.kind != "extension")
+            })
+            .collect();
         let declared_version = scan
             .version
             .as_ref()
@@ -354,6 +593,62 @@ pub fn migrate_program(inputs: &[Input], settings: &Settings, options: &Options)
         let mut edits = Vec::new();
         let mut declarations: Vec<String> = Vec::new();
         let mut declared: BTreeSet<String> = BTreeSet::new();
+
+        // EXT/ARB_geometry_shader4 → the GLSL 1.50 form.
+        let legacy_lines = legacy_geometry_lines(&scan);
+        let legacy = *stage == Some(Stage::Geometry) && !legacy_lines.is_empty();
+        if legacy {
+            let Some(unit) = parsed.unit.as_ref() else {
+                return refuse(files, format!("`{shown}` does not parse"));
+            };
+            let input = options
+                .geometry_input
+                .clone()
+                .or_else(|| input_primitive(unit).map(str::to_owned));
+            let Some(input) = input else {
+                return refuse(files, format!("`{shown}`: the input primitive cannot be told from the input arrays; give `--geometry-input points|lines|lines_adjacency|triangles|triangles_adjacency`"));
+            };
+            let Some(output) = options.geometry_output.clone() else {
+                return refuse(files, format!("`{shown}`: the output primitive was set by the application; give `--geometry-output points|line_strip|triangle_strip`"));
+            };
+            let vertices_in = match input.as_str() {
+                "points" => Some(1),
+                "lines" => Some(2),
+                "triangles" => Some(3),
+                "lines_adjacency" => Some(4),
+                "triangles_adjacency" => Some(6),
+                _ => None,
+            };
+            let Some(max) = options
+                .max_vertices
+                .or_else(|| emit_bound(unit, &parsed.renames, vertices_in))
+            else {
+                return refuse(files, format!("`{shown}`: the number of EmitVertex() calls has no static bound; give `--max-vertices N`"));
+            };
+            for span in &legacy_lines {
+                edits.push(Edit {
+                    span: *span,
+                    replacement: String::new(),
+                });
+            }
+            declarations.push(format!("layout({input}) in;"));
+            declarations.push(format!("layout({output}, max_vertices = {max}) out;"));
+            host.notes.push(format!("`{shown}`: the geometry parameters the application set with glProgramParameteriEXT (input {input}, output {output}, {max} vertices) are now declared in the shader; remove those calls"));
+            for (name, name_span, whole) in &usage.brackets {
+                if let Some(row) =
+                    migration_row(name, *stage).filter(|r| r.becomes == "per-vertex-member")
+                {
+                    edits.push(Edit {
+                        span: *name_span,
+                        replacement: "gl_in".into(),
+                    });
+                    edits.push(Edit {
+                        span: Span::new(0, whole.end as usize, whole.end as usize),
+                        replacement: format!(".{}", row.rename),
+                    });
+                }
+            }
+        }
 
         // #version
         let version_line = options.profile.name();
@@ -391,6 +686,18 @@ pub fn migrate_program(inputs: &[Input], settings: &Settings, options: &Options)
 
         // attribute / varying
         for (word, span) in &usage.qualifiers {
+            if *word == "varying" && legacy {
+                // `varying in` / `varying out`: the second word stays.
+                let mut end = span.end as usize;
+                while text[end..].starts_with([' ', '\t']) {
+                    end += 1;
+                }
+                edits.push(Edit {
+                    span: Span::new(0, span.start as usize, end),
+                    replacement: String::new(),
+                });
+                continue;
+            }
             let replacement = match (*word, stage) {
                 ("attribute", _) => "in",
                 ("varying", Some(Stage::Vertex)) => "out",
@@ -500,6 +807,9 @@ pub fn migrate_program(inputs: &[Input], settings: &Settings, options: &Options)
                 continue;
             }
             let Some(row) = migration_row(name, *stage) else {
+                if name == "gl_PositionIn" || name == "gl_PointSizeIn" {
+                    continue;
+                }
                 let why = builtins().deprecation(name).map_or(String::new(), |d| {
                     format!(" (use {} instead)", d.replacement)
                 });
@@ -508,6 +818,19 @@ pub fn migrate_program(inputs: &[Input], settings: &Settings, options: &Options)
                     format!("`{shown}` uses `{name}`, which glint cannot migrate yet{why}"),
                 );
             };
+            if row.becomes == "per-vertex-member" {
+                continue;
+            }
+            if row.becomes == "expression" {
+                edits.push(Edit {
+                    span: *span,
+                    replacement: row.rename.clone(),
+                });
+                continue;
+            }
+            let into_geometry = has_geometry
+                && *stage == Some(Stage::Vertex)
+                && matches!(name.as_str(), "gl_FrontColor" | "gl_BackColor");
             let new_name = if name == "gl_Color" && *stage == Some(Stage::Fragment) && back_color {
                 edits.push(Edit {
                     span: *span,
@@ -522,6 +845,8 @@ pub fn migrate_program(inputs: &[Input], settings: &Settings, options: &Options)
                     host.notes.push(format!("the vertex shader writes both colours: the fragment shader now picks `{p}FrontColor` or `{p}BackColor` with `gl_FrontFacing` (two-sided lighting is no longer a fixed-function switch)"));
                 }
                 continue;
+            } else if into_geometry {
+                format!("{p}Vertex{}", row.rename)
             } else {
                 format!("{p}{}", row.rename)
             };
@@ -560,6 +885,9 @@ pub fn migrate_program(inputs: &[Input], settings: &Settings, options: &Options)
                     ));
                     host.attributes
                         .push((new_name.clone(), location, row.meaning.clone()));
+                }
+                "input" if *stage == Some(Stage::Geometry) => {
+                    declarations.push(format!("in {} {new_name}[];", row.ty))
                 }
                 "input" => declarations.push(format!("in {} {new_name}{suffix};", row.ty)),
                 "output" if *stage == Some(Stage::Fragment) => {
