@@ -476,6 +476,23 @@ fn literal_trips(
     u32::try_from(trips.max(0)).ok()
 }
 
+/// `layout(location = N)` on this storage (`in`, `out`) where the target has it
+/// (`rules/layout.toml`); `""` where it does not, so that the application binds
+/// by name instead.
+fn location_layout(target: &Target<'_>, storage: &str, location: u32) -> String {
+    let legal = builtins().layouts.iter().any(|row| {
+        row.name == "location"
+            && row.positions.iter().any(|p| p == storage)
+            && row.presence.available(target).is_ok()
+            && !row.vulkan_only
+    });
+    if legal {
+        format!("layout(location = {location}) ")
+    } else {
+        String::new()
+    }
+}
+
 /// Migrates the shaders of one program.
 pub fn migrate_program(inputs: &[Input], settings: &Settings, options: &Options) -> ProgramResult {
     let refuse = |files: Vec<FileResult>, why: String| ProgramResult {
@@ -752,7 +769,8 @@ pub fn migrate_program(inputs: &[Input], settings: &Settings, options: &Options)
                         next_attribute - 1
                     });
                     declarations.push(format!(
-                        "layout(location = {location}) in {} {name};",
+                        "{}in {} {name};",
+                        location_layout(&target, "in", location),
                         row.ty
                     ));
                     host.attributes.push((name, location, row.meaning.clone()));
@@ -769,7 +787,10 @@ pub fn migrate_program(inputs: &[Input], settings: &Settings, options: &Options)
                 replacement: format!("{p}FragData{n}"),
             });
             if declared.insert(format!("{p}FragData{n}")) {
-                declarations.push(format!("layout(location = {n}) out vec4 {p}FragData{n};"));
+                declarations.push(format!(
+                    "{}out vec4 {p}FragData{n};",
+                    location_layout(&target, "out", *n)
+                ));
                 host.outputs.push((
                     format!("{p}FragData{n}"),
                     *n,
@@ -880,7 +901,8 @@ pub fn migrate_program(inputs: &[Input], settings: &Settings, options: &Options)
                                 next_attribute - 1
                             });
                     declarations.push(format!(
-                        "layout(location = {location}) in {} {new_name};",
+                        "{}in {} {new_name};",
+                        location_layout(&target, "in", location),
                         row.ty
                     ));
                     host.attributes
@@ -891,7 +913,11 @@ pub fn migrate_program(inputs: &[Input], settings: &Settings, options: &Options)
                 }
                 "input" => declarations.push(format!("in {} {new_name}{suffix};", row.ty)),
                 "output" if *stage == Some(Stage::Fragment) => {
-                    declarations.push(format!("layout(location = 0) out {} {new_name};", row.ty));
+                    declarations.push(format!(
+                        "{}out {} {new_name};",
+                        location_layout(&target, "out", 0),
+                        row.ty
+                    ));
                     host.outputs
                         .push((new_name.clone(), 0, row.meaning.clone()));
                 }
