@@ -55,7 +55,9 @@ fn minimum_versions_of_the_corpus() {
             .display()
             .to_string();
         lines.push(format!("{relative}: {}", minimum.directive()));
-        if glslang {
+        // glslang implements no EXT/ARB_geometry_shader4 (glint's GL0402 says so).
+        let legacy = String::from_utf8_lossy(&bytes).contains("_geometry_shader4");
+        if glslang && !legacy {
             // The shader at its minimum version, in a file with the same name.
             let text = String::from_utf8(bytes).unwrap();
             let scan = glint::syntax::directives::scan(0, &text);
