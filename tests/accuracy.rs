@@ -9,10 +9,9 @@ mod common;
 use glint::lint::{Settings, Verdict};
 use glint::sema::version::Profile;
 
-/// The agreement reached so far (303 of 328; one file fewer than at 304, because
-/// glint now follows GLSL 3.30 §7.2 on `330comp.frag`). Raise it as glint
-/// improves; lower it only for a disagreement where glint follows the spec.
-const FLOOR: f64 = 0.923;
+/// The agreement reached so far (304 of 328). Raise it as glint improves;
+/// lower it only for a disagreement where glint follows the spec.
+const FLOOR: f64 = 0.926;
 
 /// Files glint rejects that the labels accept, each justified in `docs/accuracy.md`.
 const KNOWN_FALSE_REJECTS: &[&str] = &[
@@ -29,7 +28,6 @@ const KNOWN_FALSE_REJECTS: &[&str] = &[
     "files/include.vert",
     "files/link2.frag",
     "files/link3.frag",
-    "files/recurse1.vert",
     "files/stringToDouble.vert",
 ];
 

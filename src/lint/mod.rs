@@ -15,6 +15,7 @@ mod flow;
 mod meta;
 pub(crate) mod names;
 mod semantic;
+mod stages;
 mod types;
 
 mod syntax_rules;

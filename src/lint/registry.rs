@@ -34,6 +34,11 @@ use super::semantic::{
     redefinition::REDEFINITION, unsized_array::UNSIZED_ARRAY,
     used_before_layout::USED_BEFORE_LAYOUT,
 };
+use super::stages::{
+    barrier_placement::BARRIER_PLACEMENT, conflicting_stage_layout::CONFLICTING_STAGE_LAYOUT,
+    emit_count::TOO_MANY_VERTICES, missing_stage_layout::MISSING_STAGE_LAYOUT,
+    tess_coord_z::TESS_COORD_Z,
+};
 use super::syntax_rules::{
     byte_order_mark::BYTE_ORDER_MARK, include_cycle::INCLUDE_CYCLE,
     include_not_found::INCLUDE_NOT_FOUND, include_outside_roots::INCLUDE_OUTSIDE_ROOTS,
@@ -81,6 +86,11 @@ pub static RULES: &[&Rule] = &[
     &FUNCTION_REDECLARATION,
     &BLOCK_NOT_AVAILABLE,
     &FRAGMENT_OUTPUT_MIX,
+    &MISSING_STAGE_LAYOUT,
+    &CONFLICTING_STAGE_LAYOUT,
+    &BARRIER_PLACEMENT,
+    &TOO_MANY_VERTICES,
+    &TESS_COORD_Z,
     &DISCARD_OUTSIDE_FRAGMENT,
     &MAIN_SIGNATURE,
     &BOOL_INTERFACE,

@@ -15,7 +15,8 @@ pub enum Category {
     Syntax,
     /// The specification makes it a compile error.
     Semantic,
-    /// The specification makes it a link error.
+    /// The specification makes it a link error: an error, but the shader's
+    /// compile verdict stays `accept`.
     Link,
     /// Allowed by the specification, but the result is undefined or almost surely wrong.
     Correctness,
@@ -83,8 +84,16 @@ impl Category {
         self != Category::Pedantic
     }
 
-    /// Findings of these categories make a conforming compiler or linker reject the shader.
+    /// Findings of these categories make a conforming compiler reject the shader:
+    /// the compile verdict. Link findings are errors too, of the program the
+    /// shader belongs to, but a compiler accepts the shader itself.
     pub fn rejects(self) -> bool {
+        matches!(self, Category::Syntax | Category::Semantic)
+    }
+
+    /// Findings of these categories are errors the specification requires a
+    /// compiler or linker to report.
+    pub fn is_spec_error(self) -> bool {
         matches!(self, Category::Syntax | Category::Semantic | Category::Link)
     }
 }

@@ -5,6 +5,7 @@ pub mod builtins;
 pub mod calls;
 pub mod consteval;
 pub mod definite;
+pub mod emits;
 pub mod overloads;
 pub mod registry;
 pub mod resolve;

@@ -1,0 +1,91 @@
+use super::{default_layouts, needs, DefaultLayout};
+use crate::declare_rule;
+use crate::lint::context::LintContext;
+use crate::lint::diagnostic::Diagnostic;
+use crate::syntax::Stage;
+
+declare_rule! {
+    /// ## What it does
+    /// Reports standalone layout declarations of one shader that disagree:
+    /// two primitive modes of a tessellation evaluation shader, two input or
+    /// output primitives of a geometry shader, or one setting (`vertices`,
+    /// `max_vertices`, `local_size_x`...) declared with two values.
+    ///
+    /// ## Why is this bad?
+    /// A stage has one patch size, one primitive and one workgroup size; the
+    /// specification makes disagreeing declarations a compile-time error.
+    ///
+    /// ## Example
+    /// ```glsl
+    /// // file: example.tesc
+    /// #version 400 core
+    /// layout(vertices = 3) out;
+    /// layout(vertices = 4) out;
+    /// void main() { gl_TessLevelOuter[0] = 1.0; }
+    /// ```
+    ///
+    /// ## Use instead
+    /// ```glsl
+    /// // file: example.tesc
+    /// #version 400 core
+    /// layout(vertices = 3) out;
+    /// void main() { gl_TessLevelOuter[0] = 1.0; }
+    /// ```
+    ///
+    /// ## References
+    /// GLSL 4.60 §4.4.1.1, §4.4.1.2, §4.4.1.4, §4.4.2.1, §4.4.2.2 ("must specify the
+    /// same", "only one of these is accepted").
+    pub static CONFLICTING_STAGE_LAYOUT = {
+        code: "GL0505",
+        name: "conflicting-stage-layout",
+        category: Semantic,
+        stages: Some(&[Stage::TessControl, Stage::TessEvaluation, Stage::Geometry, Stage::Compute]),
+        fix: None,
+        check: check,
+    }
+}
+
+fn shown(l: &DefaultLayout) -> String {
+    match l.value {
+        Some(v) => format!("{} = {v}", l.id),
+        None => l.id.clone(),
+    }
+}
+
+fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
+    let (Some(unit), Some(stage)) = (&context.parse.unit, context.stage) else {
+        return;
+    };
+    let layouts = default_layouts(unit);
+    for (storage, words, _, _, one_of) in needs(stage) {
+        let found: Vec<&DefaultLayout> = layouts
+            .iter()
+            .filter(|l| l.storage == *storage && words.contains(&l.id.as_str()))
+            .collect();
+        for (i, other) in found.iter().enumerate() {
+            let earlier = found[..i].iter().find(|first| {
+                if *one_of {
+                    first.id != other.id
+                } else {
+                    first.id == other.id && first.value != other.value
+                }
+            });
+            if let Some(first) = earlier {
+                out.push(
+                    Diagnostic::new(
+                        &CONFLICTING_STAGE_LAYOUT,
+                        other.span,
+                        format!(
+                            "`{}` contradicts the earlier `{}`",
+                            shown(other),
+                            shown(first)
+                        ),
+                    )
+                    .label(first.span, "declared here first")
+                    .note("a stage has one primitive and one value for each of these settings")
+                    .help("keep one declaration"),
+                );
+            }
+        }
+    }
+}
