@@ -40,9 +40,9 @@ declare_rule! {
     ///
     /// ## References
     /// GLSL 4.60 §7.1.6 (gl_WorkGroupSize: "a compile-time error to use gl_WorkGroupSize ...
-    /// before that shader has declared a fixed workgroup size"); §4.4.1.2 (geometry inputs: "a
-    /// layout must be declared before any use of the method length()"); §4.4.2.1
-    /// (tessellation control outputs).
+    /// before that shader has declared a fixed workgroup size"); §4.4.1, Geometry Shader Inputs ("a
+    /// layout must be declared before any use of the method length()"); §4.4.2,
+    /// Tessellation Control Outputs.
     pub static USED_BEFORE_LAYOUT = {
         code: "GL0226",
         name: "used-before-layout",

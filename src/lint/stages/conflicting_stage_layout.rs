@@ -33,7 +33,7 @@ declare_rule! {
     /// ```
     ///
     /// ## References
-    /// GLSL 4.60 §4.4.1.1, §4.4.1.2, §4.4.1.4, §4.4.2.1, §4.4.2.2 ("must specify the
+    /// GLSL 4.60 §4.4.1 and §4.4.2 (the tessellation, geometry and compute subsections: "must specify the
     /// same", "only one of these is accepted").
     pub static CONFLICTING_STAGE_LAYOUT = {
         code: "GL0505",

@@ -47,7 +47,7 @@ declare_rule! {
     /// ```
     ///
     /// ## References
-    /// GLSL 4.60 §4.4.2.2 "Geometry Outputs" (`max_vertices`: "the maximum number of
+    /// GLSL 4.60 §4.4.2 "Output Layout Qualifiers", Geometry Outputs (`max_vertices`: "the maximum number of
     /// vertices the shader will ever emit in a single invocation"); §8.13.
     pub static TOO_MANY_VERTICES = {
         code: "GL0503",

@@ -51,9 +51,10 @@ declare_rule! {
     /// ```
     ///
     /// ## References
-    /// GLSL 4.60 §4.4.1.1 (tessellation evaluation primitive mode), §4.4.1.2 and §4.4.2.2
-    /// (geometry primitives, `max_vertices`), §4.4.2.1 (`vertices`), §4.4.1.4 (compute
-    /// local size): "at least one ... must declare", and "must specify the same".
+    /// GLSL 4.60 §4.4.1 "Input Layout Qualifiers" (Tessellation Evaluation Inputs,
+    /// Geometry Shader Inputs, Compute Shader Inputs) and §4.4.2 "Output Layout
+    /// Qualifiers" (Tessellation Control Outputs, Geometry Outputs): "at least one ...
+    /// must declare".
     pub static MISSING_STAGE_LAYOUT = {
         code: "GL0501",
         name: "missing-stage-layout",

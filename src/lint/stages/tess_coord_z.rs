@@ -40,7 +40,8 @@ declare_rule! {
     /// ```
     ///
     /// ## References
-    /// GLSL 4.60 §7.1.5 (gl_TessCoord); OpenGL 4.6 §11.2.2 (quads and isolines use (u, v, 0)).
+    /// GLSL 4.60 §7.1.3 (gl_TessCoord); the OpenGL 4.6 specification,
+    /// tessellation primitive generation (quads and isolines generate (u, v, 0)).
     pub static TESS_COORD_Z = {
         code: "GL0504",
         name: "tess-coord-z",
