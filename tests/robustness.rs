@@ -25,7 +25,7 @@ fn codes(name: &str, bytes: Vec<u8>) -> Vec<&'static str> {
 #[test]
 fn ten_thousand_nested_parentheses() {
     let text = format!(
-        "#version 330 core\nvoid main() {{ float x = {}1.0{}; }}\n",
+        "#version 330 core\nvoid main() {{ float x = {}1.0{}; gl_Position = vec4(x); }}\n",
         "(".repeat(10_000),
         ")".repeat(10_000)
     );
@@ -35,7 +35,7 @@ fn ten_thousand_nested_parentheses() {
 #[test]
 fn ten_thousand_nested_blocks() {
     let text = format!(
-        "#version 330 core\nvoid main() {}{}\n",
+        "#version 330 core\nvoid main() {}gl_Position = vec4(0.0);{}\n",
         "{".repeat(10_000),
         "}".repeat(10_000)
     );
@@ -56,7 +56,7 @@ fn fifty_megabyte_file() {
         text.push_str(&format!("float value_{index} = 1.0 + 2.0 * 3.0;\n"));
         index += 1;
     }
-    text.push_str("void main() {}\n");
+    text.push_str("void main() { gl_Position = vec4(value_0); }\n");
     assert_eq!(codes("big.vert", text.into_bytes()), Vec::<&str>::new());
 }
 

@@ -37,6 +37,7 @@ use super::semantic::{
 use super::stages::{
     barrier_placement::BARRIER_PLACEMENT, conflicting_stage_layout::CONFLICTING_STAGE_LAYOUT,
     emit_count::TOO_MANY_VERTICES, missing_stage_layout::MISSING_STAGE_LAYOUT,
+    position_not_written::POSITION_NOT_WRITTEN, tcs_output_index::TCS_OUTPUT_INDEX,
     tess_coord_z::TESS_COORD_Z,
 };
 use super::syntax_rules::{
@@ -91,6 +92,8 @@ pub static RULES: &[&Rule] = &[
     &BARRIER_PLACEMENT,
     &TOO_MANY_VERTICES,
     &TESS_COORD_Z,
+    &POSITION_NOT_WRITTEN,
+    &TCS_OUTPUT_INDEX,
     &DISCARD_OUTSIDE_FRAGMENT,
     &MAIN_SIGNATURE,
     &BOOL_INTERFACE,

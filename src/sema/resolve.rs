@@ -64,6 +64,8 @@ pub struct Resolution {
     /// `in`, `out`, `uniform`, `buffer`, `shared`, `const`, `attribute`, `varying`
     /// (block members take their block's).
     pub storage: HashMap<usize, &'static str>,
+    /// Globals qualified `patch`, by index.
+    pub patch: HashSet<usize>,
     /// Parameters of function definitions (not of prototypes), by index.
     pub defined_parameters: HashSet<usize>,
     /// For each resolved variable use (by its span), the symbol it refers to.
@@ -262,9 +264,18 @@ impl Resolver<'_> {
 
     /// Records the storage qualifier of the symbol declared last.
     fn mark_storage(&mut self, qualifier: Option<&ast::TypeQualifier>) {
+        let index = self.out.symbols.len() - 1;
         if let Some(word) = storage_word(qualifier) {
-            let index = self.out.symbols.len() - 1;
             self.out.storage.insert(index, word);
+        }
+        let patch = qualifier.is_some_and(|q| {
+            q.qualifiers.iter().any(|spec| {
+                matches!(&spec.content, ast::TypeQualifierSpecData::Storage(s)
+                    if matches!(s.content, ast::StorageQualifierData::Patch))
+            })
+        });
+        if patch {
+            self.out.patch.insert(index);
         }
     }
 

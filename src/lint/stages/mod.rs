@@ -6,6 +6,8 @@ pub mod barrier_placement;
 pub mod conflicting_stage_layout;
 pub mod emit_count;
 pub mod missing_stage_layout;
+pub mod position_not_written;
+pub mod tcs_output_index;
 pub mod tess_coord_z;
 
 use crate::sema::consteval::{self, Const};
