@@ -36,9 +36,9 @@ use super::semantic::{
 };
 use super::stages::{
     barrier_placement::BARRIER_PLACEMENT, conflicting_stage_layout::CONFLICTING_STAGE_LAYOUT,
-    emit_count::TOO_MANY_VERTICES, missing_stage_layout::MISSING_STAGE_LAYOUT,
-    position_not_written::POSITION_NOT_WRITTEN, tcs_output_index::TCS_OUTPUT_INDEX,
-    tess_coord_z::TESS_COORD_Z,
+    emit_count::TOO_MANY_VERTICES, interface_array_size::INTERFACE_ARRAY_SIZE,
+    missing_stage_layout::MISSING_STAGE_LAYOUT, position_not_written::POSITION_NOT_WRITTEN,
+    tcs_output_index::TCS_OUTPUT_INDEX, tess_coord_z::TESS_COORD_Z,
 };
 use super::syntax_rules::{
     byte_order_mark::BYTE_ORDER_MARK, include_cycle::INCLUDE_CYCLE,
@@ -94,6 +94,7 @@ pub static RULES: &[&Rule] = &[
     &TESS_COORD_Z,
     &POSITION_NOT_WRITTEN,
     &TCS_OUTPUT_INDEX,
+    &INTERFACE_ARRAY_SIZE,
     &DISCARD_OUTSIDE_FRAGMENT,
     &MAIN_SIGNATURE,
     &BOOL_INTERFACE,

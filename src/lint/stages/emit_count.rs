@@ -68,14 +68,18 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         return;
     };
     let Some(limit) = max.value else { return };
-    let vertices_in = layouts.iter().find_map(|l| match l.id.as_str() {
-        "points" => Some(1),
-        "lines" => Some(2),
-        "triangles" => Some(3),
-        "lines_adjacency" => Some(4),
-        "triangles_adjacency" => Some(6),
-        _ => None,
-    });
+    let vertices_in =
+        layouts
+            .iter()
+            .filter(|l| l.storage == "in")
+            .find_map(|l| match l.id.as_str() {
+                "points" => Some(1),
+                "lines" => Some(2),
+                "triangles" => Some(3),
+                "lines_adjacency" => Some(4),
+                "triangles_adjacency" => Some(6),
+                _ => None,
+            });
     let Some(bound) = emit_bound(unit, &context.parse.renames, vertices_in) else {
         return;
     };

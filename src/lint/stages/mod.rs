@@ -5,6 +5,7 @@
 pub mod barrier_placement;
 pub mod conflicting_stage_layout;
 pub mod emit_count;
+pub mod interface_array_size;
 pub mod missing_stage_layout;
 pub mod position_not_written;
 pub mod tcs_output_index;
