@@ -352,3 +352,39 @@ fn migrate_diffs_by_default_and_writes_atomically() {
     let names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().flatten().collect();
     assert_eq!(names.len(), 2);
 }
+
+#[test]
+fn link_reports_the_program_and_exits_one_on_errors() {
+    let (code, out, _) = glint(
+        &[
+            "link",
+            "--no-config",
+            "corpus/phong/phong.vert",
+            "corpus/phong/phong.frag",
+        ],
+        None,
+    );
+    assert_eq!(code, 0, "{out}");
+    assert!(out.contains("0 errors"), "{out}");
+    let (code, out, _) = glint(
+        &[
+            "link",
+            "--no-config",
+            "--format",
+            "json",
+            "corpus/phong-core/phong.vert",
+            "corpus/phong/phong.frag",
+        ],
+        None,
+    );
+    assert_eq!(code, 1, "{out}");
+    let json: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let diagnostics = json["programs"][0]["diagnostics"].as_array().unwrap();
+    assert!(
+        diagnostics.iter().any(|d| d["message"]
+            .as_str()
+            .unwrap()
+            .contains("has no matching vertex output")),
+        "{out}"
+    );
+}

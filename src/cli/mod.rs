@@ -48,6 +48,15 @@ enum Command {
         #[command(flatten)]
         common: CommonArgs,
     },
+    /// Check a program: the given shaders linked together.
+    Link {
+        /// The program's shaders (several per stage allowed).
+        paths: Vec<PathBuf>,
+        #[arg(long, value_enum, default_value = "text")]
+        format: ListFormat,
+        #[command(flatten)]
+        common: CommonArgs,
+    },
     /// Rewrite GLSL 1.10/1.20 programs for a core version (a diff unless --write).
     Migrate(MigrateArgs),
     /// Apply the fixes of the diagnostics (safe ones; unsafe too with `--unsafe`).
@@ -299,6 +308,11 @@ fn run(cli: Cli) -> Result<ExitCode, ToolError> {
         Some(Command::Check(args)) => check(args),
         Some(Command::Fix(args)) => fix_command(args),
         Some(Command::Migrate(args)) => migrate_command(args),
+        Some(Command::Link {
+            paths,
+            format,
+            common,
+        }) => link_command(&paths, format, &common),
         Some(Command::Version {
             paths,
             format,
@@ -615,6 +629,49 @@ fn version_command(
         println!("{line}");
     }
     Ok(ExitCode::SUCCESS)
+}
+
+fn link_command(
+    paths: &[PathBuf],
+    format: ListFormat,
+    common: &CommonArgs,
+) -> Result<ExitCode, ToolError> {
+    let (settings, _) = settings(common)?;
+    let inputs = collect_inputs(paths, None, false)?;
+    let report = crate::link::link(&inputs, &settings);
+    if format == ListFormat::Json {
+        let diagnostics: Vec<serde_json::Value> = report
+            .diagnostics
+            .iter()
+            .map(|d| {
+                serde_json::json!({
+                    "severity": match d.level { crate::link::Level::Error => "error", crate::link::Level::Warning => "warning" },
+                    "message": d.message,
+                    "at": d.at,
+                    "notes": d.notes,
+                })
+            })
+            .collect();
+        let files: Vec<String> = report
+            .files
+            .iter()
+            .map(|f| crate::syntax::parse::shown_path(f))
+            .collect();
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&serde_json::json!({
+                "programs": [{ "files": files, "diagnostics": diagnostics }]
+            }))
+            .unwrap_or_default()
+        );
+    } else {
+        print!("{}", crate::link::render(&report));
+    }
+    Ok(if report.errors() > 0 {
+        ExitCode::from(1)
+    } else {
+        ExitCode::SUCCESS
+    })
 }
 
 fn migrate_command(args: MigrateArgs) -> Result<ExitCode, ToolError> {
