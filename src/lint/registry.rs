@@ -12,7 +12,7 @@ use super::extensions::{
 };
 use super::flow::{
     missing_return::MISSING_RETURN, uninitialized_variable::UNINITIALIZED_VARIABLE,
-    unused_variable::UNUSED_VARIABLE,
+    unused_function::UNUSED_FUNCTION, unused_variable::UNUSED_VARIABLE,
 };
 use super::meta::{
     internal_error::INTERNAL_ERROR, unknown_stage::UNKNOWN_STAGE,
@@ -122,6 +122,7 @@ pub static RULES: &[&Rule] = &[
     &UNINITIALIZED_VARIABLE,
     &MISSING_RETURN,
     &UNUSED_VARIABLE,
+    &UNUSED_FUNCTION,
     &LOSSY_CONVERSION,
     &DEPRECATED_BUILTIN,
     &LEGACY_GEOMETRY_EXTENSION,

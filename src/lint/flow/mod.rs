@@ -3,4 +3,5 @@
 
 pub mod missing_return;
 pub mod uninitialized_variable;
+pub mod unused_function;
 pub mod unused_variable;
