@@ -113,6 +113,27 @@ pub trait Env {
     fn array_length(&self, expr: &ast::Expr) -> Option<u32>;
 }
 
+/// An environment without names: every variable is `Unknown`. For values that
+/// must be literals or folded without the shader's symbols (layout values).
+pub struct NoNames;
+
+impl Env for NoNames {
+    fn variable(&self, _: &ast::Identifier) -> Const {
+        Const::Unknown
+    }
+    fn user_function(&self, _: &ast::Identifier) -> bool {
+        false
+    }
+    fn array_length(&self, _: &ast::Expr) -> Option<u32> {
+        None
+    }
+}
+
+/// The integer value of `expr` folded without names, if it has one.
+pub fn literal_integer(expr: &ast::Expr) -> Option<i64> {
+    eval(expr, &NoNames).value().and_then(Value::integer)
+}
+
 /// Builtin functions whose calls are never constant expressions, even with
 /// constant arguments (GLSL 4.60 §4.3.3 excepts "the texture lookup
 /// functions"; the others read or write state).

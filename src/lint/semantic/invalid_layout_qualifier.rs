@@ -3,7 +3,7 @@ use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
 use crate::lint::names;
 use crate::sema::builtins::{builtins, LayoutRow, Missing};
-use crate::sema::consteval::{self, Const};
+use crate::sema::consteval;
 use crate::sema::resolve::node_span;
 use crate::sema::suggest;
 use crate::syntax::{ast, Stage};
@@ -138,22 +138,6 @@ fn layouts(qualifier: &ast::TypeQualifier) -> impl Iterator<Item = &ast::LayoutQ
             ast::TypeQualifierSpecData::Layout(layout) => Some(layout),
             _ => None,
         })
-}
-
-/// Layout values fold without names: before 4.40 they must be literals, and a
-/// named constant's value glint leaves to the typer.
-struct NoNames;
-
-impl consteval::Env for NoNames {
-    fn variable(&self, _: &ast::Identifier) -> Const {
-        Const::Unknown
-    }
-    fn user_function(&self, _: &ast::Identifier) -> bool {
-        false
-    }
-    fn array_length(&self, _: &ast::Expr) -> Option<u32> {
-        None
-    }
 }
 
 struct Judge<'c, 'a> {
@@ -368,10 +352,7 @@ impl Judge<'_, '_> {
                 .help(format!("write `{name}` alone")),
             ),
             ("int", Some(expr)) => {
-                let Some(n) = consteval::eval(expr, &NoNames)
-                    .value()
-                    .and_then(|v| v.integer())
-                else {
+                let Some(n) = consteval::literal_integer(expr) else {
                     return;
                 };
                 let low = row.min.is_some_and(|min| n < min);

@@ -1,7 +1,7 @@
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
-use crate::sema::consteval::{self, Const};
+use crate::sema::consteval;
 use crate::sema::resolve::node_span;
 use crate::sema::types::{self, Base, Ty};
 use crate::syntax::{ast, Span, Stage};
@@ -142,33 +142,12 @@ fn layout_value(qualifier: &ast::TypeQualifier, wanted: &str) -> Option<Option<i
         for id in &layout.ids {
             if let ast::LayoutQualifierSpecData::Identifier(name, value) = &id.content {
                 if name.0.eq_ignore_ascii_case(wanted) {
-                    let folded =
-                        value
-                            .as_deref()
-                            .and_then(|v| match consteval::eval(v, &NoNames) {
-                                Const::Value(v) => v.integer(),
-                                _ => None,
-                            });
-                    return Some(folded);
+                    return Some(value.as_deref().and_then(consteval::literal_integer));
                 }
             }
         }
     }
     None
-}
-
-struct NoNames;
-
-impl consteval::Env for NoNames {
-    fn variable(&self, _: &ast::Identifier) -> Const {
-        Const::Unknown
-    }
-    fn user_function(&self, _: &ast::Identifier) -> bool {
-        false
-    }
-    fn array_length(&self, _: &ast::Expr) -> Option<u32> {
-        None
-    }
 }
 
 fn slotted(

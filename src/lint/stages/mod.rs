@@ -11,7 +11,7 @@ pub mod position_not_written;
 pub mod tcs_output_index;
 pub mod tess_coord_z;
 
-use crate::sema::consteval::{self, Const};
+use crate::sema::consteval;
 use crate::sema::resolve::node_span;
 use crate::syntax::keywords::Renames;
 use crate::syntax::{ast, Span};
@@ -24,20 +24,6 @@ pub struct DefaultLayout {
     pub id: String,
     pub value: Option<i64>,
     pub span: Span,
-}
-
-struct NoNames;
-
-impl consteval::Env for NoNames {
-    fn variable(&self, _: &ast::Identifier) -> Const {
-        Const::Unknown
-    }
-    fn user_function(&self, _: &ast::Identifier) -> bool {
-        false
-    }
-    fn array_length(&self, _: &ast::Expr) -> Option<u32> {
-        None
-    }
 }
 
 pub fn default_layouts(unit: &ast::TranslationUnit) -> Vec<DefaultLayout> {
@@ -67,10 +53,7 @@ pub fn default_layouts(unit: &ast::TranslationUnit) -> Vec<DefaultLayout> {
                     out.push(DefaultLayout {
                         storage,
                         id: name.0.to_ascii_lowercase(),
-                        value: value
-                            .as_deref()
-                            .and_then(|v| consteval::eval(v, &NoNames).value())
-                            .and_then(|v| v.integer()),
+                        value: value.as_deref().and_then(consteval::literal_integer),
                         span: node_span(name),
                     });
                 }
