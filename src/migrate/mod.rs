@@ -304,14 +304,7 @@ fn input_primitive(unit: &ast::TranslationUnit) -> Option<&'static str> {
     let (Some(size), None) = (sizes.next(), sizes.next()) else {
         return None;
     };
-    Some(match size {
-        1 => "points",
-        2 => "lines",
-        3 => "triangles",
-        4 => "lines_adjacency",
-        6 => "triangles_adjacency",
-        _ => return None,
-    })
+    crate::sema::emits::primitive_with(size)
 }
 
 /// `layout(location = N)` on this storage (`in`, `out`) where the target has it
@@ -466,14 +459,7 @@ pub fn migrate_program(inputs: &[Input], settings: &Settings, options: &Options)
             let Some(output) = options.geometry_output.clone() else {
                 return refuse(files, format!("`{shown}`: the output primitive was set by the application; give `--geometry-output points|line_strip|triangle_strip`"));
             };
-            let vertices_in = match input.as_str() {
-                "points" => Some(1),
-                "lines" => Some(2),
-                "triangles" => Some(3),
-                "lines_adjacency" => Some(4),
-                "triangles_adjacency" => Some(6),
-                _ => None,
-            };
+            let vertices_in = crate::sema::emits::primitive_vertices(&input);
             let Some(max) = options
                 .max_vertices
                 .or_else(|| crate::sema::emits::emit_bound(unit, &parsed.renames, vertices_in))

@@ -8,6 +8,32 @@ use std::collections::HashMap;
 use crate::syntax::ast;
 use crate::syntax::keywords::Renames;
 
+/// Geometry input primitives and the vertices each brings (GLSL 4.60 §4.4.1,
+/// Geometry Shader Inputs: the size of the per-vertex input arrays).
+pub const INPUT_PRIMITIVES: [(&str, i32); 5] = [
+    ("points", 1),
+    ("lines", 2),
+    ("lines_adjacency", 4),
+    ("triangles", 3),
+    ("triangles_adjacency", 6),
+];
+
+/// The vertex count of an input primitive (`triangles` → 3).
+pub fn primitive_vertices(name: &str) -> Option<i32> {
+    INPUT_PRIMITIVES
+        .iter()
+        .find(|(n, _)| n.eq_ignore_ascii_case(name))
+        .map(|&(_, count)| count)
+}
+
+/// The input primitive with `count` vertices (3 → `triangles`).
+pub fn primitive_with(count: i32) -> Option<&'static str> {
+    INPUT_PRIMITIVES
+        .iter()
+        .find(|&&(_, c)| c == count)
+        .map(|&(name, _)| name)
+}
+
 type Bodies<'a> = HashMap<String, &'a ast::CompoundStatement>;
 
 /// A static upper bound of `EmitVertex()` calls: branches take the larger side,

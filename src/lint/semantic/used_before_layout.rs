@@ -2,7 +2,6 @@ use super::order::{self, before};
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
-use crate::sema::resolve::node_span;
 use crate::syntax::{ast, Span, Stage};
 
 declare_rule! {
@@ -53,42 +52,16 @@ declare_rule! {
     }
 }
 
-const GEOMETRY_INPUTS: &[&str] = &[
-    "points",
-    "lines",
-    "lines_adjacency",
-    "triangles",
-    "triangles_adjacency",
-];
-
-/// The first standalone `layout(...) <storage>;` naming one of `words`.
+/// The first standalone `layout(...) <storage>;` whose identifier `wanted` accepts.
 fn first_layout(
     unit: &ast::TranslationUnit,
-    storage: ast::StorageQualifierData,
-    words: &[&str],
+    storage: &str,
+    wanted: impl Fn(&str) -> bool,
 ) -> Option<Span> {
-    for external in &unit.0 {
-        let ast::ExternalDeclarationData::Declaration(declaration) = &external.content else {
-            continue;
-        };
-        let ast::DeclarationData::TypeOnly(qualifier) = &declaration.content else {
-            continue;
-        };
-        let has_storage = qualifier.qualifiers.iter().any(|q| {
-            matches!(&q.content, ast::TypeQualifierSpecData::Storage(s) if s.content == storage)
-        });
-        let names_word = qualifier.qualifiers.iter().any(|q| match &q.content {
-            ast::TypeQualifierSpecData::Layout(layout) => layout.ids.iter().any(|id| {
-                matches!(&id.content, ast::LayoutQualifierSpecData::Identifier(name, _)
-                    if words.iter().any(|w| name.0.eq_ignore_ascii_case(w)))
-            }),
-            _ => false,
-        });
-        if has_storage && names_word {
-            return Some(node_span(declaration));
-        }
-    }
-    None
+    crate::lint::stages::default_layouts(unit)
+        .into_iter()
+        .find(|l| l.storage == storage && wanted(&l.id))
+        .map(|l| l.span)
 }
 
 /// Global `in` (or `out`) arrays declared without a size.
@@ -154,7 +127,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 "local_size_y_id",
                 "local_size_z_id",
             ];
-            let layout = first_layout(unit, ast::StorageQualifierData::In, &words);
+            let layout = first_layout(unit, "in", |id| words.contains(&id));
             if let Some(first) = uses
                 .iter()
                 .find(|u| u.name == "gl_WorkGroupSize" && layout.is_none_or(|l| before(u.span, l)))
@@ -169,7 +142,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             }
         }
         Stage::Geometry => {
-            let layout = first_layout(unit, ast::StorageQualifierData::In, GEOMETRY_INPUTS);
+            let layout = first_layout(unit, "in", |id| crate::sema::emits::primitive_vertices(id).is_some());
             let mut arrays = unsized_arrays(unit, ast::StorageQualifierData::In, renames);
             arrays.push("gl_in".into());
             for u in uses.iter().filter(|u| u.length && arrays.contains(&u.name)) {
@@ -188,7 +161,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             }
         }
         Stage::TessControl => {
-            let layout = first_layout(unit, ast::StorageQualifierData::Out, &["vertices"]);
+            let layout = first_layout(unit, "out", |id| id == "vertices");
             let mut arrays = unsized_arrays(unit, ast::StorageQualifierData::Out, renames);
             arrays.push("gl_out".into());
             for u in uses.iter().filter(|u| u.length && arrays.contains(&u.name)) {

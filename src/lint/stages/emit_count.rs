@@ -2,7 +2,7 @@ use super::default_layouts;
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
-use crate::sema::emits::emit_bound;
+use crate::sema::emits::{emit_bound, primitive_vertices};
 use crate::syntax::Stage;
 
 declare_rule! {
@@ -72,14 +72,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         layouts
             .iter()
             .filter(|l| l.storage == "in")
-            .find_map(|l| match l.id.as_str() {
-                "points" => Some(1),
-                "lines" => Some(2),
-                "triangles" => Some(3),
-                "lines_adjacency" => Some(4),
-                "triangles_adjacency" => Some(6),
-                _ => None,
-            });
+            .find_map(|l| primitive_vertices(&l.id));
     let Some(bound) = emit_bound(unit, &context.parse.renames, vertices_in) else {
         return;
     };

@@ -125,14 +125,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let (arrays, expected) = match stage {
         Stage::Geometry => {
             let primitive = layouts.iter().filter(|l| l.storage == "in").find_map(|l| {
-                let n = match l.id.as_str() {
-                    "points" => 1,
-                    "lines" => 2,
-                    "triangles" => 3,
-                    "lines_adjacency" => 4,
-                    "triangles_adjacency" => 6,
-                    _ => return None,
-                };
+                let n = i64::from(crate::sema::emits::primitive_vertices(&l.id)?);
                 Some((n, format!("the input primitive `{}`", l.id), l.span))
             });
             (
