@@ -208,27 +208,6 @@ impl Visitor for Collector<'_> {
     }
 }
 
-fn apply(text: &str, mut edits: Vec<Edit>, insert_at: usize, insertion: &str) -> String {
-    edits.push(Edit {
-        span: Span::new(0, insert_at, insert_at),
-        replacement: insertion.to_owned(),
-    });
-    edits.sort_by_key(|e| (e.span.start, e.span.end));
-    let mut out = String::new();
-    let mut position = 0;
-    for edit in edits {
-        let (start, end) = (edit.span.start as usize, edit.span.end as usize);
-        if start < position {
-            continue;
-        }
-        out.push_str(&text[position..start]);
-        out.push_str(&edit.replacement);
-        position = end;
-    }
-    out.push_str(&text[position..]);
-    out
-}
-
 fn migration_row(name: &str, stage: Option<Stage>) -> Option<&'static MigrationRow> {
     let stage_name = match stage {
         Some(Stage::Vertex) => "vertex",
@@ -800,7 +779,11 @@ pub fn migrate_program(inputs: &[Input], settings: &Settings, options: &Options)
                 declarations.join("\n")
             )
         };
-        results.push(apply(text, edits, insert_at, &insertion));
+        edits.push(Edit {
+            span: Span::new(0, insert_at, insert_at),
+            replacement: insertion,
+        });
+        results.push(crate::fix::apply(text, &edits));
     }
 
     // Every migrated shader must be clean of errors at the target.
