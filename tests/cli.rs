@@ -150,15 +150,7 @@ fn rules_and_explain_read_the_same_record() {
 
 #[test]
 fn glslang_agrees_on_the_invalid_corpus() {
-    let available = Command::new("glslangValidator")
-        .arg("--version")
-        .output()
-        .is_ok();
-    if !available {
-        if std::env::var("CI").is_ok_and(|v| v == "true") {
-            panic!("CI=true but glslangValidator is missing (apt-get install glslang-tools)");
-        }
-        eprintln!("glslangValidator not found: the glslang cross-check did not run");
+    if !common::glslang_available() {
         return;
     }
     // Every shader in corpus/invalid is rejected by both tools.

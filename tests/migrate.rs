@@ -45,17 +45,6 @@ fn options_for(name: &str) -> Options {
     options
 }
 
-fn glslang() -> bool {
-    let available = Command::new("glslangValidator")
-        .arg("--version")
-        .output()
-        .is_ok();
-    if !available && std::env::var("CI").is_ok_and(|v| v == "true") {
-        panic!("CI=true but glslangValidator is missing (apt-get install glslang-tools)");
-    }
-    available
-}
-
 #[test]
 fn corpus_programs_migrate_to_400_core() {
     let root = common::root().join("corpus/migrate");
@@ -68,7 +57,7 @@ fn corpus_programs_migrate_to_400_core() {
     dirs.sort();
     assert!(dirs.len() >= 8);
     let settings = Settings::default();
-    let with_glslang = glslang();
+    let with_glslang = common::glslang_available();
     for dir in dirs {
         let name = dir.file_name().unwrap().to_string_lossy().into_owned();
         let options = options_for(&name);
@@ -135,7 +124,7 @@ fn seed_listings_migrate_or_say_why() {
     let listings = shared.join("seed/listings");
     let settings = Settings::default();
     let mut lines = Vec::new();
-    let with_glslang = glslang();
+    let with_glslang = common::glslang_available();
     let scratch = tempfile::tempdir().unwrap();
     for program in programs(inputs(&listings)) {
         let names: Vec<String> = program

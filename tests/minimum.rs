@@ -10,17 +10,6 @@ use std::process::Command;
 use glint::lint::minimum::analyse;
 use glint::lint::{Input, Settings};
 
-fn glslang_available() -> bool {
-    let available = Command::new("glslangValidator")
-        .arg("--version")
-        .output()
-        .is_ok();
-    if !available && std::env::var("CI").is_ok_and(|v| v == "true") {
-        panic!("CI=true but glslangValidator is missing (apt-get install glslang-tools)");
-    }
-    available
-}
-
 #[test]
 fn minimum_versions_of_the_corpus() {
     let root = common::root().join("corpus");
@@ -32,7 +21,7 @@ fn minimum_versions_of_the_corpus() {
         .filter(|p| !p.starts_with(root.join("invalid")))
         .collect();
     files.sort();
-    let glslang = glslang_available();
+    let glslang = common::glslang_available();
     let settings = Settings::default();
     let mut lines = Vec::new();
     let scratch = tempfile::tempdir().unwrap();

@@ -37,3 +37,19 @@ pub fn shared() -> Option<PathBuf> {
     let path = root().join("../shared");
     path.is_dir().then_some(path)
 }
+
+/// Whether `glslangValidator` is installed. CI installs it (`.ci/run`), so there
+/// a missing tool is a failure, not a skipped cross-check.
+pub fn glslang_available() -> bool {
+    let available = std::process::Command::new("glslangValidator")
+        .arg("--version")
+        .output()
+        .is_ok();
+    if !available {
+        if std::env::var("CI").is_ok_and(|v| v == "true") {
+            panic!("CI=true but glslangValidator is missing (apt-get install glslang-tools)");
+        }
+        eprintln!("glslangValidator not found: the glslang cross-check did not run");
+    }
+    available
+}

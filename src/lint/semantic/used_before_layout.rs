@@ -142,7 +142,9 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             }
         }
         Stage::Geometry => {
-            let layout = first_layout(unit, "in", |id| crate::sema::emits::primitive_vertices(id).is_some());
+            let layout = first_layout(unit, "in", |id| {
+                crate::sema::emits::primitive_vertices(id).is_some()
+            });
             let mut arrays = unsized_arrays(unit, ast::StorageQualifierData::In, renames);
             arrays.push("gl_in".into());
             for u in uses.iter().filter(|u| u.length && arrays.contains(&u.name)) {

@@ -68,11 +68,10 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         return;
     };
     let Some(limit) = max.value else { return };
-    let vertices_in =
-        layouts
-            .iter()
-            .filter(|l| l.storage == "in")
-            .find_map(|l| primitive_vertices(&l.id));
+    let vertices_in = layouts
+        .iter()
+        .filter(|l| l.storage == "in")
+        .find_map(|l| primitive_vertices(&l.id));
     let Some(bound) = emit_bound(unit, &context.parse.renames, vertices_in) else {
         return;
     };
