@@ -933,8 +933,10 @@ impl Checker<'_> {
             }
             ast::ExprData::FunCall(function, arguments) => {
                 let argument_types: Vec<Ty> = arguments.iter().map(|a| self.expr(a)).collect();
-                self.constant_arguments(function, arguments);
-                self.argument_storage(function, arguments);
+                if let Some(name) = self.builtin_callee(function) {
+                    self.constant_arguments(&name, arguments);
+                    self.argument_storage(&name, arguments);
+                }
                 if let ast::FunIdentifierData::Expr(callee) = &function.content {
                     if let ast::ExprData::Variable(name) = &callee.content {
                         if let Some(ty) = self.user_call(name, &argument_types) {
@@ -975,19 +977,21 @@ impl Checker<'_> {
         }
     }
 
-    /// Arguments of builtins that must be constant expressions, from
-    /// `rules/builtins/constant_arguments.toml`.
-    fn constant_arguments(&mut self, function: &ast::FunIdentifier, arguments: &[ast::Expr]) {
+    /// The name a call calls, when it is a builtin (not a function of the shader).
+    fn builtin_callee(&self, function: &ast::FunIdentifier) -> Option<String> {
         let ast::FunIdentifierData::Expr(callee) = &function.content else {
-            return;
+            return None;
         };
         let ast::ExprData::Variable(name) = &callee.content else {
-            return;
+            return None;
         };
-        let original = self.renames.original(&name.0).to_owned();
-        if self.resolution.functions_anywhere.contains_key(&original) {
-            return;
-        }
+        let original = self.renames.original(&name.0);
+        (!self.resolution.functions_anywhere.contains_key(original)).then(|| original.to_owned())
+    }
+
+    /// Arguments of builtins that must be constant expressions, from
+    /// `rules/builtins/constant_arguments.toml`.
+    fn constant_arguments(&mut self, original: &str, arguments: &[ast::Expr]) {
         for row in builtins()
             .constant_arguments
             .iter()
@@ -1041,17 +1045,7 @@ impl Checker<'_> {
 
     /// Arguments of builtins that must name a variable of some storage, from
     /// `rules/builtins/argument_storage.toml`.
-    fn argument_storage(&mut self, function: &ast::FunIdentifier, arguments: &[ast::Expr]) {
-        let ast::FunIdentifierData::Expr(callee) = &function.content else {
-            return;
-        };
-        let ast::ExprData::Variable(name) = &callee.content else {
-            return;
-        };
-        let original = self.renames.original(&name.0).to_owned();
-        if self.resolution.functions_anywhere.contains_key(&original) {
-            return;
-        }
+    fn argument_storage(&mut self, original: &str, arguments: &[ast::Expr]) {
         for row in builtins()
             .argument_storage
             .iter()
