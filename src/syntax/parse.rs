@@ -252,6 +252,38 @@ fn blank_comment_stars(text: &mut String) {
     *text = String::from_utf8(bytes).expect("ASCII replaced by ASCII");
 }
 
+/// The byte ranges of the numeric literal tokens of `text` (a digit that starts a
+/// token, through the letters, digits, `_` and `.` that follow), outside comments.
+fn number_tokens(text: &str) -> Vec<std::ops::Range<usize>> {
+    let bytes = text.as_bytes();
+    let word = |b: u8| b.is_ascii_alphanumeric() || b == b'_' || b == b'.';
+    let mut tokens = Vec::new();
+    let mut index = 0;
+    while index < bytes.len() {
+        let byte = bytes[index];
+        if byte == b'/' && bytes.get(index + 1) == Some(&b'/') {
+            index = text[index..].find('\n').map_or(bytes.len(), |o| index + o);
+            continue;
+        }
+        if byte == b'/' && bytes.get(index + 1) == Some(&b'*') {
+            index = text[index + 2..]
+                .find("*/")
+                .map_or(bytes.len(), |o| index + 2 + o + 2);
+            continue;
+        }
+        if byte.is_ascii_digit() && (index == 0 || !word(bytes[index - 1])) {
+            let start = index;
+            while index < bytes.len() && word(bytes[index]) {
+                index += 1;
+            }
+            tokens.push(start..index);
+            continue;
+        }
+        index += 1;
+    }
+    tokens
+}
+
 /// Extensions that define literal suffixes glsl-lang's lexer does not know:
 /// `l`/`L`, `ul`/`UL` (64-bit integers), `s`/`S`, `us`/`US` (16-bit integers),
 /// `hf`/`HF` (16-bit floats).
@@ -273,40 +305,9 @@ fn neutralize_sized_literals(text: &mut String) {
     if !SIZED_LITERAL_EXTENSIONS.iter().any(|e| text.contains(e)) {
         return;
     }
+    let tokens = number_tokens(text);
     let mut bytes = std::mem::take(text).into_bytes();
-    let mut index = 0;
-    while index < bytes.len() {
-        let byte = bytes[index];
-        if byte == b'/' && bytes.get(index + 1) == Some(&b'/') {
-            while index < bytes.len() && bytes[index] != b'\n' {
-                index += 1;
-            }
-            continue;
-        }
-        if byte == b'/' && bytes.get(index + 1) == Some(&b'*') {
-            index += 2;
-            while index + 1 < bytes.len() && !(bytes[index] == b'*' && bytes[index + 1] == b'/') {
-                index += 1;
-            }
-            index += 2;
-            continue;
-        }
-        let starts_token = index == 0
-            || !(bytes[index - 1].is_ascii_alphanumeric()
-                || bytes[index - 1] == b'_'
-                || bytes[index - 1] == b'.');
-        if !(byte.is_ascii_digit() && starts_token) {
-            index += 1;
-            continue;
-        }
-        let start = index;
-        while index < bytes.len()
-            && (bytes[index].is_ascii_alphanumeric()
-                || bytes[index] == b'_'
-                || bytes[index] == b'.')
-        {
-            index += 1;
-        }
+    for std::ops::Range { start, end: index } in tokens {
         let token = std::str::from_utf8(&bytes[start..index])
             .expect("ASCII token")
             .to_owned();
@@ -357,57 +358,26 @@ fn neutralize_sized_literals(text: &mut String) {
 /// literal is rewritten to zeros of the same length before parsing; its value is
 /// read back from the original text when one is needed.
 fn neutralize_wide_int_literals(text: &mut String) {
-    let bytes = text.as_bytes();
     let mut hits = Vec::new();
-    let mut index = 0;
-    while index < bytes.len() {
-        let byte = bytes[index];
-        if byte == b'/' && bytes.get(index + 1) == Some(&b'/') {
-            while index < bytes.len() && bytes[index] != b'\n' {
-                index += 1;
-            }
-            continue;
-        }
-        if byte == b'/' && bytes.get(index + 1) == Some(&b'*') {
-            index = text[index + 2..]
-                .find("*/")
-                .map_or(bytes.len(), |o| index + 2 + o + 2);
-            continue;
-        }
-        let starts_token = index == 0
-            || !(bytes[index - 1].is_ascii_alphanumeric()
-                || bytes[index - 1] == b'_'
-                || bytes[index - 1] == b'.');
-        if byte.is_ascii_digit() && starts_token {
-            let start = index;
-            while index < bytes.len()
-                && (bytes[index].is_ascii_alphanumeric()
-                    || bytes[index] == b'_'
-                    || bytes[index] == b'.')
-            {
-                index += 1;
-            }
-            let token = &text[start..index];
-            let value = if let Some(hex) = token
-                .strip_prefix("0x")
-                .or_else(|| token.strip_prefix("0X"))
-            {
-                u64::from_str_radix(hex, 16).ok()
-            } else if token.bytes().all(|b| b.is_ascii_digit()) {
-                if token.len() > 1 && token.starts_with('0') {
-                    u64::from_str_radix(&token[1..], 8).ok()
-                } else {
-                    token.parse::<u64>().ok()
-                }
+    for range in number_tokens(text) {
+        let token = &text[range.clone()];
+        let value = if let Some(hex) = token
+            .strip_prefix("0x")
+            .or_else(|| token.strip_prefix("0X"))
+        {
+            u64::from_str_radix(hex, 16).ok()
+        } else if token.bytes().all(|b| b.is_ascii_digit()) {
+            if token.len() > 1 && token.starts_with('0') {
+                u64::from_str_radix(&token[1..], 8).ok()
             } else {
-                None
-            };
-            if value.is_some_and(|v| v > i32::MAX as u64 && v <= u32::MAX as u64) {
-                hits.push(start..index);
+                token.parse::<u64>().ok()
             }
-            continue;
+        } else {
+            None
+        };
+        if value.is_some_and(|v| v > i32::MAX as u64 && v <= u32::MAX as u64) {
+            hits.push(range);
         }
-        index += 1;
     }
     if hits.is_empty() {
         return;
