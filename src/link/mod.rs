@@ -81,13 +81,7 @@ impl Visitor for Calls<'_> {
                 }
             }
             ast::ExprData::Assignment(target, _, _) => {
-                let mut root = &**target;
-                while let ast::ExprData::Bracket(base, _) | ast::ExprData::Dot(base, _) =
-                    &root.content
-                {
-                    root = base;
-                }
-                if let ast::ExprData::Variable(name) = &root.content {
+                if let Some(name) = crate::sema::resolve::root_variable(target) {
                     self.writes
                         .insert(self.renames.original(&name.0).to_owned());
                 }

@@ -107,17 +107,6 @@ struct Collector<'a> {
     usage: &'a mut Usage,
 }
 
-fn root_name<'e>(expr: &'e ast::Expr, renames: &Renames) -> Option<(String, &'e ast::Expr)> {
-    let mut root = expr;
-    while let ast::ExprData::Bracket(base, _) | ast::ExprData::Dot(base, _) = &root.content {
-        root = base;
-    }
-    match &root.content {
-        ast::ExprData::Variable(name) => Some((renames.original(&name.0).to_owned(), root)),
-        _ => None,
-    }
-}
-
 impl Visitor for Collector<'_> {
     fn visit_expr(&mut self, expr: &ast::Expr) -> Visit {
         match &expr.content {
@@ -183,8 +172,10 @@ impl Visitor for Collector<'_> {
                 }
             }
             ast::ExprData::Assignment(target, _, _) => {
-                if let Some((name, _)) = root_name(target, self.renames) {
-                    self.usage.written.insert(name);
+                if let Some(name) = crate::sema::resolve::root_variable(target) {
+                    self.usage
+                        .written
+                        .insert(self.renames.original(&name.0).to_owned());
                 }
             }
             _ => {}

@@ -96,6 +96,18 @@ pub fn resolve(unit: &ast::TranslationUnit, renames: &Renames) -> Resolution {
     resolver.out
 }
 
+/// The variable an l-value expression writes: `a` of `a[i].b.x`.
+pub fn root_variable(expr: &ast::Expr) -> Option<&ast::Identifier> {
+    let mut root = expr;
+    while let ast::ExprData::Bracket(base, _) | ast::ExprData::Dot(base, _) = &root.content {
+        root = base;
+    }
+    match &root.content {
+        ast::ExprData::Variable(name) => Some(name),
+        _ => None,
+    }
+}
+
 /// The span of a tree node in the source map's numbering.
 pub fn node_span<T: lang_util::NodeContent>(node: &lang_util::node::Node<T>) -> Span {
     span_of(node)

@@ -3,7 +3,7 @@ use glsl_lang::visitor::{Host, Visit, Visitor};
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
-use crate::sema::resolve::{node_span, Resolution};
+use crate::sema::resolve::{node_span, root_variable, Resolution};
 use crate::syntax::keywords::Renames;
 use crate::syntax::{ast, Span, Stage};
 
@@ -72,11 +72,7 @@ struct Finder<'a> {
 
 impl Finder<'_> {
     fn write(&mut self, target: &ast::Expr) {
-        let mut root = target;
-        while let ast::ExprData::Bracket(base, _) | ast::ExprData::Dot(base, _) = &root.content {
-            root = base;
-        }
-        let ast::ExprData::Variable(name) = &root.content else {
+        let Some(name) = root_variable(target) else {
             return;
         };
         let span = node_span(name);

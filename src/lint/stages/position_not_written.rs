@@ -4,7 +4,7 @@ use super::defines_main;
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
-use crate::sema::resolve::node_span;
+use crate::sema::resolve::{node_span, root_variable};
 use crate::syntax::keywords::Renames;
 use crate::syntax::{ast, Span, Stage};
 
@@ -62,12 +62,7 @@ struct Writes<'a> {
 impl Visitor for Writes<'_> {
     fn visit_expr(&mut self, expr: &ast::Expr) -> Visit {
         if let ast::ExprData::Assignment(target, _, _) = &expr.content {
-            let mut root = &**target;
-            while let ast::ExprData::Bracket(base, _) | ast::ExprData::Dot(base, _) = &root.content
-            {
-                root = base;
-            }
-            if let ast::ExprData::Variable(name) = &root.content {
+            if let Some(name) = root_variable(target) {
                 if self.renames.original(&name.0) == "gl_Position" {
                     self.found = true;
                 }
