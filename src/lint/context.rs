@@ -30,6 +30,8 @@ pub struct LintContext<'a> {
     pub type_problems: &'a [crate::sema::typecheck::TypeProblem],
     /// Definite assignment and reachability, when the file parsed.
     pub flow: &'a crate::sema::definite::Findings,
+    /// The minimum-version analysis, computed once on first use (`--min-version`).
+    pub minimum: std::cell::OnceCell<Option<crate::lint::minimum::VersionReport>>,
 }
 
 impl LintContext<'_> {
@@ -40,6 +42,28 @@ impl LintContext<'_> {
     /// The table row of the version the shader is compiled as.
     pub fn version_row(&self) -> Option<&'static VersionRow> {
         tables().version(self.version.number, self.version.is_es())
+    }
+
+    /// The lowest version that accepts the shader, and its needless extensions:
+    /// re-checks the shader at every version, so it is computed once and only
+    /// for the rules that ask.
+    pub fn minimum_report(&self) -> Option<&crate::lint::minimum::VersionReport> {
+        self.minimum
+            .get_or_init(|| {
+                let probe = crate::lint::engine::Input {
+                    path: self.path.to_path_buf(),
+                    bytes: self.text().as_bytes().to_vec(),
+                    stage: self.stage,
+                    directory: self
+                        .path
+                        .parent()
+                        .filter(|p| !p.as_os_str().is_empty())
+                        .unwrap_or(Path::new("."))
+                        .to_path_buf(),
+                };
+                crate::lint::minimum::analyse(&probe, self.settings)
+            })
+            .as_ref()
     }
 
     /// The text of the main file.

@@ -337,6 +337,7 @@ fn check_one(
         enabled_extensions: enabled.clone(),
         type_problems: &type_problems,
         flow: &flow,
+        minimum: std::cell::OnceCell::new(),
         resolution: resolution.as_ref(),
         path: &input.path,
         stage: stage.map(|s| s.0),

@@ -1,8 +1,6 @@
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
-use crate::lint::minimum;
-use crate::lint::version::minimum_version::probe;
 
 declare_rule! {
     /// ## What it does
@@ -46,10 +44,10 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     if !context.settings.min_version || context.stage.is_none() {
         return;
     }
-    let Some(report) = minimum::analyse(&probe(context), context.settings) else {
+    let Some(report) = context.minimum_report() else {
         return;
     };
-    for extension in report.needless {
+    for extension in &report.needless {
         out.push(
             Diagnostic::new(
                 &NEEDLESS_EXTENSION,

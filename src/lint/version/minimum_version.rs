@@ -1,8 +1,6 @@
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
-use crate::lint::engine::Input;
-use crate::lint::minimum;
 
 declare_rule! {
     /// ## What it does
@@ -45,25 +43,11 @@ declare_rule! {
     }
 }
 
-pub(crate) fn probe(context: &LintContext<'_>) -> Input {
-    Input {
-        path: context.path.to_path_buf(),
-        bytes: context.text().as_bytes().to_vec(),
-        stage: context.stage,
-        directory: context
-            .path
-            .parent()
-            .filter(|p| !p.as_os_str().is_empty())
-            .unwrap_or(std::path::Path::new("."))
-            .to_path_buf(),
-    }
-}
-
 fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     if !context.settings.min_version || context.stage.is_none() {
         return;
     }
-    let Some(report) = minimum::analyse(&probe(context), context.settings) else {
+    let Some(report) = context.minimum_report() else {
         return;
     };
     let span = context
