@@ -32,10 +32,18 @@ pub fn with_big_stack<R: Send + 'static>(job: impl FnOnce() -> R + Send + 'stati
         .unwrap()
 }
 
-/// The shared/ folder beside the checkout, when present.
+/// The shared/ folder beside the checkout, when present. CI has it, so there a
+/// missing folder fails the test instead of skipping it.
 pub fn shared() -> Option<PathBuf> {
     let path = root().join("../shared");
-    path.is_dir().then_some(path)
+    if path.is_dir() {
+        return Some(path);
+    }
+    if std::env::var("CI").is_ok_and(|v| v == "true") {
+        panic!("CI=true but ../shared is missing");
+    }
+    eprintln!("../shared not found: a test that reads it did not run");
+    None
 }
 
 /// Whether `glslangValidator` is installed. CI installs it (`.ci/run`), so there
