@@ -102,6 +102,72 @@ fn unescape(text: &str) -> String {
     out
 }
 
+/// A program rule's example: files introduced by `// file: NAME` lines, linked
+/// together; a `// host: uniforms = a, b; attributes = c` line says what the
+/// host provides.
+fn program_codes_for(example: &str) -> Vec<&'static str> {
+    static COUNTER: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let dir = std::env::temp_dir().join(format!(
+        "glint-doc-program-{}-{}",
+        std::process::id(),
+        COUNTER.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
+    ));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut files: Vec<(String, String)> = Vec::new();
+    let mut host = None;
+    for line in unescape(example).lines() {
+        if let Some(name) = line.strip_prefix("// file: ") {
+            files.push((name.trim().to_owned(), String::new()));
+            continue;
+        }
+        if let Some(spec) = line.strip_prefix("// host: ") {
+            let mut interface = glint::lint::program::HostInterface::default();
+            for part in spec.split(';') {
+                let (key, names) = part.split_once('=').unwrap();
+                let names = names.split(',').map(|n| n.trim().to_owned()).collect();
+                match key.trim() {
+                    "uniforms" => interface.uniforms = Some(names),
+                    "attributes" => interface.attributes = Some(names),
+                    other => panic!("unknown host key {other}"),
+                }
+            }
+            host = Some(interface);
+            continue;
+        }
+        let (_, text) = files
+            .last_mut()
+            .expect("a program example starts with `// file:`");
+        text.push_str(line);
+        text.push('\n');
+    }
+    let inputs: Vec<Input> = files
+        .iter()
+        .map(|(name, text)| {
+            let path = dir.join(name);
+            std::fs::write(&path, text).unwrap();
+            Input {
+                path,
+                bytes: text.clone().into_bytes(),
+                stage: None,
+                directory: dir.clone(),
+            }
+        })
+        .collect();
+    let mut settings = Settings::default();
+    settings.selection.extend_select = vec!["ALL".to_owned()];
+    let program = glint::link::Program {
+        name: "example".into(),
+        inputs,
+        host,
+    };
+    glint::link::link_program(&program, &settings)
+        .report
+        .diagnostics
+        .iter()
+        .map(|d| d.rule.code)
+        .collect()
+}
+
 fn codes_for(example: &str, min_version: bool) -> Vec<&'static str> {
     let dir = std::env::temp_dir().join(format!("glint-doc-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -144,13 +210,20 @@ fn doc_examples_trigger_and_use_instead_does_not() {
         let fixed = rule
             .example("Use instead")
             .unwrap_or_else(|| panic!("{} has no glsl fix", rule.code));
+        let codes = |text: &str| {
+            if rule.check.is_program() {
+                program_codes_for(text)
+            } else {
+                codes_for(text, min_version)
+            }
+        };
         assert!(
-            codes_for(&example, min_version).contains(&rule.code),
+            codes(&example).contains(&rule.code),
             "{}: Example does not trigger it",
             rule.code
         );
         assert!(
-            !codes_for(&fixed, min_version).contains(&rule.code),
+            !codes(&fixed).contains(&rule.code),
             "{}: Use instead triggers it",
             rule.code
         );

@@ -48,6 +48,40 @@ pub struct ConfigFile {
     pub combined: Vec<CombinedConfig>,
     #[serde(default)]
     pub overrides: Vec<OverrideConfig>,
+    /// Programs to link: `[[program]]`.
+    #[serde(default)]
+    pub program: Vec<ProgramConfig>,
+    /// The programs the application uses: `[[scene.program]]`.
+    pub scene: Option<SceneConfig>,
+}
+
+/// A program: its shaders (paths or globs, relative to the config's folder),
+/// the macros it is compiled with, and for scenes its permutations and what
+/// the host provides.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+pub struct ProgramConfig {
+    pub name: String,
+    pub shaders: Vec<String>,
+    /// Macro name → value (`""` for a plain `#define NAME`).
+    #[serde(default)]
+    pub defines: BTreeMap<String, String>,
+    /// Define sets, each compiled on top of `defines`; none means one, empty.
+    #[serde(default)]
+    pub permutations: Vec<BTreeMap<String, String>>,
+    /// The uniforms the host sets; absent when not known.
+    pub uniforms: Option<Vec<String>>,
+    /// The vertex attributes the host binds; absent when not known.
+    pub attributes: Option<Vec<String>>,
+}
+
+/// A scene: the programs an application actually uses (`[scene]` in
+/// `glint.toml`, or a file given with `--scene` holding `[[program]]` entries).
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "kebab-case")]
+pub struct SceneConfig {
+    #[serde(default)]
+    pub program: Vec<ProgramConfig>,
 }
 
 #[derive(Debug, Deserialize)]

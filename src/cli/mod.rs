@@ -2,8 +2,10 @@
 //! Reads files and the config, runs the engine in parallel, prints, and sets the
 //! exit code: 0 clean, 1 findings at the failing level, 2 usage, config or I/O error.
 
+mod cache;
 pub mod config;
 mod files;
+mod programs;
 
 use std::io::{IsTerminal, Read, Write};
 use std::path::{Path, PathBuf};
@@ -232,6 +234,13 @@ pub struct CheckArgs {
     /// lines (re-checks the shader at every version of its family).
     #[arg(long)]
     min_version: bool,
+    /// Check exactly the programs of a scene, in every permutation: those of
+    /// `[scene]` in `glint.toml`, or of the manifest FILE.
+    #[arg(long, value_name = "FILE", num_args = 0..=1)]
+    scene: Option<Option<PathBuf>>,
+    /// Do not read or write the result cache (`.glint-cache/`).
+    #[arg(long)]
+    no_cache: bool,
     #[command(flatten)]
     common: CommonArgs,
 }
@@ -631,43 +640,129 @@ fn version_command(
     Ok(ExitCode::SUCCESS)
 }
 
+/// The programs of the config (`[[program]]`), or of a scene: `[scene]` in
+/// the config when `scene` is `Some(None)`, the manifest when `Some(Some(file))`.
+fn configured_programs(
+    config_path: Option<&Path>,
+    scene: Option<&Option<PathBuf>>,
+) -> Result<Vec<programs::ResolvedProgram>, ToolError> {
+    let base_of = |path: &Path| {
+        path.parent()
+            .filter(|p| !p.as_os_str().is_empty())
+            .unwrap_or(Path::new("."))
+            .to_path_buf()
+    };
+    match scene {
+        Some(Some(file)) => {
+            #[derive(serde::Deserialize)]
+            #[serde(deny_unknown_fields)]
+            struct Manifest {
+                #[serde(default)]
+                program: Vec<config::ProgramConfig>,
+            }
+            let text = std::fs::read_to_string(file).map_err(|e| {
+                ToolError::Io(format!("cannot read the scene `{}`: {e}", file.display()))
+            })?;
+            let manifest: Manifest = toml::from_str(&text).map_err(|e| {
+                ToolError::Config(config::ConfigError {
+                    path: file.clone(),
+                    text: text.clone(),
+                    message: e
+                        .message()
+                        .trim()
+                        .to_lowercase()
+                        .trim_end_matches('.')
+                        .to_owned(),
+                    span: e.span(),
+                })
+            })?;
+            if manifest.program.is_empty() {
+                return Err(ToolError::Usage(format!(
+                    "the scene `{}` lists no `[[program]]`",
+                    file.display()
+                )));
+            }
+            programs::resolve(&base_of(file), &manifest.program)
+        }
+        Some(None) => {
+            let Some(path) = config_path else {
+                return Err(ToolError::Usage(
+                    "`--scene` without a file needs a `glint.toml` with `[[scene.program]]`".into(),
+                ));
+            };
+            let (file, _) = config::load(path)?;
+            let scene = file.scene.unwrap_or_default();
+            if scene.program.is_empty() {
+                return Err(ToolError::Usage(format!(
+                    "`{}` has no `[[scene.program]]`",
+                    path.display()
+                )));
+            }
+            programs::resolve(&base_of(path), &scene.program)
+        }
+        None => match config_path {
+            Some(path) => {
+                let (file, _) = config::load(path)?;
+                programs::resolve(&base_of(path), &file.program)
+            }
+            None => Ok(Vec::new()),
+        },
+    }
+}
+
+/// Links every distinct permutation of the programs.
+fn link_variants(
+    programs: &[programs::ResolvedProgram],
+    settings: &Settings,
+    jobs: Option<usize>,
+) -> Result<(Vec<crate::link::LinkReport>, programs::PermutationCount), ToolError> {
+    let (variants, count) =
+        programs::variants(programs, settings, jobs, crate::lint::engine::token_hash)?;
+    let reports = link_all(programs, &variants, jobs, &crate::link::link_program);
+    Ok((reports, count))
+}
+
+fn program_views(reports: &[crate::link::LinkReport]) -> Vec<report::ProgramView<'_>> {
+    reports
+        .iter()
+        .map(|r| report::ProgramView {
+            name: &r.name,
+            report: &r.report,
+            files: r.files.iter().map(|f| report::display_path(f)).collect(),
+        })
+        .collect()
+}
+
 fn link_command(
     paths: &[PathBuf],
     format: ListFormat,
     common: &CommonArgs,
 ) -> Result<ExitCode, ToolError> {
-    let (settings, _) = settings(common)?;
-    let inputs = collect_inputs(paths, None, false)?;
-    let report = crate::link::link(&inputs, &settings);
+    let (settings, config_path) = settings(common)?;
+    let reports = if paths.is_empty() {
+        let programs = configured_programs(config_path.as_deref(), None)?;
+        if programs.is_empty() {
+            return Err(ToolError::Usage(
+                "no program to link: give its shaders, or declare `[[program]]` in glint.toml"
+                    .into(),
+            ));
+        }
+        link_variants(&programs, &settings, None)?.0
+    } else {
+        let inputs = collect_inputs(paths, None, false)?;
+        vec![crate::link::link(&inputs, &settings)]
+    };
     if format == ListFormat::Json {
-        let diagnostics: Vec<serde_json::Value> = report
-            .diagnostics
-            .iter()
-            .map(|d| {
-                serde_json::json!({
-                    "severity": match d.level { crate::link::Level::Error => "error", crate::link::Level::Warning => "warning" },
-                    "message": d.message,
-                    "at": d.at,
-                    "notes": d.notes,
-                })
-            })
-            .collect();
-        let files: Vec<String> = report
-            .files
-            .iter()
-            .map(|f| crate::syntax::parse::shown_path(f))
-            .collect();
-        println!(
+        print!(
             "{}",
-            serde_json::to_string_pretty(&serde_json::json!({
-                "programs": [{ "files": files, "diagnostics": diagnostics }]
-            }))
-            .unwrap_or_default()
+            report::render_json_with_programs(&[], &program_views(&reports), None)
         );
     } else {
-        print!("{}", crate::link::render(&report));
+        for report in &reports {
+            print!("{}", crate::link::render(report));
+        }
     }
-    Ok(if report.errors() > 0 {
+    Ok(if reports.iter().any(|r| r.errors() > 0) {
         ExitCode::from(1)
     } else {
         ExitCode::SUCCESS
@@ -830,20 +925,185 @@ fn fix_command(args: FixArgs) -> Result<ExitCode, ToolError> {
     })
 }
 
+/// The cache for a run, unless `--no-cache`: beside the config, or in the
+/// working directory.
+fn open_cache(args: &CheckArgs, config_path: Option<&Path>) -> Option<cache::Cache> {
+    if args.no_cache {
+        return None;
+    }
+    let root = match config_path.and_then(Path::parent) {
+        Some(dir) if !dir.as_os_str().is_empty() => dir.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let mut hasher = xxhash_rust::xxh3::Xxh3::new();
+    if let Some(path) = config_path {
+        hasher.update(&std::fs::read(path).unwrap_or_default());
+    }
+    hasher.update(format!("{:?} {:?} {}", args.common, args.stage, args.min_version).as_bytes());
+    Some(cache::Cache::open(&root, hasher.digest128()))
+}
+
+/// What `check` found beyond the files: linked programs, and for scenes the
+/// permutation count and the files no program uses.
+struct ProgramResults {
+    links: Vec<crate::link::LinkReport>,
+    permutations: Option<programs::PermutationCount>,
+    unused: Vec<PathBuf>,
+}
+
 fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
-    let (mut settings, _) = settings(&args.common)?;
+    let (mut settings, config_path) = settings(&args.common)?;
     settings.min_version |= args.min_version;
     let stage = parse_stage(args.stage.as_ref())?;
-    let inputs = collect_inputs(&args.paths, stage, true)?;
-    let mut reports: Vec<FileReport> =
-        run_parallel(&inputs, args.jobs, |input| check_source(input, &settings))
+    let cache = open_cache(&args, config_path.as_deref());
+    let check_one = |input: &Input, settings: &Settings| match &cache {
+        Some(cache) if input.path.as_os_str() != "<stdin>" => cache.check(input, settings),
+        _ => check_source(input, settings),
+    };
+    let hash_one = |input: &Input, settings: &Settings| match &cache {
+        Some(cache) => cache.token_hash(input, settings),
+        None => crate::lint::engine::token_hash(input, settings),
+    };
+    let link_one = |program: &crate::link::Program, settings: &Settings| match &cache {
+        Some(cache) => cache.link(program, settings),
+        None => crate::link::link_program(program, settings),
+    };
+    let (mut reports, results) = if let Some(scene) = &args.scene {
+        let programs = configured_programs(config_path.as_deref(), Some(scene))?;
+        let (variants, count) = programs::variants(&programs, &settings, args.jobs, hash_one)?;
+        // Each file once per distinct token stream.
+        let mut seen = std::collections::HashSet::new();
+        let mut jobs = Vec::new();
+        for variant in &variants {
+            for (input, hash) in variant.inputs.iter().zip(&variant.hashes) {
+                if seen.insert((input.path.clone(), *hash)) {
+                    let mut input = input.clone();
+                    input.stage = input.stage.or(stage);
+                    jobs.push((input, &variant.settings, variant.label.clone()));
+                }
+            }
+        }
+        let reports: Vec<FileReport> =
+            run_parallel(&jobs, args.jobs, |(input, settings, label)| {
+                let mut reports = check_one(input, settings);
+                if let Some(label) = label {
+                    for report in &mut reports {
+                        report.stage_macro.get_or_insert_with(|| label.clone());
+                    }
+                }
+                reports
+            })
             .into_iter()
             .flatten()
             .collect();
-    reports.sort_by(|a, b| (&a.path, a.stage).cmp(&(&b.path, b.stage)));
+        let links = link_all(&programs, &variants, args.jobs, &link_one);
+        // Shaders under the paths that no program of the scene uses.
+        let used: std::collections::HashSet<PathBuf> = programs
+            .iter()
+            .flat_map(|p| &p.files)
+            .filter_map(|f| std::fs::canonicalize(f).ok())
+            .collect();
+        let roots = if args.paths.is_empty() {
+            vec![PathBuf::from(".")]
+        } else {
+            args.paths.clone()
+        };
+        let mut unused = Vec::new();
+        for root in &roots {
+            for file in files::collect(root).unwrap_or_default() {
+                if std::fs::canonicalize(&file).is_ok_and(|f| !used.contains(&f)) {
+                    unused.push(file);
+                }
+            }
+        }
+        (
+            reports,
+            ProgramResults {
+                links,
+                permutations: Some(count),
+                unused,
+            },
+        )
+    } else {
+        let inputs = collect_inputs(&args.paths, stage, true)?;
+        let reports: Vec<FileReport> =
+            run_parallel(&inputs, args.jobs, |input| check_one(input, &settings))
+                .into_iter()
+                .flatten()
+                .collect();
+        // The config's programs whose shaders are all among the inputs.
+        let checked: std::collections::HashSet<PathBuf> = inputs
+            .iter()
+            .filter_map(|i| std::fs::canonicalize(&i.path).ok())
+            .collect();
+        let programs: Vec<programs::ResolvedProgram> =
+            configured_programs(config_path.as_deref(), None)?
+                .into_iter()
+                .filter(|p| {
+                    p.files
+                        .iter()
+                        .all(|f| std::fs::canonicalize(f).is_ok_and(|f| checked.contains(&f)))
+                })
+                .collect();
+        let (variants, count) = programs::variants(&programs, &settings, args.jobs, hash_one)?;
+        let links = link_all(&programs, &variants, args.jobs, &link_one);
+        (
+            reports,
+            ProgramResults {
+                links,
+                permutations: (count.total > count.distinct).then_some(count),
+                unused: Vec::new(),
+            },
+        )
+    };
+    reports.sort_by(|a, b| {
+        (&a.path, a.stage, &a.stage_macro).cmp(&(&b.path, b.stage, &b.stage_macro))
+    });
+    output(&args, reports, results)
+}
 
+fn link_all(
+    programs: &[programs::ResolvedProgram],
+    variants: &[programs::Variant],
+    jobs: Option<usize>,
+    link_one: &(dyn Fn(&crate::link::Program, &Settings) -> crate::link::LinkReport + Sync),
+) -> Vec<crate::link::LinkReport> {
+    run_parallel(variants, jobs, |variant| {
+        let program = &programs[variant.program];
+        let name = match &variant.label {
+            Some(label) => format!("{} [{label}]", program.name),
+            None => program.name.clone(),
+        };
+        link_one(
+            &crate::link::Program {
+                name,
+                inputs: variant.inputs.clone(),
+                host: program.host.clone(),
+            },
+            &variant.settings,
+        )
+    })
+}
+
+fn output(
+    args: &CheckArgs,
+    reports: Vec<FileReport>,
+    results: ProgramResults,
+) -> Result<ExitCode, ToolError> {
+    let ProgramResults {
+        links,
+        permutations,
+        unused,
+    } = results;
     let format = args.format.unwrap_or(Format::Human);
     let stdout = std::io::stdout();
+    let views = program_views(&links);
+    let scene = permutations.map(|count| report::SceneSummary {
+        permutations: count.total,
+        distinct: count.distinct,
+        unused: unused.iter().map(|f| report::display_path(f)).collect(),
+    });
+    let plural = |n: usize| if n == 1 { "" } else { "s" };
     match format {
         Format::Human => {
             let choice = match args.color.unwrap_or(Color::Auto) {
@@ -855,22 +1115,68 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
             let mut writer = StandardStream::stdout(choice);
             report::render_human(&reports, &mut writer)
                 .map_err(|e| ToolError::Io(e.to_string()))?;
+            for link in &links {
+                report::render_human(std::slice::from_ref(&link.report), &mut writer)
+                    .map_err(|e| ToolError::Io(e.to_string()))?;
+            }
+            if let Some(scene) = &scene {
+                for file in &scene.unused {
+                    let _ = writeln!(
+                        writer,
+                        "info: `{file}` is used by no program of the scene (not checked)"
+                    );
+                }
+                let _ = writeln!(
+                    writer,
+                    "{} permutation{}, {} distinct",
+                    scene.permutations,
+                    plural(scene.permutations),
+                    scene.distinct
+                );
+            }
             let summary = report::summarize(&reports);
-            let _ = writeln!(
+            let _ = write!(
                 writer,
                 "checked {} shader{}: {} error{}, {} warning{}",
                 summary.files,
-                if summary.files == 1 { "" } else { "s" },
+                plural(summary.files),
                 summary.errors,
-                if summary.errors == 1 { "" } else { "s" },
+                plural(summary.errors),
                 summary.warnings,
-                if summary.warnings == 1 { "" } else { "s" },
+                plural(summary.warnings),
             );
+            if !links.is_empty() {
+                let errors: usize = links.iter().map(|l| l.errors()).sum();
+                let warnings: usize = links.iter().map(|l| l.warnings()).sum();
+                let _ = write!(
+                    writer,
+                    "; linked {} program{}: {} error{}, {} warning{}",
+                    links.len(),
+                    plural(links.len()),
+                    errors,
+                    plural(errors),
+                    warnings,
+                    plural(warnings)
+                );
+            }
+            let _ = writeln!(writer);
         }
-        Format::Short => print!("{}", report::render_short(&reports)),
-        Format::Json => print!("{}", report::render_json(&reports)),
-        Format::Sarif => print!("{}", report::render_sarif(&reports)),
-        Format::Github => print!("{}", report::render_github(&reports)),
+        Format::Json => print!(
+            "{}",
+            report::render_json_with_programs(&reports, &views, scene.as_ref())
+        ),
+        Format::Short | Format::Sarif | Format::Github => {
+            let all: Vec<&FileReport> = reports
+                .iter()
+                .chain(links.iter().map(|l| &l.report))
+                .collect();
+            let text = match format {
+                Format::Short => report::render_short(&all),
+                Format::Sarif => report::render_sarif(&all),
+                _ => report::render_github(&all),
+            };
+            print!("{text}");
+        }
     }
     let threshold = match args.fail_on.unwrap_or(FailOn::Error) {
         FailOn::Error => Severity::Error,
@@ -880,6 +1186,7 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
     };
     let failing = reports
         .iter()
+        .chain(links.iter().map(|l| &l.report))
         .flat_map(|r| &r.diagnostics)
         .any(|d| d.severity >= threshold);
     Ok(if failing && !args.exit_zero {

@@ -350,8 +350,10 @@ fn check_one(
     };
     let mut found = Vec::new();
     for rule in RULES {
-        if rule.applies_to(context.stage) {
-            (rule.check)(&context, &mut found);
+        if let super::rule::Check::File(check) = rule.check {
+            if rule.applies_to(context.stage) {
+                check(&context, &mut found);
+            }
         }
     }
     let verdict = if found.iter().any(Diagnostic::rejects) {
@@ -388,7 +390,7 @@ fn blank_range(text: &mut String, range: std::ops::Range<usize>) {
     text.replace_range(start..end, &replaced);
 }
 
-fn finish_diagnostics(
+pub(crate) fn finish_diagnostics(
     found: Vec<Diagnostic>,
     path: &Path,
     settings: &Settings,
@@ -563,4 +565,22 @@ pub fn debug_ast(input: &Input, settings: &Settings) -> String {
         ));
     }
     out
+}
+
+/// A hash of the token stream the parser receives after preprocessing: two
+/// define sets that give the same hash compile to the same shader.
+pub fn token_hash(input: &Input, settings: &Settings) -> u128 {
+    let unknown = unknown_extensions(input);
+    let registry = registry_with(&unknown.iter().map(String::as_str).collect::<Vec<_>>());
+    let request = debug_request(input, settings, &registry);
+    let (tokens, error) = crate::syntax::parse::tokens(&request);
+    let mut hasher = xxhash_rust::xxh3::Xxh3::new();
+    for token in &tokens {
+        hasher.update(token.kind.as_bytes());
+        hasher.update(b"\0");
+    }
+    if let Some(error) = error {
+        hasher.update(error.as_bytes());
+    }
+    hasher.digest128()
 }

@@ -4,6 +4,7 @@ pub mod context;
 pub mod diagnostic;
 pub mod engine;
 pub mod minimum;
+pub mod program;
 pub mod registry;
 pub mod rule;
 pub mod settings;

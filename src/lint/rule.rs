@@ -106,7 +106,18 @@ pub enum FixAvailability {
     Always,
 }
 
-pub type Check = fn(&LintContext<'_>, &mut Vec<Diagnostic>);
+/// What a rule looks at: one shader, or a whole program (`lint::program`).
+#[derive(Clone, Copy)]
+pub enum Check {
+    File(fn(&LintContext<'_>, &mut Vec<Diagnostic>)),
+    Program(fn(&crate::lint::program::ProgramContext<'_>, &mut Vec<Diagnostic>)),
+}
+
+impl Check {
+    pub fn is_program(self) -> bool {
+        matches!(self, Check::Program(_))
+    }
+}
 
 /// Everything about a rule, declared by [`declare_rule!`](crate::declare_rule).
 pub struct Rule {
@@ -207,7 +218,27 @@ macro_rules! declare_rule {
             stages: $stages,
             fix: $crate::lint::rule::FixAvailability::$fix,
             docs: concat!($($doc, "\n"),*),
-            check: $check,
+            check: $crate::lint::rule::Check::File($check),
+        };
+    };
+    (
+        $(#[doc = $doc:literal])*
+        $vis:vis static $ident:ident = {
+            code: $code:literal,
+            name: $name:literal,
+            category: $category:ident,
+            fix: $fix:ident,
+            program_check: $check:path $(,)?
+        }
+    ) => {
+        $vis static $ident: $crate::lint::rule::Rule = $crate::lint::rule::Rule {
+            code: $code,
+            name: $name,
+            category: $crate::lint::rule::Category::$category,
+            stages: None,
+            fix: $crate::lint::rule::FixAvailability::$fix,
+            docs: concat!($($doc, "\n"),*),
+            check: $crate::lint::rule::Check::Program($check),
         };
     };
 }

@@ -62,14 +62,79 @@ pub fn file_json(report: &FileReport) -> Value {
     })
 }
 
+/// A linked program as the renderers see it: its name, its files and its
+/// diagnostics (a report whose source map holds every shader's main file).
+pub struct ProgramView<'a> {
+    pub name: &'a str,
+    pub report: &'a FileReport,
+    pub files: Vec<String>,
+}
+
+pub fn program_json(program: &ProgramView<'_>) -> Value {
+    let diagnostics: Vec<Value> = program
+        .report
+        .diagnostics
+        .iter()
+        .map(|d| {
+            let mut value = diagnostic_json(program.report, d);
+            value["file"] = json!(span_path(program.report, d.span));
+            value
+        })
+        .collect();
+    let errors = program
+        .report
+        .diagnostics
+        .iter()
+        .filter(|d| d.severity == crate::lint::Severity::Error)
+        .count();
+    json!({
+        "name": program.name,
+        "files": program.files,
+        "links": errors == 0,
+        "diagnostics": diagnostics,
+    })
+}
+
+/// What a scene run adds: its permutation count and the files no program uses.
+pub struct SceneSummary {
+    pub permutations: usize,
+    pub distinct: usize,
+    pub unused: Vec<String>,
+}
+
 pub fn render_json(reports: &[FileReport]) -> String {
+    render_json_with_programs(reports, &[], None)
+}
+
+/// The JSON document; `programs` is present when programs were linked.
+pub fn render_json_with_programs(
+    reports: &[FileReport],
+    programs: &[ProgramView<'_>],
+    scene: Option<&SceneSummary>,
+) -> String {
     let summary = summarize(reports);
-    let document = json!({
+    let mut document = json!({
         "schema": SCHEMA,
         "tool": {"name": "glint", "version": env!("CARGO_PKG_VERSION")},
         "files": reports.iter().map(file_json).collect::<Vec<_>>(),
         "summary": {"files": summary.files, "errors": summary.errors, "warnings": summary.warnings},
     });
+    if !programs.is_empty() {
+        document["programs"] = json!(programs.iter().map(program_json).collect::<Vec<_>>());
+        document["summary"]["programs"] = json!(programs.len());
+        document["summary"]["link_errors"] = json!(programs
+            .iter()
+            .flat_map(|p| &p.report.diagnostics)
+            .filter(|d| d.severity == crate::lint::Severity::Error)
+            .count());
+    }
+    if let Some(scene) = scene {
+        document["scene"] = json!({
+            "permutations": scene.permutations,
+            "distinct": scene.distinct,
+            "unused_files": scene.unused,
+        });
+    }
     let mut text = serde_json::to_string_pretty(&document).expect("JSON values serialize");
     text.push('\n');
     text

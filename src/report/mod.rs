@@ -9,8 +9,11 @@ use crate::lint::{Diagnostic, FileReport};
 use crate::syntax::{LineCol, Span};
 
 pub use human::render_human;
-pub use json::{render_json, rules_json, rules_markdown};
+pub use json::{
+    render_json, render_json_with_programs, rules_json, rules_markdown, ProgramView, SceneSummary,
+};
 pub use sarif::render_sarif;
+pub mod cache;
 
 /// The path of the file a span points into, as the user would open it.
 pub fn span_path(report: &FileReport, span: Span) -> String {
@@ -44,9 +47,9 @@ pub fn span_range(report: &FileReport, span: Span) -> (LineCol, LineCol) {
 }
 
 /// `path:line:col: severity[CODE]: message`, one line per diagnostic.
-pub fn render_short(reports: &[FileReport]) -> String {
+pub fn render_short<R: std::borrow::Borrow<FileReport>>(reports: &[R]) -> String {
     let mut out = String::new();
-    for report in reports {
+    for report in reports.iter().map(|r| r.borrow()) {
         for diagnostic in &report.diagnostics {
             let (start, _) = span_range(report, diagnostic.span);
             out.push_str(&format!(
@@ -76,9 +79,9 @@ fn github_escape_property(text: &str) -> String {
 }
 
 /// GitHub Actions workflow commands: `::error file=…,line=…,col=…,title=CODE::message`.
-pub fn render_github(reports: &[FileReport]) -> String {
+pub fn render_github<R: std::borrow::Borrow<FileReport>>(reports: &[R]) -> String {
     let mut out = String::new();
-    for report in reports {
+    for report in reports.iter().map(|r| r.borrow()) {
         for diagnostic in &report.diagnostics {
             let (start, end) = span_range(report, diagnostic.span);
             let command = match diagnostic.severity {

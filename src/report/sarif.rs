@@ -20,7 +20,7 @@ fn uri(path: &str) -> String {
         .replace(' ', "%20")
 }
 
-pub fn render_sarif(reports: &[FileReport]) -> String {
+pub fn render_sarif<R: std::borrow::Borrow<FileReport>>(reports: &[R]) -> String {
     let rules: Vec<Value> = RULES
         .iter()
         .map(|rule| {
@@ -37,7 +37,7 @@ pub fn render_sarif(reports: &[FileReport]) -> String {
         })
         .collect();
     let mut results = Vec::new();
-    for report in reports {
+    for report in reports.iter().map(|r| r.borrow()) {
         for diagnostic in &report.diagnostics {
             let (start, end) = span_range(report, diagnostic.span);
             let rule_index = RULES

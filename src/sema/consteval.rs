@@ -404,6 +404,24 @@ fn binary(op: &ast::BinaryOpData, a: Value, b: Value) -> Option<Value> {
     }
 }
 
+/// The value of `layout(wanted = N)` in a qualifier: `None` when absent,
+/// `Some(None)` when present without a literal integer value.
+pub fn layout_integer(qualifier: &ast::TypeQualifier, wanted: &str) -> Option<Option<i64>> {
+    for spec in &qualifier.qualifiers {
+        let ast::TypeQualifierSpecData::Layout(layout) = &spec.content else {
+            continue;
+        };
+        for id in &layout.ids {
+            if let ast::LayoutQualifierSpecData::Identifier(name, value) = &id.content {
+                if name.0.eq_ignore_ascii_case(wanted) {
+                    return Some(value.as_deref().and_then(literal_integer));
+                }
+            }
+        }
+    }
+    None
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

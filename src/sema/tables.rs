@@ -23,6 +23,14 @@ pub struct VersionRow {
     pub spec: String,
     #[serde(default)]
     pub opengl: String,
+    /// Shaders may be linked into one program only within one group (§3.3).
+    pub link_group: String,
+    pub link_spec: String,
+    /// A vertex shader must write `gl_Position` (§7.1); later it is merely undefined.
+    #[serde(default)]
+    pub position_required: bool,
+    #[serde(default)]
+    pub position_spec: String,
 }
 
 impl VersionRow {

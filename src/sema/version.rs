@@ -49,6 +49,16 @@ impl ShaderVersion {
     pub fn is_es(&self) -> bool {
         self.profile == Profile::Es
     }
+
+    /// `1.20`, `3.30`, `3.00 es`: the version as the specifications name it.
+    pub fn spelled(&self) -> String {
+        let base = format!("{}.{:02}", self.number / 100, self.number % 100);
+        if self.is_es() {
+            format!("{base} es")
+        } else {
+            base
+        }
+    }
 }
 
 /// A version written as on the command line or in the config: `110`, `100es`, `330core`, `300 es`.

@@ -134,22 +134,6 @@ fn cells(ty: &Ty, location: i64, component: u8, vertex_input: bool) -> Option<(V
     }
 }
 
-fn layout_value(qualifier: &ast::TypeQualifier, wanted: &str) -> Option<Option<i64>> {
-    for spec in &qualifier.qualifiers {
-        let ast::TypeQualifierSpecData::Layout(layout) = &spec.content else {
-            continue;
-        };
-        for id in &layout.ids {
-            if let ast::LayoutQualifierSpecData::Identifier(name, value) = &id.content {
-                if name.0.eq_ignore_ascii_case(wanted) {
-                    return Some(value.as_deref().and_then(consteval::literal_integer));
-                }
-            }
-        }
-    }
-    None
-}
-
 fn slotted(
     list: &ast::InitDeclaratorList,
     stage: Stage,
@@ -183,13 +167,13 @@ fn slotted(
         }
     }
     let output = direction?;
-    let location = layout_value(qualifier, "location")??;
-    let component = match layout_value(qualifier, "component") {
+    let location = consteval::layout_integer(qualifier, "location")??;
+    let component = match consteval::layout_integer(qualifier, "component") {
         None => 0,
         Some(Some(c)) if (0..4).contains(&c) => c as u8,
         Some(_) => return None,
     };
-    let index = match layout_value(qualifier, "index") {
+    let index = match consteval::layout_integer(qualifier, "index") {
         None => 0,
         Some(Some(i)) => i,
         Some(None) => return None,

@@ -1,0 +1,209 @@
+//! The persistent result cache, `.glint-cache/` beside the config (or in the
+//! working directory). An entry's key hashes everything a file's result
+//! depends on: glint's version, the run's settings (config text and
+//! command-line options), the macros of the permutation, the file's path,
+//! stage and bytes, and the bytes of every file it includes, found by the
+//! static include scan (an include that cannot be found is part of the key as
+//! missing, so creating it later changes the key). Entries are written to a
+//! temporary file and renamed; an unreadable entry is a miss.
+
+use std::collections::HashSet;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use xxhash_rust::xxh3::Xxh3;
+
+use crate::lint::{FileReport, Input, Settings};
+use crate::syntax::{directives, includes};
+
+pub const DIRECTORY: &str = ".glint-cache";
+
+pub struct Cache {
+    dir: PathBuf,
+    fingerprint: u128,
+    pub hits: AtomicUsize,
+    pub misses: AtomicUsize,
+}
+
+impl Cache {
+    /// The cache under `root`, for runs whose settings hash to `fingerprint`.
+    pub fn open(root: &Path, fingerprint: u128) -> Cache {
+        Cache {
+            dir: root
+                .join(DIRECTORY)
+                .join(format!("v{}", env!("CARGO_PKG_VERSION"))),
+            fingerprint,
+            hits: AtomicUsize::new(0),
+            misses: AtomicUsize::new(0),
+        }
+    }
+
+    pub fn key(&self, input: &Input, settings: &Settings) -> u128 {
+        let mut hasher = Xxh3::new();
+        hasher.update(&self.fingerprint.to_le_bytes());
+        hasher.update(format!("{:?}", settings.defines).as_bytes());
+        hasher.update(input.path.as_os_str().as_encoded_bytes());
+        hasher.update(format!("{:?}", input.stage).as_bytes());
+        hasher.update(&(input.bytes.len() as u64).to_le_bytes());
+        hasher.update(&input.bytes);
+        let mut roots = vec![input.directory.clone()];
+        roots.extend(settings.include_roots.iter().cloned());
+        let mut seen = HashSet::new();
+        hash_includes(
+            &String::from_utf8_lossy(&input.bytes),
+            &input.directory,
+            &roots,
+            &mut seen,
+            &mut hasher,
+        );
+        hasher.digest128()
+    }
+
+    fn entry(&self, key: u128) -> PathBuf {
+        let hex = format!("{key:032x}");
+        self.dir.join(&hex[..2]).join(&hex[2..])
+    }
+
+    pub fn get(&self, key: u128, input: &Input) -> Option<Vec<FileReport>> {
+        let found = std::fs::read_to_string(self.entry(key))
+            .ok()
+            .and_then(|text| crate::report::cache::decode(&text, &input.path, &input.bytes));
+        match found {
+            Some(_) => self.hits.fetch_add(1, Ordering::Relaxed),
+            None => self.misses.fetch_add(1, Ordering::Relaxed),
+        };
+        found
+    }
+
+    /// Stores an entry; a cache that cannot be written is skipped silently
+    /// (the run's results do not depend on it).
+    pub fn put(&self, key: u128, reports: &[FileReport]) {
+        self.write(&self.entry(key), crate::report::cache::encode(reports));
+    }
+
+    /// The token hash of a file under a permutation's settings, through the cache.
+    pub fn token_hash(&self, input: &Input, settings: &Settings) -> u128 {
+        let key = self.key(input, settings) ^ 0x746f_6b65_6e73;
+        let path = self.entry(key);
+        if let Some(hash) = std::fs::read_to_string(&path)
+            .ok()
+            .and_then(|t| u128::from_str_radix(t.trim(), 16).ok())
+        {
+            return hash;
+        }
+        let hash = crate::lint::engine::token_hash(input, settings);
+        self.write(&path, format!("{hash:032x}"));
+        hash
+    }
+
+    /// A linked program through the cache: keyed by its name, host and the
+    /// keys of its files under its settings.
+    pub fn link(
+        &self,
+        program: &crate::link::Program,
+        settings: &Settings,
+    ) -> crate::link::LinkReport {
+        let mut hasher = Xxh3::new();
+        hasher.update(b"program\0");
+        hasher.update(program.name.as_bytes());
+        hasher.update(format!("{:?}", program.host).as_bytes());
+        for input in &program.inputs {
+            hasher.update(&self.key(input, settings).to_le_bytes());
+        }
+        let key = hasher.digest128();
+        if let Some(first) = program.inputs.first() {
+            if let Some(mut reports) = std::fs::read_to_string(self.entry(key))
+                .ok()
+                .and_then(|text| crate::report::cache::decode(&text, &first.path, &first.bytes))
+            {
+                if reports.len() == 1 {
+                    self.hits.fetch_add(1, Ordering::Relaxed);
+                    return crate::link::LinkReport {
+                        name: program.name.clone(),
+                        files: program.inputs.iter().map(|i| i.path.clone()).collect(),
+                        report: reports.remove(0),
+                    };
+                }
+            }
+        }
+        self.misses.fetch_add(1, Ordering::Relaxed);
+        let report = crate::link::link_program(program, settings);
+        self.put(key, std::slice::from_ref(&report.report));
+        report
+    }
+
+    fn write(&self, path: &Path, text: String) {
+        let Some(dir) = path.parent() else {
+            return;
+        };
+        if std::fs::create_dir_all(dir).is_err() {
+            return;
+        }
+        let temporary = dir.join(format!(
+            ".{}.{}.tmp",
+            path.file_name()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_default(),
+            std::process::id()
+        ));
+        if std::fs::write(&temporary, text).is_ok() && std::fs::rename(&temporary, path).is_err() {
+            let _ = std::fs::remove_file(&temporary);
+        }
+    }
+
+    /// Checks a file through the cache.
+    pub fn check(&self, input: &Input, settings: &Settings) -> Vec<FileReport> {
+        let key = self.key(input, settings);
+        if let Some(reports) = self.get(key, input) {
+            return reports;
+        }
+        let reports = crate::lint::check_source(input, settings);
+        // A crash inside glint is not a result worth keeping.
+        if !reports
+            .iter()
+            .flat_map(|r| &r.diagnostics)
+            .any(|d| d.rule.code == "GL0999")
+        {
+            self.put(key, &reports);
+        }
+        reports
+    }
+}
+
+/// Hashes the bytes of every file `text` includes, recursively, in order.
+fn hash_includes(
+    text: &str,
+    directory: &Path,
+    roots: &[PathBuf],
+    seen: &mut HashSet<PathBuf>,
+    hasher: &mut Xxh3,
+) {
+    for include in directives::scan(0, text).includes {
+        let Some(name) = &include.path else {
+            continue;
+        };
+        match includes::resolve(directory, &name.text, include.angle, roots) {
+            None => {
+                hasher.update(b"missing:");
+                hasher.update(name.text.as_bytes());
+            }
+            Some(target) => {
+                hasher.update(target.as_os_str().as_encoded_bytes());
+                if !seen.insert(target.clone()) {
+                    continue;
+                }
+                let bytes = std::fs::read(&target).unwrap_or_default();
+                hasher.update(&(bytes.len() as u64).to_le_bytes());
+                hasher.update(&bytes);
+                let parent = target.parent().unwrap_or(Path::new(".")).to_path_buf();
+                hash_includes(
+                    &String::from_utf8_lossy(&bytes),
+                    &parent,
+                    roots,
+                    seen,
+                    hasher,
+                );
+            }
+        }
+    }
+}

@@ -1,0 +1,79 @@
+use crate::declare_rule;
+use crate::lint::diagnostic::Diagnostic;
+use crate::lint::program::{per_vertex, producer_of, ProgramContext};
+
+declare_rule! {
+    /// ## What it does
+    /// Reports an input whose type differs from the output of the previous
+    /// stage it matches, after removing the extra per-vertex array level of
+    /// tessellation and geometry interfaces.
+    ///
+    /// ## Why is this bad?
+    /// Matched outputs and inputs must have the same type (the arrayed stages
+    /// add exactly one array level); anything else is a link error.
+    ///
+    /// ## Example
+    /// ```glsl
+    /// // file: example.vert
+    /// #version 330 core
+    /// out vec3 uv;
+    /// void main() { uv = vec3(0.0); gl_Position = vec4(0.0); }
+    /// // file: example.frag
+    /// #version 330 core
+    /// in vec2 uv;
+    /// out vec4 color;
+    /// void main() { color = vec4(uv, 0.0, 1.0); }
+    /// ```
+    ///
+    /// ## Use instead
+    /// ```glsl
+    /// // file: example.vert
+    /// #version 330 core
+    /// out vec2 uv;
+    /// void main() { uv = vec2(0.0); gl_Position = vec4(0.0); }
+    /// // file: example.frag
+    /// #version 330 core
+    /// in vec2 uv;
+    /// out vec4 color;
+    /// void main() { color = vec4(uv, 0.0, 1.0); }
+    /// ```
+    ///
+    /// ## References
+    /// GLSL 4.60 §4.3.4 "Input Variables" (outputs and inputs "of the same
+    /// name must match in type and qualification"; per-vertex-arrayed
+    /// interfaces have one more array dimension).
+    pub static INTERFACE_TYPE_MISMATCH = {
+        code: "GL0706",
+        name: "interface-type-mismatch",
+        category: Link,
+        fix: None,
+        program_check: check,
+    }
+}
+
+fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
+    for (producer, consumer) in context.pairs() {
+        let outputs = context.interface(producer, true);
+        for input in context.interface(consumer, false) {
+            let Some(output) = producer_of(&outputs, &input) else {
+                continue;
+            };
+            let a = per_vertex(&output.ty, producer, true, output.patch);
+            let b = per_vertex(&input.ty, consumer, false, input.patch);
+            if a.is_known() && b.is_known() && a != b {
+                out.push(
+                    Diagnostic::new(
+                        &INTERFACE_TYPE_MISMATCH,
+                        input.span,
+                        format!("`{}` is a `{a}` output but a `{b}` input", input.name),
+                    )
+                    .label(
+                        output.span,
+                        format!("the {} output is declared here", producer.name()),
+                    )
+                    .help("declare both with the same type"),
+                );
+            }
+        }
+    }
+}

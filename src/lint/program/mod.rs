@@ -1,0 +1,451 @@
+//! Program rules: the checks that need every shader of a program at once
+//! (several shaders per stage allowed). `link` builds the [`ProgramContext`]
+//! from shaders that compiled; each rule here reads it and pushes diagnostics
+//! whose spans point into the program's [`SourceMap`] (one main file per
+//! shader, in the order given).
+
+pub mod conflicting_global;
+pub mod duplicate_function;
+pub mod incompatible_versions;
+pub mod interface_type_mismatch;
+pub mod main_per_stage;
+pub mod missing_vertex_stage;
+pub mod position_required;
+pub mod tess_control_without_evaluation;
+pub mod undefined_function;
+pub mod unlinkable_shader;
+pub mod unmatched_input;
+pub mod unprovided_by_host;
+pub mod unused_input;
+pub mod unused_library_function;
+pub mod unused_output;
+pub mod unused_uniform;
+
+use std::collections::{BTreeMap, BTreeSet, HashSet};
+use std::path::PathBuf;
+
+use glsl_lang::visitor::{Host, Visit, Visitor};
+
+use super::diagnostic::Diagnostic;
+use super::registry::RULES;
+use super::rule::Check;
+use super::settings::Settings;
+use crate::sema::consteval::layout_integer;
+use crate::sema::resolve::{node_span, parameter_types, Resolution, SymbolKind};
+use crate::sema::types::Ty;
+use crate::sema::version::ShaderVersion;
+use crate::syntax::keywords::Renames;
+use crate::syntax::{ast, SourceMap, Span, Stage};
+
+/// The pipeline order of the graphics stages.
+pub const ORDER: [Stage; 5] = [
+    Stage::Vertex,
+    Stage::TessControl,
+    Stage::TessEvaluation,
+    Stage::Geometry,
+    Stage::Fragment,
+];
+
+/// One shader of the program that compiled and has a stage.
+pub struct ProgramShader {
+    pub path: PathBuf,
+    pub shown: String,
+    pub stage: Stage,
+    pub version: ShaderVersion,
+    /// The index of the shader's main file in the program's source map.
+    pub file: u32,
+    pub unit: ast::TranslationUnit,
+    pub renames: Renames,
+    pub resolution: Resolution,
+    /// Names of the functions it calls and of the variables it assigns.
+    pub calls: BTreeSet<String>,
+    pub writes: BTreeSet<String>,
+    /// Symbols that some expression uses (reads or writes), by index.
+    pub used: HashSet<usize>,
+    /// `layout(location = N)` of global declarations, by variable or block name.
+    pub locations: BTreeMap<String, i64>,
+}
+
+impl ProgramShader {
+    /// A span of the shader's own analysis, moved into the program's source map.
+    /// Spans in included files become the start of the shader.
+    pub fn span(&self, span: Span) -> Span {
+        if span.file == 0 {
+            Span {
+                file: self.file,
+                ..span
+            }
+        } else {
+            self.start()
+        }
+    }
+
+    pub fn start(&self) -> Span {
+        Span::new(self.file, 0, 0)
+    }
+
+    /// Function definitions: (name, parameter types, name span in the program).
+    pub fn definitions(&self) -> Vec<(String, Vec<String>, Span)> {
+        self.unit
+            .0
+            .iter()
+            .filter_map(|external| match &external.content {
+                ast::ExternalDeclarationData::FunctionDefinition(f) => Some((
+                    self.renames.original(&f.prototype.name.0).to_owned(),
+                    parameter_types(&f.prototype),
+                    self.span(node_span(&f.prototype.name)),
+                )),
+                _ => None,
+            })
+            .collect()
+    }
+
+    /// Global prototypes: (name, parameter types, name span in the program).
+    pub fn prototypes(&self) -> Vec<(String, Vec<String>, Span)> {
+        self.unit
+            .0
+            .iter()
+            .filter_map(|external| match &external.content {
+                ast::ExternalDeclarationData::Declaration(d) => match &d.content {
+                    ast::DeclarationData::FunctionPrototype(p) => Some((
+                        self.renames.original(&p.name.0).to_owned(),
+                        parameter_types(p),
+                        self.span(node_span(&p.name)),
+                    )),
+                    _ => None,
+                },
+                _ => None,
+            })
+            .collect()
+    }
+
+    /// Global variables with a storage qualifier: (symbol index, storage).
+    pub fn globals(&self) -> Vec<(usize, &'static str)> {
+        let r = &self.resolution;
+        let mut found: Vec<(usize, &'static str)> = r
+            .symbols
+            .iter()
+            .enumerate()
+            .filter(|(_, s)| s.depth == 0 && s.kind == SymbolKind::Variable)
+            .filter_map(|(i, _)| r.storage.get(&i).map(|storage| (i, *storage)))
+            .collect();
+        found.sort_unstable();
+        found
+    }
+}
+
+/// What the host application provides to a program (a scene's manifest).
+#[derive(Debug, Clone, Default)]
+pub struct HostInterface {
+    /// The uniforms it sets; `None` when the manifest does not say.
+    pub uniforms: Option<BTreeSet<String>>,
+    /// The vertex attributes it binds; `None` when the manifest does not say.
+    pub attributes: Option<BTreeSet<String>>,
+}
+
+/// A shader that cannot take part in the link, and why.
+pub struct Unlinkable {
+    pub shown: String,
+    pub file: u32,
+    pub does_not_compile: bool,
+}
+
+pub struct ProgramContext<'a> {
+    pub name: &'a str,
+    pub shaders: &'a [ProgramShader],
+    pub unlinkable: &'a [Unlinkable],
+    pub sources: &'a SourceMap,
+    pub settings: &'a Settings,
+    pub host: Option<&'a HostInterface>,
+}
+
+/// An input or output of a stage, matched across stages by name or location.
+pub struct InterfaceVariable<'a> {
+    pub shader: &'a ProgramShader,
+    /// The variable's name, or `block B` for a block instance (matched by block name).
+    pub name: String,
+    pub ty: Ty,
+    /// The declaration, in the program's source map.
+    pub span: Span,
+    pub symbol: usize,
+    pub location: Option<i64>,
+    pub patch: bool,
+}
+
+impl<'a> ProgramContext<'a> {
+    /// The stages present, in pipeline order (compute last).
+    pub fn stages(&self) -> Vec<Stage> {
+        ORDER
+            .iter()
+            .chain(&[Stage::Compute])
+            .copied()
+            .filter(|stage| self.shaders.iter().any(|s| s.stage == *stage))
+            .collect()
+    }
+
+    pub fn of_stage(&self, stage: Stage) -> impl Iterator<Item = &'a ProgramShader> {
+        self.shaders.iter().filter(move |s| s.stage == stage)
+    }
+
+    /// Consecutive graphics stages: (producer, consumer).
+    pub fn pairs(&self) -> Vec<(Stage, Stage)> {
+        let present: Vec<Stage> = self
+            .stages()
+            .into_iter()
+            .filter(|s| *s != Stage::Compute)
+            .collect();
+        present.windows(2).map(|w| (w[0], w[1])).collect()
+    }
+
+    /// The user-declared inputs (`outputs == false`) or outputs of a stage.
+    pub fn interface(&self, stage: Stage, outputs: bool) -> Vec<InterfaceVariable<'a>> {
+        let mut found = Vec::new();
+        for shader in self.of_stage(stage) {
+            let r = &shader.resolution;
+            for (index, storage) in shader.globals() {
+                let symbol = &r.symbols[index];
+                if symbol.name.starts_with("gl_") {
+                    continue;
+                }
+                let is = match storage {
+                    "out" => outputs,
+                    "in" | "attribute" => !outputs,
+                    // `varying` is the vertex stage's output and the fragment stage's input.
+                    "varying" => match stage {
+                        Stage::Vertex => outputs,
+                        Stage::Fragment => !outputs,
+                        _ => outputs != matches!(symbol.ty, Ty::Array(..)),
+                    },
+                    _ => false,
+                };
+                if !is {
+                    continue;
+                }
+                // A block instance matches by its block name (GLSL 4.60 §4.3.9).
+                let block = match &symbol.ty {
+                    Ty::Named(name) => Some(name.clone()),
+                    Ty::Array(element, _) => match &**element {
+                        Ty::Named(name) => Some(name.clone()),
+                        _ => None,
+                    },
+                    _ => None,
+                }
+                .filter(|name| {
+                    r.symbols
+                        .iter()
+                        .any(|s| s.kind == SymbolKind::Block && s.name == *name)
+                });
+                let (name, ty) = match block {
+                    Some(block) => (format!("block {block}"), Ty::Named(block)),
+                    None => (symbol.name.clone(), symbol.ty.clone()),
+                };
+                let location = shader
+                    .locations
+                    .get(&symbol.name)
+                    .or_else(|| shader.locations.get(name.trim_start_matches("block ")))
+                    .copied();
+                found.push(InterfaceVariable {
+                    shader,
+                    name,
+                    ty,
+                    span: shader.span(symbol.span),
+                    symbol: index,
+                    location,
+                    patch: r.patch.contains(&index),
+                });
+            }
+        }
+        found
+    }
+}
+
+/// The output an input reads: by location when both declare one (GLSL 4.60
+/// §4.4.1 "Input Layout Qualifiers"), otherwise by name.
+pub fn producer_of<'b, 'a>(
+    outputs: &'b [InterfaceVariable<'a>],
+    input: &InterfaceVariable<'a>,
+) -> Option<&'b InterfaceVariable<'a>> {
+    if let Some(location) = input.location {
+        if let Some(found) = outputs.iter().find(|o| o.location == Some(location)) {
+            return Some(found);
+        }
+    }
+    outputs
+        .iter()
+        .find(|o| o.name == input.name && (o.location.is_none() || input.location.is_none()))
+}
+
+/// The type without the per-vertex array of tessellation and geometry interfaces.
+pub fn per_vertex(ty: &Ty, stage: Stage, outputs: bool, patch: bool) -> Ty {
+    let arrayed = !patch
+        && match stage {
+            Stage::TessControl => true,
+            Stage::TessEvaluation | Stage::Geometry => !outputs,
+            _ => false,
+        };
+    match (arrayed, ty) {
+        (true, Ty::Array(element, _)) => (**element).clone(),
+        _ => ty.clone(),
+    }
+}
+
+/// Called function names and assigned variable names of a tree.
+struct Facts<'a> {
+    renames: &'a Renames,
+    calls: BTreeSet<String>,
+    writes: BTreeSet<String>,
+}
+
+impl Visitor for Facts<'_> {
+    fn visit_expr(&mut self, expr: &ast::Expr) -> Visit {
+        match &expr.content {
+            ast::ExprData::FunCall(function, _) => {
+                if let ast::FunIdentifierData::Expr(callee) = &function.content {
+                    if let ast::ExprData::Variable(name) = &callee.content {
+                        self.calls.insert(self.renames.original(&name.0).to_owned());
+                    }
+                }
+            }
+            ast::ExprData::Assignment(target, _, _) => {
+                if let Some(name) = crate::sema::resolve::root_variable(target) {
+                    self.writes
+                        .insert(self.renames.original(&name.0).to_owned());
+                }
+            }
+            _ => {}
+        }
+        Visit::Children
+    }
+}
+
+/// The names of the functions a function definition calls.
+pub fn calls_of(definition: &ast::FunctionDefinition, renames: &Renames) -> BTreeSet<String> {
+    let mut facts = Facts {
+        renames,
+        calls: BTreeSet::new(),
+        writes: BTreeSet::new(),
+    };
+    definition.visit(&mut facts);
+    facts.calls
+}
+
+/// Whether a global is a member of an anonymous block (declared as a global
+/// name, but laid out with its block).
+pub fn is_block_member(resolution: &Resolution, name: &str) -> bool {
+    resolution.symbols.iter().any(|s| {
+        s.kind == SymbolKind::Block
+            && resolution
+                .members
+                .get(&s.name)
+                .is_some_and(|members| members.iter().any(|(m, _)| m == name))
+    })
+}
+
+/// `layout(location = N)` of the global declarations and blocks of a tree.
+fn locations(unit: &ast::TranslationUnit, renames: &Renames) -> BTreeMap<String, i64> {
+    let mut found = BTreeMap::new();
+    for external in &unit.0 {
+        let ast::ExternalDeclarationData::Declaration(d) = &external.content else {
+            continue;
+        };
+        match &d.content {
+            ast::DeclarationData::InitDeclaratorList(list) => {
+                let (Some(qualifier), Some(name)) = (&list.head.ty.qualifier, &list.head.name)
+                else {
+                    continue;
+                };
+                if let Some(Some(location)) = layout_integer(qualifier, "location") {
+                    found.insert(renames.original(&name.0).to_owned(), location);
+                }
+            }
+            ast::DeclarationData::Block(block) => {
+                if let Some(Some(location)) = layout_integer(&block.qualifier, "location") {
+                    found.insert(renames.original(&block.name.0).to_owned(), location);
+                }
+            }
+            _ => {}
+        }
+    }
+    found
+}
+
+impl ProgramShader {
+    /// Collects what the program rules ask of a shader's tree.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        path: PathBuf,
+        shown: String,
+        stage: Stage,
+        version: ShaderVersion,
+        file: u32,
+        unit: ast::TranslationUnit,
+        renames: Renames,
+        resolution: Resolution,
+    ) -> ProgramShader {
+        let mut facts = Facts {
+            renames: &renames,
+            calls: BTreeSet::new(),
+            writes: BTreeSet::new(),
+        };
+        unit.visit(&mut facts);
+        let (calls, writes) = (facts.calls, facts.writes);
+        let used = resolution.uses.values().copied().collect();
+        let locations = locations(&unit, &renames);
+        ProgramShader {
+            path,
+            shown,
+            stage,
+            version,
+            file,
+            unit,
+            renames,
+            resolution,
+            calls,
+            writes,
+            used,
+            locations,
+        }
+    }
+}
+
+/// Runs every program rule, then applies the selection and severities of the
+/// file each diagnostic points into.
+pub fn run(context: &ProgramContext<'_>) -> Vec<Diagnostic> {
+    let mut found = Vec::new();
+    for rule in RULES {
+        if let Check::Program(check) = rule.check {
+            check(context, &mut found);
+        }
+    }
+    let mut kept: Vec<Diagnostic> = found
+        .into_iter()
+        .filter_map(|mut d| {
+            let path = &context.sources.get(d.span.file).path;
+            let selection = context.settings.selection_for(path);
+            if !selection.enabled(d.rule) {
+                return None;
+            }
+            d.severity = selection.severity(d.rule);
+            Some(d)
+        })
+        .collect();
+    kept.sort_by(|a, b| {
+        (a.span.file, a.span.start, a.rule.code, &a.message).cmp(&(
+            b.span.file,
+            b.span.start,
+            b.rule.code,
+            &b.message,
+        ))
+    });
+    kept
+}
+
+/// `a`, `b` and `c` as "`a`, `b` and `c`".
+pub fn listing(names: &[String]) -> String {
+    let quoted: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
+    match quoted.len() {
+        0 => String::new(),
+        1 => quoted[0].clone(),
+        n => format!("{} and {}", quoted[..n - 1].join(", "), quoted[n - 1]),
+    }
+}
