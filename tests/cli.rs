@@ -336,7 +336,7 @@ fn migrate_diffs_by_default_and_writes_atomically() {
         after.starts_with("#version 400 core") && after.contains("texture(environment"),
         "{after}"
     );
-    let (code, out, _) = glint_in(dir.path(), &["check", "--no-config", "."]);
+    let (code, out, _) = glint_in(dir.path(), &["check", "--no-config", "--no-cache", "."]);
     assert_eq!(code, 0, "{out}");
     // A second migration changes nothing.
     let (_, out, _) = glint_in(dir.path(), &["migrate", "--no-config", "."]);

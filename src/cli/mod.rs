@@ -940,6 +940,13 @@ fn open_cache(args: &CheckArgs, config_path: Option<&Path>) -> Option<cache::Cac
         hasher.update(&std::fs::read(path).unwrap_or_default());
     }
     hasher.update(format!("{:?} {:?} {}", args.common, args.stage, args.min_version).as_bytes());
+    // A rebuilt glint may judge differently under the same version number.
+    if let Some(metadata) = std::env::current_exe()
+        .ok()
+        .and_then(|exe| std::fs::metadata(exe).ok())
+    {
+        hasher.update(format!("{:?} {}", metadata.modified().ok(), metadata.len()).as_bytes());
+    }
     Some(cache::Cache::open(&root, hasher.digest128()))
 }
 

@@ -136,7 +136,12 @@ pub fn link_program(program: &Program, settings: &Settings) -> LinkReport {
         settings,
         host: program.host.as_ref(),
     };
-    let diagnostics = program::run(&context);
+    let mut diagnostics = program::run(&context);
+    for diagnostic in &mut diagnostics {
+        diagnostic
+            .notes
+            .insert(0, format!("in the program `{}`", program.name));
+    }
     let files: Vec<PathBuf> = program.inputs.iter().map(|i| i.path.clone()).collect();
     LinkReport {
         name: program.name.clone(),

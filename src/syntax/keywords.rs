@@ -22,6 +22,14 @@ impl Renames {
 }
 
 /// Replaces whole-word occurrences of `words` in `text`, keeping byte offsets.
+/// Whether `index` is on an `#include` line.
+fn in_include_line(text: &str, index: usize) -> bool {
+    let start = text[..index].rfind('\n').map_or(0, |i| i + 1);
+    let line = text[start..index].trim_start();
+    line.strip_prefix('#')
+        .is_some_and(|rest| rest.trim_start().starts_with("include"))
+}
+
 pub fn mask_words(text: &mut String, words: &HashSet<&str>, renames: &mut Renames) {
     if words.is_empty() {
         return;
@@ -41,6 +49,14 @@ pub fn mask_words(text: &mut String, words: &HashSet<&str>, renames: &mut Rename
             if words.contains(&text[start..index]) {
                 hits.push((start, index));
             }
+        } else if byte == b'"' || (byte == b'<' && in_include_line(text, index)) {
+            // The path of an `#include` is a file name, not words of the language.
+            let close = if byte == b'"' { b'"' } else { b'>' };
+            index += 1;
+            while index < bytes.len() && bytes[index] != close && bytes[index] != b'\n' {
+                index += 1;
+            }
+            index += 1;
         } else if byte.is_ascii_digit() {
             while index < bytes.len()
                 && (bytes[index].is_ascii_alphanumeric()
@@ -131,5 +147,18 @@ mod tests {
         assert!(text.contains("sample2D"));
         let replacement = renames.map.keys().next().unwrap().clone();
         assert_eq!(renames.original(&replacement), "sample");
+    }
+
+    #[test]
+    fn include_paths_are_not_words() {
+        let mut text = String::from(
+            "#include \"../shared/common.glsl\"\n#include <shared/x.glsl>\nfloat shared = 1.0;\nbool b = 1 < 2 && shared > 0.0;\n",
+        );
+        let words: HashSet<&str> = ["shared"].into_iter().collect();
+        mask_words(&mut text, &words, &mut Renames::default());
+        assert!(text.contains("\"../shared/common.glsl\""), "{text}");
+        assert!(text.contains("<shared/x.glsl>"), "{text}");
+        assert!(!text.contains("float shared"), "{text}");
+        assert!(!text.contains("&& shared"), "{text}");
     }
 }

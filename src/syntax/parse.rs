@@ -619,12 +619,8 @@ impl Failure {
     }
 }
 
-fn run_parser(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str) -> Attempt {
-    let include_texts: Rc<RefCell<Files>> = fs.files.clone();
-    let roots = fs.roots.clone();
-    let mut processor = Processor::new_with_fs(fs);
-    // `#include <...>` searches the roots (the main file's folder first).
-    processor.system_paths_mut().extend(roots);
+/// The preprocessor's starting state: the registry and the `-D` macros.
+fn processor_state(request: &ParseRequest<'_>) -> glsl_lang_pp::processor::ProcessorState {
     let mut state = ProcessorStateBuilder::new(request.registry);
     for (name, value) in request.defines {
         let body = value.as_deref().unwrap_or("1");
@@ -632,10 +628,18 @@ fn run_parser(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str) -> Attem
             state = state.definition(Define::object(name.as_str().into(), object, false));
         }
     }
-    let state = state.finish();
+    state.finish()
+}
+
+fn run_parser(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str) -> Attempt {
+    let include_texts: Rc<RefCell<Files>> = fs.files.clone();
+    let roots = fs.roots.clone();
+    let mut processor = Processor::new_with_fs(fs);
+    // `#include <...>` searches the roots (the main file's folder first).
+    processor.system_paths_mut().extend(roots);
     let file = processor
         .open_source(main_text, &request.main_directory)
-        .with_state(state)
+        .with_state(processor_state(request))
         .with_registry(request.registry);
     let options = ParseOptions {
         default_version: request.default_version,
@@ -1152,6 +1156,7 @@ pub fn tokens(request: &ParseRequest<'_>) -> (Vec<DebugToken>, Option<String>) {
     processor.system_paths_mut().extend(roots);
     let file = processor
         .open_source(&main_text, &request.main_directory)
+        .with_state(processor_state(request))
         .with_registry(request.registry);
     let options = ParseOptions {
         default_version: request.default_version,
