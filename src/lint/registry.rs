@@ -53,10 +53,13 @@ use super::semantic::{
     used_before_layout::USED_BEFORE_LAYOUT,
 };
 use super::stages::{
-    barrier_placement::BARRIER_PLACEMENT, conflicting_stage_layout::CONFLICTING_STAGE_LAYOUT,
-    emit_count::TOO_MANY_VERTICES, interface_array_size::INTERFACE_ARRAY_SIZE,
-    missing_stage_layout::MISSING_STAGE_LAYOUT, position_not_written::POSITION_NOT_WRITTEN,
-    tcs_output_index::TCS_OUTPUT_INDEX, tess_coord_z::TESS_COORD_Z,
+    barrier_placement::BARRIER_PLACEMENT, beyond_minimum_limit::BEYOND_MINIMUM_LIMIT,
+    conflicting_stage_layout::CONFLICTING_STAGE_LAYOUT,
+    early_tests_frag_depth::EARLY_TESTS_FRAG_DEPTH, emit_count::TOO_MANY_VERTICES,
+    frag_depth_some_paths::FRAG_DEPTH_SOME_PATHS, interface_array_size::INTERFACE_ARRAY_SIZE,
+    missing_stage_layout::MISSING_STAGE_LAYOUT, output_after_emit::OUTPUT_AFTER_EMIT,
+    position_not_written::POSITION_NOT_WRITTEN, tcs_output_index::TCS_OUTPUT_INDEX,
+    tess_coord_z::TESS_COORD_Z, tess_level_every_invocation::TESS_LEVEL_EVERY_INVOCATION,
 };
 use super::syntax_rules::{
     byte_order_mark::BYTE_ORDER_MARK, include_cycle::INCLUDE_CYCLE,
@@ -113,6 +116,11 @@ pub static RULES: &[&Rule] = &[
     &POSITION_NOT_WRITTEN,
     &TCS_OUTPUT_INDEX,
     &INTERFACE_ARRAY_SIZE,
+    &FRAG_DEPTH_SOME_PATHS,
+    &EARLY_TESTS_FRAG_DEPTH,
+    &OUTPUT_AFTER_EMIT,
+    &TESS_LEVEL_EVERY_INVOCATION,
+    &BEYOND_MINIMUM_LIMIT,
     &DISCARD_OUTSIDE_FRAGMENT,
     &MAIN_SIGNATURE,
     &BOOL_INTERFACE,

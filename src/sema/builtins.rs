@@ -50,6 +50,9 @@ pub struct VariableRow {
     pub ty: String,
     #[serde(default)]
     pub storage: String,
+    /// A constant's value (the minimum an implementation must give): a number or an array.
+    #[serde(default)]
+    pub value: Option<serde_json::Value>,
     #[serde(flatten)]
     pub presence: Presence,
 }
@@ -80,8 +83,32 @@ pub struct LayoutRow {
     pub positions: Vec<String>,
     #[serde(default)]
     pub vulkan_only: bool,
+    /// Only on a redeclaration of this builtin (`origin_upper_left` on `gl_FragCoord`).
+    #[serde(default)]
+    pub only_on: Option<String>,
+    /// The implementation limits the value is checked against, by builtin constant.
+    #[serde(default)]
+    pub limits: Vec<LayoutLimit>,
+    #[serde(default)]
+    pub limits_spec: String,
     #[serde(flatten)]
     pub presence: Presence,
+}
+
+/// A builtin constant that bounds a layout value; the spec gives its minimum
+/// value, which every implementation must allow.
+#[derive(Debug, Clone, Deserialize)]
+pub struct LayoutLimit {
+    pub constant: String,
+    /// The component, for array constants (`gl_MaxComputeWorkGroupSize`).
+    #[serde(default)]
+    pub index: usize,
+    /// Only for declarations whose type name contains one of these.
+    #[serde(default)]
+    pub types: Vec<String>,
+    /// The value must be less than the constant (a 0-based binding), not at most.
+    #[serde(default)]
+    pub exclusive: bool,
 }
 
 #[derive(Deserialize)]

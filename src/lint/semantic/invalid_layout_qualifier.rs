@@ -143,6 +143,8 @@ fn layouts(qualifier: &ast::TypeQualifier) -> impl Iterator<Item = &ast::LayoutQ
 struct Judge<'c, 'a> {
     context: &'c LintContext<'a>,
     out: &'c mut Vec<Diagnostic>,
+    /// The variable the qualifier declares, when it declares one.
+    declared: Option<String>,
 }
 
 impl Judge<'_, '_> {
@@ -329,6 +331,20 @@ impl Judge<'_, '_> {
             ));
             return;
         };
+        if let Some(only) = &row.only_on {
+            if self.declared.as_deref() != Some(only.as_str()) {
+                self.out.push(
+                    Diagnostic::new(
+                        &INVALID_LAYOUT_QUALIFIER,
+                        span,
+                        format!("`{}` qualifies only a redeclaration of `{only}`", row.name),
+                    )
+                    .note(row.presence.spec.clone())
+                    .help(format!("write `layout({}) in vec4 {only};`", row.name)),
+                );
+                return;
+            }
+        }
         self.value(row, value, span);
     }
 
@@ -384,7 +400,11 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         return;
     };
     let stage = context.stage;
-    let mut judge = Judge { context, out };
+    let mut judge = Judge {
+        context,
+        out,
+        declared: None,
+    };
     for external in &unit.0 {
         let ast::ExternalDeclarationData::Declaration(declaration) = &external.content else {
             continue;
@@ -412,7 +432,13 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 } else {
                     Position::Bare
                 };
+                judge.declared = list
+                    .head
+                    .name
+                    .as_ref()
+                    .map(|n| context.parse.renames.original(&n.0).to_owned());
                 judge.qualifier(qualifier, &position);
+                judge.declared = None;
             }
             ast::DeclarationData::TypeOnly(qualifier) => {
                 if let Some(Position::At(word)) = storage(qualifier, stage) {

@@ -3,13 +3,19 @@
 //! and what the declared primitive implies.
 
 pub mod barrier_placement;
+pub mod beyond_minimum_limit;
 pub mod conflicting_stage_layout;
+pub mod early_tests_frag_depth;
 pub mod emit_count;
+pub mod frag_depth_some_paths;
 pub mod interface_array_size;
 pub mod missing_stage_layout;
+pub mod output_after_emit;
 pub mod position_not_written;
 pub mod tcs_output_index;
 pub mod tess_coord_z;
+pub mod tess_level_every_invocation;
+pub mod writes;
 
 use crate::sema::consteval;
 use crate::sema::resolve::node_span;
