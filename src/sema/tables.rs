@@ -31,6 +31,11 @@ pub struct VersionRow {
     pub position_required: bool,
     #[serde(default)]
     pub position_spec: String,
+    /// Interpolation qualifiers of matched outputs and inputs must be the same (§4.5).
+    #[serde(default)]
+    pub interpolation_must_match: bool,
+    #[serde(default)]
+    pub interpolation_spec: String,
 }
 
 impl VersionRow {

@@ -8,6 +8,7 @@ pub mod conflicting_global;
 pub mod duplicate_function;
 pub mod incompatible_versions;
 pub mod interface_type_mismatch;
+pub mod interpolation_mismatch;
 pub mod main_per_stage;
 pub mod missing_vertex_stage;
 pub mod position_required;
@@ -64,6 +65,9 @@ pub struct ProgramShader {
     pub used: HashSet<usize>,
     /// `layout(location = N)` of global declarations, by variable or block name.
     pub locations: BTreeMap<String, i64>,
+    /// The interpolation qualifier of global declarations (`flat`,
+    /// `noperspective`; `smooth` when none is written), by variable or block name.
+    pub interpolation: BTreeMap<String, &'static str>,
 }
 
 impl ProgramShader {
@@ -341,6 +345,56 @@ pub fn is_block_member(resolution: &Resolution, name: &str) -> bool {
     })
 }
 
+fn interpolation_of(qualifier: &ast::TypeQualifier) -> &'static str {
+    qualifier
+        .qualifiers
+        .iter()
+        .find_map(|q| match &q.content {
+            ast::TypeQualifierSpecData::Interpolation(i) => Some(match i.content {
+                ast::InterpolationQualifierData::Flat => "flat",
+                ast::InterpolationQualifierData::Smooth => "smooth",
+                ast::InterpolationQualifierData::NoPerspective => "noperspective",
+            }),
+            _ => None,
+        })
+        .unwrap_or("smooth")
+}
+
+/// The interpolation qualifiers of the global declarations and blocks of a tree.
+fn interpolations(
+    unit: &ast::TranslationUnit,
+    renames: &Renames,
+) -> BTreeMap<String, &'static str> {
+    let mut found = BTreeMap::new();
+    for external in &unit.0 {
+        let ast::ExternalDeclarationData::Declaration(d) = &external.content else {
+            continue;
+        };
+        match &d.content {
+            ast::DeclarationData::InitDeclaratorList(list) => {
+                let Some(qualifier) = &list.head.ty.qualifier else {
+                    continue;
+                };
+                let kind = interpolation_of(qualifier);
+                if let Some(name) = &list.head.name {
+                    found.insert(renames.original(&name.0).to_owned(), kind);
+                }
+                for tail in &list.tail {
+                    found.insert(renames.original(&tail.ident.ident.0).to_owned(), kind);
+                }
+            }
+            ast::DeclarationData::Block(block) => {
+                found.insert(
+                    renames.original(&block.name.0).to_owned(),
+                    interpolation_of(&block.qualifier),
+                );
+            }
+            _ => {}
+        }
+    }
+    found
+}
+
 /// `layout(location = N)` of the global declarations and blocks of a tree.
 fn locations(unit: &ast::TranslationUnit, renames: &Renames) -> BTreeMap<String, i64> {
     let mut found = BTreeMap::new();
@@ -391,6 +445,7 @@ impl ProgramShader {
         let (calls, writes) = (facts.calls, facts.writes);
         let used = resolution.uses.values().copied().collect();
         let locations = locations(&unit, &renames);
+        let interpolation = interpolations(&unit, &renames);
         ProgramShader {
             path,
             shown,
@@ -404,6 +459,7 @@ impl ProgramShader {
             writes,
             used,
             locations,
+            interpolation,
         }
     }
 }
