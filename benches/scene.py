@@ -109,7 +109,8 @@ def generate(root: Path, programs: int) -> int:
         config.append(
             f'[[program]]\nname = "p{n:04d}"\nshaders = ["p{n:04d}/main.vert", "p{n:04d}/lib.vert", "p{n:04d}/main.geom", "p{n:04d}/main.frag", "p{n:04d}/lib.frag"]\n'
         )
-    (root / "glint.toml").write_text("\n".join(config))
+    # The shared include sits beside the program folders: the project root is an include root.
+    (root / "glint.toml").write_text('include = ["."]\n\n' + "\n".join(config))
     return files
 
 

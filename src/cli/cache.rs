@@ -21,6 +21,9 @@ pub const DIRECTORY: &str = ".glint-cache";
 pub struct Cache {
     dir: PathBuf,
     fingerprint: u128,
+    /// Keys already computed this run, by (path, stage, defines): a program's
+    /// link key needs the keys of files the run has just checked.
+    keys: std::sync::Mutex<std::collections::HashMap<(PathBuf, String), u128>>,
     pub hits: AtomicUsize,
     pub misses: AtomicUsize,
 }
@@ -33,12 +36,28 @@ impl Cache {
                 .join(DIRECTORY)
                 .join(format!("v{}", env!("CARGO_PKG_VERSION"))),
             fingerprint,
+            keys: std::sync::Mutex::new(std::collections::HashMap::new()),
             hits: AtomicUsize::new(0),
             misses: AtomicUsize::new(0),
         }
     }
 
     pub fn key(&self, input: &Input, settings: &Settings) -> u128 {
+        let memo = (
+            input.path.clone(),
+            format!("{:?} {:?}", input.stage, settings.defines),
+        );
+        if let Some(key) = self.keys.lock().ok().and_then(|k| k.get(&memo).copied()) {
+            return key;
+        }
+        let key = self.compute_key(input, settings);
+        if let Ok(mut keys) = self.keys.lock() {
+            keys.insert(memo, key);
+        }
+        key
+    }
+
+    fn compute_key(&self, input: &Input, settings: &Settings) -> u128 {
         let mut hasher = Xxh3::new();
         hasher.update(&self.fingerprint.to_le_bytes());
         hasher.update(format!("{:?}", settings.defines).as_bytes());
@@ -178,6 +197,10 @@ fn hash_includes(
     seen: &mut HashSet<PathBuf>,
     hasher: &mut Xxh3,
 ) {
+    // Most shaders include nothing: skip the scan.
+    if !text.contains("include") {
+        return;
+    }
     for include in directives::scan(0, text).includes {
         let Some(name) = &include.path else {
             continue;

@@ -716,8 +716,13 @@ fn link_variants(
     settings: &Settings,
     jobs: Option<usize>,
 ) -> Result<(Vec<crate::link::LinkReport>, programs::PermutationCount), ToolError> {
-    let (variants, count) =
-        programs::variants(programs, settings, jobs, crate::lint::engine::token_hash)?;
+    let (variants, count) = programs::variants(
+        programs,
+        settings,
+        jobs,
+        &std::collections::HashMap::new(),
+        crate::lint::engine::token_hash,
+    )?;
     let reports = link_all(programs, &variants, jobs, &crate::link::link_program);
     Ok((reports, count))
 }
@@ -977,7 +982,13 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
     };
     let (mut reports, results) = if let Some(scene) = &args.scene {
         let programs = configured_programs(config_path.as_deref(), Some(scene))?;
-        let (variants, count) = programs::variants(&programs, &settings, args.jobs, hash_one)?;
+        let (variants, count) = programs::variants(
+            &programs,
+            &settings,
+            args.jobs,
+            &std::collections::HashMap::new(),
+            hash_one,
+        )?;
         // Each file once per distinct token stream.
         let mut seen = std::collections::HashSet::new();
         let mut jobs = Vec::new();
@@ -1008,7 +1019,7 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
         let used: std::collections::HashSet<PathBuf> = programs
             .iter()
             .flat_map(|p| &p.files)
-            .filter_map(|f| std::fs::canonicalize(f).ok())
+            .map(|f| programs::normal(f))
             .collect();
         let roots = if args.paths.is_empty() {
             vec![PathBuf::from(".")]
@@ -1018,7 +1029,7 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
         let mut unused = Vec::new();
         for root in &roots {
             for file in files::collect(root).unwrap_or_default() {
-                if std::fs::canonicalize(&file).is_ok_and(|f| !used.contains(&f)) {
+                if !used.contains(&programs::normal(&file)) {
                     unused.push(file);
                 }
             }
@@ -1039,20 +1050,32 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
                 .flatten()
                 .collect();
         // The config's programs whose shaders are all among the inputs.
-        let checked: std::collections::HashSet<PathBuf> = inputs
+        let checked: std::collections::HashMap<PathBuf, Input> = inputs
             .iter()
-            .filter_map(|i| std::fs::canonicalize(&i.path).ok())
+            .map(|i| (programs::normal(&i.path), i.clone()))
             .collect();
-        let programs: Vec<programs::ResolvedProgram> =
-            configured_programs(config_path.as_deref(), None)?
-                .into_iter()
-                .filter(|p| {
-                    p.files
-                        .iter()
-                        .all(|f| std::fs::canonicalize(f).is_ok_and(|f| checked.contains(&f)))
-                })
-                .collect();
-        let (variants, count) = programs::variants(&programs, &settings, args.jobs, hash_one)?;
+        let mut programs = Vec::new();
+        for program in configured_programs(config_path.as_deref(), None)? {
+            let mut all = true;
+            for file in &program.files {
+                if checked.contains_key(&programs::normal(file)) {
+                    continue;
+                }
+                if !file.is_file() {
+                    return Err(ToolError::Io(format!(
+                        "program `{}`: cannot read `{}`",
+                        program.name,
+                        file.display()
+                    )));
+                }
+                all = false;
+            }
+            if all {
+                programs.push(program);
+            }
+        }
+        let (variants, count) =
+            programs::variants(&programs, &settings, args.jobs, &checked, hash_one)?;
         let links = link_all(&programs, &variants, args.jobs, &link_one);
         (
             reports,

@@ -58,14 +58,8 @@ fn expand(base: &Path, program: &ProgramConfig) -> Result<Vec<PathBuf>, ToolErro
                 }
             }
         } else {
+            // A missing file is reported when the program's files are read.
             let file = base.join(pattern);
-            if !file.is_file() {
-                return Err(ToolError::Io(format!(
-                    "program `{}`: cannot read `{}`",
-                    program.name,
-                    file.display()
-                )));
-            }
             if !found.contains(&file) {
                 found.push(file);
             }
@@ -143,6 +137,27 @@ pub fn describe(defines: &[Define]) -> String {
         .join(" ")
 }
 
+/// A path made absolute against the working directory and cleaned lexically
+/// (`.` dropped, `..` applied): cheap identity for files found two ways.
+pub fn normal(path: &Path) -> PathBuf {
+    let absolute = if path.is_absolute() {
+        path.to_path_buf()
+    } else {
+        std::env::current_dir().unwrap_or_default().join(path)
+    };
+    let mut out = PathBuf::new();
+    for component in absolute.components() {
+        match component {
+            std::path::Component::CurDir => {}
+            std::path::Component::ParentDir => {
+                out.pop();
+            }
+            other => out.push(other),
+        }
+    }
+    out
+}
+
 /// How many permutations a run had, and how many were distinct.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct PermutationCount {
@@ -197,12 +212,22 @@ pub fn variants(
     programs: &[ResolvedProgram],
     settings: &crate::lint::Settings,
     jobs: Option<usize>,
+    known: &std::collections::HashMap<PathBuf, crate::lint::Input>,
     hash: impl Fn(&crate::lint::Input, &crate::lint::Settings) -> u128 + Sync + Send,
 ) -> Result<(Vec<Variant>, PermutationCount), ToolError> {
     let mut count = PermutationCount::default();
     let mut candidates = Vec::new();
     for (index, program) in programs.iter().enumerate() {
-        let inputs = read(&program.files)?;
+        let mut inputs = Vec::new();
+        for file in &program.files {
+            match known.get(&normal(file)) {
+                Some(input) => inputs.push(crate::lint::Input {
+                    path: file.clone(),
+                    ..input.clone()
+                }),
+                None => inputs.extend(read(std::slice::from_ref(file))?),
+            }
+        }
         for permutation in &program.permutations {
             count.total += 1;
             let label = (program.permutations.len() > 1).then(|| describe(permutation));

@@ -145,9 +145,15 @@ pub fn decode(text: &str, path: &std::path::Path, main: &[u8]) -> Option<Vec<Fil
         .iter()
         .map(|r| {
             let mut sources = SourceMap::new(SourceFile::from_bytes(path, main));
+            // The other files are read only when a diagnostic may point into them.
+            let shown = !r["diagnostics"].as_array()?.is_empty();
             for include in r["sources"].as_array()? {
                 let include = std::path::PathBuf::from(include.as_str()?);
-                let bytes = std::fs::read(&include).ok()?;
+                let bytes = if shown {
+                    std::fs::read(&include).ok()?
+                } else {
+                    Vec::new()
+                };
                 sources.add(SourceFile::from_bytes(include, &bytes));
             }
             let version = r["version"].as_array()?;

@@ -468,9 +468,14 @@ impl ProgramShader {
 /// file each diagnostic points into.
 pub fn run(context: &ProgramContext<'_>) -> Vec<Diagnostic> {
     let mut found = Vec::new();
+    // With a shader missing, what the others lack or leave unread says
+    // nothing: only `unlinkable-shader` is reported.
+    let whole = context.unlinkable.is_empty();
     for rule in RULES {
         if let Check::Program(check) = rule.check {
-            check(context, &mut found);
+            if whole || rule.code == "GL0700" {
+                check(context, &mut found);
+            }
         }
     }
     let mut kept: Vec<Diagnostic> = found
