@@ -20,6 +20,7 @@ const TABLES: &[&str] = &[
     "builtins/functions.toml",
     "builtins/constant_arguments.toml",
     "builtins/argument_storage.toml",
+    "builtins/varying_pairs.toml",
 ];
 
 fn main() {

@@ -63,7 +63,11 @@ fn config_programs_are_linked_by_link_and_check() {
     let (code, out) = glint(&dir, &["check", "shaders/main.vert"]);
     assert_eq!(code, 0, "{out}");
     // A file the program names that does not exist is a tool error.
-    write(&dir, "glint.toml", "[[program]]\nname = \"main\"\nshaders = [\"shaders/main.vert\", \"shaders/gone.frag\"]\n");
+    write(
+        &dir,
+        "glint.toml",
+        "[[program]]\nname = \"main\"\nshaders = [\"shaders/main.vert\", \"shaders/gone.frag\"]\n",
+    );
     let (code, out) = glint(&dir, &["check", "."]);
     assert_eq!(code, 2, "{out}");
     assert!(out.contains("program `main`: cannot read"), "{out}");

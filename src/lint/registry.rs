@@ -22,6 +22,7 @@ use super::names::{
     undeclared_function::UNDECLARED_FUNCTION, undeclared_identifier::UNDECLARED_IDENTIFIER,
 };
 use super::program::{
+    builtin_varying_not_written::BUILTIN_VARYING_NOT_WRITTEN,
     conflicting_global::CONFLICTING_GLOBAL,
     duplicate_function::DUPLICATE_FUNCTION,
     incompatible_versions::INCOMPATIBLE_VERSIONS,
@@ -171,6 +172,7 @@ pub static RULES: &[&Rule] = &[
     &UNPROVIDED_BY_HOST,
     &UNUSED_LIBRARY_FUNCTION,
     &INTERPOLATION_MISMATCH,
+    &BUILTIN_VARYING_NOT_WRITTEN,
     &UNUSED_SUPPRESSION,
     &UNKNOWN_STAGE,
     &INTERNAL_ERROR,

@@ -252,6 +252,21 @@ pub struct StructField {
     pub ty: String,
 }
 
+/// A built-in fragment input and the built-in outputs it is derived from
+/// (`rules/builtins/varying_pairs.toml`).
+#[derive(Debug, Clone, Deserialize)]
+pub struct VaryingPairRow {
+    pub input: String,
+    pub outputs: Vec<String>,
+    pub spec: String,
+}
+
+#[derive(Deserialize)]
+struct VaryingPairFile {
+    #[serde(rename = "pair", default)]
+    pairs: Vec<VaryingPairRow>,
+}
+
 #[derive(Deserialize)]
 struct FunctionFile {
     #[serde(rename = "function", default)]
@@ -266,6 +281,7 @@ pub struct Builtins {
     pub migrations: Vec<MigrationRow>,
     pub constant_arguments: Vec<ConstantArgumentRow>,
     pub argument_storage: Vec<ArgumentStorageRow>,
+    pub varying_pairs: Vec<VaryingPairRow>,
     pub types: Vec<TypeRow>,
     pub variables: Vec<VariableRow>,
     pub structs: Vec<StructRow>,
@@ -280,6 +296,7 @@ const CONSTANT_ARGUMENTS: &str = include_str!(concat!(
 ));
 const ARGUMENT_STORAGE: &str =
     include_str!(concat!(env!("OUT_DIR"), "/builtins_argument_storage.json"));
+const VARYING_PAIRS: &str = include_str!(concat!(env!("OUT_DIR"), "/builtins_varying_pairs.json"));
 const MIGRATIONS: &str = include_str!(concat!(env!("OUT_DIR"), "/migrations.json"));
 const DEPRECATIONS: &str = include_str!(concat!(env!("OUT_DIR"), "/deprecations.json"));
 const LAYOUTS: &str = include_str!(concat!(env!("OUT_DIR"), "/layout.json"));
@@ -301,6 +318,8 @@ pub fn builtins() -> &'static Builtins {
             serde_json::from_str(ARGUMENT_STORAGE).expect("rules/builtins/argument_storage.toml");
         let migrations: MigrationFile =
             serde_json::from_str(MIGRATIONS).expect("rules/migrations.toml");
+        let varying_pairs: VaryingPairFile =
+            serde_json::from_str(VARYING_PAIRS).expect("rules/builtins/varying_pairs.toml");
         let deprecations: DeprecationFile =
             serde_json::from_str(DEPRECATIONS).expect("rules/deprecations.toml");
         let layouts: LayoutFile = serde_json::from_str(LAYOUTS).expect("rules/layout.toml");
@@ -331,6 +350,7 @@ pub fn builtins() -> &'static Builtins {
             migrations: migrations.migrations,
             constant_arguments: constant_arguments.arguments,
             argument_storage: argument_storage.arguments,
+            varying_pairs: varying_pairs.pairs,
             types: types.types,
             structs: variables.structs,
             variables: variables.variables,

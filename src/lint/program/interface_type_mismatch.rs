@@ -58,6 +58,41 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
             let Some(output) = producer_of(&outputs, &input) else {
                 continue;
             };
+            // Blocks match member by member (GLSL 4.60 §4.3.9).
+            if let (Some(block), true) =
+                (input.name.strip_prefix("block "), output.name == input.name)
+            {
+                let members = |v: &crate::lint::program::InterfaceVariable<'_>| {
+                    v.shader
+                        .resolution
+                        .members
+                        .get(block)
+                        .cloned()
+                        .unwrap_or_default()
+                };
+                let (ours, theirs) = (members(&input), members(output));
+                let known = ours.iter().chain(&theirs).all(|(_, ty)| ty.is_known());
+                if known && !ours.is_empty() && !theirs.is_empty() && ours != theirs {
+                    let show = |m: &[(String, crate::sema::types::Ty)]| {
+                        m.iter()
+                            .map(|(n, ty)| format!("{ty} {n}"))
+                            .collect::<Vec<_>>()
+                            .join("; ")
+                    };
+                    out.push(
+                        Diagnostic::new(
+                            &INTERFACE_TYPE_MISMATCH,
+                            input.span,
+                            format!("the block `{block}` has other members than the {} output", producer.name()),
+                        )
+                        .label(output.span, format!("the {} output is declared here", producer.name()))
+                        .note(format!("here: `{{ {} }}`", show(&ours)))
+                        .note(format!("in the {} stage: `{{ {} }}`", producer.name(), show(&theirs)))
+                        .help("declare the block with the same members, in the same order, in both stages"),
+                    );
+                }
+                continue;
+            }
             let a = per_vertex(&output.ty, producer, true, output.patch);
             let b = per_vertex(&input.ty, consumer, false, input.patch);
             if a.is_known() && b.is_known() && a != b {

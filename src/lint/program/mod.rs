@@ -4,6 +4,7 @@
 //! whose spans point into the program's [`SourceMap`] (one main file per
 //! shader, in the order given).
 
+pub mod builtin_varying_not_written;
 pub mod conflicting_global;
 pub mod duplicate_function;
 pub mod incompatible_versions;
