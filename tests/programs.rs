@@ -18,6 +18,7 @@ use glint::lint::{Input, Settings};
 struct Manifest {
     uniforms: Option<Vec<String>>,
     attributes: Option<Vec<String>>,
+    lights: Option<u32>,
 }
 
 #[test]
@@ -42,11 +43,14 @@ fn program_fixtures() {
         let manifest: Manifest = std::fs::read_to_string(folder.join("program.toml"))
             .map(|t| toml::from_str(&t).unwrap())
             .unwrap_or_default();
-        let host =
-            (manifest.uniforms.is_some() || manifest.attributes.is_some()).then(|| HostInterface {
-                uniforms: manifest.uniforms.map(|u| u.into_iter().collect()),
-                attributes: manifest.attributes.map(|a| a.into_iter().collect()),
-            });
+        let known = manifest.uniforms.is_some()
+            || manifest.attributes.is_some()
+            || manifest.lights.is_some();
+        let host = known.then(|| HostInterface {
+            uniforms: manifest.uniforms.map(|u| u.into_iter().collect()),
+            attributes: manifest.attributes.map(|a| a.into_iter().collect()),
+            lights: manifest.lights,
+        });
         let relative: Vec<_> = files
             .iter()
             .map(|f| f.strip_prefix(common::root()).unwrap().to_path_buf())

@@ -124,10 +124,14 @@ fn program_codes_for(example: &str) -> Vec<&'static str> {
             let mut interface = glint::lint::program::HostInterface::default();
             for part in spec.split(';') {
                 let (key, names) = part.split_once('=').unwrap();
-                let names = names.split(',').map(|n| n.trim().to_owned()).collect();
+                let names: Vec<String> = names.split(',').map(|n| n.trim().to_owned()).collect();
                 match key.trim() {
-                    "uniforms" => interface.uniforms = Some(names),
-                    "attributes" => interface.attributes = Some(names),
+                    "uniforms" => interface.uniforms = Some(names.iter().cloned().collect()),
+                    "attributes" => interface.attributes = Some(names.iter().cloned().collect()),
+                    "lights" => interface.lights = names.first().and_then(|n| n.parse().ok()),
+                    "lights" => {
+                        interface.lights = names.first().and_then(|n: &String| n.parse().ok())
+                    }
                     other => panic!("unknown host key {other}"),
                 }
             }

@@ -73,6 +73,8 @@ pub struct ProgramConfig {
     pub uniforms: Option<Vec<String>>,
     /// The vertex attributes the host binds; absent when not known.
     pub attributes: Option<Vec<String>>,
+    /// How many fixed-function lights (`gl_LightSource[i]`) the scene enables.
+    pub lights: Option<u32>,
 }
 
 /// A scene: the programs an application actually uses (`[scene]` in

@@ -101,17 +101,19 @@ pub fn resolve(base: &Path, configs: &[ProgramConfig]) -> Result<Vec<ResolvedPro
                 })
                 .collect()
         };
-        let host =
-            (config.uniforms.is_some() || config.attributes.is_some()).then(|| HostInterface {
-                uniforms: config
-                    .uniforms
-                    .as_ref()
-                    .map(|u| u.iter().cloned().collect()),
-                attributes: config
-                    .attributes
-                    .as_ref()
-                    .map(|a| a.iter().cloned().collect()),
-            });
+        let known =
+            config.uniforms.is_some() || config.attributes.is_some() || config.lights.is_some();
+        let host = known.then(|| HostInterface {
+            lights: config.lights,
+            uniforms: config
+                .uniforms
+                .as_ref()
+                .map(|u| u.iter().cloned().collect()),
+            attributes: config
+                .attributes
+                .as_ref()
+                .map(|a| a.iter().cloned().collect()),
+        });
         out.push(ResolvedProgram {
             name: config.name.clone(),
             files,

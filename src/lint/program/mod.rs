@@ -10,6 +10,7 @@ pub mod duplicate_function;
 pub mod incompatible_versions;
 pub mod interface_type_mismatch;
 pub mod interpolation_mismatch;
+pub mod loop_beyond_scene_lights;
 pub mod main_per_stage;
 pub mod missing_vertex_stage;
 pub mod position_required;
@@ -146,6 +147,8 @@ pub struct HostInterface {
     pub uniforms: Option<BTreeSet<String>>,
     /// The vertex attributes it binds; `None` when the manifest does not say.
     pub attributes: Option<BTreeSet<String>>,
+    /// How many fixed-function lights the scene enables.
+    pub lights: Option<u32>,
 }
 
 /// A shader that cannot take part in the link, and why.
