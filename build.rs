@@ -21,6 +21,7 @@ const TABLES: &[&str] = &[
     "builtins/constant_arguments.toml",
     "builtins/argument_storage.toml",
     "builtins/varying_pairs.toml",
+    "cost.toml",
 ];
 
 fn main() {

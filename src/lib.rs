@@ -6,6 +6,7 @@
 
 pub mod cli;
 pub mod fix;
+pub mod flow;
 pub mod link;
 pub mod lint;
 pub mod migrate;

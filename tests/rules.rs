@@ -129,9 +129,6 @@ fn program_codes_for(example: &str) -> Vec<&'static str> {
                     "uniforms" => interface.uniforms = Some(names.iter().cloned().collect()),
                     "attributes" => interface.attributes = Some(names.iter().cloned().collect()),
                     "lights" => interface.lights = names.first().and_then(|n| n.parse().ok()),
-                    "lights" => {
-                        interface.lights = names.first().and_then(|n: &String| n.parse().ok())
-                    }
                     other => panic!("unknown host key {other}"),
                 }
             }

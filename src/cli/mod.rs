@@ -4,6 +4,7 @@
 
 mod cache;
 pub mod config;
+pub mod cost;
 mod files;
 mod programs;
 
@@ -70,6 +71,8 @@ enum Command {
         #[arg(long, value_enum, default_value = "text")]
         format: ListFormat,
     },
+    /// The branch cost model: best, worst and divergent path per shader.
+    Cost(cost::CostArgs),
     /// Debug views of glint's layers.
     Debug {
         #[command(subcommand)]
@@ -334,6 +337,7 @@ fn run(cli: Cli) -> Result<ExitCode, ToolError> {
             Ok(ExitCode::SUCCESS)
         }
         Some(Command::Debug { view }) => debug(view),
+        Some(Command::Cost(args)) => cost::run(args),
         Some(Command::Config { show: _, common }) => {
             let settings = settings(&common)?;
             print!("{}", show_settings(&settings.0, settings.1.as_deref()));

@@ -62,6 +62,31 @@ pub fn check(
     es: bool,
     target: Option<&super::builtins::Target<'_>>,
 ) -> Vec<TypeProblem> {
+    run(unit, resolution, renames, number, es, target, false).0
+}
+
+/// The type of every expression the typer visits, by span (`Unknown` where
+/// glint does not model it), for analyses that weigh operations by their
+/// component count.
+pub fn expression_types(
+    unit: &ast::TranslationUnit,
+    resolution: &Resolution,
+    renames: &Renames,
+    number: u16,
+    es: bool,
+) -> HashMap<Span, Ty> {
+    run(unit, resolution, renames, number, es, None, true).1
+}
+
+fn run(
+    unit: &ast::TranslationUnit,
+    resolution: &Resolution,
+    renames: &Renames,
+    number: u16,
+    es: bool,
+    target: Option<&super::builtins::Target<'_>>,
+    record: bool,
+) -> (Vec<TypeProblem>, HashMap<Span, Ty>) {
     let mut by_span = HashMap::new();
     for (index, symbol) in resolution.symbols.iter().enumerate() {
         by_span.insert(symbol.span, index);
@@ -93,6 +118,7 @@ pub fn check(
         problems: Vec::new(),
         return_type: None,
         constants: HashMap::new(),
+        types: record.then(HashMap::new),
     };
     for external in &unit.0 {
         match &external.content {
@@ -109,7 +135,7 @@ pub fn check(
             ast::ExternalDeclarationData::Preprocessor(_) => {}
         }
     }
-    checker.problems
+    (checker.problems, checker.types.unwrap_or_default())
 }
 
 /// One declared overload of a user function.
@@ -236,6 +262,8 @@ struct Checker<'a> {
     return_type: Option<Ty>,
     /// The constness of each `const` variable's initializer, by symbol index.
     constants: HashMap<usize, Const>,
+    /// Every expression's type, when asked for (`expression_types`).
+    types: Option<HashMap<Span, Ty>>,
 }
 
 impl consteval::Env for Checker<'_> {
@@ -790,6 +818,14 @@ impl Checker<'_> {
     }
 
     fn expr(&mut self, expr: &ast::Expr) -> Ty {
+        let ty = self.expr_inner(expr);
+        if let Some(types) = &mut self.types {
+            types.insert(node_span(expr), ty.clone());
+        }
+        ty
+    }
+
+    fn expr_inner(&mut self, expr: &ast::Expr) -> Ty {
         match &expr.content {
             ast::ExprData::Variable(name) => self.variable(name),
             ast::ExprData::IntConst(_) => Ty::Scalar(Base::Int),
