@@ -23,6 +23,10 @@ pub struct CostArgs {
     annotate: bool,
     #[arg(long, value_enum, default_value = "text")]
     format: ListFormat,
+    /// Count every loop body once (the static cost, comparable with an
+    /// instruction count), instead of multiplying by constant trip counts.
+    #[arg(long = "static")]
+    loops_once: bool,
     /// Also write a self-contained HTML heat map to this file.
     #[arg(long, value_name = "FILE")]
     html: Option<PathBuf>,
@@ -47,6 +51,7 @@ pub fn cost_of(
     input: &crate::lint::Input,
     settings: &crate::lint::Settings,
     profile: &crate::flow::cost::Profile,
+    loops_once: bool,
 ) -> Result<Costed, String> {
     let shown = crate::syntax::parse::shown_path(&input.path);
     let checked = check_source(input, settings);
@@ -79,6 +84,7 @@ pub fn cost_of(
         &types,
         profile,
         &|span| uniform.get(&span).map(|u| u.is_none()),
+        loops_once,
     );
     let source = first.sources.main().clone();
     let causes = cost
@@ -122,7 +128,7 @@ pub fn run(args: CostArgs) -> Result<ExitCode, ToolError> {
             ))
         })?;
     let inputs = collect_inputs(&args.paths, stage, false)?;
-    let results = super::run_parallel(&inputs, None, |input| cost_of(input, &settings, profile));
+    let results = super::run_parallel(&inputs, None, |input| cost_of(input, &settings, profile, args.loops_once));
     let mut costed = Vec::new();
     let mut skipped = Vec::new();
     for result in results {

@@ -284,6 +284,8 @@ struct Walker<'a> {
     functions: HashMap<&'static str, &'static FunctionRow>,
     /// Global `const` integers with literal values, for trip counts.
     constants: HashMap<String, i64>,
+    /// Count every loop body once (the static cost, as an instruction count sees it).
+    loops_once: bool,
 }
 
 /// The global `const int N = literal;` declarations.
@@ -764,6 +766,7 @@ impl<'a> Walker<'a> {
             }
         };
         let n = match trips {
+            _ if self.loops_once => 1.0,
             Trips::Known(n) => n as f64,
             Trips::Unknown => {
                 self.unknown_trips = true;
@@ -905,7 +908,8 @@ fn trip_count(
 }
 
 /// Costs every function of a shader for a profile; `uniform` says, for a
-/// branch or loop statement's span, whether its condition is uniform.
+/// branch or loop statement's span, whether its condition is uniform;
+/// `loops_once` counts every loop body once (the static cost).
 pub fn analyse(
     unit: &ast::TranslationUnit,
     resolution: &Resolution,
@@ -913,6 +917,7 @@ pub fn analyse(
     types: &HashMap<Span, Ty>,
     profile: &Profile,
     uniform: &dyn Fn(Span) -> Option<bool>,
+    loops_once: bool,
 ) -> ShaderCost {
     let mut definitions = HashMap::new();
     let mut order = Vec::new();
@@ -957,6 +962,7 @@ pub fn analyse(
         operators,
         functions,
         constants: constants(unit, renames),
+        loops_once,
     };
     let mut costs = Vec::new();
     for (name, span) in &order {
