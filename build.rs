@@ -20,6 +20,7 @@ const TABLES: &[&str] = &[
     "builtins/functions.toml",
     "builtins/constant_arguments.toml",
     "builtins/argument_storage.toml",
+    "uniformity.toml",
 ];
 
 fn main() {

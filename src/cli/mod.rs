@@ -142,6 +142,13 @@ enum DebugView {
     Ast { file: PathBuf },
     /// Resolved declarations and the uses left to the builtin tables.
     Symbols { file: PathBuf },
+    /// The uniformity analysis per statement, with the cause of each non-uniform verdict.
+    Uniformity {
+        file: PathBuf,
+        /// Print the cause graph in Graphviz `dot` syntax instead.
+        #[arg(long)]
+        dot: bool,
+    },
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
@@ -934,7 +941,10 @@ fn list_rules(format: ListFormat) {
 
 fn debug(view: DebugView) -> Result<ExitCode, ToolError> {
     let file = match &view {
-        DebugView::Tokens { file } | DebugView::Ast { file } | DebugView::Symbols { file } => file,
+        DebugView::Tokens { file }
+        | DebugView::Ast { file }
+        | DebugView::Symbols { file }
+        | DebugView::Uniformity { file, .. } => file,
     };
     let bytes = std::fs::read(file)
         .map_err(|e| ToolError::Io(format!("cannot read `{}`: {e}", file.display())))?;
@@ -953,6 +963,9 @@ fn debug(view: DebugView) -> Result<ExitCode, ToolError> {
         DebugView::Tokens { .. } => crate::lint::engine::debug_tokens(&input, &settings),
         DebugView::Ast { .. } => crate::lint::engine::debug_ast(&input, &settings),
         DebugView::Symbols { .. } => crate::lint::engine::debug_symbols(&input, &settings),
+        DebugView::Uniformity { dot, .. } => {
+            crate::lint::engine::debug_uniformity(&input, &settings, dot)
+        }
     };
     print!("{text}");
     Ok(ExitCode::SUCCESS)

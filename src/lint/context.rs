@@ -32,6 +32,9 @@ pub struct LintContext<'a> {
     pub flow: &'a crate::sema::definite::Findings,
     /// The minimum-version analysis, computed once on first use (`--min-version`).
     pub minimum: std::cell::OnceCell<Option<crate::lint::minimum::VersionReport>>,
+    /// The uniformity analysis, computed once on first use (only the rules of
+    /// some stages ask).
+    pub uniformity: std::cell::OnceCell<Option<crate::flow::uniformity::Analysis>>,
 }
 
 impl LintContext<'_> {
@@ -62,6 +65,26 @@ impl LintContext<'_> {
                         .to_path_buf(),
                 };
                 crate::lint::minimum::analyse(&probe, self.settings)
+            })
+            .as_ref()
+    }
+
+    /// The uniformity analysis of the shader's functions; `None` when the file
+    /// did not parse cleanly, because the paths through a recovered tree are
+    /// not the author's.
+    pub fn uniformity(&self) -> Option<&crate::flow::uniformity::Analysis> {
+        self.uniformity
+            .get_or_init(|| {
+                if !self.parse.errors.is_empty() {
+                    return None;
+                }
+                let unit = self.parse.unit.as_ref()?;
+                Some(crate::flow::uniformity::analyse(
+                    unit,
+                    self.resolution?,
+                    &self.parse.renames,
+                    false,
+                ))
             })
             .as_ref()
     }

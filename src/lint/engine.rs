@@ -338,6 +338,7 @@ fn check_one(
         type_problems: &type_problems,
         flow: &flow,
         minimum: std::cell::OnceCell::new(),
+        uniformity: std::cell::OnceCell::new(),
         resolution: resolution.as_ref(),
         path: &input.path,
         stage: stage.map(|s| s.0),
@@ -545,6 +546,30 @@ pub fn debug_symbols(input: &Input, settings: &Settings) -> String {
         ));
     }
     out
+}
+
+/// `glint debug uniformity [--dot]`: the uniformity analysis per statement, or
+/// its cause graph.
+pub fn debug_uniformity(input: &Input, settings: &Settings, dot: bool) -> String {
+    let Some((parsed, resolution)) = analysis(input, settings) else {
+        return "no analysis: the file did not parse without errors\n".to_owned();
+    };
+    let Some(unit) = &parsed.unit else {
+        return "no analysis: the file did not parse without errors\n".to_owned();
+    };
+    let result = crate::flow::uniformity::analyse(unit, &resolution, &parsed.renames, true);
+    let line_col = |span: crate::syntax::Span| {
+        let at = parsed
+            .sources
+            .get(span.file)
+            .line_col(span.start as usize);
+        (at.line, at.column)
+    };
+    if dot {
+        crate::flow::uniformity::render_dot(&result, &line_col)
+    } else {
+        crate::flow::uniformity::render_text(&result, &line_col)
+    }
 }
 
 /// `glint debug ast`: the syntax tree, as glsl-lang builds it.

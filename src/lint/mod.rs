@@ -17,6 +17,7 @@ pub(crate) mod names;
 mod semantic;
 mod stages;
 mod types;
+mod uniformity;
 
 mod syntax_rules;
 mod version;

@@ -54,6 +54,10 @@ use super::types::{
     no_matching_overload::NO_MATCHING_OVERLOAD, non_constant_initializer::NON_CONSTANT_INITIALIZER,
     read_only_assignment::READ_ONLY_ASSIGNMENT, type_mismatch::TYPE_MISMATCH,
 };
+use super::uniformity::{
+    divergent_emit::DIVERGENT_EMIT, non_uniform_barrier::NON_UNIFORM_BARRIER,
+    non_uniform_derivative::NON_UNIFORM_DERIVATIVE, non_uniform_texture::NON_UNIFORM_TEXTURE,
+};
 use super::version::{
     invalid_profile::INVALID_PROFILE, minimum_version::MINIMUM_VERSION,
     missing_version::MISSING_VERSION, repeated_version::REPEATED_VERSION,
@@ -95,6 +99,10 @@ pub static RULES: &[&Rule] = &[
     &POSITION_NOT_WRITTEN,
     &TCS_OUTPUT_INDEX,
     &INTERFACE_ARRAY_SIZE,
+    &NON_UNIFORM_BARRIER,
+    &NON_UNIFORM_DERIVATIVE,
+    &NON_UNIFORM_TEXTURE,
+    &DIVERGENT_EMIT,
     &DISCARD_OUTSIDE_FRAGMENT,
     &MAIN_SIGNATURE,
     &BOOL_INTERFACE,

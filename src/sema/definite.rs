@@ -110,7 +110,7 @@ pub fn analyse(
 }
 
 /// (reads the argument, writes it) for a parameter qualifier.
-fn parameter_direction(qualifier: Option<&ast::TypeQualifier>) -> (bool, bool) {
+pub(crate) fn parameter_direction(qualifier: Option<&ast::TypeQualifier>) -> (bool, bool) {
     let mut direction = (true, false);
     for spec in qualifier.into_iter().flat_map(|q| q.qualifiers.iter()) {
         if let ast::TypeQualifierSpecData::Storage(storage) = &spec.content {

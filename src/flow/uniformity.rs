@@ -1,0 +1,1447 @@
+//! Uniformity: for every value and every point of control of each function,
+//! whether it may differ between the invocations that execute together, and
+//! why (GLSL 4.60 §3.8.2 "Dynamically Uniform Expressions and Uniform Control
+//! Flow").
+//!
+//! The analysis walks the structured tree, as `sema::definite` does: the two
+//! sides of an `if` (and of `?:`, `&&`, `||`) meet at its end, a loop's body
+//! is walked again until the non-uniform set stops growing (a loop nested `n`
+//! deep is walked at most a few times per enclosing walk), and a `return` or
+//! `discard` under non-uniform control makes the rest of the function
+//! non-uniform, a `break` or `continue` the rest of its loop. Control flow
+//! reconverges after every `if`, `switch` and loop, as the specification says.
+//!
+//! Every non-uniform value carries a [`CauseId`] into [`Analysis::causes`]:
+//! the chain back to its source ("control flow depends on a possibly
+//! non-uniform value" → "`t` is non-uniform because it is read from the input
+//! `vUV`"). Functions are summarised once, callees first: their return value,
+//! `out` parameters, the globals they write and their restricted operations
+//! depend on which parameters are non-uniform (a bit per parameter), and are
+//! instantiated at each call. A restricted operation whose control is
+//! non-uniform inside its own function is recorded there; one that is
+//! non-uniform only because of a caller is recorded at the call.
+
+use std::collections::{BTreeMap, HashMap, HashSet};
+
+use super::tables::{uniformity_tables, OperationKind};
+use crate::sema::builtins::builtins;
+use crate::sema::resolve::{node_span, root_variable, Resolution, SymbolKind};
+use crate::syntax::ast;
+use crate::syntax::keywords::Renames;
+use crate::syntax::Span;
+
+/// An index into [`Analysis::causes`].
+pub type CauseId = usize;
+
+/// One step of a cause chain.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Cause {
+    pub span: Span,
+    pub kind: CauseKind,
+    /// The step this one follows from.
+    pub from: Option<CauseId>,
+}
+
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum CauseKind {
+    /// A user-declared `in`, `varying` or `attribute` variable (span: its declaration).
+    Input { name: String },
+    /// A built-in input that differs between invocations (span: a use).
+    Builtin { name: String, why: String },
+    /// A `buffer` or `shared` variable, which other invocations may write.
+    Memory { name: String, storage: &'static str },
+    /// A built-in function whose result differs between invocations (atomics, image loads).
+    SourceCall { function: String },
+    /// A variable assigned a non-uniform value, or assigned in non-uniform control flow.
+    Variable { name: String },
+    /// A condition whose value is possibly non-uniform (span: the condition).
+    Condition,
+    /// A `return`, `discard`, `break` or `continue` that only some invocations take.
+    Exit { keyword: &'static str },
+    /// The result (or an `out` argument) of a call to a user function.
+    Result { function: String },
+    /// An argument that makes control flow inside the called function non-uniform.
+    Argument { function: String },
+}
+
+/// A call that needs uniform control flow, with the verdict.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Operation {
+    pub kind: OperationKind,
+    /// The built-in called (`barrier`, `dFdx`, `texture`...).
+    pub name: String,
+    /// Where it is reported: the call of the built-in, or the call of the user
+    /// function that reaches it from non-uniform control flow.
+    pub span: Span,
+    /// For a report at a user call: the built-in call inside the callee, and
+    /// the function it is in.
+    pub inner: Option<(Span, String)>,
+    /// The function that contains `span`.
+    pub function: String,
+    /// Why control flow is non-uniform there; `None` when it is uniform.
+    pub control: Option<CauseId>,
+}
+
+/// What is known at one statement (for `glint debug uniformity`).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct StatementFact {
+    pub span: Span,
+    pub function: String,
+    /// Why control flow is non-uniform when the statement runs; `None`: uniform.
+    pub control: Option<CauseId>,
+    /// The value of the condition or of the variables the statement assigns.
+    pub values: Vec<(String, Option<CauseId>)>,
+}
+
+#[derive(Debug, Clone, Default)]
+pub struct Analysis {
+    pub causes: Vec<Cause>,
+    /// Every restricted operation, in source order.
+    pub operations: Vec<Operation>,
+    /// One fact per statement, in source order; empty unless asked for.
+    pub statements: Vec<StatementFact>,
+}
+
+impl Analysis {
+    /// The steps of a cause chain, each with the text that explains it.
+    pub fn chain(&self, start: CauseId) -> Vec<(Span, String)> {
+        let mut steps = Vec::new();
+        let mut seen = HashSet::new();
+        let mut current = Some(start);
+        while let Some(id) = current {
+            if !seen.insert(id) || steps.len() >= 8 {
+                break;
+            }
+            let cause = &self.causes[id];
+            current = cause.from;
+            let text = match &cause.kind {
+                CauseKind::Condition => {
+                    "control flow depends on a possibly non-uniform value".to_owned()
+                }
+                CauseKind::Exit { keyword } => format!(
+                    "some invocations may take this `{keyword}`, so the code after it runs in non-uniform control flow"
+                ),
+                CauseKind::Variable { name } => {
+                    let reason = cause.from.map(|from| self.reason(from));
+                    if cause
+                        .from
+                        .is_some_and(|from| self.causes[from].kind.is_source())
+                    {
+                        current = None;
+                    }
+                    format!(
+                        "`{name}` is non-uniform because {}",
+                        reason.unwrap_or_else(|| "it is assigned a non-uniform value".into())
+                    )
+                }
+                CauseKind::Result { function } => {
+                    format!("the value computed by `{function}` here is possibly non-uniform")
+                }
+                CauseKind::Argument { function } => format!(
+                    "control flow in `{function}` depends on this argument, which is possibly non-uniform"
+                ),
+                source => self.source_text(source),
+            };
+            steps.push((cause.span, text));
+        }
+        steps
+    }
+
+    fn source_text(&self, kind: &CauseKind) -> String {
+        match kind {
+            CauseKind::Input { name } => {
+                format!("`{name}` is an input, which may differ between invocations")
+            }
+            CauseKind::Builtin { name, why } => format!("`{name}` {why}"),
+            CauseKind::Memory { name, storage } => format!(
+                "`{name}` is a {} variable, which other invocations may write",
+                storage
+            ),
+            CauseKind::SourceCall { function } => {
+                format!("`{function}` returns a value that may differ between invocations")
+            }
+            _ => String::new(),
+        }
+    }
+
+    /// "it is read from the input `vUV`": why a variable assigned from `from` is non-uniform.
+    fn reason(&self, from: CauseId) -> String {
+        match &self.causes[from].kind {
+            CauseKind::Input { name } => format!("it is read from the input `{name}`"),
+            CauseKind::Builtin { name, why } => format!("it is read from `{name}`, which {why}"),
+            CauseKind::Memory { name, storage } => format!(
+                "it is read from the {storage} variable `{name}`, which other invocations may write"
+            ),
+            CauseKind::SourceCall { function } => format!("it is the result of `{function}`"),
+            CauseKind::Variable { name } => format!("it is computed from `{name}`"),
+            CauseKind::Condition | CauseKind::Exit { .. } | CauseKind::Argument { .. } => {
+                "it is assigned in non-uniform control flow".to_owned()
+            }
+            CauseKind::Result { function } => {
+                format!("it is computed from the result of `{function}`")
+            }
+        }
+    }
+
+    /// The non-uniform operations of a kind, in source order.
+    pub fn non_uniform(&self, kind: OperationKind) -> impl Iterator<Item = &Operation> {
+        self.operations
+            .iter()
+            .filter(move |op| op.kind == kind && op.control.is_some())
+    }
+}
+
+impl CauseKind {
+    /// A step that starts a chain.
+    pub fn is_source(&self) -> bool {
+        matches!(
+            self,
+            CauseKind::Input { .. }
+                | CauseKind::Builtin { .. }
+                | CauseKind::Memory { .. }
+                | CauseKind::SourceCall { .. }
+        )
+    }
+}
+
+/// Built-in functions whose result may differ between invocations even for uniform arguments.
+fn is_source_function(name: &str) -> bool {
+    name.starts_with("atomic")
+        || name.starts_with("imageAtomic")
+        || name == "imageLoad"
+        || name == "subpassLoad"
+        || name.starts_with("subgroup") && name.contains("Invocation")
+}
+
+/// Runs the analysis over every function of a parsed shader. `statements`
+/// asks for the per-statement facts of the debug view.
+pub fn analyse(
+    unit: &ast::TranslationUnit,
+    resolution: &Resolution,
+    renames: &Renames,
+    statements: bool,
+) -> Analysis {
+    let by_span: HashMap<Span, usize> = resolution
+        .symbols
+        .iter()
+        .enumerate()
+        .map(|(i, s)| (s.span, i))
+        .collect();
+    let definitions: Vec<&ast::FunctionDefinition> = unit
+        .0
+        .iter()
+        .filter_map(|e| match &e.content {
+            ast::ExternalDeclarationData::FunctionDefinition(d) => Some(d),
+            _ => None,
+        })
+        .collect();
+    let order = callees_first(unit, renames, &definitions);
+    let mut shared = Shared {
+        resolution,
+        renames,
+        by_span,
+        globals: HashMap::new(),
+        summaries: HashMap::new(),
+        analysis: Analysis::default(),
+        operations: BTreeMap::new(),
+        statements: statements.then(BTreeMap::new),
+        source_causes: HashMap::new(),
+    };
+    // Globals are followed flow-insensitively across functions: a global that
+    // some function writes a non-uniform value to is non-uniform everywhere.
+    // Each round can only add to that set.
+    for _round in 0..8 {
+        let before: HashSet<usize> = shared.globals.keys().copied().collect();
+        shared.summaries.clear();
+        for &index in &order {
+            let summary = FunctionAnalyser::run(&mut shared, definitions[index]);
+            shared
+                .summaries
+                .entry(summary.name.clone())
+                .and_modify(|existing: &mut Summary| existing.merge(&summary))
+                .or_insert(summary);
+        }
+        let after: HashSet<usize> = shared.globals.keys().copied().collect();
+        if after == before {
+            break;
+        }
+    }
+    let mut analysis = shared.analysis;
+    analysis.operations = shared.operations.into_values().collect();
+    analysis.statements = shared
+        .statements
+        .map(|s| s.into_values().collect())
+        .unwrap_or_default();
+    analysis
+}
+
+/// Indices into `definitions` with every callee before its callers (cycles,
+/// which are errors, in any order).
+fn callees_first(
+    unit: &ast::TranslationUnit,
+    renames: &Renames,
+    definitions: &[&ast::FunctionDefinition],
+) -> Vec<usize> {
+    let graph = crate::sema::calls::call_graph(unit, renames);
+    let mut by_name: HashMap<&str, Vec<usize>> = HashMap::new();
+    for (i, d) in definitions.iter().enumerate() {
+        by_name
+            .entry(renames.original(&d.prototype.name.0))
+            .or_default()
+            .push(i);
+    }
+    let mut order = Vec::new();
+    let mut done: HashSet<String> = HashSet::new();
+    fn visit(
+        name: &str,
+        graph: &BTreeMap<String, Vec<(String, Span)>>,
+        by_name: &HashMap<&str, Vec<usize>>,
+        done: &mut HashSet<String>,
+        order: &mut Vec<usize>,
+        depth: usize,
+    ) {
+        if depth > 64 || !done.insert(name.to_owned()) {
+            return;
+        }
+        for (callee, _) in graph.get(name).into_iter().flatten() {
+            visit(callee, graph, by_name, done, order, depth + 1);
+        }
+        order.extend(by_name.get(name).into_iter().flatten().copied());
+    }
+    for d in definitions {
+        let name = renames.original(&d.prototype.name.0);
+        visit(name, &graph, &by_name, &mut done, &mut order, 0);
+    }
+    order
+}
+
+/// A value's uniformity inside a function: non-uniform for a reason of its
+/// own (`cause`), or if one of the parameters in `params` is at the call.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+struct Value {
+    cause: Option<CauseId>,
+    params: u64,
+}
+
+impl Value {
+    const UNIFORM: Value = Value {
+        cause: None,
+        params: 0,
+    };
+
+    fn join(self, other: Value) -> Value {
+        Value {
+            cause: self.cause.or(other.cause),
+            params: self.params | other.params,
+        }
+    }
+
+    fn is_uniform(self) -> bool {
+        self.cause.is_none() && self.params == 0
+    }
+
+    /// What the fixed point compares: whether, not why.
+    fn shape(self) -> (bool, u64) {
+        (self.cause.is_some(), self.params)
+    }
+}
+
+/// A restricted operation whose control depends on the caller.
+#[derive(Debug, Clone)]
+struct PendingOperation {
+    kind: OperationKind,
+    name: String,
+    /// The built-in call, and the function it is in.
+    inner: (Span, String),
+    control: Value,
+}
+
+/// A function as its callers see it.
+#[derive(Debug, Clone, Default)]
+struct Summary {
+    name: String,
+    returned: Value,
+    /// The value of each parameter at the function's exits (used for `out` and `inout`).
+    outs: Vec<Value>,
+    /// Parameter directions: (reads, writes).
+    directions: Vec<(bool, bool)>,
+    globals_written: Vec<(usize, Value)>,
+    pending: Vec<PendingOperation>,
+    /// Control at a `discard` the function may execute.
+    discards: Option<Value>,
+}
+
+impl Summary {
+    /// Overloads share a name; callers see their union.
+    fn merge(&mut self, other: &Summary) {
+        self.returned = self.returned.join(other.returned);
+        for (i, value) in other.outs.iter().enumerate() {
+            if i < self.outs.len() {
+                self.outs[i] = self.outs[i].join(*value);
+            } else {
+                self.outs.push(*value);
+                self.directions.push(other.directions[i]);
+            }
+        }
+        self.globals_written
+            .extend(other.globals_written.iter().copied());
+        self.pending.extend(other.pending.iter().cloned());
+        self.discards = match (self.discards, other.discards) {
+            (Some(a), Some(b)) => Some(a.join(b)),
+            (a, b) => a.or(b),
+        };
+    }
+}
+
+struct Shared<'a> {
+    resolution: &'a Resolution,
+    renames: &'a Renames,
+    by_span: HashMap<Span, usize>,
+    /// Private globals some function writes a non-uniform value to.
+    globals: HashMap<usize, CauseId>,
+    summaries: HashMap<String, Summary>,
+    analysis: Analysis,
+    /// Keyed by (where reported, the inner call): later walks overwrite earlier ones.
+    operations: BTreeMap<(Span, Option<Span>), Operation>,
+    statements: Option<BTreeMap<Span, StatementFact>>,
+    /// One source cause per variable or built-in name.
+    source_causes: HashMap<String, CauseId>,
+}
+
+impl Shared<'_> {
+    fn cause(&mut self, span: Span, kind: CauseKind, from: Option<CauseId>) -> CauseId {
+        self.analysis.causes.push(Cause { span, kind, from });
+        self.analysis.causes.len() - 1
+    }
+
+    fn source(&mut self, key: String, span: Span, kind: CauseKind) -> CauseId {
+        if let Some(&id) = self.source_causes.get(&key) {
+            return id;
+        }
+        let id = self.cause(span, kind, None);
+        self.source_causes.insert(key, id);
+        id
+    }
+
+    /// The value a read of a variable or built-in yields before the function writes it.
+    fn initial(&mut self, symbol: Option<usize>, name: &str, span: Span) -> Value {
+        let Some(index) = symbol else {
+            return self.builtin(name, span);
+        };
+        let resolution = self.resolution;
+        let declared = &resolution.symbols[index];
+        if declared.depth > 0 {
+            return Value::UNIFORM;
+        }
+        match resolution.storage.get(&index).copied() {
+            Some("in" | "varying" | "attribute") => Value {
+                cause: Some(self.source(
+                    format!("#{index}"),
+                    declared.span,
+                    CauseKind::Input {
+                        name: declared.name.clone(),
+                    },
+                )),
+                params: 0,
+            },
+            Some(storage @ ("buffer" | "shared")) => Value {
+                cause: Some(self.source(
+                    format!("#{index}"),
+                    declared.span,
+                    CauseKind::Memory {
+                        name: declared.name.clone(),
+                        storage,
+                    },
+                )),
+                params: 0,
+            },
+            Some("uniform" | "const") => Value::UNIFORM,
+            _ => Value {
+                cause: self.globals.get(&index).copied(),
+                params: 0,
+            },
+        }
+    }
+
+    fn builtin(&mut self, name: &str, span: Span) -> Value {
+        let uniform = match uniformity_tables().input(name) {
+            Some(row) => row
+                .uniform
+                .then_some(())
+                .ok_or_else(|| row.why.clone()),
+            None => {
+                let inputs = builtins()
+                    .variable_rows(name)
+                    .any(|row| row.storage == "in");
+                if inputs {
+                    Err("is an input, which may differ between invocations".to_owned())
+                } else {
+                    Ok(())
+                }
+            }
+        };
+        match uniform {
+            Ok(()) => Value::UNIFORM,
+            Err(why) => Value {
+                cause: Some(self.source(
+                    name.to_owned(),
+                    span,
+                    CauseKind::Builtin {
+                        name: name.to_owned(),
+                        why,
+                    },
+                )),
+                params: 0,
+            },
+        }
+    }
+}
+
+/// The state that the two sides of a branch fork and merge.
+#[derive(Debug, Clone, Default)]
+struct State {
+    /// Values of the variables written so far, by symbol index.
+    vars: HashMap<usize, Value>,
+    /// Values of written built-in variables, by name.
+    builtins: HashMap<String, Value>,
+    /// A `return` or `discard` some invocations took on a path to here.
+    exited: Value,
+    /// A `break` some invocations took in the innermost loop or `switch`.
+    broken: Value,
+    /// A `continue` some invocations took in the innermost loop.
+    continued: Value,
+}
+
+impl State {
+    fn join(&self, other: &State) -> State {
+        let mut vars = self.vars.clone();
+        for (k, v) in &other.vars {
+            let entry = vars.entry(*k).or_default();
+            *entry = entry.join(*v);
+        }
+        let mut builtins = self.builtins.clone();
+        for (k, v) in &other.builtins {
+            let entry = builtins.entry(k.clone()).or_default();
+            *entry = entry.join(*v);
+        }
+        State {
+            vars,
+            builtins,
+            exited: self.exited.join(other.exited),
+            broken: self.broken.join(other.broken),
+            continued: self.continued.join(other.continued),
+        }
+    }
+
+    fn same_shape(&self, other: &State) -> bool {
+        let shape = |s: &State| {
+            let mut vars: Vec<(usize, (bool, u64))> =
+                s.vars.iter().map(|(k, v)| (*k, v.shape())).collect();
+            vars.sort_unstable();
+            let mut builtins: Vec<(String, (bool, u64))> =
+                s.builtins.iter().map(|(k, v)| (k.clone(), v.shape())).collect();
+            builtins.sort_unstable();
+            (
+                vars,
+                builtins,
+                s.exited.shape(),
+                s.broken.shape(),
+                s.continued.shape(),
+            )
+        };
+        shape(self) == shape(other)
+    }
+}
+
+struct FunctionAnalyser<'s, 'a> {
+    shared: &'s mut Shared<'a>,
+    function: String,
+    /// Control from the enclosing conditions.
+    control: Value,
+    /// The parameters by symbol index, in order.
+    parameters: Vec<usize>,
+    returned: Value,
+    outs: Vec<Value>,
+    pending: Vec<PendingOperation>,
+    discards: Option<Value>,
+    globals_written: HashMap<usize, Value>,
+}
+
+impl<'s, 'a> FunctionAnalyser<'s, 'a> {
+    fn run(shared: &'s mut Shared<'a>, definition: &ast::FunctionDefinition) -> Summary {
+        let function = shared
+            .renames
+            .original(&definition.prototype.name.0)
+            .to_owned();
+        let mut parameters = Vec::new();
+        let mut directions = Vec::new();
+        let mut state = State::default();
+        for parameter in &definition.prototype.parameters {
+            let (qualifier, declarator) = match &parameter.content {
+                ast::FunctionParameterDeclarationData::Named(q, d) => (q.as_ref(), Some(d)),
+                ast::FunctionParameterDeclarationData::Unnamed(q, _) => (q.as_ref(), None),
+            };
+            let Some(declarator) = declarator else {
+                continue;
+            };
+            let Some(&index) = shared.by_span.get(&node_span(&declarator.ident.ident)) else {
+                continue;
+            };
+            let position = parameters.len();
+            let bit = if position < 64 { 1 << position } else { 0 };
+            state.vars.insert(
+                index,
+                Value {
+                    cause: None,
+                    params: bit,
+                },
+            );
+            parameters.push(index);
+            directions.push(crate::sema::definite::parameter_direction(qualifier));
+        }
+        let mut analyser = FunctionAnalyser {
+            shared,
+            function: function.clone(),
+            control: Value::UNIFORM,
+            outs: vec![Value::UNIFORM; parameters.len()],
+            parameters,
+            returned: Value::UNIFORM,
+            pending: Vec::new(),
+            discards: None,
+            globals_written: HashMap::new(),
+        };
+        let mut state = state;
+        for statement in &definition.statement.statement_list {
+            analyser.statement(statement, &mut state);
+        }
+        analyser.exit(&state);
+        let mut globals_written: Vec<(usize, Value)> =
+            analyser.globals_written.into_iter().collect();
+        globals_written.sort_unstable_by_key(|(k, _)| *k);
+        Summary {
+            name: function,
+            returned: analyser.returned,
+            outs: analyser.outs,
+            directions,
+            globals_written,
+            pending: analyser.pending,
+            discards: analyser.discards,
+        }
+    }
+
+    /// Control at this point: the enclosing conditions and the early exits taken so far.
+    fn effective(&self, state: &State) -> Value {
+        self.control
+            .join(state.exited)
+            .join(state.broken)
+            .join(state.continued)
+    }
+
+    fn exit(&mut self, state: &State) {
+        for (position, index) in self.parameters.iter().enumerate() {
+            if let Some(value) = state.vars.get(index) {
+                self.outs[position] = self.outs[position].join(*value);
+            }
+        }
+    }
+
+    /// Control inside a construct whose condition has the value `condition`.
+    fn under(&mut self, at: Span, condition: Value) -> Value {
+        let cause = condition
+            .cause
+            .map(|from| self.shared.cause(at, CauseKind::Condition, Some(from)));
+        self.control.join(Value {
+            cause,
+            params: condition.params,
+        })
+    }
+
+    fn record(&mut self, span: Span, control: Option<CauseId>, values: Vec<(String, Value)>) {
+        let function = self.function.clone();
+        if let Some(statements) = &mut self.shared.statements {
+            statements.insert(
+                span,
+                StatementFact {
+                    span,
+                    function,
+                    control,
+                    values: values.into_iter().map(|(n, v)| (n, v.cause)).collect(),
+                },
+            );
+        }
+    }
+
+    fn statement(&mut self, statement: &ast::Statement, state: &mut State) {
+        let span = node_span(statement);
+        let control = self.effective(state);
+        let facts = self.shared.statements.is_some();
+        match &statement.content {
+            ast::StatementData::Compound(compound) => {
+                for statement in &compound.statement_list {
+                    self.statement(statement, state);
+                }
+            }
+            ast::StatementData::Expression(expression) => {
+                let mut written = Vec::new();
+                if let Some(expr) = &expression.0 {
+                    self.expr(expr, state);
+                    if facts {
+                        if let Some(name) = assigned_name(expr) {
+                            let name = self.shared.renames.original(&name.0).to_owned();
+                            written.push((name, self.read_name(expr, state)));
+                        }
+                    }
+                }
+                if facts {
+                    self.record(span, control.cause, written);
+                }
+            }
+            ast::StatementData::Declaration(declaration) => {
+                let written = self.declaration(declaration, state);
+                if facts {
+                    self.record(span, control.cause, written);
+                }
+            }
+            ast::StatementData::Selection(selection) => {
+                let condition = self.expr(&selection.cond, state);
+                if facts {
+                    self.record(span, control.cause, vec![("condition".into(), condition)]);
+                }
+                let saved = self.control;
+                self.control = self.under(node_span(&selection.cond), condition);
+                let mut then_state = state.clone();
+                match &selection.rest.content {
+                    ast::SelectionRestStatementData::Statement(then) => {
+                        self.statement(then, &mut then_state);
+                        *state = then_state.join(state);
+                    }
+                    ast::SelectionRestStatementData::Else(then, otherwise) => {
+                        self.statement(then, &mut then_state);
+                        self.statement(otherwise, state);
+                        *state = then_state.join(state);
+                    }
+                }
+                self.control = saved;
+            }
+            ast::StatementData::Switch(switch) => {
+                let head = self.expr(&switch.head, state);
+                if facts {
+                    self.record(span, control.cause, vec![("selector".into(), head)]);
+                }
+                let saved = self.control;
+                let saved_broken = state.broken;
+                self.control = self.under(node_span(&switch.head), head);
+                state.broken = Value::UNIFORM;
+                let entry = state.clone();
+                let mut ends = entry.clone();
+                for statement in &switch.body {
+                    if let ast::StatementData::CaseLabel(_) = &statement.content {
+                        // A label is entered from the head or by falling through.
+                        *state = state.join(&entry);
+                        continue;
+                    }
+                    self.statement(statement, state);
+                }
+                ends = ends.join(state);
+                *state = ends;
+                state.broken = saved_broken;
+                self.control = saved;
+            }
+            ast::StatementData::CaseLabel(_) => {}
+            ast::StatementData::Iteration(iteration) => {
+                self.iteration(span, control, iteration, state)
+            }
+            ast::StatementData::Jump(jump) => {
+                let keyword = match &jump.content {
+                    ast::JumpStatementData::Return(value) => {
+                        let value = match value {
+                            Some(value) => self.expr(value, state),
+                            None => Value::UNIFORM,
+                        };
+                        // Invocations that return at different points return different values.
+                        self.returned = self.returned.join(value).join(control);
+                        self.exit(state);
+                        "return"
+                    }
+                    ast::JumpStatementData::Discard => {
+                        self.discards = Some(self.discards.unwrap_or_default().join(control));
+                        "discard"
+                    }
+                    ast::JumpStatementData::Break => "break",
+                    ast::JumpStatementData::Continue => "continue",
+                };
+                if facts {
+                    self.record(span, control.cause, Vec::new());
+                }
+                if !control.is_uniform() {
+                    let exit = Value {
+                        cause: control.cause.map(|from| {
+                            self.shared
+                                .cause(span, CauseKind::Exit { keyword }, Some(from))
+                        }),
+                        params: control.params,
+                    };
+                    match keyword {
+                        "break" => state.broken = state.broken.join(exit),
+                        "continue" => state.continued = state.continued.join(exit),
+                        _ => state.exited = state.exited.join(exit),
+                    }
+                }
+            }
+        }
+    }
+
+    fn iteration(
+        &mut self,
+        span: Span,
+        control: Value,
+        iteration: &ast::IterationStatement,
+        state: &mut State,
+    ) {
+        let saved_control = self.control;
+        let saved_broken = state.broken;
+        let saved_continued = state.continued;
+        state.broken = Value::UNIFORM;
+        state.continued = Value::UNIFORM;
+        if let ast::IterationStatementData::For(init, _, _) = &iteration.content {
+            match &init.content {
+                ast::ForInitStatementData::Expression(Some(expr)) => {
+                    self.expr(expr, state);
+                }
+                ast::ForInitStatementData::Expression(None) => {}
+                ast::ForInitStatementData::Declaration(declaration) => {
+                    self.declaration(declaration, state);
+                }
+            }
+        }
+        let mut entry = state.clone();
+        // Monotone: each walk can only make more values non-uniform. The bound
+        // is a guard; in practice two or three walks reach the fixed point.
+        for _walk in 0..16 {
+            let mut current = entry.clone();
+            let condition = match &iteration.content {
+                ast::IterationStatementData::While(condition, _) => {
+                    Some(self.condition(condition, &mut current))
+                }
+                ast::IterationStatementData::For(_, rest, _) => rest
+                    .condition
+                    .as_ref()
+                    .map(|condition| self.condition(condition, &mut current)),
+                ast::IterationStatementData::DoWhile(_, _) => None,
+            };
+            let condition_span = match &iteration.content {
+                ast::IterationStatementData::While(condition, _) => node_span(condition),
+                ast::IterationStatementData::For(_, rest, _) => {
+                    rest.condition.as_ref().map_or(span, node_span)
+                }
+                ast::IterationStatementData::DoWhile(_, condition) => node_span(condition),
+            };
+            // Iterations some invocations run and others do not.
+            let looping = condition
+                .unwrap_or_default()
+                .join(current.broken)
+                .join(current.continued);
+            self.control = self.under(condition_span, looping);
+            if self.shared.statements.is_some() {
+                let value = condition.unwrap_or_default();
+                self.record(span, control.cause, vec![("condition".into(), value)]);
+            }
+            let body = match &iteration.content {
+                ast::IterationStatementData::While(_, body)
+                | ast::IterationStatementData::For(_, _, body)
+                | ast::IterationStatementData::DoWhile(body, _) => body,
+            };
+            self.statement(body, &mut current);
+            // `continue` jumps to the step and the condition: they run in its control.
+            let after_body = self.effective(&current);
+            let saved = self.control;
+            self.control = after_body;
+            match &iteration.content {
+                ast::IterationStatementData::For(_, rest, _) => {
+                    if let Some(post) = &rest.post_expr {
+                        self.expr(post, &mut current);
+                    }
+                }
+                ast::IterationStatementData::DoWhile(_, condition) => {
+                    let value = self.expr(condition, &mut current);
+                    let value = value.join(current.broken);
+                    let looping = self.under(node_span(condition), value);
+                    current.continued = current.continued.join(Value {
+                        cause: looping.cause.filter(|_| !value.is_uniform()),
+                        params: value.params,
+                    });
+                }
+                ast::IterationStatementData::While(..) => {}
+            }
+            self.control = saved;
+            let next = entry.join(&current);
+            let done = next.same_shape(&entry);
+            entry = next;
+            if done {
+                break;
+            }
+        }
+        // The invocations that entered the loop all leave it: control reconverges.
+        *state = entry;
+        state.broken = saved_broken;
+        state.continued = saved_continued;
+        self.control = saved_control;
+    }
+
+    fn condition(&mut self, condition: &ast::Condition, state: &mut State) -> Value {
+        match &condition.content {
+            ast::ConditionData::Expr(expr) => self.expr(expr, state),
+            ast::ConditionData::Assignment(_, name, initializer) => {
+                let value = self.initializer(initializer, state);
+                if let Some(&index) = self.shared.by_span.get(&node_span(name)) {
+                    let name = self.shared.renames.original(&name.0).to_owned();
+                    let value = self.assigned(&name, node_span(condition), value, state);
+                    state.vars.insert(index, value);
+                    value
+                } else {
+                    value
+                }
+            }
+        }
+    }
+
+    fn declaration(
+        &mut self,
+        declaration: &ast::Declaration,
+        state: &mut State,
+    ) -> Vec<(String, Value)> {
+        let mut written = Vec::new();
+        let ast::DeclarationData::InitDeclaratorList(list) = &declaration.content else {
+            return written;
+        };
+        let mut declare = |this: &mut Self,
+                           name: &ast::Identifier,
+                           initializer: Option<&ast::Initializer>,
+                           state: &mut State| {
+            let Some(&index) = this.shared.by_span.get(&node_span(name)) else {
+                return;
+            };
+            let value = match initializer {
+                Some(initializer) => this.initializer(initializer, state),
+                None => Value::UNIFORM,
+            };
+            let original = this.shared.renames.original(&name.0).to_owned();
+            let value = this.assigned(&original, node_span(name), value, state);
+            state.vars.insert(index, value);
+            written.push((original, value));
+        };
+        if let Some(name) = &list.head.name {
+            declare(self, name, list.head.initializer.as_ref(), state);
+        }
+        for rest in &list.tail {
+            declare(self, &rest.ident.ident, rest.initializer.as_ref(), state);
+        }
+        written
+    }
+
+    fn initializer(&mut self, initializer: &ast::Initializer, state: &mut State) -> Value {
+        match &initializer.content {
+            ast::InitializerData::Simple(expr) => self.expr(expr, state),
+            ast::InitializerData::List(list) => list
+                .iter()
+                .fold(Value::UNIFORM, |acc, item| acc.join(self.initializer(item, state))),
+        }
+    }
+
+    /// The value stored by an assignment of `value` at `span`, in the current control.
+    fn assigned(&mut self, name: &str, span: Span, value: Value, state: &State) -> Value {
+        let control = self.effective(state);
+        let joined = value.join(control);
+        if joined.is_uniform() {
+            return joined;
+        }
+        let from = value.cause.or(control.cause);
+        Value {
+            cause: from.map(|from| {
+                self.shared.cause(
+                    span,
+                    CauseKind::Variable {
+                        name: name.to_owned(),
+                    },
+                    Some(from),
+                )
+            }),
+            params: joined.params,
+        }
+    }
+
+    /// Writes `value` to the variable an l-value names.
+    fn write(&mut self, target: &ast::Expr, span: Span, value: Value, state: &mut State) {
+        let Some(root) = root_variable(target) else {
+            return;
+        };
+        let whole = matches!(target.content, ast::ExprData::Variable(_));
+        let name = self.shared.renames.original(&root.0).to_owned();
+        let symbol = self.shared.resolution.uses.get(&node_span(root)).copied();
+        let value = self.assigned(&name, span, value, state);
+        match symbol {
+            Some(index) => {
+                let old = if whole {
+                    Value::UNIFORM
+                } else {
+                    self.read_symbol(Some(index), &name, node_span(root), state)
+                };
+                let new = old.join(value);
+                state.vars.insert(index, new);
+                let symbol = &self.shared.resolution.symbols[index];
+                if symbol.depth == 0 && symbol.kind == SymbolKind::Variable {
+                    let entry = self.globals_written.entry(index).or_default();
+                    *entry = entry.join(new);
+                    if let Some(cause) = new.cause {
+                        self.shared.globals.entry(index).or_insert(cause);
+                    }
+                }
+            }
+            None => {
+                let old = if whole {
+                    Value::UNIFORM
+                } else {
+                    state.builtins.get(&name).copied().unwrap_or_default()
+                };
+                state.builtins.insert(name, old.join(value));
+            }
+        }
+    }
+
+    fn read_symbol(
+        &mut self,
+        symbol: Option<usize>,
+        name: &str,
+        span: Span,
+        state: &State,
+    ) -> Value {
+        match symbol {
+            Some(index) => match state.vars.get(&index) {
+                Some(value) => *value,
+                None => self.shared.initial(Some(index), name, span),
+            },
+            None => match state.builtins.get(name) {
+                Some(value) => *value,
+                None => self.shared.initial(None, name, span),
+            },
+        }
+    }
+
+    /// The current value of the variable an expression assigns (for the debug view).
+    fn read_name(&mut self, expr: &ast::Expr, state: &State) -> Value {
+        let target = match &expr.content {
+            ast::ExprData::Assignment(target, _, _)
+            | ast::ExprData::PostInc(target)
+            | ast::ExprData::PostDec(target) => target,
+            _ => return Value::UNIFORM,
+        };
+        let Some(root) = root_variable(target) else {
+            return Value::UNIFORM;
+        };
+        let name = self.shared.renames.original(&root.0).to_owned();
+        let symbol = self.shared.resolution.uses.get(&node_span(root)).copied();
+        self.read_symbol(symbol, &name, node_span(root), state)
+    }
+
+    fn expr(&mut self, expr: &ast::Expr, state: &mut State) -> Value {
+        match &expr.content {
+            ast::ExprData::Variable(name) => {
+                let original = self.shared.renames.original(&name.0).to_owned();
+                let symbol = self.shared.resolution.uses.get(&node_span(name)).copied();
+                self.read_symbol(symbol, &original, node_span(name), state)
+            }
+            ast::ExprData::IntConst(_)
+            | ast::ExprData::UIntConst(_)
+            | ast::ExprData::BoolConst(_)
+            | ast::ExprData::FloatConst(_)
+            | ast::ExprData::DoubleConst(_) => Value::UNIFORM,
+            ast::ExprData::Unary(op, operand) => {
+                let value = self.expr(operand, state);
+                if matches!(op.content, ast::UnaryOpData::Inc | ast::UnaryOpData::Dec) {
+                    self.write(operand, node_span(expr), value, state);
+                }
+                value
+            }
+            ast::ExprData::PostInc(operand) | ast::ExprData::PostDec(operand) => {
+                let value = self.expr(operand, state);
+                self.write(operand, node_span(expr), value, state);
+                value
+            }
+            ast::ExprData::Binary(op, left, right)
+                if matches!(op.content, ast::BinaryOpData::And | ast::BinaryOpData::Or) =>
+            {
+                let left = self.expr(left, state);
+                // The right operand runs only where the left one did not decide.
+                let saved = self.control;
+                self.control = self.under(node_span(expr), left);
+                let mut right_state = state.clone();
+                let right = self.expr(right, &mut right_state);
+                *state = right_state.join(state);
+                self.control = saved;
+                left.join(right)
+            }
+            ast::ExprData::Binary(..) => {
+                // Long operator chains nest deeply: walk the left spine with a loop.
+                let mut rights = Vec::new();
+                let mut current = expr;
+                while let ast::ExprData::Binary(op, left, right) = &current.content {
+                    if matches!(op.content, ast::BinaryOpData::And | ast::BinaryOpData::Or) {
+                        break;
+                    }
+                    rights.push(&**right);
+                    current = left;
+                }
+                let mut value = self.expr(current, state);
+                for right in rights.into_iter().rev() {
+                    value = value.join(self.expr(right, state));
+                }
+                value
+            }
+            ast::ExprData::Ternary(condition, then, otherwise) => {
+                let condition_value = self.expr(condition, state);
+                let saved = self.control;
+                self.control = self.under(node_span(condition), condition_value);
+                let mut then_state = state.clone();
+                let then = self.expr(then, &mut then_state);
+                let otherwise = self.expr(otherwise, state);
+                *state = then_state.join(state);
+                self.control = saved;
+                condition_value.join(then).join(otherwise)
+            }
+            ast::ExprData::Assignment(target, op, value) => {
+                let mut value = self.expr(value, state);
+                if !matches!(op.content, ast::AssignmentOpData::Equal) {
+                    value = value.join(self.expr(target, state));
+                } else {
+                    value = value.join(self.indices(target, state));
+                }
+                self.write(target, node_span(expr), value, state);
+                value
+            }
+            ast::ExprData::Bracket(base, index) => {
+                let base = self.expr(base, state);
+                base.join(self.expr(index, state))
+            }
+            ast::ExprData::Dot(base, _) => self.expr(base, state),
+            ast::ExprData::Comma(first, second) => {
+                self.expr(first, state);
+                self.expr(second, state)
+            }
+            ast::ExprData::FunCall(function, arguments) => {
+                self.call(expr, function, arguments, state)
+            }
+        }
+    }
+
+    /// The values of the indices in an l-value (`i` of `a[i].x`).
+    fn indices(&mut self, target: &ast::Expr, state: &mut State) -> Value {
+        let mut value = Value::UNIFORM;
+        let mut current = target;
+        loop {
+            match &current.content {
+                ast::ExprData::Bracket(base, index) => {
+                    value = value.join(self.expr(index, state));
+                    current = base;
+                }
+                ast::ExprData::Dot(base, _) => current = base,
+                _ => return value,
+            }
+        }
+    }
+
+    fn call(
+        &mut self,
+        expr: &ast::Expr,
+        function: &ast::FunIdentifier,
+        arguments: &[ast::Expr],
+        state: &mut State,
+    ) -> Value {
+        let span = node_span(expr);
+        let values: Vec<Value> = arguments.iter().map(|a| self.expr(a, state)).collect();
+        let joined = values.iter().fold(Value::UNIFORM, |a, b| a.join(*b));
+        let name = match &function.content {
+            ast::FunIdentifierData::TypeSpecifier(_) => return joined,
+            ast::FunIdentifierData::Expr(callee) => match &callee.content {
+                ast::ExprData::Variable(name) => self.shared.renames.original(&name.0).to_owned(),
+                // `a.length()`: the size of an array, the same for every invocation.
+                _ => return Value::UNIFORM,
+            },
+        };
+        if let Some(summary) = self.shared.summaries.get(&name).cloned() {
+            return self.user_call(span, &name, &summary, arguments, &values, state);
+        }
+        if let Some(kind) = uniformity_tables().operation(&name) {
+            let control = self.effective(state);
+            if control.cause.is_some() || control.params == 0 {
+                let operation = Operation {
+                    kind,
+                    name: name.clone(),
+                    span,
+                    inner: None,
+                    function: self.function.clone(),
+                    control: control.cause,
+                };
+                self.shared.operations.insert((span, None), operation);
+            } else {
+                self.pending.push(PendingOperation {
+                    kind,
+                    name: name.clone(),
+                    inner: (span, self.function.clone()),
+                    control,
+                });
+            }
+        }
+        if is_source_function(&name) {
+            let cause = self.shared.cause(
+                span,
+                CauseKind::SourceCall {
+                    function: name.clone(),
+                },
+                None,
+            );
+            return Value {
+                cause: Some(cause),
+                params: joined.params,
+            };
+        }
+        joined
+    }
+
+    /// The value a summary's `value` takes at a call with these arguments.
+    fn instantiate(
+        &mut self,
+        value: Value,
+        span: Span,
+        function: &str,
+        arguments: &[ast::Expr],
+        values: &[Value],
+        kind: fn(&str) -> CauseKind,
+    ) -> Value {
+        let mut result = Value::UNIFORM;
+        if let Some(from) = value.cause {
+            result.cause = Some(self.shared.cause(span, kind(function), Some(from)));
+        }
+        for (position, argument) in values.iter().enumerate().take(64) {
+            if value.params & (1 << position) == 0 {
+                continue;
+            }
+            result.params |= argument.params;
+            if result.cause.is_none() {
+                if let Some(from) = argument.cause {
+                    let at = arguments.get(position).map_or(span, node_span);
+                    result.cause = Some(self.shared.cause(at, kind(function), Some(from)));
+                }
+            }
+        }
+        result
+    }
+
+    fn user_call(
+        &mut self,
+        span: Span,
+        function: &str,
+        summary: &Summary,
+        arguments: &[ast::Expr],
+        values: &[Value],
+        state: &mut State,
+    ) -> Value {
+        let result_kind: fn(&str) -> CauseKind = |f| CauseKind::Result {
+            function: f.to_owned(),
+        };
+        let argument_kind: fn(&str) -> CauseKind = |f| CauseKind::Argument {
+            function: f.to_owned(),
+        };
+        let control = self.effective(state);
+        for pending in &summary.pending {
+            let inside = self.instantiate(
+                pending.control,
+                span,
+                function,
+                arguments,
+                values,
+                argument_kind,
+            );
+            let at_call = control.join(inside);
+            if at_call.cause.is_some() || at_call.params == 0 {
+                let operation = Operation {
+                    kind: pending.kind,
+                    name: pending.name.clone(),
+                    span,
+                    inner: Some(pending.inner.clone()),
+                    function: self.function.clone(),
+                    control: at_call.cause,
+                };
+                self.shared
+                    .operations
+                    .insert((span, Some(pending.inner.0)), operation);
+            } else {
+                self.pending.push(PendingOperation {
+                    control: at_call,
+                    ..pending.clone()
+                });
+            }
+        }
+        if let Some(discard) = summary.discards {
+            let inside =
+                self.instantiate(discard, span, function, arguments, values, argument_kind);
+            let exit = control.join(inside);
+            if !exit.is_uniform() {
+                let cause = exit.cause.map(|from| {
+                    self.shared.cause(
+                        span,
+                        CauseKind::Exit {
+                            keyword: "discard",
+                        },
+                        Some(from),
+                    )
+                });
+                state.exited = state.exited.join(Value {
+                    cause,
+                    params: exit.params,
+                });
+            }
+        }
+        for &(global, value) in &summary.globals_written {
+            let value = self.instantiate(value, span, function, arguments, values, result_kind);
+            let value = value.join(control);
+            let old = state.vars.get(&global).copied().unwrap_or_else(|| Value {
+                cause: self.shared.globals.get(&global).copied(),
+                params: 0,
+            });
+            let new = old.join(value);
+            state.vars.insert(global, new);
+            let entry = self.globals_written.entry(global).or_default();
+            *entry = entry.join(new);
+            if let Some(cause) = new.cause {
+                self.shared.globals.entry(global).or_insert(cause);
+            }
+        }
+        for (position, argument) in arguments.iter().enumerate() {
+            let Some(&(_, writes)) = summary.directions.get(position) else {
+                continue;
+            };
+            if !writes {
+                continue;
+            }
+            let out = summary.outs[position];
+            let value = self.instantiate(out, span, function, arguments, values, result_kind);
+            self.write(argument, span, value, state);
+        }
+        self.instantiate(
+            summary.returned,
+            span,
+            function,
+            arguments,
+            values,
+            result_kind,
+        )
+    }
+}
+
+/// The variable an expression statement assigns, if any.
+fn assigned_name(expr: &ast::Expr) -> Option<&ast::Identifier> {
+    match &expr.content {
+        ast::ExprData::Assignment(target, _, _)
+        | ast::ExprData::PostInc(target)
+        | ast::ExprData::PostDec(target) => root_variable(target),
+        _ => None,
+    }
+}
+
+/// `glint debug uniformity`: the analysis per statement, as text.
+pub fn render_text(analysis: &Analysis, line_col: &dyn Fn(Span) -> (u32, u32)) -> String {
+    let mut out = String::new();
+    let describe = |cause: Option<CauseId>| match cause {
+        None => "uniform".to_owned(),
+        Some(id) => {
+            let chain = analysis.chain(id);
+            let steps: Vec<String> = chain
+                .iter()
+                .map(|(span, text)| {
+                    let (line, column) = line_col(*span);
+                    format!("{line}:{column} {text}")
+                })
+                .collect();
+            format!("non-uniform ({})", steps.join(" <- "))
+        }
+    };
+    let mut function = "";
+    for fact in &analysis.statements {
+        if fact.function != function {
+            function = &fact.function;
+            out.push_str(&format!("function {function}\n"));
+        }
+        let (line, column) = line_col(fact.span);
+        out.push_str(&format!(
+            "  {line}:{column} control: {}\n",
+            describe(fact.control)
+        ));
+        for (name, value) in &fact.values {
+            out.push_str(&format!("    {name}: {}\n", describe(*value)));
+        }
+    }
+    out.push_str("operations\n");
+    for operation in &analysis.operations {
+        let (line, column) = line_col(operation.span);
+        let via = match &operation.inner {
+            Some((_, function)) => format!(" (through `{function}`)"),
+            None => String::new(),
+        };
+        out.push_str(&format!(
+            "  {line}:{column} `{}`{via}: {}\n",
+            operation.name,
+            describe(operation.control)
+        ));
+    }
+    out
+}
+
+/// `glint debug uniformity --dot`: the cause graph, one node per cause step and
+/// per restricted operation, each edge pointing towards the source.
+pub fn render_dot(analysis: &Analysis, line_col: &dyn Fn(Span) -> (u32, u32)) -> String {
+    let mut out = String::from("digraph uniformity {\n  node [shape=box, fontname=\"monospace\"];\n");
+    let mut shown: HashSet<CauseId> = HashSet::new();
+    let mut stack: Vec<CauseId> = Vec::new();
+    for (index, operation) in analysis.operations.iter().enumerate() {
+        let (line, column) = line_col(operation.span);
+        let colour = if operation.control.is_some() {
+            "red"
+        } else {
+            "darkgreen"
+        };
+        out.push_str(&format!(
+            "  op{index} [label=\"{line}:{column} {}\", color={colour}];\n",
+            escape(&operation.name)
+        ));
+        if let Some(control) = operation.control {
+            out.push_str(&format!("  op{index} -> c{control};\n"));
+            stack.push(control);
+        }
+    }
+    while let Some(id) = stack.pop() {
+        if !shown.insert(id) {
+            continue;
+        }
+        let cause = &analysis.causes[id];
+        let (line, column) = line_col(cause.span);
+        let text = analysis
+            .chain(id)
+            .first()
+            .map(|(_, t)| t.clone())
+            .unwrap_or_default();
+        out.push_str(&format!(
+            "  c{id} [label=\"{line}:{column} {}\"];\n",
+            escape(&text)
+        ));
+        if let Some(from) = cause.from {
+            out.push_str(&format!("  c{id} -> c{from};\n"));
+            stack.push(from);
+        }
+    }
+    out.push_str("}\n");
+    out
+}
+
+fn escape(text: &str) -> String {
+    text.replace('\\', "\\\\").replace('"', "\\\"")
+}

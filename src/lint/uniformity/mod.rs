@@ -1,0 +1,68 @@
+//! Rules over the uniformity analysis (`flow::uniformity`): operations that
+//! need every invocation that runs together to reach them, reported with the
+//! chain of causes that makes control flow non-uniform there.
+
+pub mod divergent_emit;
+pub mod non_uniform_barrier;
+pub mod non_uniform_derivative;
+pub mod non_uniform_texture;
+
+use crate::flow::tables::OperationKind;
+use crate::lint::context::LintContext;
+use crate::lint::diagnostic::Diagnostic;
+use crate::lint::rule::Rule;
+
+/// What a rule says about one of its operations.
+struct Wording {
+    /// The message for a call of the built-in itself, from its name.
+    direct: fn(&str) -> String,
+    /// The message for a call of a user function that reaches it: (function, built-in).
+    through: fn(&str, &str) -> String,
+    note: &'static str,
+    help: &'static str,
+}
+
+/// One diagnostic per operation of `kind` in non-uniform control flow, with
+/// the cause chain as labels.
+fn report(
+    context: &LintContext<'_>,
+    rule: &'static Rule,
+    kind: OperationKind,
+    wording: &Wording,
+    out: &mut Vec<Diagnostic>,
+) {
+    let Some(analysis) = context.uniformity() else {
+        return;
+    };
+    for operation in analysis.non_uniform(kind) {
+        let Some(control) = operation.control else {
+            continue;
+        };
+        let mut diagnostic = match &operation.inner {
+            None => Diagnostic::new(rule, operation.span, (wording.direct)(&operation.name)),
+            Some((inner, function)) => {
+                let callee = callee_name(context, operation.span).unwrap_or(function.as_str());
+                Diagnostic::new(
+                    rule,
+                    operation.span,
+                    (wording.through)(callee, &operation.name),
+                )
+                .label(
+                    *inner,
+                    format!("`{}` is called here, in `{function}`", operation.name),
+                )
+            }
+        };
+        for (span, text) in analysis.chain(control) {
+            diagnostic = diagnostic.label(span, text);
+        }
+        out.push(diagnostic.note(wording.note).help(wording.help));
+    }
+}
+
+/// The name of the function a call expression calls, from the source text.
+fn callee_name<'t>(context: &'t LintContext<'_>, call: crate::syntax::Span) -> Option<&'t str> {
+    let text = context.sources.get(call.file).text.get(call.range())?;
+    let name = text.split('(').next()?.trim();
+    (!name.is_empty()).then_some(name)
+}
