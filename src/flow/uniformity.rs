@@ -1172,24 +1172,13 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
         }
         if let Some(kind) = uniformity_tables().operation(&name) {
             let control = self.effective(state);
-            if control.cause.is_some() || control.params == 0 {
-                let operation = Operation {
-                    kind,
-                    name: name.clone(),
-                    span,
-                    inner: None,
-                    function: self.function.clone(),
-                    control: control.cause,
-                };
-                self.shared.operations.insert((span, None), operation);
-            } else {
-                self.pending.push(PendingOperation {
-                    kind,
-                    name: name.clone(),
-                    inner: (span, self.function.clone()),
-                    control,
-                });
-            }
+            let pending = PendingOperation {
+                kind,
+                name: name.clone(),
+                inner: (span, self.function.clone()),
+                control,
+            };
+            self.settle(span, None, pending);
         }
         if is_source_function(&name) {
             let cause = self.shared.cause(
@@ -1205,6 +1194,27 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
             };
         }
         joined
+    }
+
+    /// Records a restricted operation at `span` when its verdict is known
+    /// here: non-uniform for a reason of this function's own, or uniform in
+    /// `main`. Elsewhere it waits for the callers.
+    fn settle(&mut self, span: Span, inner: Option<(Span, String)>, pending: PendingOperation) {
+        let control = pending.control;
+        if control.cause.is_some() || (control.params == 0 && self.function == "main") {
+            let key = (span, inner.as_ref().map(|(at, _)| *at));
+            let operation = Operation {
+                kind: pending.kind,
+                name: pending.name,
+                span,
+                inner,
+                function: self.function.clone(),
+                control: control.cause,
+            };
+            self.shared.operations.insert(key, operation);
+        } else {
+            self.pending.push(pending);
+        }
     }
 
     /// The value a summary's `value` takes at a call with these arguments.
@@ -1262,24 +1272,15 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
                 argument_kind,
             );
             let at_call = control.join(inside);
-            if at_call.cause.is_some() || at_call.params == 0 {
-                let operation = Operation {
-                    kind: pending.kind,
-                    name: pending.name.clone(),
-                    span,
-                    inner: Some(pending.inner.clone()),
-                    function: self.function.clone(),
-                    control: at_call.cause,
-                };
-                self.shared
-                    .operations
-                    .insert((span, Some(pending.inner.0)), operation);
-            } else {
-                self.pending.push(PendingOperation {
+            let inner = Some(pending.inner.clone());
+            self.settle(
+                span,
+                inner,
+                PendingOperation {
                     control: at_call,
                     ..pending.clone()
-                });
-            }
+                },
+            );
         }
         if let Some(discard) = summary.discards {
             let inside =

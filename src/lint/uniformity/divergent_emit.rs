@@ -68,7 +68,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let wording = Wording {
         direct: |name| format!("`{name}()` is called in non-uniform control flow"),
         through: |function, name| {
-            format!("`{function}` calls `{name}()` and is called in non-uniform control flow")
+            format!("`{name}()` is reached in non-uniform control flow through this call of `{function}`")
         },
         note: "invocations that run together emit different numbers of vertices here, so they diverge and the group waits for the longest",
         help: "nothing to fix if the output depends on the data; a uniform vertex count keeps invocations converged",

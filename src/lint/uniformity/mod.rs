@@ -34,10 +34,25 @@ fn report(
     let Some(analysis) = context.uniformity() else {
         return;
     };
+    let mut reported: Vec<Diagnostic> = Vec::new();
     for operation in analysis.non_uniform(kind) {
         let Some(control) = operation.control else {
             continue;
         };
+        // A call that reaches several such operations is reported once, with a label for each.
+        if let (Some((inner, function)), Some(previous)) = (
+            &operation.inner,
+            reported.iter_mut().find(|d| d.span == operation.span),
+        ) {
+            previous.labels.insert(
+                1,
+                crate::lint::diagnostic::Label {
+                    span: *inner,
+                    message: format!("`{}` is called here, in `{function}`", operation.name),
+                },
+            );
+            continue;
+        }
         let mut diagnostic = match &operation.inner {
             None => Diagnostic::new(rule, operation.span, (wording.direct)(&operation.name)),
             Some((inner, function)) => {
@@ -56,8 +71,9 @@ fn report(
         for (span, text) in analysis.chain(control) {
             diagnostic = diagnostic.label(span, text);
         }
-        out.push(diagnostic.note(wording.note).help(wording.help));
+        reported.push(diagnostic.note(wording.note).help(wording.help));
     }
+    out.extend(reported);
 }
 
 /// The name of the function a call expression calls, from the source text.

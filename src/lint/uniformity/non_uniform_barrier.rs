@@ -72,7 +72,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let wording = Wording {
         direct: |name| format!("`{name}()` is called in non-uniform control flow"),
         through: |function, name| {
-            format!("`{function}` calls `{name}()` and is called in non-uniform control flow")
+            format!("`{name}()` is reached in non-uniform control flow through this call of `{function}`")
         },
         note: "every invocation of a work group must reach the same `barrier()`; those that skip it leave the others waiting, and the GPU may hang",
         help: "move the `barrier()` out of the branch, so that every invocation of the work group executes it",

@@ -64,7 +64,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let wording = Wording {
         direct: |name| format!("`{name}` is called in non-uniform control flow"),
         through: |function, name| {
-            format!("`{function}` calls `{name}` and is called in non-uniform control flow")
+            format!("`{name}` is reached in non-uniform control flow through this call of `{function}`")
         },
         note: "derivatives are undefined in non-uniform control flow: the neighbouring fragments they are computed from may not execute the call",
         help: "compute the derivative before the branch, and use the result inside it",

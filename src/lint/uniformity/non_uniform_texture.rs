@@ -74,7 +74,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             format!("`{name}` samples with an implicit level of detail in non-uniform control flow")
         },
         through: |function, name| {
-            format!("`{function}` calls `{name}`, which samples with an implicit level of detail, and is called in non-uniform control flow")
+            format!("`{name}` is reached in non-uniform control flow through this call of `{function}`")
         },
         note: "implicit derivatives are undefined in non-uniform control flow, so the mipmap level the lookup uses is undefined",
         help: "sample before the branch, or use `textureGrad` with derivatives computed before it, or `textureLod`",
