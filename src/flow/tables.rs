@@ -66,8 +66,7 @@ const UNIFORMITY: &str = include_str!(concat!(env!("OUT_DIR"), "/uniformity.json
 pub fn uniformity_tables() -> &'static UniformityTables {
     static TABLES: OnceLock<UniformityTables> = OnceLock::new();
     TABLES.get_or_init(|| {
-        let file: UniformityFile =
-            serde_json::from_str(UNIFORMITY).expect("rules/uniformity.toml");
+        let file: UniformityFile = serde_json::from_str(UNIFORMITY).expect("rules/uniformity.toml");
         let inputs_by_name = file
             .input
             .iter()

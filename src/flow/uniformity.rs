@@ -465,10 +465,7 @@ impl Shared<'_> {
 
     fn builtin(&mut self, name: &str, span: Span) -> Value {
         let uniform = match uniformity_tables().input(name) {
-            Some(row) => row
-                .uniform
-                .then_some(())
-                .ok_or_else(|| row.why.clone()),
+            Some(row) => row.uniform.then_some(()).ok_or_else(|| row.why.clone()),
             None => {
                 let inputs = builtins()
                     .variable_rows(name)
@@ -538,8 +535,11 @@ impl State {
             let mut vars: Vec<(usize, (bool, u64))> =
                 s.vars.iter().map(|(k, v)| (*k, v.shape())).collect();
             vars.sort_unstable();
-            let mut builtins: Vec<(String, (bool, u64))> =
-                s.builtins.iter().map(|(k, v)| (k.clone(), v.shape())).collect();
+            let mut builtins: Vec<(String, (bool, u64))> = s
+                .builtins
+                .iter()
+                .map(|(k, v)| (k.clone(), v.shape()))
+                .collect();
             builtins.sort_unstable();
             (
                 vars,
@@ -610,7 +610,6 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
             discards: None,
             globals_written: HashMap::new(),
         };
-        let mut state = state;
         for statement in &definition.statement.statement_list {
             analyser.statement(statement, &mut state);
         }
@@ -837,10 +836,10 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
                 ast::IterationStatementData::DoWhile(_, condition) => node_span(condition),
             };
             // Iterations some invocations run and others do not.
-            let looping = condition
-                .unwrap_or_default()
-                .join(current.broken)
-                .join(current.continued);
+            let looping = current
+                .broken
+                .join(current.continued)
+                .join(condition.unwrap_or_default());
             self.control = self.under(condition_span, looping);
             if self.shared.statements.is_some() {
                 let value = condition.unwrap_or_default();
@@ -942,9 +941,9 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
     fn initializer(&mut self, initializer: &ast::Initializer, state: &mut State) -> Value {
         match &initializer.content {
             ast::InitializerData::Simple(expr) => self.expr(expr, state),
-            ast::InitializerData::List(list) => list
-                .iter()
-                .fold(Value::UNIFORM, |acc, item| acc.join(self.initializer(item, state))),
+            ast::InitializerData::List(list) => list.iter().fold(Value::UNIFORM, |acc, item| {
+                acc.join(self.initializer(item, state))
+            }),
         }
     }
 
@@ -1288,13 +1287,8 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
             let exit = control.join(inside);
             if !exit.is_uniform() {
                 let cause = exit.cause.map(|from| {
-                    self.shared.cause(
-                        span,
-                        CauseKind::Exit {
-                            keyword: "discard",
-                        },
-                        Some(from),
-                    )
+                    self.shared
+                        .cause(span, CauseKind::Exit { keyword: "discard" }, Some(from))
                 });
                 state.exited = state.exited.join(Value {
                     cause,
@@ -1400,7 +1394,8 @@ pub fn render_text(analysis: &Analysis, line_col: &dyn Fn(Span) -> (u32, u32)) -
 /// `glint debug uniformity --dot`: the cause graph, one node per cause step and
 /// per restricted operation, each edge pointing towards the source.
 pub fn render_dot(analysis: &Analysis, line_col: &dyn Fn(Span) -> (u32, u32)) -> String {
-    let mut out = String::from("digraph uniformity {\n  node [shape=box, fontname=\"monospace\"];\n");
+    let mut out =
+        String::from("digraph uniformity {\n  node [shape=box, fontname=\"monospace\"];\n");
     let mut shown: HashSet<CauseId> = HashSet::new();
     let mut stack: Vec<CauseId> = Vec::new();
     for (index, operation) in analysis.operations.iter().enumerate() {

@@ -559,10 +559,7 @@ pub fn debug_uniformity(input: &Input, settings: &Settings, dot: bool) -> String
     };
     let result = crate::flow::uniformity::analyse(unit, &resolution, &parsed.renames, true);
     let line_col = |span: crate::syntax::Span| {
-        let at = parsed
-            .sources
-            .get(span.file)
-            .line_col(span.start as usize);
+        let at = parsed.sources.get(span.file).line_col(span.start as usize);
         (at.line, at.column)
     };
     if dot {
