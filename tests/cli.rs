@@ -380,3 +380,16 @@ fn link_reports_the_program_and_exits_one_on_errors() {
         "{out}"
     );
 }
+
+#[test]
+fn debug_uniformity_prints_each_statement_and_the_cause_graph() {
+    let file = "tests/fixtures/uniformity/phong_branch.frag";
+    let (code, text, _) = glint(&["debug", "uniformity", file], None);
+    assert_eq!(code, 0);
+    insta::assert_snapshot!("debug_uniformity", text);
+    let (code, dot, _) = glint(&["debug", "uniformity", "--dot", file], None);
+    assert_eq!(code, 0);
+    assert!(dot.starts_with("digraph uniformity {"));
+    assert!(dot.contains("control flow depends on a possibly non-uniform value"));
+    insta::assert_snapshot!("debug_uniformity_dot", dot);
+}
