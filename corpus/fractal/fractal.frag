@@ -1,6 +1,6 @@
 #version 330 core
-// glint: valid
-//
+// glint reports GL0603 (non-uniform-texture) at the palette lookup, which
+// runs in control flow that depends on the data-dependent exit.
 // A Julia set: z <- z^2 + c, iterated until |z| > 2 or the budget runs out.
 // The exit is data-dependent: neighbouring fragments leave the loop at
 // different steps, and on a SIMD GPU the whole group runs as long as its

@@ -1,5 +1,5 @@
 #version 150 core
-// glint: valid
+// glint reports GL0604 (divergent-emit, info) at the data-dependent emits.
 //
 // Silhouette detection with GL_TRIANGLES_ADJACENCY: each primitive carries 6
 // vertices. Even indices 0, 2, 4 are the triangle itself; odd indices 1, 3, 5

@@ -71,6 +71,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             format!("`{name}()` is reached in non-uniform control flow through this call of `{function}`")
         },
         note: "invocations that run together emit different numbers of vertices here, so they diverge and the group waits for the longest",
+        once_per_branch: true,
         help: "nothing to fix if the output depends on the data; a uniform vertex count keeps invocations converged",
     };
     report(context, &DIVERGENT_EMIT, OperationKind::Emit, &wording, out);

@@ -20,6 +20,9 @@ struct Wording {
     through: fn(&str, &str) -> String,
     note: &'static str,
     help: &'static str,
+    /// Report the first operation under each non-uniform condition, with the
+    /// others as labels (for facts worth knowing once, not per call).
+    once_per_branch: bool,
 }
 
 /// One diagnostic per operation of `kind` in non-uniform control flow, with
@@ -35,10 +38,25 @@ fn report(
         return;
     };
     let mut reported: Vec<Diagnostic> = Vec::new();
+    let mut branches: Vec<(crate::flow::uniformity::CauseId, usize)> = Vec::new();
     for operation in analysis.non_uniform(kind) {
         let Some(control) = operation.control else {
             continue;
         };
+        if wording.once_per_branch {
+            if let Some((_, previous)) = branches.iter().find(|(cause, _)| *cause == control) {
+                let at = operation.span;
+                reported[*previous].labels.insert(
+                    0,
+                    crate::lint::diagnostic::Label {
+                        span: at,
+                        message: format!("`{}()` is also called here", operation.name),
+                    },
+                );
+                continue;
+            }
+            branches.push((control, reported.len()));
+        }
         // A call that reaches several such operations is reported once, with a label for each.
         if let (Some((inner, function)), Some(previous)) = (
             &operation.inner,

@@ -75,6 +75,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             format!("`{name}()` is reached in non-uniform control flow through this call of `{function}`")
         },
         note: "every invocation of a work group must reach the same `barrier()`; those that skip it leave the others waiting, and the GPU may hang",
+        once_per_branch: false,
         help: "move the `barrier()` out of the branch, so that every invocation of the work group executes it",
     };
     report(

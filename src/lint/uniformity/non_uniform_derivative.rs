@@ -67,6 +67,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             format!("`{name}` is reached in non-uniform control flow through this call of `{function}`")
         },
         note: "derivatives are undefined in non-uniform control flow: the neighbouring fragments they are computed from may not execute the call",
+        once_per_branch: false,
         help: "compute the derivative before the branch, and use the result inside it",
     };
     report(

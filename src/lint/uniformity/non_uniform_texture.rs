@@ -77,6 +77,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             format!("`{name}` is reached in non-uniform control flow through this call of `{function}`")
         },
         note: "implicit derivatives are undefined in non-uniform control flow, so the mipmap level the lookup uses is undefined",
+        once_per_branch: false,
         help: "sample before the branch, or use `textureGrad` with derivatives computed before it, or `textureLod`",
     };
     report(
