@@ -4,7 +4,8 @@
 //! Flow").
 //!
 //! The analysis walks the structured tree, as `sema::definite` does: the two
-//! sides of an `if` (and of `?:`, `&&`, `||`) meet at its end, a loop's body
+//! sides of an `if` or `switch` meet at its end (the operands of `?:`, `&&`
+//! and `||` run under their condition's control), a loop's body
 //! is walked again until the non-uniform set stops growing (a loop nested `n`
 //! deep is walked at most a few times per enclosing walk), and a `return` or
 //! `discard` under non-uniform control makes the rest of the function
@@ -246,6 +247,7 @@ pub fn analyse(
         operations: BTreeMap::new(),
         statements: statements.then(BTreeMap::new),
         source_causes: HashMap::new(),
+        budget: STATEMENT_BUDGET,
     };
     // Globals are followed flow-insensitively across functions: a global that
     // some function writes a non-uniform value to is non-uniform everywhere.
@@ -266,6 +268,9 @@ pub fn analyse(
             break;
         }
     }
+    if shared.budget == 0 {
+        return Analysis::default();
+    }
     let mut analysis = shared.analysis;
     analysis.operations = shared.operations.into_values().collect();
     analysis.statements = shared
@@ -274,6 +279,10 @@ pub fn analyse(
         .unwrap_or_default();
     analysis
 }
+
+/// Statement visits per shader before the analysis gives up: about a hundred
+/// times what the largest shaders of the corpora need.
+const STATEMENT_BUDGET: usize = 1_000_000;
 
 /// Indices into `definitions` with every callee before its callers (cycles,
 /// which are errors, in any order).
@@ -406,6 +415,9 @@ struct Shared<'a> {
     statements: Option<BTreeMap<Span, StatementFact>>,
     /// One source cause per variable or built-in name.
     source_causes: HashMap<String, CauseId>,
+    /// Statement visits left: loops nested very deep re-walk their inner
+    /// bodies many times, and past this the analysis gives up (no findings).
+    budget: usize,
 }
 
 impl Shared<'_> {
@@ -671,6 +683,10 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
     }
 
     fn statement(&mut self, statement: &ast::Statement, state: &mut State) {
+        if self.shared.budget == 0 {
+            return;
+        }
+        self.shared.budget -= 1;
         let span = node_span(statement);
         let control = self.effective(state);
         let facts = self.shared.statements.is_some();
@@ -1071,11 +1087,11 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
             {
                 let left = self.expr(left, state);
                 // The right operand runs only where the left one did not decide.
+                // Its writes (rare) are not merged with the path that skips it:
+                // under a non-uniform left operand they are non-uniform anyway.
                 let saved = self.control;
                 self.control = self.under(node_span(expr), left);
-                let mut right_state = state.clone();
-                let right = self.expr(right, &mut right_state);
-                *state = right_state.join(state);
+                let right = self.expr(right, state);
                 self.control = saved;
                 left.join(right)
             }
@@ -1098,12 +1114,11 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
             }
             ast::ExprData::Ternary(condition, then, otherwise) => {
                 let condition_value = self.expr(condition, state);
+                // As for `&&`: the arms share one state.
                 let saved = self.control;
                 self.control = self.under(node_span(condition), condition_value);
-                let mut then_state = state.clone();
-                let then = self.expr(then, &mut then_state);
+                let then = self.expr(then, state);
                 let otherwise = self.expr(otherwise, state);
-                *state = then_state.join(state);
                 self.control = saved;
                 condition_value.join(then).join(otherwise)
             }
