@@ -124,11 +124,13 @@ impl Analysis {
                 ),
                 CauseKind::Variable { name } => {
                     let reason = cause.from.map(|from| self.reason(from));
-                    if cause
-                        .from
-                        .is_some_and(|from| self.causes[from].kind.is_source())
-                    {
-                        current = None;
+                    // The reason names the source, or the call: no step of its own.
+                    if let Some(from) = cause.from {
+                        match &self.causes[from].kind {
+                            kind if kind.is_source() => current = None,
+                            CauseKind::Result { .. } => current = self.causes[from].from,
+                            _ => {}
+                        }
                     }
                     format!(
                         "`{name}` is non-uniform because {}",
