@@ -33,17 +33,29 @@ pub struct OperationRow {
     pub spec: String,
 }
 
+/// Built-in functions whose result may differ between invocations whatever the arguments.
+#[derive(Debug, Clone, Deserialize)]
+pub struct SourceRow {
+    pub names: Vec<String>,
+    /// Completes "`NAME` ...".
+    pub why: String,
+    pub spec: String,
+}
+
 #[derive(Deserialize)]
 struct UniformityFile {
     input: Vec<InputRow>,
     operation: Vec<OperationRow>,
+    source: Vec<SourceRow>,
 }
 
 pub struct UniformityTables {
     pub inputs: Vec<InputRow>,
     pub operations: Vec<OperationRow>,
+    pub sources: Vec<SourceRow>,
     inputs_by_name: HashMap<String, usize>,
     operations_by_name: HashMap<String, OperationKind>,
+    sources_by_name: HashMap<String, usize>,
 }
 
 impl UniformityTables {
@@ -53,6 +65,11 @@ impl UniformityTables {
 
     pub fn operation(&self, name: &str) -> Option<OperationKind> {
         self.operations_by_name.get(name).copied()
+    }
+
+    /// Why a built-in function's result may differ between invocations, if it may.
+    pub fn source(&self, name: &str) -> Option<&SourceRow> {
+        self.sources_by_name.get(name).map(|&i| &self.sources[i])
     }
 
     /// The row that lists a kind of operation (for citations).
@@ -78,11 +95,19 @@ pub fn uniformity_tables() -> &'static UniformityTables {
             .iter()
             .flat_map(|row| row.names.iter().map(|name| (name.clone(), row.kind)))
             .collect();
+        let sources_by_name = file
+            .source
+            .iter()
+            .enumerate()
+            .flat_map(|(i, row)| row.names.iter().map(move |name| (name.clone(), i)))
+            .collect();
         UniformityTables {
             inputs: file.input,
             operations: file.operation,
+            sources: file.source,
             inputs_by_name,
             operations_by_name,
+            sources_by_name,
         }
     })
 }
@@ -109,6 +134,10 @@ mod tests {
         for row in &tables.operations {
             assert!(!row.spec.is_empty());
         }
+        for row in &tables.sources {
+            assert!(!row.spec.is_empty());
+        }
+        assert!(tables.source("atomicAdd").is_some());
         assert_eq!(tables.operation("dFdx"), Some(OperationKind::Derivative));
         assert_eq!(tables.operation("textureLod"), None);
     }

@@ -52,7 +52,7 @@ pub enum CauseKind {
     /// A `buffer` or `shared` variable, which other invocations may write.
     Memory { name: String, storage: &'static str },
     /// A built-in function whose result differs between invocations (atomics, image loads).
-    SourceCall { function: String },
+    SourceCall { function: String, why: String },
     /// A variable assigned a non-uniform value, or assigned in non-uniform control flow.
     Variable { name: String },
     /// A condition whose value is possibly non-uniform (span: the condition).
@@ -160,9 +160,7 @@ impl Analysis {
                 "`{name}` is a {} variable, which other invocations may write",
                 storage
             ),
-            CauseKind::SourceCall { function } => {
-                format!("`{function}` returns a value that may differ between invocations")
-            }
+            CauseKind::SourceCall { function, why } => format!("`{function}` {why}"),
             _ => String::new(),
         }
     }
@@ -175,7 +173,9 @@ impl Analysis {
             CauseKind::Memory { name, storage } => format!(
                 "it is read from the {storage} variable `{name}`, which other invocations may write"
             ),
-            CauseKind::SourceCall { function } => format!("it is the result of `{function}`"),
+            CauseKind::SourceCall { function, why } => {
+                format!("it is the result of `{function}`, which {why}")
+            }
             CauseKind::Variable { name } => format!("it is computed from `{name}`"),
             CauseKind::Condition | CauseKind::Exit { .. } | CauseKind::Argument { .. } => {
                 "it is assigned in non-uniform control flow".to_owned()
@@ -205,15 +205,6 @@ impl CauseKind {
                 | CauseKind::SourceCall { .. }
         )
     }
-}
-
-/// Built-in functions whose result may differ between invocations even for uniform arguments.
-fn is_source_function(name: &str) -> bool {
-    name.starts_with("atomic")
-        || name.starts_with("imageAtomic")
-        || name == "imageLoad"
-        || name == "subpassLoad"
-        || name.starts_with("subgroup") && name.contains("Invocation")
 }
 
 /// Runs the analysis over every function of a parsed shader. `statements`
@@ -1196,11 +1187,12 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
             };
             self.settle(span, None, pending);
         }
-        if is_source_function(&name) {
+        if let Some(row) = uniformity_tables().source(&name) {
             let cause = self.shared.cause(
                 span,
                 CauseKind::SourceCall {
                     function: name.clone(),
+                    why: row.why.clone(),
                 },
                 None,
             );
