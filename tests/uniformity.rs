@@ -64,6 +64,7 @@ fn sources(operation: Operation) -> Vec<(&'static str, bool)> {
             ("uLimit", true),
             ("float(gl_WorkGroupID.x)", true),
             ("float(gl_NumWorkGroups.y)", true),
+            ("limit", true),
             ("float(gl_LocalInvocationID.x)", false),
             ("float(gl_GlobalInvocationID.x)", false),
             ("values[0]", false),
@@ -167,7 +168,7 @@ fn shader(operation: Operation, path: Path, source: &str) -> String {
         )
     } else {
         format!(
-            "#version 430 core\nlayout(local_size_x = 64) in;\nuniform float uLimit;\nlayout(std430, binding = 0) buffer Data {{ uint counter; float values[]; }};\n{helpers}void main() {{\n{body}    values[gl_GlobalInvocationID.x] = 1.0;\n}}\n"
+            "#version 430 core\nlayout(local_size_x = 64) in;\nuniform float uLimit;\nlayout(std430, binding = 0) buffer Data {{ uint counter; float values[]; }};\nlayout(std430, binding = 1) readonly buffer Params {{ float limit; }};\n{helpers}void main() {{\n{body}    values[gl_GlobalInvocationID.x] = 1.0;\n}}\n"
         )
     }
 }
@@ -238,7 +239,8 @@ fn sources_by_paths_by_operations() {
             }
         }
     }
-    assert_eq!(cells, 7 * (8 + 8 + 7));
+    // 7 fragment sources × 8 paths × 2 operations, 8 compute sources × 7 paths.
+    assert_eq!(cells, 7 * 8 * 2 + 8 * 7);
 }
 
 /// A condition on a built-in of the given type.

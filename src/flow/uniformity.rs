@@ -241,7 +241,15 @@ pub fn analyse(
         statements: statements.then(BTreeMap::new),
         source_causes: HashMap::new(),
         budget: STATEMENT_BUDGET,
+        read_only: HashSet::new(),
     };
+    for external in &unit.0 {
+        if let ast::ExternalDeclarationData::Declaration(declaration) = &external.content {
+            if let ast::DeclarationData::Block(block) = &declaration.content {
+                shared.note_read_only(block);
+            }
+        }
+    }
     // Globals are followed flow-insensitively across functions: a global that
     // some function writes a non-uniform value to is non-uniform everywhere.
     // Each round can only add to that set.
@@ -408,6 +416,8 @@ struct Shared<'a> {
     statements: Option<BTreeMap<Span, StatementFact>>,
     /// One source cause per variable or built-in name.
     source_causes: HashMap<String, CauseId>,
+    /// `readonly` buffer variables: no invocation of the shader writes them.
+    read_only: HashSet<usize>,
     /// Statement visits left: loops nested very deep re-walk their inner
     /// bodies many times, and past this the analysis gives up (no findings).
     budget: usize,
@@ -426,6 +436,39 @@ impl Shared<'_> {
         let id = self.cause(span, kind, None);
         self.source_causes.insert(key, id);
         id
+    }
+
+    /// Records the variables of a `readonly` buffer block (or its `readonly` members).
+    fn note_read_only(&mut self, block: &ast::Block) {
+        let read_only = |qualifier: Option<&ast::TypeQualifier>| {
+            qualifier.is_some_and(|q| {
+                q.qualifiers.iter().any(|spec| {
+                    matches!(&spec.content, ast::TypeQualifierSpecData::Storage(storage)
+                        if matches!(storage.content, ast::StorageQualifierData::ReadOnly))
+                })
+            })
+        };
+        let whole = read_only(Some(&block.qualifier));
+        match &block.identifier {
+            Some(instance) => {
+                if whole {
+                    if let Some(&index) = self.by_span.get(&node_span(&instance.ident)) {
+                        self.read_only.insert(index);
+                    }
+                }
+            }
+            None => {
+                for field in &block.fields {
+                    if whole || read_only(field.qualifier.as_ref()) {
+                        for identifier in &field.identifiers {
+                            if let Some(&index) = self.by_span.get(&node_span(&identifier.ident)) {
+                                self.read_only.insert(index);
+                            }
+                        }
+                    }
+                }
+            }
+        }
     }
 
     /// The value a read of a variable or built-in yields before the function writes it.
@@ -449,6 +492,8 @@ impl Shared<'_> {
                 )),
                 params: 0,
             },
+            // What no invocation writes reads the same for all at a uniform index.
+            Some("buffer") if self.read_only.contains(&index) => Value::UNIFORM,
             Some(storage @ ("buffer" | "shared")) => Value {
                 cause: Some(self.source(
                     format!("#{index}"),
