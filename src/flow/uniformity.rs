@@ -77,6 +77,9 @@ pub struct Operation {
     /// For a report at a user call: the built-in call inside the callee, and
     /// the function it is in.
     pub inner: Option<(Span, String)>,
+    /// For a report at a user call: the condition in a callee through which
+    /// its control flow depends on the call's arguments.
+    pub condition: Option<Span>,
     /// The function that contains `span`.
     pub function: String,
     /// Why control flow is non-uniform there; `None` when it is uniform.
@@ -364,6 +367,8 @@ struct PendingOperation {
     /// The built-in call, and the function it is in.
     inner: (Span, String),
     control: Value,
+    /// The condition through which `control` depends on parameters.
+    condition: Option<Span>,
 }
 
 /// A function as its callers see it.
@@ -615,6 +620,8 @@ struct FunctionAnalyser<'s, 'a> {
     pending: Vec<PendingOperation>,
     discards: Option<Value>,
     globals_written: HashMap<usize, Value>,
+    /// Conditions that depend on parameters only, with those parameters.
+    param_conditions: Vec<(Span, u64)>,
 }
 
 impl<'s, 'a> FunctionAnalyser<'s, 'a> {
@@ -659,6 +666,7 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
             pending: Vec::new(),
             discards: None,
             globals_written: HashMap::new(),
+            param_conditions: Vec::new(),
         };
         for statement in &definition.statement.statement_list {
             analyser.statement(statement, &mut state);
@@ -696,6 +704,9 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
 
     /// Control inside a construct whose condition has the value `condition`.
     fn under(&mut self, at: Span, condition: Value) -> Value {
+        if condition.cause.is_none() && condition.params != 0 {
+            self.param_conditions.push((at, condition.params));
+        }
         let cause = condition
             .cause
             .map(|from| self.shared.cause(at, CauseKind::Condition, Some(from)));
@@ -1229,6 +1240,7 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
                 name: name.clone(),
                 inner: (span, self.function.clone()),
                 control,
+                condition: None,
             };
             self.settle(span, None, pending);
         }
@@ -1253,7 +1265,17 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
     /// here: non-uniform for a reason of this function's own, or uniform in
     /// `main`. Elsewhere it waits for the callers.
     fn settle(&mut self, span: Span, inner: Option<(Span, String)>, pending: PendingOperation) {
+        let mut pending = pending;
         let control = pending.control;
+        if pending.condition.is_none() && control.params != 0 {
+            // The latest condition before the operation that reads those parameters.
+            pending.condition = self
+                .param_conditions
+                .iter()
+                .rev()
+                .find(|(at, params)| at.start <= span.start && params & control.params != 0)
+                .map(|(at, _)| *at);
+        }
         if control.cause.is_some() || (control.params == 0 && self.function == "main") {
             let key = (span, inner.as_ref().map(|(at, _)| *at));
             let operation = Operation {
@@ -1261,6 +1283,7 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
                 name: pending.name,
                 span,
                 inner,
+                condition: pending.condition,
                 function: self.function.clone(),
                 control: control.cause,
             };

@@ -71,7 +71,7 @@ fn report(
             );
             continue;
         }
-        let mut diagnostic = match &operation.inner {
+        let diagnostic = match &operation.inner {
             None => Diagnostic::new(rule, operation.span, (wording.direct)(&operation.name)),
             Some((inner, function)) => {
                 let callee = callee_name(context, operation.span).unwrap_or(function.as_str());
@@ -85,6 +85,13 @@ fn report(
                     format!("`{}` is called here, in `{function}`", operation.name),
                 )
             }
+        };
+        let mut diagnostic = match operation.condition {
+            Some(condition) => diagnostic.label(
+                condition,
+                "control flow here depends on a parameter".to_owned(),
+            ),
+            None => diagnostic,
         };
         for (span, text) in analysis.chain(control) {
             diagnostic = diagnostic.label(span, text);

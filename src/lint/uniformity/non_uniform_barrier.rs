@@ -11,7 +11,7 @@ declare_rule! {
     /// work group may reach and others not: inside a branch or loop whose
     /// condition may differ between invocations, after a `return` or `break`
     /// that only some take, or in a function called from such a place. The
-    /// notes follow the cause back to its source.
+    /// labels follow the chain of causes back to its source.
     ///
     /// ## Why is this bad?
     /// A barrier waits until every invocation of the work group has reached
