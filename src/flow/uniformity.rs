@@ -77,6 +77,8 @@ pub struct Operation {
     /// For a report at a user call: the built-in call inside the callee, and
     /// the function it is in.
     pub inner: Option<(Span, String)>,
+    /// For a report at a user call: the function called there.
+    pub callee: Option<String>,
     /// For a report at a user call: the condition in a callee through which
     /// its control flow depends on the call's arguments.
     pub condition: Option<Span>,
@@ -1242,7 +1244,7 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
                 control,
                 condition: None,
             };
-            self.settle(span, None, pending);
+            self.settle(span, None, None, pending);
         }
         if let Some(row) = uniformity_tables().source(&name) {
             let cause = self.shared.cause(
@@ -1264,7 +1266,13 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
     /// Records a restricted operation at `span` when its verdict is known
     /// here: non-uniform for a reason of this function's own, or uniform in
     /// `main`. Elsewhere it waits for the callers.
-    fn settle(&mut self, span: Span, inner: Option<(Span, String)>, pending: PendingOperation) {
+    fn settle(
+        &mut self,
+        span: Span,
+        inner: Option<(Span, String)>,
+        callee: Option<&str>,
+        pending: PendingOperation,
+    ) {
         let mut pending = pending;
         let control = pending.control;
         if pending.condition.is_none() && control.params != 0 {
@@ -1283,6 +1291,7 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
                 name: pending.name,
                 span,
                 inner,
+                callee: callee.map(str::to_owned),
                 condition: pending.condition,
                 function: self.function.clone(),
                 control: control.cause,
@@ -1352,6 +1361,7 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
             self.settle(
                 span,
                 inner,
+                Some(function),
                 PendingOperation {
                     control: at_call,
                     ..pending.clone()

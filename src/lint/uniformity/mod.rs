@@ -74,7 +74,7 @@ fn report(
         let diagnostic = match &operation.inner {
             None => Diagnostic::new(rule, operation.span, (wording.direct)(&operation.name)),
             Some((inner, function)) => {
-                let callee = callee_name(context, operation.span).unwrap_or(function.as_str());
+                let callee = operation.callee.as_deref().unwrap_or(function.as_str());
                 Diagnostic::new(
                     rule,
                     operation.span,
@@ -99,11 +99,4 @@ fn report(
         reported.push(diagnostic.note(wording.note).help(wording.help));
     }
     out.extend(reported);
-}
-
-/// The name of the function a call expression calls, from the source text.
-fn callee_name<'t>(context: &'t LintContext<'_>, call: crate::syntax::Span) -> Option<&'t str> {
-    let text = context.sources.get(call.file).text.get(call.range())?;
-    let name = text.split('(').next()?.trim();
-    (!name.is_empty()).then_some(name)
 }
