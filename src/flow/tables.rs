@@ -31,6 +31,11 @@ pub struct OperationRow {
     pub names: Vec<String>,
     pub kind: OperationKind,
     pub spec: String,
+    /// Sampler types a lookup on which needs no uniform control flow (no mipmaps).
+    #[serde(default)]
+    pub except_samplers: Vec<String>,
+    #[serde(default)]
+    pub except_spec: Option<String>,
 }
 
 /// Built-in functions whose result may differ between invocations whatever the arguments.
@@ -70,6 +75,12 @@ impl UniformityTables {
     /// Why a built-in function's result may differ between invocations, if it may.
     pub fn source(&self, name: &str) -> Option<&SourceRow> {
         self.sources_by_name.get(name).map(|&i| &self.sources[i])
+    }
+
+    /// Whether a lookup on a sampler of this type needs no uniform control flow.
+    pub fn exempt_sampler(&self, kind: OperationKind, sampler: &str) -> bool {
+        self.operation_row(kind)
+            .is_some_and(|row| row.except_samplers.iter().any(|s| s == sampler))
     }
 
     /// The row that lists a kind of operation (for citations).

@@ -1235,7 +1235,10 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
         if let Some(summary) = self.shared.summaries.get(&name).cloned() {
             return self.user_call(span, &name, &summary, arguments, &values, state);
         }
-        if let Some(kind) = uniformity_tables().operation(&name) {
+        let kind = uniformity_tables()
+            .operation(&name)
+            .filter(|kind| !self.exempt(*kind, arguments.first()));
+        if let Some(kind) = kind {
             let control = self.effective(state);
             let pending = PendingOperation {
                 kind,
@@ -1261,6 +1264,24 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
             };
         }
         joined
+    }
+
+    /// A lookup on a sampler the table exempts (a rectangle texture has no mipmaps).
+    fn exempt(&self, kind: OperationKind, sampler: Option<&ast::Expr>) -> bool {
+        let Some(root) = sampler.and_then(root_variable) else {
+            return false;
+        };
+        let Some(&index) = self.shared.resolution.uses.get(&node_span(root)) else {
+            return false;
+        };
+        let mut ty = &self.shared.resolution.symbols[index].ty;
+        while let crate::sema::types::Ty::Array(element, _) = ty {
+            ty = element;
+        }
+        match ty {
+            crate::sema::types::Ty::Opaque(name) => uniformity_tables().exempt_sampler(kind, name),
+            _ => false,
+        }
     }
 
     /// Records a restricted operation at `span` when its verdict is known
