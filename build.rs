@@ -22,6 +22,7 @@ const TABLES: &[&str] = &[
     "builtins/argument_storage.toml",
     "builtins/varying_pairs.toml",
     "cost.toml",
+    "uniformity.toml",
 ];
 
 fn main() {

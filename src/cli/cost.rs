@@ -128,7 +128,9 @@ pub fn run(args: CostArgs) -> Result<ExitCode, ToolError> {
             ))
         })?;
     let inputs = collect_inputs(&args.paths, stage, false)?;
-    let results = super::run_parallel(&inputs, None, |input| cost_of(input, &settings, profile, args.loops_once));
+    let results = super::run_parallel(&inputs, None, |input| {
+        cost_of(input, &settings, profile, args.loops_once)
+    });
     let mut costed = Vec::new();
     let mut skipped = Vec::new();
     for result in results {
