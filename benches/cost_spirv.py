@@ -7,8 +7,9 @@ with `spirv-opt -O`, count the executable instructions of the result, each
 weighted by its component count (an OpMatrixTimesVector by the matrix's
 size: raw counts are not comparable, a whole mat4 x vec4 is one
 instruction), and compare with glint's cost (`glint cost --format json`):
-the worst path, and the static cost (every loop body counted once, as the
-SPIR-V count does). Prints the Spearman rank correlation of each and the
+the worst path, the worst path with every loop body counted once (as the
+SPIR-V count does), and all the code (every side of every branch, loops
+once: what a static instruction count measures). Prints the Spearman rank correlation of each and the
 shaders where the ranks differ most, as Markdown.
 
 Usage:
@@ -131,28 +132,31 @@ def main() -> int:
             out = subprocess.run([args.glint, "cost", "--no-config", "--format", "json", "--static", str(path)], capture_output=True, text=True).stdout
             worst_out = subprocess.run([args.glint, "cost", "--no-config", "--format", "json", str(path)], capture_output=True, text=True).stdout
             try:
-                static = json.loads(out)["files"][0]["main"]["cost"]["worst"]["total"]
+                static_main = json.loads(out)["files"][0]["main"]["cost"]
+                static = static_main["worst"]["total"]
+                every = static_main["divergent"]["total"]
                 worst = json.loads(worst_out)["files"][0]["main"]["cost"]["worst"]["total"]
             except (KeyError, IndexError, TypeError, json.JSONDecodeError):
                 continue
-            rows.append({"path": str(path.relative_to(ROOT) if path.is_relative_to(ROOT) else path), "spirv": count, "worst": worst, "static": static})
+            rows.append({"path": str(path.relative_to(ROOT) if path.is_relative_to(ROOT) else path), "spirv": count, "worst": worst, "static": static, "all": every})
     if len(rows) < 3:
         print("too few shaders compiled to SPIR-V", file=sys.stderr)
         return 1
     spirv = [r["spirv"] for r in rows]
     rho_worst = spearman([r["worst"] for r in rows], spirv)
     rho_static = spearman([r["static"] for r in rows], spirv)
+    rho_all = spearman([r["all"] for r in rows], spirv)
     print(f"# Cost model against SPIR-V ({len(rows)} shaders)\n")
     print(f"Spearman rank correlation with the weighted `spirv-opt -O` instruction count:\n")
-    print(f"| glint cost | Spearman ρ |\n|---|---:|\n| worst path (loops × trip count) | {rho_worst:.2f} |\n| static (each loop body once) | {rho_static:.2f} |\n")
-    rs, rw = ranks(spirv), ranks([r["static"] for r in rows])
+    print(f"| glint cost | Spearman ρ |\n|---|---:|\n| worst path (loops × trip count) | {rho_worst:.2f} |\n| worst path, each loop body once | {rho_static:.2f} |\n| all code (every side of every branch), each loop body once | {rho_all:.2f} |\n")
+    rs, rw = ranks(spirv), ranks([r["all"] for r in rows])
     worst_rows = sorted(rows, key=lambda r: -abs(rs[rows.index(r)] - rw[rows.index(r)]))[:8]
-    print("| shader | SPIR-V weighted | glint static | glint worst | rank gap |\n|---|---:|---:|---:|---:|")
+    print("| shader | SPIR-V weighted | glint all code | glint worst, loops once | glint worst | rank gap |\n|---|---:|---:|---:|---:|---:|")
     for r in worst_rows:
         i = rows.index(r)
-        print(f"| `{r['path']}` | {r['spirv']} | {r['static']} | {r['worst']} | {abs(rs[i] - rw[i]):.1f} |")
+        print(f"| `{r['path']}` | {r['spirv']} | {r['all']} | {r['static']} | {r['worst']} | {abs(rs[i] - rw[i]):.1f} |")
     if args.json:
-        args.json.write_text(json.dumps({"rows": rows, "spearman_worst": rho_worst, "spearman_static": rho_static}, indent=2))
+        args.json.write_text(json.dumps({"rows": rows, "spearman_worst": rho_worst, "spearman_static": rho_static, "spearman_all": rho_all}, indent=2))
     return 0
 
 

@@ -52,6 +52,32 @@ fn our_corpus() {
                     glint::report::render_short(&file_reports)
                 );
             }
+            // `// expect: CODE[, CODE]` marks what a shader that is not valid
+            // must report, on the line where each diagnostic starts.
+            if text.contains("// expect:") && !file.starts_with(root.join("invalid")) {
+                let mut expected = Vec::new();
+                for (index, line) in text.lines().enumerate() {
+                    if let Some(at) = line.find("// expect:") {
+                        for code in line[at + "// expect:".len()..].split(',') {
+                            expected.push((index as u32 + 1, code.trim().to_owned()));
+                        }
+                    }
+                }
+                let mut found: Vec<(u32, String)> = report
+                    .diagnostics
+                    .iter()
+                    .filter(|d| d.span.file == 0)
+                    .map(|d| {
+                        (
+                            report.sources.main().line_col(d.span.start as usize).line,
+                            d.rule.code.to_owned(),
+                        )
+                    })
+                    .collect();
+                expected.sort();
+                found.sort();
+                assert_eq!(found, expected, "{}", file.display());
+            }
             if file.starts_with(root.join("invalid")) {
                 assert_eq!(
                     report.verdict,

@@ -38,6 +38,11 @@ pub struct ConfigFile {
     /// Report each shader's minimum `#version` and needless extensions.
     #[serde(default)]
     pub min_version: bool,
+    /// The cost profile for the cost rules: `scalar` (default) or `vec4`.
+    pub cost_profile: Option<String>,
+    /// `costly-divergence` threshold: the share of the shader's divergent cost
+    /// a branch's divergence may add (default 0.25).
+    pub cost_threshold: Option<f64>,
     /// Macro name → value (`""` for a plain `#define NAME`).
     #[serde(default)]
     pub defines: BTreeMap<String, String>,
@@ -233,6 +238,31 @@ pub fn apply(
     settings.allow_include_outside_roots |= config.allow_include_outside_roots;
     settings.arb_compatibility |= config.arb_compatibility;
     settings.min_version |= config.min_version;
+    if let Some(profile) = &config.cost_profile {
+        if !crate::flow::cost::profiles()
+            .iter()
+            .any(|p| &p.name == profile)
+        {
+            return Err(ConfigError {
+                path: path.to_owned(),
+                message: format!("`{profile}` is not a cost profile (scalar or vec4)"),
+                span: locate(text, profile),
+                text: text.to_owned(),
+            });
+        }
+        settings.cost_profile = profile.clone();
+    }
+    if let Some(threshold) = config.cost_threshold {
+        if !(0.0..=1.0).contains(&threshold) {
+            return Err(ConfigError {
+                path: path.to_owned(),
+                message: "`cost-threshold` must be between 0 and 1".into(),
+                span: locate(text, "cost-threshold"),
+                text: text.to_owned(),
+            });
+        }
+        settings.cost_threshold = threshold;
+    }
     if let Some(env) = &config.target_env {
         settings.vulkan = parse_target_env(env).ok_or_else(|| {
             error(

@@ -381,6 +381,21 @@ impl<'a> Walker<'a> {
         }
     }
 
+    /// Whether an assignment's target lives outside registers: an output,
+    /// a buffer or shared variable, or a built-in output (`gl_Position`...).
+    fn stores_to_memory(&self, target: &ast::Expr) -> bool {
+        let Some(root) = crate::sema::resolve::root_variable(target) else {
+            return false;
+        };
+        match self.resolution.uses.get(&node_span(root)) {
+            Some(index) => matches!(
+                self.resolution.storage.get(index).copied(),
+                Some("out" | "buffer" | "shared" | "varying")
+            ),
+            None => self.renames.original(&root.0).starts_with("gl_"),
+        }
+    }
+
     fn multiply(&mut self, span: Span, a: &Ty, b: &Ty, result: &Ty) -> PathCost {
         let mads = match (a, b) {
             (Ty::Matrix(c, r), Ty::Vector(_, _)) => f64::from(*c) * f64::from(*r),
@@ -454,7 +469,11 @@ impl<'a> Walker<'a> {
                 cost.plus(self.operator("?:", span, count))
             }
             E::Assignment(target, op, value) => {
-                let cost = self.expr(target).plus(self.expr(value));
+                let mut cost = self.expr(target).plus(self.expr(value));
+                if self.stores_to_memory(target) {
+                    let count = components(&self.ty(target));
+                    cost = cost.plus(self.operator("store", span, count));
+                }
                 let key = match op.content {
                     ast::AssignmentOpData::Equal => return cost,
                     ast::AssignmentOpData::Mult => "*",
@@ -980,11 +999,13 @@ pub fn analyse(
             unknown_trips: walker.unknown_trips,
         });
     }
+    let mut branches = walker.branches;
+    branches.sort_by_key(|b| (b.span.file, b.span.start));
     ShaderCost {
         profile: profile.name.clone(),
         main: costs.iter().find(|c| c.name == "main").cloned(),
         functions: costs,
-        branches: walker.branches,
+        branches,
         at: walker.at,
     }
 }

@@ -12,6 +12,14 @@ use crate::syntax::{SourceMap, Stage};
 
 use super::settings::Settings;
 
+/// The cost model of a shader and the uniformity of its branches.
+pub struct Costing {
+    pub cost: crate::flow::cost::ShaderCost,
+    /// By branch statement span: `None` uniform, or the cause chain.
+    pub uniformity:
+        std::collections::HashMap<crate::syntax::Span, Option<Vec<(crate::syntax::Span, String)>>>,
+}
+
 pub struct LintContext<'a> {
     pub path: &'a Path,
     pub stage: Option<Stage>,
@@ -35,6 +43,11 @@ pub struct LintContext<'a> {
     /// The uniformity analysis, computed once on first use (only the rules of
     /// some stages ask).
     pub uniformity: std::cell::OnceCell<Option<crate::flow::uniformity::Analysis>>,
+    /// The type of each expression, by span (`Unknown` where not modelled).
+    pub expression_types:
+        &'a std::collections::HashMap<crate::syntax::Span, crate::sema::types::Ty>,
+    /// The cost model with branch uniformity and cause chains, computed on first use.
+    pub cost: std::cell::OnceCell<Option<Costing>>,
 }
 
 impl LintContext<'_> {
@@ -85,6 +98,36 @@ impl LintContext<'_> {
                     &self.parse.renames,
                     false,
                 ))
+            })
+            .as_ref()
+    }
+
+    /// The cost model for the configured profile, with each branch's
+    /// uniformity and cause chain; `None` when the file did not parse cleanly.
+    pub fn cost(&self) -> Option<&Costing> {
+        self.cost
+            .get_or_init(|| {
+                if !self.parse.errors.is_empty() {
+                    return None;
+                }
+                let unit = self.parse.unit.as_ref()?;
+                let resolution = self.resolution?;
+                let profile = crate::flow::cost::profiles()
+                    .iter()
+                    .find(|p| p.name == self.settings.cost_profile)
+                    .or_else(|| crate::flow::cost::profiles().first())?;
+                let uniformity =
+                    crate::flow::branch_uniformity(unit, resolution, &self.parse.renames);
+                let cost = crate::flow::cost::analyse(
+                    unit,
+                    resolution,
+                    &self.parse.renames,
+                    self.expression_types,
+                    profile,
+                    &|span| uniformity.get(&span).map(Option::is_none),
+                    false,
+                );
+                Some(Costing { cost, uniformity })
             })
             .as_ref()
     }

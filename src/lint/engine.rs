@@ -314,8 +314,8 @@ fn check_one(
         extensions: &enabled,
         arb_compatibility: settings.arb_compatibility,
     };
-    let type_problems = match (&parsed.unit, &resolution) {
-        (Some(unit), Some(resolution)) => crate::sema::typecheck::check(
+    let (type_problems, expression_types) = match (&parsed.unit, &resolution) {
+        (Some(unit), Some(resolution)) => crate::sema::typecheck::check_with_types(
             unit,
             resolution,
             &parsed.renames,
@@ -323,7 +323,7 @@ fn check_one(
             conversions.1,
             builtins_judged.then_some(&target),
         ),
-        _ => Vec::new(),
+        _ => Default::default(),
     };
     // Recovery blanks statements, so paths through a file with syntax errors are
     // not the author's: no flow findings there.
@@ -339,6 +339,8 @@ fn check_one(
         flow: &flow,
         minimum: std::cell::OnceCell::new(),
         uniformity: std::cell::OnceCell::new(),
+        expression_types: &expression_types,
+        cost: std::cell::OnceCell::new(),
         resolution: resolution.as_ref(),
         path: &input.path,
         stage: stage.map(|s| s.0),

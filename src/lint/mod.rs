@@ -10,6 +10,7 @@ pub mod rule;
 pub mod settings;
 pub mod suppression;
 
+mod cost;
 pub(crate) mod deprecated;
 mod extensions;
 mod flow;

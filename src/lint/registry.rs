@@ -1,6 +1,10 @@
 //! Every registered rule, in code order. A rule is registered here once it works
 //! on its fixtures.
 
+use super::cost::{
+    costly_divergence::COSTLY_DIVERGENCE, divergent_loop_exit::DIVERGENT_LOOP_EXIT,
+    nested_divergence::NESTED_DIVERGENCE,
+};
 use super::deprecated::{
     deprecated_builtin::DEPRECATED_BUILTIN, legacy_geometry_extension::LEGACY_GEOMETRY_EXTENSION,
 };
@@ -132,6 +136,9 @@ pub static RULES: &[&Rule] = &[
     &NON_UNIFORM_DERIVATIVE,
     &NON_UNIFORM_TEXTURE,
     &DIVERGENT_EMIT,
+    &COSTLY_DIVERGENCE,
+    &NESTED_DIVERGENCE,
+    &DIVERGENT_LOOP_EXIT,
     &DISCARD_OUTSIDE_FRAGMENT,
     &MAIN_SIGNATURE,
     &BOOL_INTERFACE,

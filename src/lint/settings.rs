@@ -112,6 +112,11 @@ pub struct Settings {
     /// Compute each shader's minimum version and needless extensions
     /// (`check --min-version`); costs a check per candidate version.
     pub min_version: bool,
+    /// The cost profile of `rules/cost.toml` for the cost rules (`scalar`, `vec4`).
+    pub cost_profile: String,
+    /// `costly-divergence` reports a branch whose divergence adds more than
+    /// this share of the shader's divergent cost.
+    pub cost_threshold: f64,
 }
 
 impl Default for Settings {
@@ -130,6 +135,8 @@ impl Default for Settings {
             arb_compatibility: false,
             vulkan: false,
             min_version: false,
+            cost_profile: "scalar".into(),
+            cost_threshold: 0.25,
         }
     }
 }

@@ -65,6 +65,18 @@ pub fn check(
     run(unit, resolution, renames, number, es, target, false).0
 }
 
+/// `check`, and the type of every expression it visited.
+pub fn check_with_types(
+    unit: &ast::TranslationUnit,
+    resolution: &Resolution,
+    renames: &Renames,
+    number: u16,
+    es: bool,
+    target: Option<&super::builtins::Target<'_>>,
+) -> (Vec<TypeProblem>, HashMap<Span, Ty>) {
+    run(unit, resolution, renames, number, es, target, true)
+}
+
 /// The type of every expression the typer visits, by span (`Unknown` where
 /// glint does not model it), for analyses that weigh operations by their
 /// component count.

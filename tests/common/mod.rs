@@ -61,3 +61,25 @@ pub fn glslang_available() -> bool {
     }
     available
 }
+
+/// The headless browser, when installed (`chromium`, installed by `.ci/run`;
+/// a missing browser under `CI=true` is a failure).
+#[allow(dead_code)]
+pub fn chromium() -> Option<PathBuf> {
+    for name in ["chromium", "chromium-browser", "google-chrome"] {
+        let found = std::process::Command::new("which")
+            .arg(name)
+            .output()
+            .ok()
+            .filter(|o| o.status.success())
+            .map(|o| PathBuf::from(String::from_utf8_lossy(&o.stdout).trim()));
+        if found.is_some() {
+            return found;
+        }
+    }
+    if std::env::var("CI").is_ok_and(|v| v == "true") {
+        panic!("CI=true but chromium is missing (apt-get install chromium)");
+    }
+    eprintln!("chromium not found: the HTML cost report was not checked in a browser");
+    None
+}
