@@ -14,7 +14,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use xxhash_rust::xxh3::Xxh3;
 
 use crate::lint::{FileReport, Input, Settings};
-use crate::syntax::{directives, includes};
+use crate::syntax::includes;
 
 pub const DIRECTORY: &str = ".glint-cache";
 
@@ -201,14 +201,28 @@ fn hash_includes(
     if !text.contains("include") {
         return;
     }
-    for include in directives::scan(0, text).includes {
-        let Some(name) = &include.path else {
+    // A line scan, a superset of what the preprocessor includes (a commented
+    // or `#if 0` include is hashed too, which never makes a result stale).
+    for line in text.lines() {
+        let Some(rest) = line.trim_start().strip_prefix('#') else {
             continue;
         };
-        match includes::resolve(directory, &name.text, include.angle, roots) {
+        let Some(rest) = rest.trim_start().strip_prefix("include") else {
+            continue;
+        };
+        let rest = rest.trim();
+        let (angle, close) = match rest.chars().next() {
+            Some('"') => (false, '"'),
+            Some('<') => (true, '>'),
+            _ => continue,
+        };
+        let Some(name) = rest[1..].split(close).next() else {
+            continue;
+        };
+        match includes::resolve(directory, name, angle, roots) {
             None => {
                 hasher.update(b"missing:");
-                hasher.update(name.text.as_bytes());
+                hasher.update(name.as_bytes());
             }
             Some(target) => {
                 hasher.update(target.as_os_str().as_encoded_bytes());
