@@ -17,7 +17,7 @@ mod flow;
 mod meta;
 pub(crate) mod names;
 mod semantic;
-mod stages;
+pub(crate) mod stages;
 mod types;
 mod uniformity;
 

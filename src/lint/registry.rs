@@ -83,8 +83,9 @@ use super::types::{
     read_only_assignment::READ_ONLY_ASSIGNMENT, type_mismatch::TYPE_MISMATCH,
 };
 use super::uniformity::{
-    divergent_emit::DIVERGENT_EMIT, non_uniform_barrier::NON_UNIFORM_BARRIER,
-    non_uniform_derivative::NON_UNIFORM_DERIVATIVE, non_uniform_texture::NON_UNIFORM_TEXTURE,
+    divergent_emit::DIVERGENT_EMIT, divergent_patch_write::DIVERGENT_PATCH_WRITE,
+    non_uniform_barrier::NON_UNIFORM_BARRIER, non_uniform_derivative::NON_UNIFORM_DERIVATIVE,
+    non_uniform_texture::NON_UNIFORM_TEXTURE,
 };
 use super::version::{
     invalid_profile::INVALID_PROFILE, minimum_version::MINIMUM_VERSION,
@@ -136,6 +137,7 @@ pub static RULES: &[&Rule] = &[
     &NON_UNIFORM_DERIVATIVE,
     &NON_UNIFORM_TEXTURE,
     &DIVERGENT_EMIT,
+    &DIVERGENT_PATCH_WRITE,
     &COSTLY_DIVERGENCE,
     &NESTED_DIVERGENCE,
     &DIVERGENT_LOOP_EXIT,

@@ -3,6 +3,7 @@
 //! chain of causes that makes control flow non-uniform there.
 
 pub mod divergent_emit;
+pub mod divergent_patch_write;
 pub mod non_uniform_barrier;
 pub mod non_uniform_derivative;
 pub mod non_uniform_texture;
