@@ -187,7 +187,7 @@ fn findings(name: &str, text: &str) -> BTreeSet<(u32, &'static str)> {
             report
                 .diagnostics
                 .iter()
-                .filter(|d| d.rule.code.starts_with("GL06"))
+                .filter(|d| d.rule.code.starts_with("GL060"))
                 .map(|d| {
                     let line = report.sources.main().line_col(d.span.start as usize).line;
                     (line, d.rule.code)
