@@ -148,7 +148,7 @@ fn html_report_shows_the_json_numbers_in_a_browser() {
         }
     }
     // Keep a screenshot beside the test output.
-    let shot = common::root().join("target/cost-report.png");
+    let shot = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("cost-report.png");
     let status = Command::new(&browser)
         .args([
             "--headless",

@@ -77,6 +77,7 @@ pub fn cost_of(
         first.version.is_es(),
     );
     let uniform = crate::flow::branch_uniformity(unit, &resolution, &parsed.renames);
+    let dead = crate::sema::dead::analyse(unit, &resolution, &parsed.renames);
     let cost = crate::flow::cost::analyse(
         unit,
         &resolution,
@@ -85,6 +86,7 @@ pub fn cost_of(
         profile,
         &|span| uniform.get(&span).map(|u| u.is_none()),
         loops_once,
+        &dead.statements,
     );
     let source = first.sources.main().clone();
     let causes = cost

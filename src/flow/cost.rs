@@ -286,6 +286,8 @@ struct Walker<'a> {
     constants: HashMap<String, i64>,
     /// Count every loop body once (the static cost, as an instruction count sees it).
     loops_once: bool,
+    /// Statements whose only effect is to assign dead locals (`sema::dead`): free.
+    dead: &'a std::collections::HashSet<Span>,
 }
 
 /// The global `const int N = literal;` declarations.
@@ -630,6 +632,11 @@ impl<'a> Walker<'a> {
 
     fn statement(&mut self, statement: &ast::Statement) -> PathCost {
         use ast::StatementData as S;
+        // Code that provably never contributes to a result costs nothing: the
+        // compiler removes it.
+        if self.dead.contains(&node_span(statement)) {
+            return PathCost::default();
+        }
         match &statement.content {
             S::Declaration(declaration) => self.declaration(declaration),
             S::Expression(expression) => match &expression.0 {
@@ -928,7 +935,8 @@ fn trip_count(
 
 /// Costs every function of a shader for a profile; `uniform` says, for a
 /// branch or loop statement's span, whether its condition is uniform;
-/// `loops_once` counts every loop body once (the static cost).
+/// `loops_once` counts every loop body once (the static cost); statements in
+/// `dead` (those that only compute dead values) cost nothing.
 pub fn analyse(
     unit: &ast::TranslationUnit,
     resolution: &Resolution,
@@ -937,6 +945,7 @@ pub fn analyse(
     profile: &Profile,
     uniform: &dyn Fn(Span) -> Option<bool>,
     loops_once: bool,
+    dead: &std::collections::HashSet<Span>,
 ) -> ShaderCost {
     let mut definitions = HashMap::new();
     let mut order = Vec::new();
@@ -982,6 +991,7 @@ pub fn analyse(
         functions,
         constants: constants(unit, renames),
         loops_once,
+        dead,
     };
     let mut costs = Vec::new();
     for (name, span) in &order {

@@ -118,6 +118,7 @@ impl LintContext<'_> {
                     .or_else(|| crate::flow::cost::profiles().first())?;
                 let uniformity =
                     crate::flow::branch_uniformity(unit, resolution, &self.parse.renames);
+                let dead = crate::sema::dead::analyse(unit, resolution, &self.parse.renames);
                 let cost = crate::flow::cost::analyse(
                     unit,
                     resolution,
@@ -126,6 +127,7 @@ impl LintContext<'_> {
                     profile,
                     &|span| uniformity.get(&span).map(Option::is_none),
                     false,
+                    &dead.statements,
                 );
                 Some(Costing { cost, uniformity })
             })

@@ -15,8 +15,9 @@ use super::extensions::{
     unknown_extension::UNKNOWN_EXTENSION, unknown_extension_required::UNKNOWN_EXTENSION_REQUIRED,
 };
 use super::flow::{
-    missing_return::MISSING_RETURN, uninitialized_variable::UNINITIALIZED_VARIABLE,
-    unused_function::UNUSED_FUNCTION, unused_variable::UNUSED_VARIABLE,
+    dead_value::DEAD_VALUE, missing_return::MISSING_RETURN,
+    uninitialized_variable::UNINITIALIZED_VARIABLE, unused_function::UNUSED_FUNCTION,
+    unused_variable::UNUSED_VARIABLE,
 };
 use super::meta::{
     internal_error::INTERNAL_ERROR, unknown_stage::UNKNOWN_STAGE,
@@ -169,6 +170,7 @@ pub static RULES: &[&Rule] = &[
     &MISSING_RETURN,
     &UNUSED_VARIABLE,
     &UNUSED_FUNCTION,
+    &DEAD_VALUE,
     &LOSSY_CONVERSION,
     &DEPRECATED_BUILTIN,
     &LEGACY_GEOMETRY_EXTENSION,

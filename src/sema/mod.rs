@@ -4,6 +4,7 @@
 pub mod builtins;
 pub mod calls;
 pub mod consteval;
+pub mod dead;
 pub mod definite;
 pub mod emits;
 pub mod overloads;
