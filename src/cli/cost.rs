@@ -83,10 +83,12 @@ pub fn cost_of(
         &resolution,
         &parsed.renames,
         &types,
-        profile,
-        &|span| uniform.get(&span).map(|u| u.is_none()),
-        loops_once,
-        &dead.statements,
+        &crate::flow::cost::Options {
+            profile,
+            uniform: &|span| uniform.get(&span).map(|u| u.is_none()),
+            loops_once,
+            dead: &dead.statements,
+        },
     );
     let source = first.sources.main().clone();
     let causes = cost

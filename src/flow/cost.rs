@@ -933,6 +933,18 @@ fn trip_count(
     attempt().map_or(Trips::Unknown, Trips::Known)
 }
 
+/// How to cost a shader.
+#[derive(Clone, Copy)]
+pub struct Options<'a> {
+    pub profile: &'a Profile,
+    /// For a branch or loop statement's span, whether its condition is uniform.
+    pub uniform: &'a dyn Fn(Span) -> Option<bool>,
+    /// Count every loop body once (the static cost).
+    pub loops_once: bool,
+    /// Statements that only compute dead values (`sema::dead`): free.
+    pub dead: &'a std::collections::HashSet<Span>,
+}
+
 /// Costs every function of a shader for a profile; `uniform` says, for a
 /// branch or loop statement's span, whether its condition is uniform;
 /// `loops_once` counts every loop body once (the static cost); statements in
@@ -942,11 +954,14 @@ pub fn analyse(
     resolution: &Resolution,
     renames: &Renames,
     types: &HashMap<Span, Ty>,
-    profile: &Profile,
-    uniform: &dyn Fn(Span) -> Option<bool>,
-    loops_once: bool,
-    dead: &std::collections::HashSet<Span>,
+    options: &Options<'_>,
 ) -> ShaderCost {
+    let Options {
+        profile,
+        uniform,
+        loops_once,
+        dead,
+    } = *options;
     let mut definitions = HashMap::new();
     let mut order = Vec::new();
     for external in &unit.0 {

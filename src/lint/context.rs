@@ -124,10 +124,12 @@ impl LintContext<'_> {
                     resolution,
                     &self.parse.renames,
                     self.expression_types,
-                    profile,
-                    &|span| uniformity.get(&span).map(Option::is_none),
-                    false,
-                    &dead.statements,
+                    &crate::flow::cost::Options {
+                        profile,
+                        uniform: &|span| uniformity.get(&span).map(Option::is_none),
+                        loops_once: false,
+                        dead: &dead.statements,
+                    },
                 );
                 Some(Costing { cost, uniformity })
             })
