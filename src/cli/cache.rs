@@ -189,6 +189,21 @@ impl Cache {
     }
 }
 
+/// Where an include is found, as `syntax::includes::resolve` looks (the
+/// including folder unless `<...>`, then the roots), with lexical paths: the
+/// key hashes the bytes found, so symlinks need not be resolved.
+fn resolve(directory: &Path, name: &str, angle: bool, roots: &[PathBuf]) -> Option<PathBuf> {
+    let path = Path::new(name);
+    if path.is_absolute() {
+        return includes::resolve(directory, name, angle, roots);
+    }
+    let own = (!angle).then(|| directory.join(path));
+    own.into_iter()
+        .chain(roots.iter().map(|r| r.join(path)))
+        .map(|candidate| super::programs::normal(&candidate))
+        .find(|candidate| candidate.is_file())
+}
+
 /// Hashes the bytes of every file `text` includes, recursively, in order.
 fn hash_includes(
     text: &str,
@@ -219,7 +234,7 @@ fn hash_includes(
         let Some(name) = rest[1..].split(close).next() else {
             continue;
         };
-        match includes::resolve(directory, name, angle, roots) {
+        match resolve(directory, name, angle, roots) {
             None => {
                 hasher.update(b"missing:");
                 hasher.update(name.as_bytes());

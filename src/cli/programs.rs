@@ -142,10 +142,12 @@ pub fn describe(defines: &[Define]) -> String {
 /// A path made absolute against the working directory and cleaned lexically
 /// (`.` dropped, `..` applied): cheap identity for files found two ways.
 pub fn normal(path: &Path) -> PathBuf {
+    static CWD: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
     let absolute = if path.is_absolute() {
         path.to_path_buf()
     } else {
-        std::env::current_dir().unwrap_or_default().join(path)
+        CWD.get_or_init(|| std::env::current_dir().unwrap_or_default())
+            .join(path)
     };
     let mut out = PathBuf::new();
     for component in absolute.components() {

@@ -28,9 +28,8 @@ pub fn span_path(report: &FileReport, span: Span) -> String {
 /// A path for display: an absolute path under the working directory is shown relative to it.
 pub fn display_path(path: &std::path::Path) -> String {
     if path.is_absolute() {
-        if let Ok(cwd) = std::env::current_dir() {
-            let cwd = std::fs::canonicalize(&cwd).unwrap_or(cwd);
-            if let Ok(relative) = path.strip_prefix(&cwd) {
+        if let Some(cwd) = crate::syntax::parse::working_directory().last() {
+            if let Ok(relative) = path.strip_prefix(cwd) {
                 return relative.display().to_string();
             }
         }

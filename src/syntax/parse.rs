@@ -186,14 +186,24 @@ impl FileSystem for GlintFs {
 /// A path for messages: relative to the working directory when it is under it,
 /// so that messages do not depend on where a checkout lives.
 pub fn shown_path(path: &Path) -> String {
-    if let Ok(cwd) = std::env::current_dir() {
-        for base in [cwd.clone(), std::fs::canonicalize(&cwd).unwrap_or(cwd)] {
-            if let Ok(relative) = path.strip_prefix(&base) {
-                return relative.display().to_string();
-            }
+    for base in working_directory() {
+        if let Ok(relative) = path.strip_prefix(base) {
+            return relative.display().to_string();
         }
     }
     path.display().to_string()
+}
+
+/// The working directory as the process sees it and canonicalized, read once.
+pub fn working_directory() -> &'static [PathBuf] {
+    static CWD: std::sync::OnceLock<Vec<PathBuf>> = std::sync::OnceLock::new();
+    CWD.get_or_init(|| match std::env::current_dir() {
+        Ok(cwd) => {
+            let canonical = std::fs::canonicalize(&cwd).unwrap_or_else(|_| cwd.clone());
+            vec![cwd, canonical]
+        }
+        Err(_) => Vec::new(),
+    })
 }
 
 /// Replaces what the lexer must not see (a BOM, NUL bytes, replacement characters)
