@@ -1,6 +1,8 @@
 use crate::declare_rule;
 use crate::lint::diagnostic::Diagnostic;
+use crate::lint::program::ProgramShader;
 use crate::lint::program::{producer_of, ProgramContext};
+use crate::syntax::ast;
 
 declare_rule! {
     /// ## What it does
@@ -73,7 +75,12 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
                         consumer.name()
                     ),
                 )
-                .note("it costs interpolation and varying space for nothing")
+                .note(match write_cost(output.shader, &output.shader.resolution.symbols[output.symbol].name) {
+                    Some(cost) if cost > 0.0 => format!(
+                        "it costs interpolation and varying space for nothing, and the statements that write it {cost:.0} slots per invocation (`glint cost`, scalar profile)"
+                    ),
+                    _ => "it costs interpolation and varying space for nothing".to_owned(),
+                })
                 .help(format!(
                     "remove it, or declare the matching input in the {} stage",
                     consumer.name()
@@ -81,4 +88,69 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
             );
         }
     }
+}
+
+/// What the statements that assign `name` cost, by the cost model (scalar
+/// profile, branches of unknown uniformity), once per run of their function.
+fn write_cost(shader: &ProgramShader, name: &str) -> Option<f64> {
+    let types = crate::sema::typecheck::expression_types(
+        &shader.unit,
+        &shader.resolution,
+        &shader.renames,
+        shader.version.number,
+        shader.version.is_es(),
+    );
+    let profile = crate::flow::cost::profiles().first()?;
+    let dead = std::collections::HashSet::new();
+    let cost = crate::flow::cost::analyse(
+        &shader.unit,
+        &shader.resolution,
+        &shader.renames,
+        &types,
+        &crate::flow::cost::Options {
+            profile,
+            uniform: &|_| None,
+            loops_once: false,
+            dead: &dead,
+        },
+    );
+    // The spans of the expression statements that assign it.
+    struct Writes<'a> {
+        renames: &'a crate::syntax::keywords::Renames,
+        name: &'a str,
+        spans: Vec<crate::syntax::Span>,
+    }
+    impl glsl_lang::visitor::Visitor for Writes<'_> {
+        fn visit_statement(&mut self, statement: &ast::Statement) -> glsl_lang::visitor::Visit {
+            if let ast::StatementData::Expression(e) = &statement.content {
+                if let Some(ast::ExprData::Assignment(target, _, _)) =
+                    e.0.as_ref().map(|x| &x.content)
+                {
+                    if crate::sema::resolve::root_variable(target)
+                        .is_some_and(|r| self.renames.original(&r.0) == self.name)
+                    {
+                        self.spans.push(crate::sema::resolve::node_span(statement));
+                    }
+                }
+            }
+            glsl_lang::visitor::Visit::Children
+        }
+    }
+    let mut writes = Writes {
+        renames: &shader.renames,
+        name,
+        spans: Vec::new(),
+    };
+    glsl_lang::visitor::Host::visit(&shader.unit, &mut writes);
+    let total = writes
+        .spans
+        .iter()
+        .map(|span| {
+            cost.at
+                .range(span.start as usize..span.end as usize)
+                .map(|(_, c)| c)
+                .sum::<f64>()
+        })
+        .sum();
+    Some(total)
 }
