@@ -141,6 +141,7 @@ impl Cache {
                         name: program.name.clone(),
                         files: program.inputs.iter().map(|i| i.path.clone()).collect(),
                         report: reports.remove(0),
+                        checks: Vec::new(),
                     };
                 }
             }

@@ -769,9 +769,12 @@ fn link_command(
         vec![crate::link::link(&inputs, &settings)]
     };
     if format == ListFormat::Json {
+        let mut checks: Vec<&FileReport> = reports.iter().flat_map(|r| &r.checks).collect();
+        checks.sort_by(|a, b| (&a.path, a.stage).cmp(&(&b.path, b.stage)));
+        checks.dedup_by(|a, b| a.path == b.path && a.stage == b.stage);
         print!(
             "{}",
-            report::render_json_with_programs(&[], &program_views(&reports), None)
+            report::render_json_with_programs(&checks, &program_views(&reports), None)
         );
     } else {
         for report in &reports {

@@ -25,6 +25,8 @@ pub struct LinkReport {
     pub files: Vec<PathBuf>,
     /// The program's diagnostics; `sources` holds the main file of every shader.
     pub report: FileReport,
+    /// Each shader checked alone (empty when the report came from the cache).
+    pub checks: Vec<FileReport>,
 }
 
 impl LinkReport {
@@ -78,6 +80,7 @@ pub fn link_program(program: &Program, settings: &Settings) -> LinkReport {
     let mut unlinkable = Vec::new();
     let mut first_version = None;
     let mut verdict = Verdict::Accept;
+    let mut checks = Vec::new();
     for input in &program.inputs {
         let shown = crate::syntax::parse::shown_path(&input.path);
         let main = SourceFile::from_bytes(&input.path, &input.bytes);
@@ -93,7 +96,10 @@ pub fn link_program(program: &Program, settings: &Settings) -> LinkReport {
             continue;
         };
         first_version.get_or_insert(first.version);
-        if first.verdict == Verdict::Reject {
+        let (rejected, stage, version) =
+            (first.verdict == Verdict::Reject, first.stage, first.version);
+        checks.extend(checked);
+        if rejected {
             verdict = Verdict::Reject;
             unlinkable.push(Unlinkable {
                 shown,
@@ -102,7 +108,7 @@ pub fn link_program(program: &Program, settings: &Settings) -> LinkReport {
             });
             continue;
         }
-        let Some(stage) = first.stage else {
+        let Some(stage) = stage else {
             unlinkable.push(Unlinkable {
                 shown,
                 file,
@@ -120,7 +126,7 @@ pub fn link_program(program: &Program, settings: &Settings) -> LinkReport {
             input.path.clone(),
             shown,
             stage,
-            first.version,
+            version,
             file,
             unit,
             parsed.renames,
@@ -159,6 +165,7 @@ pub fn link_program(program: &Program, settings: &Settings) -> LinkReport {
             sources,
             stage_macro: None,
         },
+        checks,
         files,
     }
 }

@@ -107,8 +107,8 @@ pub fn render_json(reports: &[FileReport]) -> String {
 }
 
 /// The JSON document; `programs` is present when programs were linked.
-pub fn render_json_with_programs(
-    reports: &[FileReport],
+pub fn render_json_with_programs<R: std::borrow::Borrow<FileReport>>(
+    reports: &[R],
     programs: &[ProgramView<'_>],
     scene: Option<&SceneSummary>,
 ) -> String {
@@ -116,7 +116,7 @@ pub fn render_json_with_programs(
     let mut document = json!({
         "schema": SCHEMA,
         "tool": {"name": "glint", "version": env!("CARGO_PKG_VERSION")},
-        "files": reports.iter().map(file_json).collect::<Vec<_>>(),
+        "files": reports.iter().map(|r| file_json(r.borrow())).collect::<Vec<_>>(),
         "summary": {"files": summary.files, "errors": summary.errors, "warnings": summary.warnings},
     });
     if !programs.is_empty() {

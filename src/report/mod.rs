@@ -128,12 +128,12 @@ pub struct Summary {
     pub infos: usize,
 }
 
-pub fn summarize(reports: &[FileReport]) -> Summary {
+pub fn summarize<R: std::borrow::Borrow<FileReport>>(reports: &[R]) -> Summary {
     let mut summary = Summary {
         files: reports.len(),
         ..Summary::default()
     };
-    for diagnostic in reports.iter().flat_map(|r| &r.diagnostics) {
+    for diagnostic in reports.iter().flat_map(|r| &r.borrow().diagnostics) {
         match diagnostic.severity {
             crate::lint::Severity::Error => summary.errors += 1,
             crate::lint::Severity::Warning => summary.warnings += 1,
