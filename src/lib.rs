@@ -9,6 +9,7 @@ pub mod fix;
 pub mod link;
 pub mod lint;
 pub mod migrate;
+pub mod oracle;
 pub mod report;
 pub mod sema;
 pub mod syntax;

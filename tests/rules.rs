@@ -196,10 +196,61 @@ fn codes_for(example: &str, min_version: bool) -> Vec<&'static str> {
         .collect()
 }
 
+/// A cross-check rule's example: checked by the CLI with `--cross-check
+/// glslang`, because the rule needs the other tool's verdict.
+fn cross_check_codes_for(example: &str) -> Vec<String> {
+    let dir = tempfile::tempdir().unwrap();
+    let name = example
+        .lines()
+        .next()
+        .and_then(|l| l.strip_prefix("// file: "))
+        .unwrap_or("example.frag");
+    let path = dir.path().join(name.trim());
+    std::fs::write(&path, unescape(example)).unwrap();
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_glint"))
+        .args([
+            "check",
+            "--no-config",
+            "--no-cache",
+            "--cross-check",
+            "glslang",
+            "--format",
+            "json",
+        ])
+        .arg(&path)
+        .output()
+        .unwrap();
+    let document: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    document["files"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|f| f["diagnostics"].as_array().unwrap())
+        .map(|d| d["code"].as_str().unwrap().to_owned())
+        .collect()
+}
+
 #[test]
 fn doc_examples_trigger_and_use_instead_does_not() {
     for rule in RULES {
         if rule.code == "GL0999" {
+            continue;
+        }
+        if rule.docs.contains("--cross-check") {
+            if !common::glslang_available() {
+                continue;
+            }
+            let codes = |title: &str| cross_check_codes_for(&rule.example(title).unwrap());
+            assert!(
+                codes("Example").iter().any(|c| c == rule.code),
+                "{}: Example does not trigger it",
+                rule.code
+            );
+            assert!(
+                !codes("Use instead").iter().any(|c| c == rule.code),
+                "{}: Use instead triggers it",
+                rule.code
+            );
             continue;
         }
         // The minimum-version rules run only under `--min-version`.

@@ -5,6 +5,7 @@
 mod cache;
 pub mod config;
 mod files;
+mod oracle;
 mod programs;
 
 use std::io::{IsTerminal, Read, Write};
@@ -56,6 +57,20 @@ enum Command {
         paths: Vec<PathBuf>,
         #[arg(long, value_enum, default_value = "text")]
         format: ListFormat,
+        #[command(flatten)]
+        cross_check: oracle::CrossCheckArgs,
+        #[command(flatten)]
+        common: CommonArgs,
+    },
+    /// Only the shaders (and configured programs) on which glint and other
+    /// compilers disagree, grouped by kind (`--cross-check`, default glslang).
+    Disagreements {
+        /// Files and folders.
+        paths: Vec<PathBuf>,
+        #[arg(long, value_enum, default_value = "text")]
+        format: ListFormat,
+        #[command(flatten)]
+        cross_check: oracle::CrossCheckArgs,
         #[command(flatten)]
         common: CommonArgs,
     },
@@ -242,6 +257,8 @@ pub struct CheckArgs {
     #[arg(long)]
     no_cache: bool,
     #[command(flatten)]
+    cross_check: oracle::CrossCheckArgs,
+    #[command(flatten)]
     common: CommonArgs,
 }
 
@@ -320,8 +337,15 @@ fn run(cli: Cli) -> Result<ExitCode, ToolError> {
         Some(Command::Link {
             paths,
             format,
+            cross_check,
             common,
-        }) => link_command(&paths, format, &common),
+        }) => link_command(&paths, format, &cross_check, &common),
+        Some(Command::Disagreements {
+            paths,
+            format,
+            cross_check,
+            common,
+        }) => oracle::disagreements_command(&paths, format, &cross_check, &common),
         Some(Command::Version {
             paths,
             format,
@@ -741,10 +765,12 @@ fn program_views(reports: &[crate::link::LinkReport]) -> Vec<report::ProgramView
 fn link_command(
     paths: &[PathBuf],
     format: ListFormat,
+    cross_check: &oracle::CrossCheckArgs,
     common: &CommonArgs,
 ) -> Result<ExitCode, ToolError> {
     let (settings, config_path) = settings(common)?;
-    let reports = if paths.is_empty() {
+    let oracles = oracle::requested(cross_check)?;
+    let mut reports = if paths.is_empty() {
         let programs = configured_programs(config_path.as_deref(), None)?;
         if programs.is_empty() {
             return Err(ToolError::Usage(
@@ -757,14 +783,23 @@ fn link_command(
         let inputs = collect_inputs(paths, None, false)?;
         vec![crate::link::link(&inputs, &settings)]
     };
+    let cross = oracles.map(|o| oracle::run(o, &settings, &mut [], &mut reports, None));
     if format == ListFormat::Json {
         print!(
             "{}",
-            report::render_json_with_programs(&[], &program_views(&reports), None)
+            report::render_json_with_oracles(
+                &[],
+                &program_views(&reports),
+                None,
+                cross.as_ref().map(|c| c.view()).as_ref()
+            )
         );
     } else {
         for report in &reports {
             print!("{}", crate::link::render(report));
+        }
+        if let Some(cross) = &cross {
+            print!("{}", oracle::summary_table(cross, &[], &reports));
         }
     }
     Ok(if reports.iter().any(|r| r.errors() > 0) {
@@ -967,6 +1002,7 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
     let (mut settings, config_path) = settings(&args.common)?;
     settings.min_version |= args.min_version;
     let stage = parse_stage(args.stage.as_ref())?;
+    let oracles = oracle::requested(&args.cross_check)?;
     let cache = open_cache(&args, config_path.as_deref());
     let check_one = |input: &Input, settings: &Settings| match &cache {
         Some(cache) if input.path.as_os_str() != "<stdin>" => cache.check(input, settings),
@@ -1089,7 +1125,10 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
     reports.sort_by(|a, b| {
         (&a.path, a.stage, &a.stage_macro).cmp(&(&b.path, b.stage, &b.stage_macro))
     });
-    output(&args, reports, results)
+    let mut results = results;
+    let cross =
+        oracles.map(|o| oracle::run(o, &settings, &mut reports, &mut results.links, args.jobs));
+    output(&args, reports, results, cross.as_ref())
 }
 
 fn link_all(
@@ -1119,6 +1158,7 @@ fn output(
     args: &CheckArgs,
     reports: Vec<FileReport>,
     results: ProgramResults,
+    cross: Option<&oracle::CrossCheck>,
 ) -> Result<ExitCode, ToolError> {
     let ProgramResults {
         links,
@@ -1190,10 +1230,18 @@ fn output(
                 );
             }
             let _ = writeln!(writer);
+            if let Some(cross) = cross {
+                let _ = write!(writer, "{}", oracle::summary_table(cross, &reports, &links));
+            }
         }
         Format::Json => print!(
             "{}",
-            report::render_json_with_programs(&reports, &views, scene.as_ref())
+            report::render_json_with_oracles(
+                &reports,
+                &views,
+                scene.as_ref(),
+                cross.map(|c| c.view()).as_ref()
+            )
         ),
         Format::Short | Format::Sarif | Format::Github => {
             let all: Vec<&FileReport> = reports

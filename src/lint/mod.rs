@@ -24,5 +24,8 @@ mod version;
 
 pub use diagnostic::{Diagnostic, Severity};
 pub use engine::{check_source, FileReport, Input, Verdict};
+pub use meta::oracle_disagreement::{
+    cross_check_file, cross_check_program, file_disagrees, program_disagrees, ORACLE_DISAGREEMENT,
+};
 pub use rule::{Category, Rule};
 pub use settings::Settings;

@@ -15,8 +15,8 @@ use super::flow::{
     unused_function::UNUSED_FUNCTION, unused_variable::UNUSED_VARIABLE,
 };
 use super::meta::{
-    internal_error::INTERNAL_ERROR, unknown_stage::UNKNOWN_STAGE,
-    unused_suppression::UNUSED_SUPPRESSION,
+    internal_error::INTERNAL_ERROR, oracle_disagreement::ORACLE_DISAGREEMENT,
+    unknown_stage::UNKNOWN_STAGE, unused_suppression::UNUSED_SUPPRESSION,
 };
 use super::names::{
     undeclared_function::UNDECLARED_FUNCTION, undeclared_identifier::UNDECLARED_IDENTIFIER,
@@ -173,6 +173,7 @@ pub static RULES: &[&Rule] = &[
     &UNUSED_LIBRARY_FUNCTION,
     &INTERPOLATION_MISMATCH,
     &BUILTIN_VARYING_NOT_WRITTEN,
+    &ORACLE_DISAGREEMENT,
     &UNUSED_SUPPRESSION,
     &UNKNOWN_STAGE,
     &INTERNAL_ERROR,

@@ -6,6 +6,7 @@ use super::{span_path, span_range, summarize};
 use crate::lint::registry::RULES;
 use crate::lint::rule::Rule;
 use crate::lint::{Diagnostic, FileReport};
+use crate::oracle::{OracleKind, OracleReport, OracleVerdict};
 use crate::syntax::LineCol;
 
 pub const SCHEMA: &str = "glint/diagnostics/v1";
@@ -112,6 +113,17 @@ pub fn render_json_with_programs(
     programs: &[ProgramView<'_>],
     scene: Option<&SceneSummary>,
 ) -> String {
+    render_json_with_oracles(reports, programs, scene, None)
+}
+
+/// The JSON document of a cross-checked run (`--cross-check`): every file and
+/// program gains `oracles`, and the document gains `cross_check`.
+pub fn render_json_with_oracles(
+    reports: &[FileReport],
+    programs: &[ProgramView<'_>],
+    scene: Option<&SceneSummary>,
+    cross_check: Option<&CrossCheckView<'_>>,
+) -> String {
     let summary = summarize(reports);
     let mut document = json!({
         "schema": SCHEMA,
@@ -128,6 +140,22 @@ pub fn render_json_with_programs(
             .filter(|d| d.severity == crate::lint::Severity::Error)
             .count());
     }
+    if let Some(cross) = cross_check {
+        for (file, oracles) in document["files"]
+            .as_array_mut()
+            .into_iter()
+            .flatten()
+            .zip(cross.files)
+        {
+            file["oracles"] = oracles_json(oracles);
+        }
+        if let Some(values) = document["programs"].as_array_mut() {
+            for (program, oracles) in values.iter_mut().zip(cross.programs) {
+                program["oracles"] = oracles_json(oracles);
+            }
+        }
+        document["cross_check"] = cross_check_json(cross);
+    }
     if let Some(scene) = scene {
         document["scene"] = json!({
             "permutations": scene.permutations,
@@ -135,6 +163,122 @@ pub fn render_json_with_programs(
             "unused_files": scene.unused,
         });
     }
+    let mut text = serde_json::to_string_pretty(&document).expect("JSON values serialize");
+    text.push('\n');
+    text
+}
+
+/// What the oracles said about a run's files and programs, in the order of
+/// the reports and programs rendered beside them.
+pub struct CrossCheckView<'a> {
+    /// Each oracle and its version line.
+    pub tools: &'a [(OracleKind, String)],
+    pub files: &'a [Vec<OracleReport>],
+    pub programs: &'a [Vec<OracleReport>],
+}
+
+/// `{"glslang": {"verdict": ..., "messages": [...], "time_ms": ...}}`.
+fn oracles_json(oracles: &[OracleReport]) -> Value {
+    let mut object = serde_json::Map::new();
+    for oracle in oracles {
+        object.insert(oracle.oracle.name().to_owned(), oracle_json(oracle));
+    }
+    Value::Object(object)
+}
+
+fn oracle_json(oracle: &OracleReport) -> Value {
+    json!({
+        "verdict": oracle.verdict.name(),
+        "detail": oracle.detail,
+        "time_ms": (oracle.time_ms * 10.0).round() / 10.0,
+        "messages": oracle.messages.iter().map(|m| json!({
+            "severity": m.severity,
+            "file": m.file.as_deref().map(super::display_path),
+            "line": m.line,
+            "message": m.text,
+        })).collect::<Vec<_>>(),
+    })
+}
+
+fn cross_check_json(cross: &CrossCheckView<'_>) -> Value {
+    let mut tools = serde_json::Map::new();
+    for (oracle, version) in cross.tools {
+        let tally = |lists: &[Vec<OracleReport>]| {
+            let mut counts = serde_json::Map::new();
+            for verdict in [
+                OracleVerdict::Accept,
+                OracleVerdict::Reject,
+                OracleVerdict::Timeout,
+                OracleVerdict::Failed,
+                OracleVerdict::NotApplicable,
+            ] {
+                let n = lists
+                    .iter()
+                    .flatten()
+                    .filter(|r| r.oracle == *oracle && r.verdict == verdict)
+                    .count();
+                counts.insert(verdict.name().to_owned(), json!(n));
+            }
+            Value::Object(counts)
+        };
+        tools.insert(
+            oracle.name().to_owned(),
+            json!({"version": version, "files": tally(cross.files), "programs": tally(cross.programs)}),
+        );
+    }
+    json!({"oracles": Value::Object(tools)})
+}
+
+/// A file or program on which glint and an oracle disagree.
+pub struct Disagreement<'a> {
+    /// `glint rejects, glslang accepts`, `glslang does not link, glint links`...
+    pub kind: String,
+    /// The file's path, or the program's name.
+    pub name: String,
+    pub report: &'a FileReport,
+    pub oracle: &'a OracleReport,
+    pub program: bool,
+}
+
+/// `glint disagreements --format json`: `glint/disagreements/v1`.
+pub fn render_disagreements_json(
+    found: &[Disagreement<'_>],
+    files: usize,
+    programs: usize,
+    cross: &CrossCheckView<'_>,
+) -> String {
+    let mut groups: Vec<(String, Vec<Value>)> = Vec::new();
+    for item in found {
+        let glint: Vec<Value> = item
+            .report
+            .diagnostics
+            .iter()
+            .filter(|d| d.rule.category.is_spec_error())
+            .map(|d| {
+                let mut value = diagnostic_json(item.report, d);
+                value["file"] = json!(span_path(item.report, d.span));
+                value
+            })
+            .collect();
+        let entry = json!({
+            "name": item.name,
+            "program": item.program,
+            "glint": {"verdict": if glint.is_empty() { "accept" } else { "reject" }, "diagnostics": glint},
+            "oracle": item.oracle.oracle.name(),
+            "result": oracle_json(item.oracle),
+        });
+        match groups.iter_mut().find(|(kind, _)| *kind == item.kind) {
+            Some((_, members)) => members.push(entry),
+            None => groups.push((item.kind.clone(), vec![entry])),
+        }
+    }
+    let document = json!({
+        "schema": "glint/disagreements/v1",
+        "tool": {"name": "glint", "version": env!("CARGO_PKG_VERSION")},
+        "groups": groups.into_iter().map(|(kind, members)| json!({"kind": kind, "items": members})).collect::<Vec<_>>(),
+        "summary": {"files": files, "programs": programs, "disagreements": found.len()},
+        "cross_check": cross_check_json(cross),
+    });
     let mut text = serde_json::to_string_pretty(&document).expect("JSON values serialize");
     text.push('\n');
     text

@@ -10,7 +10,8 @@ use crate::syntax::{LineCol, Span};
 
 pub use human::render_human;
 pub use json::{
-    render_json, render_json_with_programs, rules_json, rules_markdown, ProgramView, SceneSummary,
+    render_disagreements_json, render_json, render_json_with_oracles, render_json_with_programs,
+    rules_json, rules_markdown, CrossCheckView, Disagreement, ProgramView, SceneSummary,
 };
 pub use sarif::render_sarif;
 pub mod cache;
