@@ -33,8 +33,10 @@ fn expected(files: &[PathBuf]) -> Vec<(String, u64)> {
     for file in files {
         let text = std::fs::read_to_string(common::root().join(file)).unwrap();
         for (index, line) in text.lines().enumerate() {
-            if line.contains("// expect: GL0801") {
-                out.push((file.display().to_string(), index as u64 + 1));
+            if let Some(at) = line.find("// expect:") {
+                for _ in line[at..].matches("GL0801") {
+                    out.push((file.display().to_string(), index as u64 + 1));
+                }
             }
         }
     }
@@ -61,10 +63,12 @@ fn account(document: &serde_json::Value, key: &str) -> (Vec<(String, u64)>, Stri
             }
             .to_owned(),
         };
-        let glslang = &item["oracles"]["glslang"];
         text.push_str(&format!(
-            "{name}: glint {glint_verdict}, glslang {}\n",
-            glslang["verdict"].as_str().unwrap()
+            "{name}: glint {glint_verdict}, glslang {}, gl {}\n",
+            item["oracles"]["glslang"]["verdict"].as_str().unwrap(),
+            item["oracles"]["gl"]["verdict"]
+                .as_str()
+                .unwrap_or_else(|| panic!("no gl verdict: {item}"))
         ));
         for diagnostic in item["diagnostics"].as_array().unwrap() {
             let code = diagnostic["code"].as_str().unwrap();
@@ -92,7 +96,7 @@ fn account(document: &serde_json::Value, key: &str) -> (Vec<(String, u64)>, Stri
 
 #[test]
 fn known_disagreements() {
-    if !common::glslang_available() {
+    if !common::glslang_available() || !common::gl_available() {
         return;
     }
     let root = common::root().join("tests/fixtures/oracle");
@@ -111,7 +115,7 @@ fn known_disagreements() {
         command.args([
             "--no-config",
             "--cross-check",
-            "glslang",
+            "glslang,gl",
             "--format",
             "json",
         ]);
@@ -256,4 +260,78 @@ fn disagreements_lists_only_the_files_that_disagree() {
         document["groups"][0]["items"][0]["name"],
         "tests/fixtures/oracle/matrix_state_140/modelview.vert"
     );
+}
+
+fn gl_check(hook: &str, timeout: &str) -> (serde_json::Value, Duration) {
+    let start = Instant::now();
+    let output = glint()
+        .env("GLINT_GL_CHILD_TEST", hook)
+        .args([
+            "check",
+            "--no-config",
+            "--no-cache",
+            "--cross-check",
+            "gl",
+            "--oracle-timeout",
+            timeout,
+            "--format",
+            "json",
+            "tests/fixtures/oracle/matrix_state_140/modelview.vert",
+            "corpus/gouraud",
+        ])
+        .output()
+        .unwrap();
+    let elapsed = start.elapsed();
+    let document = serde_json::from_slice(&output.stdout)
+        .unwrap_or_else(|e| panic!("{e}: {}", String::from_utf8_lossy(&output.stderr)));
+    (document, elapsed)
+}
+
+fn gl_verdicts(document: &serde_json::Value) -> Vec<String> {
+    document["files"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f["oracles"]["gl"]["verdict"].as_str().unwrap().to_owned())
+        .collect()
+}
+
+#[test]
+fn glint_survives_a_gl_child_that_crashes_or_hangs() {
+    if !common::gl_available() {
+        return;
+    }
+    // The probe runs before the hook matters only for jobs: the child
+    // aborts (as a crashing driver would) after it reported the driver.
+    let (document, _) = gl_check("abort", "20");
+    let verdicts = gl_verdicts(&document);
+    assert!(!verdicts.is_empty());
+    assert!(verdicts.iter().all(|v| v == "failed"), "{verdicts:?}");
+    let detail = document["files"][0]["oracles"]["gl"]["detail"]
+        .as_str()
+        .unwrap();
+    assert!(detail.contains("killed by a signal"), "{detail}");
+    let (document, elapsed) = gl_check("hang", "2");
+    let verdicts = gl_verdicts(&document);
+    assert!(verdicts.iter().all(|v| v == "timeout"), "{verdicts:?}");
+    // One batch, then each shader alone: a bounded number of timeouts.
+    assert!(
+        elapsed < Duration::from_secs(2 * (verdicts.len() as u64 + 2)),
+        "{elapsed:?}"
+    );
+}
+
+#[test]
+fn gl_reports_the_driver() {
+    if !common::gl_available() {
+        return;
+    }
+    let (document, _) = gl_check("", "20");
+    let driver = &document["cross_check"]["oracles"]["gl"]["driver"];
+    for key in ["renderer", "version", "glsl_version"] {
+        assert!(!driver[key].as_str().unwrap().is_empty(), "{driver}");
+    }
+    assert!(gl_verdicts(&document)
+        .iter()
+        .all(|v| v == "accept" || v == "reject"));
 }

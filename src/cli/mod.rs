@@ -90,6 +90,9 @@ enum Command {
         #[command(subcommand)]
         view: DebugView,
     },
+    /// The GL driver child of `--cross-check gl` (internal).
+    #[command(name = "__gl-oracle", hide = true)]
+    GlOracle { request: PathBuf },
     /// Show the resolved configuration.
     Config {
         #[arg(long)]
@@ -358,6 +361,9 @@ fn run(cli: Cli) -> Result<ExitCode, ToolError> {
             Ok(ExitCode::SUCCESS)
         }
         Some(Command::Debug { view }) => debug(view),
+        Some(Command::GlOracle { request }) => {
+            Ok(ExitCode::from(crate::oracle::gl::child_main(&request) as u8))
+        }
         Some(Command::Config { show: _, common }) => {
             let settings = settings(&common)?;
             print!("{}", show_settings(&settings.0, settings.1.as_deref()));

@@ -13,6 +13,7 @@ use clap::Args;
 use super::{collect_inputs, run_parallel, settings, CommonArgs, ListFormat, ToolError};
 use crate::link::LinkReport;
 use crate::lint::{check_source, FileReport, Settings, Verdict};
+use crate::oracle::gl::{self, DriverInfo, GlJob};
 use crate::oracle::{
     glslang, OracleKind, OracleOptions, OracleReport, OracleShader, OracleVerdict,
 };
@@ -39,6 +40,8 @@ pub struct Requested {
     pub options: OracleOptions,
     /// Each oracle's name and version line.
     pub tools: Vec<(OracleKind, String)>,
+    /// The GL driver, under `gl`.
+    pub driver: Option<DriverInfo>,
 }
 
 /// The oracles of `--cross-check`, or `None` when it is absent. An unknown or
@@ -58,15 +61,18 @@ pub fn requested(args: &CrossCheckArgs) -> Result<Option<Requested>, ToolError> 
     }
     let mut oracles = Vec::new();
     let mut tools = Vec::new();
+    let mut driver = None;
     for word in &args.cross_check {
         let oracle = match word.as_str() {
-            "gl" | "naga" => {
+            "naga" => {
                 return Err(ToolError::Usage(format!(
-                    "the `{word}` oracle is not part of this build of glint (available: glslang)"
-                )))
+                "the `{word}` oracle is not part of this build of glint (available: glslang, gl)"
+            )))
             }
             other => OracleKind::parse(other).ok_or_else(|| {
-                ToolError::Usage(format!("`{other}` is not an oracle (available: glslang)"))
+                ToolError::Usage(format!(
+                    "`{other}` is not an oracle (available: glslang, gl)"
+                ))
             })?,
         };
         if oracles.contains(&oracle) {
@@ -78,6 +84,19 @@ pub fn requested(args: &CrossCheckArgs) -> Result<Option<Requested>, ToolError> 
                     "`--cross-check glslang` needs `glslangValidator` ({why}): install the package `glslang-tools`, or set `GLINT_GLSLANG` to its path"
                 ))
             })?,
+            OracleKind::Gl => {
+                let info = gl::probe(&options).map_err(|why| {
+                    ToolError::Usage(format!(
+                        "`--cross-check gl` cannot reach an OpenGL driver ({why}): install `libegl1 libegl-mesa0 libgl1-mesa-dri`, or your GPU's EGL driver"
+                    ))
+                })?;
+                let line = format!(
+                    "GL_RENDERER {}; GL_VERSION {}; GL_SHADING_LANGUAGE_VERSION {}",
+                    info.renderer, info.version, info.glsl_version
+                );
+                driver = Some(info);
+                line
+            }
         };
         oracles.push(oracle);
         tools.push((oracle, version));
@@ -86,6 +105,7 @@ pub fn requested(args: &CrossCheckArgs) -> Result<Option<Requested>, ToolError> 
         oracles,
         options,
         tools,
+        driver,
     }))
 }
 
@@ -100,6 +120,7 @@ impl CrossCheck {
     pub fn view(&self) -> CrossCheckView<'_> {
         CrossCheckView {
             tools: &self.requested.tools,
+            driver: self.requested.driver.as_ref(),
             files: &self.files,
             programs: &self.programs,
         }
@@ -143,7 +164,7 @@ pub fn run(
     settings: &Settings,
     reports: &mut [FileReport],
     links: &mut [LinkReport],
-    jobs: Option<usize>,
+    threads: Option<usize>,
 ) -> CrossCheck {
     let mut files: Vec<Vec<OracleReport>> = vec![Vec::new(); reports.len()];
     let mut programs: Vec<Vec<OracleReport>> = vec![Vec::new(); links.len()];
@@ -153,7 +174,7 @@ pub fn run(
                 let shaders: Vec<OracleShader> =
                     reports.iter().map(|r| shader_of(r, settings)).collect();
                 let batches = glslang::plan_batches(&shaders, &requested.options);
-                let results = run_parallel(&batches, jobs, |batch| {
+                let results = run_parallel(&batches, threads, |batch| {
                     let members: Vec<&OracleShader> = batch.iter().map(|&i| &shaders[i]).collect();
                     glslang::check_batch(&members, &requested.options)
                 });
@@ -179,7 +200,7 @@ pub fn run(
                         }
                     }
                 }
-                let linked = run_parallel(links, jobs, |link| {
+                let linked = run_parallel(links, threads, |link| {
                     let shaders: Vec<OracleShader> = link
                         .files
                         .iter()
@@ -189,6 +210,61 @@ pub fn run(
                 });
                 for (index, result) in linked.into_iter().enumerate() {
                     programs[index].push(result);
+                }
+            }
+            OracleKind::Gl => {
+                let mut jobs = Vec::new();
+                let mut owners = Vec::new();
+                for (index, report) in reports.iter().enumerate() {
+                    let why = if report.stage.is_none() {
+                        Some("the shader's stage is unknown")
+                    } else if report.path.as_os_str() == "<stdin>" {
+                        Some("stdin is not given to the GL driver")
+                    } else if report.stage_macro.is_some() {
+                        Some("combined-stage files and permutations are not cross-checked")
+                    } else {
+                        None
+                    };
+                    if let Some(why) = why {
+                        files[index].push(OracleReport {
+                            oracle,
+                            verdict: OracleVerdict::NotApplicable,
+                            messages: Vec::new(),
+                            time_ms: 0.0,
+                            detail: Some(why.into()),
+                        });
+                        continue;
+                    }
+                    owners.push(Some(index));
+                    jobs.push(GlJob {
+                        shaders: vec![shader_of(report, settings)],
+                        link: false,
+                    });
+                }
+                for link in links.iter() {
+                    owners.push(None);
+                    jobs.push(GlJob {
+                        shaders: link
+                            .files
+                            .iter()
+                            .map(|f| program_shader(f, settings))
+                            .collect(),
+                        link: true,
+                    });
+                }
+                let chunks: Vec<&[GlJob]> = jobs.chunks(requested.options.batch.max(1)).collect();
+                let results = run_parallel(&chunks, threads, |chunk| {
+                    gl::check(chunk, &requested.options).1
+                });
+                let mut program = 0;
+                for (owner, result) in owners.into_iter().zip(results.into_iter().flatten()) {
+                    match owner {
+                        Some(index) => files[index].push(result),
+                        None => {
+                            programs[program].push(result);
+                            program += 1;
+                        }
+                    }
                 }
             }
         }

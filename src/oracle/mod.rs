@@ -7,6 +7,7 @@
 //! timeout gives a report with that verdict; it is never an `Err` of glint's
 //! check, and never a stuck glint.
 
+pub mod gl;
 pub mod glslang;
 pub mod process;
 
@@ -23,14 +24,16 @@ use crate::syntax::Stage;
 #[serde(rename_all = "lowercase")]
 pub enum OracleKind {
     Glslang,
+    Gl,
 }
 
 impl OracleKind {
-    pub const ALL: [OracleKind; 1] = [OracleKind::Glslang];
+    pub const ALL: [OracleKind; 2] = [OracleKind::Glslang, OracleKind::Gl];
 
     pub fn name(self) -> &'static str {
         match self {
             OracleKind::Glslang => "glslang",
+            OracleKind::Gl => "gl",
         }
     }
 
@@ -148,8 +151,10 @@ pub struct OracleOptions {
     pub timeout: Duration,
     /// The glslang executable (`glslangValidator`, or `$GLINT_GLSLANG`).
     pub glslang: PathBuf,
-    /// Shaders per glslang process.
+    /// Shaders per glslang process, and jobs per GL child.
     pub batch: usize,
+    /// The executable the GL child is started from (default: this one).
+    pub glint_exe: Option<PathBuf>,
 }
 
 impl Default for OracleOptions {
@@ -160,6 +165,7 @@ impl Default for OracleOptions {
                 .map(PathBuf::from)
                 .unwrap_or_else(|| PathBuf::from("glslangValidator")),
             batch: 32,
+            glint_exe: None,
         }
     }
 }

@@ -6,6 +6,7 @@ use super::{span_path, span_range, summarize};
 use crate::lint::registry::RULES;
 use crate::lint::rule::Rule;
 use crate::lint::{Diagnostic, FileReport};
+use crate::oracle::gl::DriverInfo;
 use crate::oracle::{OracleKind, OracleReport, OracleVerdict};
 use crate::syntax::LineCol;
 
@@ -173,6 +174,8 @@ pub fn render_json_with_oracles(
 pub struct CrossCheckView<'a> {
     /// Each oracle and its version line.
     pub tools: &'a [(OracleKind, String)],
+    /// The GL driver's strings, under `gl`.
+    pub driver: Option<&'a DriverInfo>,
     pub files: &'a [Vec<OracleReport>],
     pub programs: &'a [Vec<OracleReport>],
 }
@@ -221,10 +224,15 @@ fn cross_check_json(cross: &CrossCheckView<'_>) -> Value {
             }
             Value::Object(counts)
         };
-        tools.insert(
-            oracle.name().to_owned(),
-            json!({"version": version, "files": tally(cross.files), "programs": tally(cross.programs)}),
-        );
+        let mut entry = json!({"version": version, "files": tally(cross.files), "programs": tally(cross.programs)});
+        if let (OracleKind::Gl, Some(driver)) = (oracle, cross.driver) {
+            entry["driver"] = json!({
+                "renderer": driver.renderer,
+                "version": driver.version,
+                "glsl_version": driver.glsl_version,
+            });
+        }
+        tools.insert(oracle.name().to_owned(), entry);
     }
     json!({"oracles": Value::Object(tools)})
 }

@@ -61,3 +61,23 @@ pub fn glslang_available() -> bool {
     }
     available
 }
+
+/// Whether an OpenGL driver is reachable through EGL, asked of glint's own GL
+/// child (`glint __gl-oracle`, exit 0 when it created its contexts). CI
+/// installs Mesa (`.ci/run`), so there a missing driver is a failure.
+pub fn gl_available() -> bool {
+    let empty = tempfile::NamedTempFile::new().unwrap();
+    let available = std::process::Command::new(env!("CARGO_BIN_EXE_glint"))
+        .arg("__gl-oracle")
+        .arg(empty.path())
+        .env("MESA_SHADER_CACHE_DISABLE", "true")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !available {
+        if std::env::var("CI").is_ok_and(|v| v == "true") {
+            panic!("CI=true but no OpenGL driver is reachable through EGL (apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri)");
+        }
+        eprintln!("no OpenGL driver through EGL: the gl cross-check did not run");
+    }
+    available
+}

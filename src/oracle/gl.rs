@@ -1,0 +1,783 @@
+//! The GL driver as an oracle: compile each shader and link each program on
+//! a real OpenGL implementation, through headless EGL (Mesa llvmpipe on CI,
+//! the user's driver elsewhere).
+//!
+//! The driver never runs inside glint: glint starts itself again with the
+//! hidden subcommand `__gl-oracle REQUEST` ([`child_main`]), with a timeout, so
+//! that a driver that crashes or hangs costs one verdict, not the run. The
+//! child loads `libEGL` at run time (no link-time dependency on GL), takes a
+//! display from `EGL_PLATFORM_SURFACELESS_MESA`, else the EGL device platform,
+//! else the default display, and creates a compatibility context (the highest
+//! the driver gives) for compatibility and pre-1.40 shaders and a core 4.5
+//! context for the others. `MESA_SHADER_CACHE_DISABLE=true` is set for it:
+//! with the cache, Mesa was seen to call a fragment shader compiled because
+//! the same text had compiled as a vertex shader.
+//!
+//! The request is a text file, one job a line, fields separated by tabs:
+//! `compile PROFILE STAGE PATH` or `link PROFILE STAGE PATH STAGE PATH...`.
+//! The child answers on stdout, one record a line: `renderer`, `version` and
+//! `glsl` (the driver's strings), then per job `start N`, `log N LINE`... and
+//! `done N accept|reject`.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use super::process::{run_with_timeout, ProcessError};
+use super::{
+    MessageSeverity, OracleKind, OracleMessage, OracleOptions, OracleReport, OracleShader,
+    OracleVerdict,
+};
+use crate::sema::version::Profile;
+use crate::syntax::Stage;
+
+const ORACLE: OracleKind = OracleKind::Gl;
+
+/// The environment variable that makes the child misbehave, for tests:
+/// `abort` (a driver crash) or `hang` (a driver that never returns).
+pub const CHILD_TEST_HOOK: &str = "GLINT_GL_CHILD_TEST";
+
+/// The driver's own description of itself.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct DriverInfo {
+    pub renderer: String,
+    pub version: String,
+    pub glsl_version: String,
+}
+
+/// One call to the driver: a shader compiled alone, or a program linked.
+#[derive(Debug, Clone)]
+pub struct GlJob {
+    pub shaders: Vec<OracleShader>,
+    pub link: bool,
+}
+
+/// Which context a shader needs.
+fn profile_word(shader: &OracleShader) -> &'static str {
+    let version = shader.version;
+    if version.profile == Profile::Compatibility || version.number < 140 {
+        "compat"
+    } else {
+        "core"
+    }
+}
+
+fn stage_word(stage: Stage) -> &'static str {
+    stage.name()
+}
+
+/// Whether the driver can be reached: the child starts, creates its
+/// contexts and reports the driver. The error says what to install.
+pub fn probe(options: &OracleOptions) -> Result<DriverInfo, String> {
+    match run_child(&[], options) {
+        Ok((Some(info), _)) => Ok(info),
+        Ok((None, _)) => Err("the GL child reported no driver".into()),
+        Err(failure) => Err(failure.error.to_string()),
+    }
+}
+
+#[derive(Debug, thiserror::Error)]
+enum ChildError {
+    #[error("{0}")]
+    Timeout(ProcessError),
+    /// The child died in a job (a driver crash): that job's failure.
+    #[error("{0}")]
+    Crashed(String),
+    /// No driver could be reached: every job's failure.
+    #[error("no OpenGL through EGL: {0}")]
+    NoDriver(String),
+}
+
+/// What a child that failed left: the driver it found, the jobs it finished, and why.
+struct ChildFailure {
+    info: Option<DriverInfo>,
+    done: Vec<OracleReport>,
+    error: ChildError,
+}
+
+/// Compiles or links every job; one report per job, in order, and the
+/// driver's description when the child got that far.
+pub fn check(jobs: &[GlJob], options: &OracleOptions) -> (Option<DriverInfo>, Vec<OracleReport>) {
+    if jobs.is_empty() {
+        return (None, Vec::new());
+    }
+    let failure = match run_child(jobs, options) {
+        Ok(result) => return result,
+        Err(failure) => failure,
+    };
+    let ChildFailure {
+        info,
+        mut done,
+        error,
+    } = *failure;
+    match error {
+        ChildError::NoDriver(_) => {
+            let detail = error.to_string();
+            done.extend(
+                jobs[done.len()..].iter().map(|_| {
+                    OracleReport::undecided(ORACLE, OracleVerdict::Failed, detail.clone())
+                }),
+            );
+            (info, done)
+        }
+        // The output of a killed child is lost: each job again, alone.
+        ChildError::Timeout(_) if jobs.len() > 1 => {
+            let mut reports = Vec::new();
+            let mut info = info;
+            for job in jobs {
+                let (found, mut one) = check(std::slice::from_ref(job), options);
+                info = info.or(found);
+                reports.append(&mut one);
+            }
+            (info, reports)
+        }
+        ChildError::Timeout(ref process) => {
+            let mut report =
+                OracleReport::undecided(ORACLE, OracleVerdict::Timeout, process.to_string());
+            report.time_ms = options.timeout.as_secs_f64() * 1000.0;
+            (info, vec![report])
+        }
+        // The job in progress failed; those after it go to a new child.
+        ChildError::Crashed(ref why) => {
+            let failed = done.len();
+            done.push(OracleReport::undecided(
+                ORACLE,
+                OracleVerdict::Failed,
+                why.clone(),
+            ));
+            let (found, mut rest) = check(&jobs[failed + 1..], options);
+            done.append(&mut rest);
+            (info.or(found), done)
+        }
+    }
+}
+
+/// Runs one child over `jobs`.
+fn run_child(
+    jobs: &[GlJob],
+    options: &OracleOptions,
+) -> Result<(Option<DriverInfo>, Vec<OracleReport>), Box<ChildFailure>> {
+    let fail = |why: String| {
+        Box::new(ChildFailure {
+            info: None,
+            done: Vec::new(),
+            error: ChildError::NoDriver(why),
+        })
+    };
+    let mut request = tempfile::NamedTempFile::new()
+        .map_err(|e| fail(format!("cannot write the GL request: {e}")))?;
+    let mut text = String::new();
+    for job in jobs {
+        let profile = job.shaders.first().map_or("core", profile_word);
+        text.push_str(if job.link { "link" } else { "compile" });
+        text.push('\t');
+        text.push_str(profile);
+        for shader in &job.shaders {
+            let stage = shader.stage.map_or("unknown", stage_word);
+            text.push_str(&format!("\t{stage}\t{}", shader.path.display()));
+        }
+        text.push('\n');
+    }
+    request
+        .write_all(text.as_bytes())
+        .map_err(|e| fail(format!("cannot write the GL request: {e}")))?;
+    let exe = options
+        .glint_exe
+        .clone()
+        .or_else(|| std::env::current_exe().ok())
+        .ok_or_else(|| fail("cannot find glint's own executable".into()))?;
+    let start = std::time::Instant::now();
+    let finished = run_with_timeout(
+        Command::new(exe)
+            .arg("__gl-oracle")
+            .arg(request.path())
+            .env("MESA_SHADER_CACHE_DISABLE", "true"),
+        options.timeout,
+    );
+    let elapsed = start.elapsed().as_secs_f64() * 1000.0;
+    let finished = match finished {
+        Ok(finished) => finished,
+        Err(error @ ProcessError::Timeout { .. }) => {
+            return Err(Box::new(ChildFailure {
+                info: None,
+                done: Vec::new(),
+                error: ChildError::Timeout(error),
+            }))
+        }
+        Err(error) => return Err(fail(error.to_string())),
+    };
+    let parsed = parse_child_output(&finished.stdout, jobs);
+    let share = elapsed / jobs.len() as f64;
+    let mut done = parsed.done;
+    for report in &mut done {
+        report.time_ms = share;
+    }
+    if finished.code == Some(0) && done.len() == jobs.len() {
+        return Ok((parsed.info, done));
+    }
+    let said = finished
+        .stderr
+        .lines()
+        .rev()
+        .find(|l| !l.trim().is_empty())
+        .unwrap_or("")
+        .trim()
+        .to_owned();
+    let error = if parsed.info.is_none() {
+        ChildError::NoDriver(if said.is_empty() {
+            "the GL child ended before it reached a driver".into()
+        } else {
+            said
+        })
+    } else {
+        ChildError::Crashed(match finished.code {
+            Some(code) => format!("the GL child exited with {code} on this shader: {said}"),
+            None => "the GL child was killed by a signal on this shader (a driver crash)".into(),
+        })
+    };
+    Err(Box::new(ChildFailure {
+        info: parsed.info,
+        done,
+        error,
+    }))
+}
+
+struct ChildOutput {
+    info: Option<DriverInfo>,
+    done: Vec<OracleReport>,
+}
+
+fn parse_child_output(stdout: &str, jobs: &[GlJob]) -> ChildOutput {
+    let mut info = DriverInfo::default();
+    let mut have_info = false;
+    let mut done = Vec::new();
+    let mut log: Vec<String> = Vec::new();
+    for line in stdout.lines() {
+        let mut fields = line.splitn(3, '\t');
+        let key = fields.next().unwrap_or("");
+        let second = fields.next().unwrap_or("");
+        let third = fields.next().unwrap_or("");
+        match key {
+            "renderer" => {
+                info.renderer = second.to_owned();
+                have_info = true;
+            }
+            "version" => info.version = second.to_owned(),
+            "glsl" => info.glsl_version = second.to_owned(),
+            "start" => log.clear(),
+            "log" => log.push(third.to_owned()),
+            "done" => {
+                let index: usize = second.parse().unwrap_or(done.len());
+                let job = jobs.get(index);
+                let messages = log.iter().flat_map(|l| parse_info_log(l, job)).collect();
+                done.push(OracleReport {
+                    oracle: ORACLE,
+                    verdict: if third == "accept" {
+                        OracleVerdict::Accept
+                    } else {
+                        OracleVerdict::Reject
+                    },
+                    messages,
+                    time_ms: 0.0,
+                    detail: None,
+                });
+                log.clear();
+            }
+            _ => {}
+        }
+    }
+    ChildOutput {
+        info: have_info.then_some(info),
+        done,
+    }
+}
+
+/// One line of a driver's info log, `SHADER<TAB>TEXT` where SHADER is the
+/// index of the job's shader (or `-` for the program's link log):
+/// Mesa `0:12(7): error: ...`, NVIDIA `0(12) : error C0000: ...`,
+/// AMD `ERROR: 0:12: ...`; anything else is kept as a note (or an error,
+/// when it says `error`).
+fn parse_info_log(line: &str, job: Option<&GlJob>) -> Option<OracleMessage> {
+    let (shader, text) = line.split_once('\t').unwrap_or(("-", line));
+    let file = shader
+        .parse::<usize>()
+        .ok()
+        .and_then(|i| job.and_then(|j| j.shaders.get(i)))
+        .map(|s| s.path.clone());
+    let parsed = parse_log_line(text)?;
+    Some(OracleMessage {
+        file: if parsed.line.is_some() || file.is_some() {
+            file
+        } else {
+            None
+        },
+        ..parsed
+    })
+}
+
+/// A driver info log line without its file.
+pub fn parse_log_line(text: &str) -> Option<OracleMessage> {
+    let text = text.trim();
+    if text.is_empty() {
+        return None;
+    }
+    let severity_of = |word: &str| {
+        let word = word.trim().to_ascii_lowercase();
+        if word.starts_with("error") {
+            MessageSeverity::Error
+        } else if word.starts_with("warning") {
+            MessageSeverity::Warning
+        } else {
+            MessageSeverity::Note
+        }
+    };
+    // Mesa: `0:12(7): error: message`.
+    if let Some((position, rest)) = text.split_once(": ") {
+        if let Some((_, line_col)) = position.split_once(':') {
+            let line = line_col.split('(').next().unwrap_or("");
+            if let Ok(line) = line.parse::<u32>() {
+                if let Some((severity, message)) = rest.split_once(": ") {
+                    return Some(OracleMessage {
+                        severity: severity_of(severity),
+                        file: None,
+                        line: Some(line),
+                        text: message.trim().to_owned(),
+                    });
+                }
+            }
+        }
+    }
+    // NVIDIA: `0(12) : error C1008: message`.
+    if let Some((position, rest)) = text.split_once(" : ") {
+        if let Some(line) = position
+            .split_once('(')
+            .and_then(|(_, l)| l.strip_suffix(')'))
+            .and_then(|l| l.parse::<u32>().ok())
+        {
+            let (severity, message) = rest.split_once(": ").unwrap_or((rest, ""));
+            return Some(OracleMessage {
+                severity: severity_of(severity),
+                file: None,
+                line: Some(line),
+                text: message.trim().to_owned(),
+            });
+        }
+    }
+    // AMD: `ERROR: 0:12: message`.
+    for (prefix, severity) in [
+        ("ERROR: ", MessageSeverity::Error),
+        ("WARNING: ", MessageSeverity::Warning),
+    ] {
+        if let Some(rest) = text.strip_prefix(prefix) {
+            if let Some((position, message)) = rest.split_once(": ") {
+                if let Some(line) = position
+                    .split_once(':')
+                    .and_then(|(_, l)| l.parse::<u32>().ok())
+                {
+                    return Some(OracleMessage {
+                        severity,
+                        file: None,
+                        line: Some(line),
+                        text: message.trim().to_owned(),
+                    });
+                }
+            }
+            return Some(OracleMessage {
+                severity,
+                file: None,
+                line: None,
+                text: rest.trim().to_owned(),
+            });
+        }
+    }
+    // A link log: `error: ...`, or free text.
+    let severity = if text.to_ascii_lowercase().starts_with("error") {
+        MessageSeverity::Error
+    } else if text.to_ascii_lowercase().starts_with("warning") {
+        MessageSeverity::Warning
+    } else {
+        MessageSeverity::Note
+    };
+    let message = text
+        .split_once(": ")
+        .filter(|_| severity != MessageSeverity::Note)
+        .map_or(text, |(_, m)| m);
+    Some(OracleMessage {
+        severity,
+        file: None,
+        line: None,
+        text: message.trim().to_owned(),
+    })
+}
+
+/// The child: reads the request, runs every job on the driver and prints
+/// the records described above. Exit 0 when every job ran, 3 when no driver
+/// could be reached (the reason on stderr).
+pub fn child_main(request: &Path) -> i32 {
+    let text = match std::fs::read_to_string(request) {
+        Ok(text) => text,
+        Err(e) => {
+            eprintln!("cannot read the GL request `{}`: {e}", request.display());
+            return 2;
+        }
+    };
+    let driver = match driver::Driver::open() {
+        Ok(driver) => driver,
+        Err(why) => {
+            eprintln!("{why}");
+            return 3;
+        }
+    };
+    let mut stdout = std::io::stdout().lock();
+    let info = driver.info();
+    let _ = writeln!(stdout, "renderer\t{}", info.renderer);
+    let _ = writeln!(stdout, "version\t{}", info.version);
+    let _ = writeln!(stdout, "glsl\t{}", info.glsl_version);
+    let _ = stdout.flush();
+    let has_jobs = !text.trim().is_empty();
+    match std::env::var(CHILD_TEST_HOOK)
+        .as_deref()
+        .ok()
+        .filter(|_| has_jobs)
+    {
+        Some("abort") => std::process::abort(),
+        Some("hang") => loop {
+            std::thread::sleep(std::time::Duration::from_secs(60));
+        },
+        _ => {}
+    }
+    for (index, line) in text.lines().enumerate() {
+        let fields: Vec<&str> = line.split('\t').collect();
+        if fields.len() < 4 {
+            continue;
+        }
+        let link = fields[0] == "link";
+        let core = fields[1] == "core";
+        let shaders: Vec<(&str, PathBuf)> = fields[2..]
+            .chunks(2)
+            .filter(|c| c.len() == 2)
+            .map(|c| (c[0], PathBuf::from(c[1])))
+            .collect();
+        let _ = writeln!(stdout, "start\t{index}");
+        let _ = stdout.flush();
+        let (accepted, log) = driver.run(core, &shaders, link);
+        for (shader, text) in log {
+            for line in text.lines().filter(|l| !l.trim().is_empty()) {
+                let _ = writeln!(stdout, "log\t{index}\t{shader}\t{line}");
+            }
+        }
+        let _ = writeln!(
+            stdout,
+            "done\t{index}\t{}",
+            if accepted { "accept" } else { "reject" }
+        );
+        let _ = stdout.flush();
+    }
+    0
+}
+
+mod driver {
+    //! EGL and GL calls. Only the child process gets here.
+
+    use std::path::PathBuf;
+
+    use glow::HasContext;
+    use khronos_egl as egl;
+
+    use super::DriverInfo;
+
+    const PLATFORM_SURFACELESS_MESA: egl::Enum = 0x31DD;
+    const PLATFORM_DEVICE_EXT: egl::Enum = 0x313F;
+
+    type Egl = egl::DynamicInstance<egl::EGL1_4>;
+
+    struct Current {
+        context: egl::Context,
+        gl: glow::Context,
+    }
+
+    pub struct Driver {
+        egl: Egl,
+        display: egl::Display,
+        config: egl::Config,
+        compat: std::cell::RefCell<Option<Current>>,
+        core: std::cell::RefCell<Option<Current>>,
+        info: DriverInfo,
+    }
+
+    fn display(egl: &Egl) -> Result<egl::Display, String> {
+        if let Some(egl15) = egl.upcast::<egl::EGL1_5>() {
+            // SAFETY: the surfaceless platform takes no native display.
+            if let Ok(display) = unsafe {
+                egl15.get_platform_display(
+                    PLATFORM_SURFACELESS_MESA,
+                    egl::DEFAULT_DISPLAY,
+                    &[egl::ATTRIB_NONE],
+                )
+            } {
+                if egl.initialize(display).is_ok() {
+                    return Ok(display);
+                }
+            }
+            if let Some(display) = device_display(egl, egl15) {
+                return Ok(display);
+            }
+        }
+        // SAFETY: EGL_DEFAULT_DISPLAY is always a valid argument.
+        let display = unsafe { egl.get_display(egl::DEFAULT_DISPLAY) }
+            .ok_or("EGL has no display (surfaceless, device and default all failed)")?;
+        egl.initialize(display)
+            .map_err(|e| format!("EGL cannot initialize a display: {e}"))?;
+        Ok(display)
+    }
+
+    /// The first device of `EGL_EXT_device_enumeration`.
+    fn device_display(
+        egl: &Egl,
+        egl15: &egl::DynamicInstance<egl::EGL1_5>,
+    ) -> Option<egl::Display> {
+        type QueryDevices =
+            unsafe extern "system" fn(i32, *mut *mut std::ffi::c_void, *mut i32) -> u32;
+        let query = egl.get_proc_address("eglQueryDevicesEXT")?;
+        // SAFETY: eglQueryDevicesEXT has this signature (EGL_EXT_device_enumeration).
+        let query: QueryDevices = unsafe { std::mem::transmute(query) };
+        let mut device = std::ptr::null_mut();
+        let mut count = 0;
+        // SAFETY: room for one device is passed.
+        if unsafe { query(1, &mut device, &mut count) } == 0 || count < 1 {
+            return None;
+        }
+        // SAFETY: the device comes from the driver.
+        let display =
+            unsafe { egl15.get_platform_display(PLATFORM_DEVICE_EXT, device, &[egl::ATTRIB_NONE]) }
+                .ok()?;
+        egl.initialize(display).ok()?;
+        Some(display)
+    }
+
+    impl Driver {
+        pub fn open() -> Result<Driver, String> {
+            // SAFETY: loading libEGL runs its initialisers; it is the system's EGL.
+            let egl = unsafe { Egl::load_required() }.map_err(|e| {
+                format!("cannot load libEGL ({e}): install `libegl1 libegl-mesa0 libgl1-mesa-dri`")
+            })?;
+            let display = display(&egl)?;
+            egl.bind_api(egl::OPENGL_API)
+                .map_err(|e| format!("EGL has no desktop OpenGL: {e}"))?;
+            // Without a surface type EGL asks for window configs, which a
+            // surfaceless display does not have.
+            let config = [egl::PBUFFER_BIT, 0]
+                .into_iter()
+                .find_map(|surface| {
+                    egl.choose_first_config(
+                        display,
+                        &[
+                            egl::SURFACE_TYPE,
+                            surface,
+                            egl::RENDERABLE_TYPE,
+                            egl::OPENGL_BIT,
+                            egl::NONE,
+                        ],
+                    )
+                    .ok()
+                    .flatten()
+                })
+                .ok_or("EGL has no OpenGL config")?;
+            let driver = Driver {
+                egl,
+                display,
+                config,
+                compat: std::cell::RefCell::new(None),
+                core: std::cell::RefCell::new(None),
+                info: DriverInfo::default(),
+            };
+            // The compatibility context answers for the driver.
+            let info = driver.with_context(false, |gl| {
+                // SAFETY: a current context.
+                unsafe {
+                    DriverInfo {
+                        renderer: gl.get_parameter_string(glow::RENDERER),
+                        version: gl.get_parameter_string(glow::VERSION),
+                        glsl_version: gl.get_parameter_string(glow::SHADING_LANGUAGE_VERSION),
+                    }
+                }
+            })?;
+            Ok(Driver { info, ..driver })
+        }
+
+        pub fn info(&self) -> DriverInfo {
+            self.info.clone()
+        }
+
+        fn create(&self, core: bool) -> Result<Current, String> {
+            let attempts: &[(i32, i32)] = if core {
+                &[(4, 5)]
+            } else {
+                &[(4, 6), (4, 5), (4, 3), (3, 3), (3, 0), (2, 1)]
+            };
+            let profile = if core {
+                egl::CONTEXT_OPENGL_CORE_PROFILE_BIT
+            } else {
+                egl::CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT
+            };
+            for &(major, minor) in attempts {
+                let attributes = [
+                    egl::CONTEXT_MAJOR_VERSION,
+                    major,
+                    egl::CONTEXT_MINOR_VERSION,
+                    minor,
+                    egl::CONTEXT_OPENGL_PROFILE_MASK,
+                    profile,
+                    egl::NONE,
+                ];
+                let Ok(context) =
+                    self.egl
+                        .create_context(self.display, self.config, None, &attributes)
+                else {
+                    continue;
+                };
+                self.egl
+                    .make_current(self.display, None, None, Some(context))
+                    .map_err(|e| {
+                        format!("EGL cannot make a context current without a surface: {e}")
+                    })?;
+                // SAFETY: the loader returns the driver's entry points for the current context.
+                let gl = unsafe {
+                    glow::Context::from_loader_function(|name| {
+                        self.egl
+                            .get_proc_address(name)
+                            .map_or(std::ptr::null(), |f| f as *const std::ffi::c_void)
+                    })
+                };
+                return Ok(Current { context, gl });
+            }
+            Err(format!(
+                "the driver gives no {} context",
+                if core { "core 4.5" } else { "compatibility" }
+            ))
+        }
+
+        fn with_context<R>(
+            &self,
+            core: bool,
+            job: impl FnOnce(&glow::Context) -> R,
+        ) -> Result<R, String> {
+            let cell = if core { &self.core } else { &self.compat };
+            let mut slot = cell.borrow_mut();
+            if slot.is_none() {
+                *slot = Some(self.create(core)?);
+            }
+            let current = slot.as_ref().expect("just created");
+            self.egl
+                .make_current(self.display, None, None, Some(current.context))
+                .map_err(|e| format!("EGL cannot make the context current: {e}"))?;
+            Ok(job(&current.gl))
+        }
+
+        /// Compiles the shaders (and links them when `link`): whether the
+        /// driver accepted, and the info logs by shader index (`-` for the link log).
+        pub fn run(
+            &self,
+            core: bool,
+            shaders: &[(&str, PathBuf)],
+            link: bool,
+        ) -> (bool, Vec<(String, String)>) {
+            let result = self.with_context(core, |gl| {
+                let mut log = Vec::new();
+                let mut accepted = true;
+                let mut objects = Vec::new();
+                // SAFETY: every call is on the current context; objects are deleted before return.
+                unsafe {
+                    for (index, (stage, path)) in shaders.iter().enumerate() {
+                        let kind = match *stage {
+                            "vertex" => glow::VERTEX_SHADER,
+                            "tess-control" => glow::TESS_CONTROL_SHADER,
+                            "tess-evaluation" => glow::TESS_EVALUATION_SHADER,
+                            "geometry" => glow::GEOMETRY_SHADER,
+                            "fragment" => glow::FRAGMENT_SHADER,
+                            "compute" => glow::COMPUTE_SHADER,
+                            other => {
+                                log.push((index.to_string(), format!("error: glint cannot give the driver a shader of stage `{other}`")));
+                                accepted = false;
+                                continue;
+                            }
+                        };
+                        let source = String::from_utf8_lossy(&std::fs::read(path).unwrap_or_default()).into_owned();
+                        let Ok(shader) = gl.create_shader(kind) else {
+                            log.push((index.to_string(), "error: the driver refused to create the shader".into()));
+                            accepted = false;
+                            continue;
+                        };
+                        gl.shader_source(shader, &source);
+                        gl.compile_shader(shader);
+                        if !gl.get_shader_compile_status(shader) {
+                            accepted = false;
+                        }
+                        log.push((index.to_string(), gl.get_shader_info_log(shader)));
+                        objects.push(shader);
+                    }
+                    if link && accepted {
+                        if let Ok(program) = gl.create_program() {
+                            for &shader in &objects {
+                                gl.attach_shader(program, shader);
+                            }
+                            gl.link_program(program);
+                            accepted = gl.get_program_link_status(program);
+                            log.push(("-".into(), gl.get_program_info_log(program)));
+                            gl.delete_program(program);
+                        }
+                    }
+                    for shader in objects {
+                        gl.delete_shader(shader);
+                    }
+                }
+                (accepted, log)
+            });
+            match result {
+                Ok(result) => result,
+                Err(why) => (false, vec![("-".into(), format!("error: {why}"))]),
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mesa_nvidia_and_amd_lines_give_their_line() {
+        let mesa = parse_log_line("0:8(2): error: `gl_FrontColorIn' undeclared").unwrap();
+        assert_eq!(
+            (mesa.severity, mesa.line, mesa.text.as_str()),
+            (
+                MessageSeverity::Error,
+                Some(8),
+                "`gl_FrontColorIn' undeclared"
+            )
+        );
+        let nvidia = parse_log_line("0(12) : error C1008: undefined variable \"x\"").unwrap();
+        assert_eq!(
+            (nvidia.severity, nvidia.line),
+            (MessageSeverity::Error, Some(12))
+        );
+        assert_eq!(nvidia.text, "undefined variable \"x\"");
+        let amd = parse_log_line("ERROR: 0:5: 'x' : undeclared identifier").unwrap();
+        assert_eq!((amd.severity, amd.line), (MessageSeverity::Error, Some(5)));
+        let warning = parse_log_line("0:3(10): warning: extension `GL_FOO' unsupported").unwrap();
+        assert_eq!(warning.severity, MessageSeverity::Warning);
+    }
+
+    #[test]
+    fn a_mesa_link_log_line_is_an_error_without_a_line() {
+        let link =
+            parse_log_line("error: fragment shader varying position not written by vertex shader")
+                .unwrap();
+        assert_eq!(link.severity, MessageSeverity::Error);
+        assert_eq!(link.line, None);
+        assert_eq!(
+            link.text,
+            "fragment shader varying position not written by vertex shader"
+        );
+    }
+}
