@@ -335,3 +335,79 @@ fn gl_reports_the_driver() {
         .iter()
         .all(|v| v == "accept" || v == "reject"));
 }
+
+#[test]
+fn translate_writes_wgsl_and_spirv_for_shaders_naga_reads() {
+    let output = glint()
+        .args([
+            "translate",
+            "--no-config",
+            "--to",
+            "wgsl",
+            "tests/data/naga/tint.frag",
+        ])
+        .output()
+        .unwrap();
+    let wgsl = String::from_utf8_lossy(&output.stdout);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    assert!(
+        wgsl.contains("@fragment") && wgsl.contains("@group(0) @binding(0)"),
+        "{wgsl}"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let spirv = dir.path().join("tint.spv");
+    let output = glint()
+        .args(["translate", "--no-config", "--to", "spirv", "-o"])
+        .arg(&spirv)
+        .arg("tests/data/naga/tint.frag")
+        .output()
+        .unwrap();
+    assert!(output.status.success());
+    assert_eq!(
+        &std::fs::read(&spirv).unwrap()[..4],
+        &0x0723_0203u32.to_le_bytes()
+    );
+    // A 1.40 shader is outside naga: a usage error that says so.
+    let output = glint()
+        .args([
+            "translate",
+            "--no-config",
+            "--to",
+            "wgsl",
+            "tests/fixtures/oracle/matrix_state_140/modelview.vert",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(output.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&output.stderr).contains("naga does not apply"));
+}
+
+#[test]
+fn naga_judges_modern_shaders_and_skips_the_others() {
+    let output = glint()
+        .args([
+            "check",
+            "--no-config",
+            "--no-cache",
+            "--cross-check",
+            "naga",
+            "--format",
+            "json",
+            "tests/data/naga/tint.frag",
+            "tests/fixtures/oracle/matrix_state_140/modelview.vert",
+        ])
+        .output()
+        .unwrap();
+    let document: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    let verdicts: Vec<&str> = document["files"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f["oracles"]["naga"]["verdict"].as_str().unwrap())
+        .collect();
+    assert_eq!(verdicts, ["accept", "not-applicable"]);
+}

@@ -90,6 +90,18 @@ enum Command {
         #[command(subcommand)]
         view: DebugView,
     },
+    /// Translate a GLSL 4.40-4.60 core shader to WGSL or SPIR-V (through naga).
+    Translate {
+        file: PathBuf,
+        /// `wgsl` or `spirv`.
+        #[arg(long)]
+        to: String,
+        /// Write here instead of stdout.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        #[command(flatten)]
+        common: CommonArgs,
+    },
     /// The GL driver child of `--cross-check gl` (internal).
     #[command(name = "__gl-oracle", hide = true)]
     GlOracle { request: PathBuf },
@@ -361,6 +373,12 @@ fn run(cli: Cli) -> Result<ExitCode, ToolError> {
             Ok(ExitCode::SUCCESS)
         }
         Some(Command::Debug { view }) => debug(view),
+        Some(Command::Translate {
+            file,
+            to,
+            output,
+            common,
+        }) => oracle::translate_command(&file, &to, output.as_deref(), &common),
         Some(Command::GlOracle { request }) => {
             Ok(ExitCode::from(crate::oracle::gl::child_main(&request) as u8))
         }

@@ -21,10 +21,14 @@ use crate::report::{self, CrossCheckView, Disagreement};
 use crate::sema::version::VersionSource;
 use crate::syntax::Stage;
 
+/// The naga crate's version, as locked in `Cargo.toml`.
+const NAGA_VERSION: &str = "31";
+
 #[derive(Args, Debug, Clone, Default)]
 pub struct CrossCheckArgs {
     /// Also compile with other tools and report where they disagree with glint:
-    /// `glslang` (`glslangValidator`, or the program `$GLINT_GLSLANG` names).
+    /// `glslang` (`glslangValidator`, or the program `$GLINT_GLSLANG` names),
+    /// `gl` (the OpenGL driver, through EGL) and `naga` (GLSL 4.40-4.60 core).
     #[arg(long, value_delimiter = ',', value_name = "ORACLES")]
     pub cross_check: Vec<String>,
     /// Seconds an oracle may take per call (a batch of shaders, or a program)
@@ -64,14 +68,9 @@ pub fn requested(args: &CrossCheckArgs) -> Result<Option<Requested>, ToolError> 
     let mut driver = None;
     for word in &args.cross_check {
         let oracle = match word.as_str() {
-            "naga" => {
-                return Err(ToolError::Usage(format!(
-                "the `{word}` oracle is not part of this build of glint (available: glslang, gl)"
-            )))
-            }
             other => OracleKind::parse(other).ok_or_else(|| {
                 ToolError::Usage(format!(
-                    "`{other}` is not an oracle (available: glslang, gl)"
+                    "`{other}` is not an oracle (available: glslang, gl, naga)"
                 ))
             })?,
         };
@@ -97,6 +96,7 @@ pub fn requested(args: &CrossCheckArgs) -> Result<Option<Requested>, ToolError> 
                 driver = Some(info);
                 line
             }
+            OracleKind::Naga => format!("naga {} (in-process)", NAGA_VERSION),
         };
         oracles.push(oracle);
         tools.push((oracle, version));
@@ -210,6 +210,14 @@ pub fn run(
                 });
                 for (index, result) in linked.into_iter().enumerate() {
                     programs[index].push(result);
+                }
+            }
+            OracleKind::Naga => {
+                let results = run_parallel(reports, threads, |report| {
+                    crate::oracle::naga::check(&shader_of(report, settings))
+                });
+                for (index, result) in results.into_iter().enumerate() {
+                    files[index].push(result);
                 }
             }
             OracleKind::Gl => {
@@ -514,4 +522,45 @@ pub fn disagreements_command(
     } else {
         ExitCode::from(1)
     })
+}
+
+/// `glint translate --to wgsl|spirv FILE`: naga's translation of a shader it
+/// reads (GLSL 4.40 to 4.60 core; vertex, fragment or compute).
+pub fn translate_command(
+    file: &Path,
+    to: &str,
+    output: Option<&Path>,
+    common: &CommonArgs,
+) -> Result<ExitCode, ToolError> {
+    let target = match to {
+        "wgsl" => crate::oracle::naga::Target::Wgsl,
+        "spirv" | "spv" => crate::oracle::naga::Target::Spirv,
+        other => {
+            return Err(ToolError::Usage(format!(
+                "`{other}` is not a translation target (wgsl or spirv)"
+            )))
+        }
+    };
+    let (settings, _) = settings(common)?;
+    let inputs = collect_inputs(&[file.to_path_buf()], None, false)?;
+    let input = inputs
+        .first()
+        .ok_or_else(|| ToolError::Io(format!("cannot read `{}`", file.display())))?;
+    let report = check_source(input, &settings)
+        .into_iter()
+        .next()
+        .ok_or_else(|| ToolError::Io(format!("cannot check `{}`", file.display())))?;
+    let bytes = crate::oracle::naga::translate(&shader_of(&report, &settings), target)
+        .map_err(|why| ToolError::Usage(format!("cannot translate `{}`: {why}", file.display())))?;
+    match output {
+        Some(path) => std::fs::write(path, &bytes)
+            .map_err(|e| ToolError::Io(format!("cannot write `{}`: {e}", path.display())))?,
+        None => {
+            let mut stdout = std::io::stdout().lock();
+            stdout
+                .write_all(&bytes)
+                .map_err(|e| ToolError::Io(format!("cannot write the translation: {e}")))?;
+        }
+    }
+    Ok(ExitCode::SUCCESS)
 }

@@ -1,5 +1,5 @@
 //! Oracles: independent compilers that glint's verdicts are checked against.
-//! This is the only layer that spawns processes (or, later, loads a driver).
+//! This is the only layer that spawns processes or loads a driver (in a child).
 //!
 //! An oracle turns one shader (or one program) into an [`OracleReport`]: a
 //! verdict, its messages mapped to our file and line, and the time it took.
@@ -9,6 +9,7 @@
 
 pub mod gl;
 pub mod glslang;
+pub mod naga;
 pub mod process;
 
 use std::path::PathBuf;
@@ -25,15 +26,17 @@ use crate::syntax::Stage;
 pub enum OracleKind {
     Glslang,
     Gl,
+    Naga,
 }
 
 impl OracleKind {
-    pub const ALL: [OracleKind; 2] = [OracleKind::Glslang, OracleKind::Gl];
+    pub const ALL: [OracleKind; 3] = [OracleKind::Glslang, OracleKind::Gl, OracleKind::Naga];
 
     pub fn name(self) -> &'static str {
         match self {
             OracleKind::Glslang => "glslang",
             OracleKind::Gl => "gl",
+            OracleKind::Naga => "naga",
         }
     }
 
