@@ -67,13 +67,11 @@ pub fn requested(args: &CrossCheckArgs) -> Result<Option<Requested>, ToolError> 
     let mut tools = Vec::new();
     let mut driver = None;
     for word in &args.cross_check {
-        let oracle = match word.as_str() {
-            other => OracleKind::parse(other).ok_or_else(|| {
-                ToolError::Usage(format!(
-                    "`{other}` is not an oracle (available: glslang, gl, naga)"
-                ))
-            })?,
-        };
+        let oracle = OracleKind::parse(word).ok_or_else(|| {
+            ToolError::Usage(format!(
+                "`{word}` is not an oracle (available: glslang, gl, naga)"
+            ))
+        })?;
         if oracles.contains(&oracle) {
             continue;
         }
