@@ -228,6 +228,12 @@ pub fn run(
                         Some("stdin is not given to the GL driver")
                     } else if report.stage_macro.is_some() {
                         Some("combined-stage files and permutations are not cross-checked")
+                    } else if report.version.source != VersionSource::Directive
+                        && (report.version.number, report.version.profile)
+                            != (110, crate::sema::version::Profile::Compatibility)
+                    {
+                        // A driver reads a file without `#version` as 1.10.
+                        Some("the file has no `#version`, and a driver would read it as 1.10, not as the configured default")
                     } else {
                         None
                     };
