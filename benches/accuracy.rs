@@ -68,13 +68,20 @@ struct Row {
     time: Duration,
     accepted: Vec<bool>,
     against_link: bool,
+    /// The files the row is judged on: all for glint, the decided ones for an oracle alone.
+    judged: Option<Vec<bool>>,
 }
 
-fn error_rate(row: &Row, files: &[Labelled]) -> f64 {
+fn error_rate(row: &Row, files: &[Labelled]) -> (f64, usize) {
+    let judged = |index: usize| row.judged.as_ref().is_none_or(|j| j[index]);
+    let total = (0..files.len()).filter(|&i| judged(i)).count();
     let wrong = row
         .accepted
         .iter()
         .zip(files)
+        .enumerate()
+        .filter(|(index, _)| judged(*index))
+        .map(|(_, pair)| pair)
         .filter(|(accepted, label)| {
             let expected = if row.against_link && label.linked {
                 label.expect_linked
@@ -84,7 +91,7 @@ fn error_rate(row: &Row, files: &[Labelled]) -> f64 {
             **accepted != expected
         })
         .count();
-    wrong as f64 / files.len().max(1) as f64
+    (wrong as f64 / total.max(1) as f64, total)
 }
 
 fn disagreement_rate(ours: &[bool], theirs: &[Option<bool>]) -> String {
@@ -163,7 +170,7 @@ fn main() {
     let mut points = Vec::new();
     for (row, (glslang, gl)) in rows.iter().zip(&disagreements) {
         let per_file = row.time.as_secs_f64() * 1000.0 / count.max(1) as f64;
-        let error = error_rate(row, &oracle_rows.1);
+        let (error, _) = error_rate(row, &oracle_rows.1);
         table.push_str(&format!(
             "| {} | {count} | {:.2} s | {per_file:.2} ms | {:.1}% | {glslang} | {gl} |\n",
             row.mode,
@@ -173,10 +180,10 @@ fn main() {
         points.push((row.mode, per_file, error));
     }
     for row in &oracle_rows.0 {
-        let per_file = row.time.as_secs_f64() * 1000.0 / count.max(1) as f64;
-        let error = error_rate(row, &oracle_rows.1);
+        let (error, judged) = error_rate(row, &oracle_rows.1);
+        let per_file = row.time.as_secs_f64() * 1000.0 / judged.max(1) as f64;
         table.push_str(&format!(
-            "| {} (alone) | {count} | {:.2} s | {per_file:.2} ms | {:.1}% | | |\n",
+            "| {} (alone) | {judged} | {:.2} s | {per_file:.2} ms | {:.1}% | | |\n",
             row.mode,
             row.time.as_secs_f64(),
             error * 100.0
@@ -187,7 +194,7 @@ fn main() {
         "\nThe error is the share of files whose verdict differs from the label \
          (`expect_compile` for the first two modes; after them `expect` for the files glslang's tests link, `expect_compile` for the others). The labels come \
          from glslang's own test expectations, so glslang alone sits near zero by \
-         construction; the GL driver's point shows an independent compiler.\n",
+         construction; the GL driver's point shows an independent compiler. An oracle alone is judged on the files it decided (the driver gets only files with a `#version`).\n",
     );
     print!("{table}");
     std::fs::write(root.join("docs/accuracy-bench.md"), &table).unwrap();
@@ -257,24 +264,29 @@ fn measure(files: &[Labelled], settings: &Settings) -> Measured {
         }
     }
     let glslang_time = start.elapsed();
-    // The GL driver alone.
-    let jobs: Vec<GlJob> = shaders
+    // The GL driver alone, on the files with a `#version` (a driver reads the
+    // others as 1.10, the labels as ES 1.00), each linked alone.
+    let given: Vec<usize> = (0..shaders.len())
+        .filter(|&i| shaders[i].has_version_directive)
+        .collect();
+    let jobs: Vec<GlJob> = given
         .iter()
-        .map(|s| GlJob {
-            shaders: vec![s.clone()],
-            link: true,
+        .map(|&i| GlJob {
+            shaders: vec![shaders[i].clone()],
+            link: files[i].linked,
         })
         .collect();
     let start = Instant::now();
-    let gl_verdicts: Vec<Option<bool>> = jobs
+    let mut gl_verdicts: Vec<Option<bool>> = vec![None; files.len()];
+    let results = jobs
         .chunks(options.batch)
-        .flat_map(|chunk| glint::oracle::gl::check(chunk, &options).1)
-        .map(|r| {
-            r.verdict
-                .is_decided()
-                .then_some(r.verdict == OracleVerdict::Accept)
-        })
-        .collect();
+        .flat_map(|chunk| glint::oracle::gl::check(chunk, &options).1);
+    for (&index, report) in given.iter().zip(results) {
+        gl_verdicts[index] = report
+            .verdict
+            .is_decided()
+            .then_some(report.verdict == OracleVerdict::Accept);
+    }
     let gl_time = start.elapsed();
     let both = |ours: &[bool], theirs: &[Option<bool>]| -> Vec<bool> {
         ours.iter()
@@ -290,30 +302,35 @@ fn measure(files: &[Labelled], settings: &Settings) -> Measured {
             time: syntax_time,
             accepted: syntax.clone(),
             against_link: false,
+            judged: None,
         },
         Row {
             mode: "semantic",
             time: semantic_time,
             accepted: semantic.clone(),
             against_link: false,
+            judged: None,
         },
         Row {
             mode: "semantic + link",
             time: link_time,
             accepted: linked.clone(),
             against_link: true,
+            judged: None,
         },
         Row {
             mode: "+ glslang",
             time: link_time + glslang_time,
             accepted: with_glslang,
             against_link: true,
+            judged: None,
         },
         Row {
             mode: "+ gl",
             time: link_time + glslang_time + gl_time,
             accepted: with_gl,
             against_link: true,
+            judged: None,
         },
     ];
     let disagreements = vec![
@@ -339,12 +356,14 @@ fn measure(files: &[Labelled], settings: &Settings) -> Measured {
             time: glslang_time,
             accepted: alone(&glslang_verdicts),
             against_link: true,
+            judged: Some(glslang_verdicts.iter().map(Option::is_some).collect()),
         },
         Row {
             mode: "gl",
             time: gl_time,
             accepted: alone(&gl_verdicts),
             against_link: true,
+            judged: Some(gl_verdicts.iter().map(Option::is_some).collect()),
         },
     ];
     let labels = files
