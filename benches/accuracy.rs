@@ -16,9 +16,9 @@
 //! 3. semantic + link: each shader that glslang's tests link is also linked
 //!    alone (without `missing-vertex-stage`, as glslang links one stage), and
 //!    judged against `expect`;
-//! 4. + glslang: rejected when glint or glslang rejects (what a user running
+//! 4. plus glslang: rejected when glint or glslang rejects (what a user running
 //!    both sees), against `expect`;
-//! 5. + gl: rejected when glint, glslang or the GL driver rejects.
+//! 5. plus gl: rejected when glint, glslang or the GL driver rejects.
 //!
 //! Everything runs on one thread, so the times add up as a user's would on one core.
 
