@@ -193,8 +193,9 @@ fn main() {
     table.push_str(
         "\nThe error is the share of files whose verdict differs from the label \
          (`expect_compile` for the first two modes; after them `expect` for the files glslang's tests link, `expect_compile` for the others). The labels come \
-         from glslang's own test expectations, so glslang alone sits near zero by \
-         construction; the GL driver's point shows an independent compiler. An oracle alone is judged on the files it decided (the driver gets only files with a `#version`).\n",
+         from glslang's own test expectations, made by the glslang of its test suite: \
+         the installed glslang alone shows how far another build of it is from them, \
+         and the GL driver's point shows an independent compiler. An oracle alone is judged on the files it decided (the driver gets only files with a `#version`).\n",
     );
     print!("{table}");
     std::fs::write(root.join("docs/accuracy-bench.md"), &table).unwrap();
