@@ -4,6 +4,7 @@
 
 mod cache;
 pub mod config;
+pub mod cost;
 mod files;
 mod oracle;
 mod programs;
@@ -85,6 +86,8 @@ enum Command {
         #[arg(long, value_enum, default_value = "text")]
         format: ListFormat,
     },
+    /// The branch cost model: best, worst and divergent path per shader.
+    Cost(cost::CostArgs),
     /// Debug views of glint's layers.
     Debug {
         #[command(subcommand)]
@@ -174,6 +177,13 @@ enum DebugView {
     Ast { file: PathBuf },
     /// Resolved declarations and the uses left to the builtin tables.
     Symbols { file: PathBuf },
+    /// The uniformity analysis per statement, with the cause of each non-uniform verdict.
+    Uniformity {
+        file: PathBuf,
+        /// Print the cause graph in Graphviz `dot` syntax instead.
+        #[arg(long)]
+        dot: bool,
+    },
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
@@ -382,6 +392,7 @@ fn run(cli: Cli) -> Result<ExitCode, ToolError> {
         Some(Command::GlOracle { request }) => {
             Ok(ExitCode::from(crate::oracle::gl::child_main(&request) as u8))
         }
+        Some(Command::Cost(args)) => cost::run(args),
         Some(Command::Config { show: _, common }) => {
             let settings = settings(&common)?;
             print!("{}", show_settings(&settings.0, settings.1.as_deref()));
@@ -1343,7 +1354,10 @@ fn list_rules(format: ListFormat) {
 
 fn debug(view: DebugView) -> Result<ExitCode, ToolError> {
     let file = match &view {
-        DebugView::Tokens { file } | DebugView::Ast { file } | DebugView::Symbols { file } => file,
+        DebugView::Tokens { file }
+        | DebugView::Ast { file }
+        | DebugView::Symbols { file }
+        | DebugView::Uniformity { file, .. } => file,
     };
     let bytes = std::fs::read(file)
         .map_err(|e| ToolError::Io(format!("cannot read `{}`: {e}", file.display())))?;
@@ -1362,6 +1376,9 @@ fn debug(view: DebugView) -> Result<ExitCode, ToolError> {
         DebugView::Tokens { .. } => crate::lint::engine::debug_tokens(&input, &settings),
         DebugView::Ast { .. } => crate::lint::engine::debug_ast(&input, &settings),
         DebugView::Symbols { .. } => crate::lint::engine::debug_symbols(&input, &settings),
+        DebugView::Uniformity { dot, .. } => {
+            crate::lint::engine::debug_uniformity(&input, &settings, dot)
+        }
     };
     print!("{text}");
     Ok(ExitCode::SUCCESS)

@@ -12,6 +12,14 @@ use crate::syntax::{SourceMap, Stage};
 
 use super::settings::Settings;
 
+/// The cost model of a shader and the uniformity of its branches.
+pub struct Costing {
+    pub cost: crate::flow::cost::ShaderCost,
+    /// By branch statement span: `None` uniform, or the cause chain.
+    pub uniformity:
+        std::collections::HashMap<crate::syntax::Span, Option<Vec<(crate::syntax::Span, String)>>>,
+}
+
 pub struct LintContext<'a> {
     pub path: &'a Path,
     pub stage: Option<Stage>,
@@ -32,6 +40,14 @@ pub struct LintContext<'a> {
     pub flow: &'a crate::sema::definite::Findings,
     /// The minimum-version analysis, computed once on first use (`--min-version`).
     pub minimum: std::cell::OnceCell<Option<crate::lint::minimum::VersionReport>>,
+    /// The uniformity analysis, computed once on first use (only the rules of
+    /// some stages ask).
+    pub uniformity: std::cell::OnceCell<Option<crate::flow::uniformity::Analysis>>,
+    /// The type of each expression, by span (`Unknown` where not modelled).
+    pub expression_types:
+        &'a std::collections::HashMap<crate::syntax::Span, crate::sema::types::Ty>,
+    /// The cost model with branch uniformity and cause chains, computed on first use.
+    pub cost: std::cell::OnceCell<Option<Costing>>,
 }
 
 impl LintContext<'_> {
@@ -62,6 +78,60 @@ impl LintContext<'_> {
                         .to_path_buf(),
                 };
                 crate::lint::minimum::analyse(&probe, self.settings)
+            })
+            .as_ref()
+    }
+
+    /// The uniformity analysis of the shader's functions; `None` when the file
+    /// did not parse cleanly, because the paths through a recovered tree are
+    /// not the author's.
+    pub fn uniformity(&self) -> Option<&crate::flow::uniformity::Analysis> {
+        self.uniformity
+            .get_or_init(|| {
+                if !self.parse.errors.is_empty() {
+                    return None;
+                }
+                let unit = self.parse.unit.as_ref()?;
+                Some(crate::flow::uniformity::analyse(
+                    unit,
+                    self.resolution?,
+                    &self.parse.renames,
+                    false,
+                ))
+            })
+            .as_ref()
+    }
+
+    /// The cost model for the configured profile, with each branch's
+    /// uniformity and cause chain; `None` when the file did not parse cleanly.
+    pub fn cost(&self) -> Option<&Costing> {
+        self.cost
+            .get_or_init(|| {
+                if !self.parse.errors.is_empty() {
+                    return None;
+                }
+                let unit = self.parse.unit.as_ref()?;
+                let resolution = self.resolution?;
+                let profile = crate::flow::cost::profiles()
+                    .iter()
+                    .find(|p| p.name == self.settings.cost_profile)
+                    .or_else(|| crate::flow::cost::profiles().first())?;
+                let uniformity =
+                    crate::flow::branch_uniformity(unit, resolution, &self.parse.renames);
+                let dead = crate::sema::dead::analyse(unit, resolution, &self.parse.renames);
+                let cost = crate::flow::cost::analyse(
+                    unit,
+                    resolution,
+                    &self.parse.renames,
+                    self.expression_types,
+                    &crate::flow::cost::Options {
+                        profile,
+                        uniform: &|span| uniformity.get(&span).map(Option::is_none),
+                        loops_once: false,
+                        dead: &dead.statements,
+                    },
+                );
+                Some(Costing { cost, uniformity })
             })
             .as_ref()
     }

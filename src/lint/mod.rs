@@ -10,14 +10,16 @@ pub mod rule;
 pub mod settings;
 pub mod suppression;
 
+mod cost;
 pub(crate) mod deprecated;
 mod extensions;
 mod flow;
 mod meta;
 pub(crate) mod names;
 mod semantic;
-mod stages;
+pub(crate) mod stages;
 mod types;
+mod uniformity;
 
 mod syntax_rules;
 mod version;

@@ -1,6 +1,10 @@
 //! Every registered rule, in code order. A rule is registered here once it works
 //! on its fixtures.
 
+use super::cost::{
+    costly_divergence::COSTLY_DIVERGENCE, divergent_loop_exit::DIVERGENT_LOOP_EXIT,
+    nested_divergence::NESTED_DIVERGENCE,
+};
 use super::deprecated::{
     deprecated_builtin::DEPRECATED_BUILTIN, legacy_geometry_extension::LEGACY_GEOMETRY_EXTENSION,
 };
@@ -11,8 +15,9 @@ use super::extensions::{
     unknown_extension::UNKNOWN_EXTENSION, unknown_extension_required::UNKNOWN_EXTENSION_REQUIRED,
 };
 use super::flow::{
-    missing_return::MISSING_RETURN, uninitialized_variable::UNINITIALIZED_VARIABLE,
-    unused_function::UNUSED_FUNCTION, unused_variable::UNUSED_VARIABLE,
+    dead_value::DEAD_VALUE, missing_return::MISSING_RETURN,
+    uninitialized_variable::UNINITIALIZED_VARIABLE, unused_function::UNUSED_FUNCTION,
+    unused_variable::UNUSED_VARIABLE,
 };
 use super::meta::{
     internal_error::INTERNAL_ERROR, oracle_disagreement::ORACLE_DISAGREEMENT,
@@ -28,6 +33,7 @@ use super::program::{
     incompatible_versions::INCOMPATIBLE_VERSIONS,
     interface_type_mismatch::INTERFACE_TYPE_MISMATCH,
     interpolation_mismatch::INTERPOLATION_MISMATCH,
+    loop_beyond_scene_lights::LOOP_BEYOND_SCENE_LIGHTS,
     main_per_stage::MAIN_PER_STAGE,
     missing_vertex_stage::MISSING_VERTEX_STAGE,
     position_required::{POSITION_REQUIRED, POSITION_UNDEFINED},
@@ -77,6 +83,11 @@ use super::types::{
     no_matching_overload::NO_MATCHING_OVERLOAD, non_constant_initializer::NON_CONSTANT_INITIALIZER,
     read_only_assignment::READ_ONLY_ASSIGNMENT, type_mismatch::TYPE_MISMATCH,
 };
+use super::uniformity::{
+    divergent_emit::DIVERGENT_EMIT, divergent_patch_write::DIVERGENT_PATCH_WRITE,
+    non_uniform_barrier::NON_UNIFORM_BARRIER, non_uniform_derivative::NON_UNIFORM_DERIVATIVE,
+    non_uniform_texture::NON_UNIFORM_TEXTURE,
+};
 use super::version::{
     invalid_profile::INVALID_PROFILE, minimum_version::MINIMUM_VERSION,
     missing_version::MISSING_VERSION, repeated_version::REPEATED_VERSION,
@@ -123,6 +134,14 @@ pub static RULES: &[&Rule] = &[
     &OUTPUT_AFTER_EMIT,
     &TESS_LEVEL_EVERY_INVOCATION,
     &BEYOND_MINIMUM_LIMIT,
+    &NON_UNIFORM_BARRIER,
+    &NON_UNIFORM_DERIVATIVE,
+    &NON_UNIFORM_TEXTURE,
+    &DIVERGENT_EMIT,
+    &DIVERGENT_PATCH_WRITE,
+    &COSTLY_DIVERGENCE,
+    &NESTED_DIVERGENCE,
+    &DIVERGENT_LOOP_EXIT,
     &DISCARD_OUTSIDE_FRAGMENT,
     &MAIN_SIGNATURE,
     &BOOL_INTERFACE,
@@ -151,6 +170,7 @@ pub static RULES: &[&Rule] = &[
     &MISSING_RETURN,
     &UNUSED_VARIABLE,
     &UNUSED_FUNCTION,
+    &DEAD_VALUE,
     &LOSSY_CONVERSION,
     &DEPRECATED_BUILTIN,
     &LEGACY_GEOMETRY_EXTENSION,
@@ -173,6 +193,7 @@ pub static RULES: &[&Rule] = &[
     &UNUSED_LIBRARY_FUNCTION,
     &INTERPOLATION_MISMATCH,
     &BUILTIN_VARYING_NOT_WRITTEN,
+    &LOOP_BEYOND_SCENE_LIGHTS,
     &ORACLE_DISAGREEMENT,
     &UNUSED_SUPPRESSION,
     &UNKNOWN_STAGE,
