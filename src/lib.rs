@@ -10,6 +10,7 @@ pub mod flow;
 pub mod link;
 pub mod lint;
 pub mod migrate;
+pub mod oracle;
 pub mod report;
 pub mod sema;
 pub mod syntax;

@@ -6,6 +6,7 @@ mod cache;
 pub mod config;
 pub mod cost;
 mod files;
+mod oracle;
 mod programs;
 
 use std::io::{IsTerminal, Read, Write};
@@ -58,6 +59,20 @@ enum Command {
         #[arg(long, value_enum, default_value = "text")]
         format: ListFormat,
         #[command(flatten)]
+        cross_check: oracle::CrossCheckArgs,
+        #[command(flatten)]
+        common: CommonArgs,
+    },
+    /// Only the shaders (and configured programs) on which glint and other
+    /// compilers disagree, grouped by kind (`--cross-check`, default glslang).
+    Disagreements {
+        /// Files and folders.
+        paths: Vec<PathBuf>,
+        #[arg(long, value_enum, default_value = "text")]
+        format: ListFormat,
+        #[command(flatten)]
+        cross_check: oracle::CrossCheckArgs,
+        #[command(flatten)]
         common: CommonArgs,
     },
     /// Rewrite GLSL 1.10/1.20 programs for a core version (a diff unless --write).
@@ -78,6 +93,21 @@ enum Command {
         #[command(subcommand)]
         view: DebugView,
     },
+    /// Translate a GLSL 4.40-4.60 core shader to WGSL or SPIR-V (through naga).
+    Translate {
+        file: PathBuf,
+        /// `wgsl` or `spirv`.
+        #[arg(long)]
+        to: String,
+        /// Write here instead of stdout.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        #[command(flatten)]
+        common: CommonArgs,
+    },
+    /// The GL driver child of `--cross-check gl` (internal).
+    #[command(name = "__gl-oracle", hide = true)]
+    GlOracle { request: PathBuf },
     /// Show the resolved configuration.
     Config {
         #[arg(long)]
@@ -252,6 +282,8 @@ pub struct CheckArgs {
     #[arg(long)]
     no_cache: bool,
     #[command(flatten)]
+    cross_check: oracle::CrossCheckArgs,
+    #[command(flatten)]
     common: CommonArgs,
 }
 
@@ -330,8 +362,15 @@ fn run(cli: Cli) -> Result<ExitCode, ToolError> {
         Some(Command::Link {
             paths,
             format,
+            cross_check,
             common,
-        }) => link_command(&paths, format, &common),
+        }) => link_command(&paths, format, &cross_check, &common),
+        Some(Command::Disagreements {
+            paths,
+            format,
+            cross_check,
+            common,
+        }) => oracle::disagreements_command(&paths, format, &cross_check, &common),
         Some(Command::Version {
             paths,
             format,
@@ -344,6 +383,15 @@ fn run(cli: Cli) -> Result<ExitCode, ToolError> {
             Ok(ExitCode::SUCCESS)
         }
         Some(Command::Debug { view }) => debug(view),
+        Some(Command::Translate {
+            file,
+            to,
+            output,
+            common,
+        }) => oracle::translate_command(&file, &to, output.as_deref(), &common),
+        Some(Command::GlOracle { request }) => {
+            Ok(ExitCode::from(crate::oracle::gl::child_main(&request) as u8))
+        }
         Some(Command::Cost(args)) => cost::run(args),
         Some(Command::Config { show: _, common }) => {
             let settings = settings(&common)?;
@@ -752,10 +800,12 @@ fn program_views(reports: &[crate::link::LinkReport]) -> Vec<report::ProgramView
 fn link_command(
     paths: &[PathBuf],
     format: ListFormat,
+    cross_check: &oracle::CrossCheckArgs,
     common: &CommonArgs,
 ) -> Result<ExitCode, ToolError> {
     let (settings, config_path) = settings(common)?;
-    let reports = if paths.is_empty() {
+    let oracles = oracle::requested(cross_check)?;
+    let mut reports = if paths.is_empty() {
         let programs = configured_programs(config_path.as_deref(), None)?;
         if programs.is_empty() {
             return Err(ToolError::Usage(
@@ -768,17 +818,26 @@ fn link_command(
         let inputs = collect_inputs(paths, None, false)?;
         vec![crate::link::link(&inputs, &settings)]
     };
+    let cross = oracles.map(|o| oracle::run(o, &settings, &mut [], &mut reports, None));
     if format == ListFormat::Json {
         let mut checks: Vec<&FileReport> = reports.iter().flat_map(|r| &r.checks).collect();
         checks.sort_by(|a, b| (&a.path, a.stage).cmp(&(&b.path, b.stage)));
         checks.dedup_by(|a, b| a.path == b.path && a.stage == b.stage);
         print!(
             "{}",
-            report::render_json_with_programs(&checks, &program_views(&reports), None)
+            report::render_json_with_oracles(
+                &checks,
+                &program_views(&reports),
+                None,
+                cross.as_ref().map(|c| c.view()).as_ref()
+            )
         );
     } else {
         for report in &reports {
             print!("{}", crate::link::render(report));
+        }
+        if let Some(cross) = &cross {
+            print!("{}", oracle::summary_table(cross, &[], &reports));
         }
     }
     Ok(if reports.iter().any(|r| r.errors() > 0) {
@@ -981,6 +1040,7 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
     let (mut settings, config_path) = settings(&args.common)?;
     settings.min_version |= args.min_version;
     let stage = parse_stage(args.stage.as_ref())?;
+    let oracles = oracle::requested(&args.cross_check)?;
     let cache = open_cache(&args, config_path.as_deref());
     let check_one = |input: &Input, settings: &Settings| match &cache {
         Some(cache) if input.path.as_os_str() != "<stdin>" => cache.check(input, settings),
@@ -1103,7 +1163,10 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
     reports.sort_by(|a, b| {
         (&a.path, a.stage, &a.stage_macro).cmp(&(&b.path, b.stage, &b.stage_macro))
     });
-    output(&args, reports, results)
+    let mut results = results;
+    let cross =
+        oracles.map(|o| oracle::run(o, &settings, &mut reports, &mut results.links, args.jobs));
+    output(&args, reports, results, cross.as_ref())
 }
 
 fn link_all(
@@ -1133,6 +1196,7 @@ fn output(
     args: &CheckArgs,
     reports: Vec<FileReport>,
     results: ProgramResults,
+    cross: Option<&oracle::CrossCheck>,
 ) -> Result<ExitCode, ToolError> {
     let ProgramResults {
         links,
@@ -1204,10 +1268,18 @@ fn output(
                 );
             }
             let _ = writeln!(writer);
+            if let Some(cross) = cross {
+                let _ = write!(writer, "{}", oracle::summary_table(cross, &reports, &links));
+            }
         }
         Format::Json => print!(
             "{}",
-            report::render_json_with_programs(&reports, &views, scene.as_ref())
+            report::render_json_with_oracles(
+                &reports,
+                &views,
+                scene.as_ref(),
+                cross.map(|c| c.view()).as_ref()
+            )
         ),
         Format::Short | Format::Sarif | Format::Github => {
             let all: Vec<&FileReport> = reports
