@@ -106,6 +106,21 @@ fn program_fixtures() {
         let text = render(&report).replace(&format!("{}/", root.display()), "");
         if valid {
             assert!(found.is_empty(), "{name} is marked valid:\n{text}");
+            // A suppression of a program rule is not unused in the file's own check.
+            for file in &files {
+                for report in common::check_file(file, &Settings::default()) {
+                    assert!(
+                        report.diagnostics.is_empty(),
+                        "{} (of the valid program {name}) reports: {:?}",
+                        file.display(),
+                        report
+                            .diagnostics
+                            .iter()
+                            .map(|d| d.rule.code)
+                            .collect::<Vec<_>>()
+                    );
+                }
+            }
         } else {
             assert!(
                 !expected.is_empty(),

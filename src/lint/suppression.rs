@@ -25,6 +25,39 @@ fn covers(comment: &SuppressionComment, diagnostic: &Diagnostic) -> bool {
         })
 }
 
+/// Whether a suppression comment of `text` (a shader's main file) covers a
+/// diagnostic at `offset` of that file: for program diagnostics, which the
+/// file's own check never sees.
+pub fn suppresses(text: &str, offset: usize, diagnostic: &Diagnostic) -> bool {
+    let scan = crate::syntax::directives::scan(0, text);
+    if scan.suppressions.is_empty() {
+        return false;
+    }
+    let source = crate::syntax::SourceFile::from_bytes("", text.as_bytes());
+    let line = source.line_of(offset);
+    let last_line = source.line_count().saturating_sub(1);
+    scan.suppressions.iter().any(|comment| {
+        let covered = match comment.kind {
+            SuppressionKind::NextLine => source.line_of(comment.span.end as usize) + 1 == line,
+            SuppressionKind::File => true,
+            SuppressionKind::Disable => {
+                let end = scan
+                    .suppressions
+                    .iter()
+                    .filter(|other| {
+                        other.kind == SuppressionKind::Enable && other.line > comment.line
+                    })
+                    .map(|other| other.line)
+                    .min()
+                    .unwrap_or(last_line);
+                (comment.line..=end).contains(&line)
+            }
+            SuppressionKind::Enable => false,
+        };
+        covered && covers(comment, diagnostic)
+    })
+}
+
 pub fn apply(
     diagnostics: Vec<Diagnostic>,
     scan: &DirectiveScan,
@@ -85,7 +118,20 @@ pub fn apply(
         }
     }
     if selection.enabled(&UNUSED_SUPPRESSION) {
-        for region in regions.iter().filter(|r| !r.used) {
+        // A comment that names only program rules is judged when the program
+        // is linked, not by the file's own check.
+        let for_programs = |comment: &SuppressionComment| {
+            !comment.codes.is_empty()
+                && comment.codes.iter().all(|c| {
+                    RULES
+                        .iter()
+                        .any(|r| r.check.is_program() && (c.text == r.code || c.text == r.name))
+                })
+        };
+        for region in regions
+            .iter()
+            .filter(|r| !r.used && !for_programs(r.comment))
+        {
             let unknown: Vec<&str> = region
                 .comment
                 .codes

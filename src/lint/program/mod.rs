@@ -491,6 +491,11 @@ pub fn run(context: &ProgramContext<'_>) -> Vec<Diagnostic> {
                 return None;
             }
             d.severity = selection.severity(d.rule);
+            // `// glint-disable-next-line GL0707` in the shader it points into.
+            let text = &context.sources.get(d.span.file).text;
+            if super::suppression::suppresses(text, d.span.start as usize, &d) {
+                return None;
+            }
             Some(d)
         })
         .collect();
