@@ -121,6 +121,7 @@ fn shader_of(input: &Input, settings: &Settings) -> OracleShader {
         has_version_directive: report.version.source == VersionSource::Directive,
         defines: Vec::new(),
         include_roots: Vec::new(),
+        vulkan: false,
     }
 }
 

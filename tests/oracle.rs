@@ -411,3 +411,34 @@ fn naga_judges_modern_shaders_and_skips_the_others() {
         .collect();
     assert_eq!(verdicts, ["accept", "not-applicable"]);
 }
+
+#[test]
+fn vulkan_shaders_go_to_glslang_for_vulkan_and_not_to_the_gl_driver() {
+    if !common::glslang_available() || !common::gl_available() {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("glint-vulkan-oracle-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("vk.frag");
+    std::fs::write(
+        &file,
+        "#version 450\nlayout(set = 0, binding = 1) uniform sampler2D t;\nlayout(location = 0) out vec4 c;\nvoid main() { c = texture(t, vec2(0.0)); }\n",
+    )
+    .unwrap();
+    let out = glint()
+        .args([
+            "check",
+            "--no-config",
+            "--no-cache",
+            "--target-env",
+            "vulkan",
+        ])
+        .args(["--cross-check", "glslang,gl", "--format", "json"])
+        .arg(&file)
+        .output()
+        .unwrap();
+    let document: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let oracles = &document["files"][0]["oracles"];
+    assert_eq!(oracles["glslang"]["verdict"], "accept", "{oracles}");
+    assert_eq!(oracles["gl"]["verdict"], "not-applicable", "{oracles}");
+}

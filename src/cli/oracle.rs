@@ -136,6 +136,7 @@ fn shader_of(report: &FileReport, settings: &Settings) -> OracleShader {
         has_version_directive: report.version.source == VersionSource::Directive,
         defines: settings.defines.clone(),
         include_roots: settings.include_roots.clone(),
+        vulkan: settings.vulkan,
     }
 }
 
@@ -152,6 +153,7 @@ fn program_shader(path: &Path, settings: &Settings) -> OracleShader {
         has_version_directive: version.source == VersionSource::Directive,
         defines: settings.defines.clone(),
         include_roots: settings.include_roots.clone(),
+        vulkan: settings.vulkan,
     }
 }
 
@@ -222,7 +224,9 @@ pub fn run(
                 let mut jobs = Vec::new();
                 let mut owners = Vec::new();
                 for (index, report) in reports.iter().enumerate() {
-                    let why = if report.stage.is_none() {
+                    let why = if settings.vulkan {
+                        Some("the shaders are compiled for Vulkan, which an OpenGL driver does not take")
+                    } else if report.stage.is_none() {
                         Some("the shader's stage is unknown")
                     } else if report.path.as_os_str() == "<stdin>" {
                         Some("stdin is not given to the GL driver")

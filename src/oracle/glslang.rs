@@ -92,6 +92,9 @@ fn shared_flags(shader: &OracleShader) -> Option<Vec<String>> {
 
 fn define_flags(shader: &OracleShader) -> Vec<String> {
     let mut flags = Vec::new();
+    if shader.vulkan {
+        flags.extend(["--target-env".to_owned(), "vulkan1.0".to_owned()]);
+    }
     for (name, value) in &shader.defines {
         flags.push(match value {
             Some(value) => format!("-D{name}={value}"),

@@ -145,6 +145,8 @@ pub struct OracleShader {
     pub has_version_directive: bool,
     pub defines: Vec<(String, Option<String>)>,
     pub include_roots: Vec<PathBuf>,
+    /// Compiled for Vulkan (`--target-env vulkan`): glslang gets `--target-env vulkan1.0`.
+    pub vulkan: bool,
 }
 
 /// How oracles are run.

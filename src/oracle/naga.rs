@@ -197,6 +197,7 @@ mod tests {
             has_version_directive: true,
             defines: Vec::new(),
             include_roots: Vec::new(),
+            vulkan: false,
         }
     }
 
