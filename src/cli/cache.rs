@@ -4,8 +4,10 @@
 //! command-line options), the macros of the permutation, the file's path,
 //! stage and bytes, and the bytes of every file it includes, found by the
 //! static include scan (an include that cannot be found is part of the key as
-//! missing, so creating it later changes the key). Entries are written to a
-//! temporary file and renamed; an unreadable entry is a miss.
+//! missing, so creating it later changes the key). The entries live in one
+//! pack file, read once at the start of a run and rewritten at its end
+//! (through a temporary file renamed over it) when the run added entries;
+//! an unreadable pack or entry is a miss.
 
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
@@ -18,9 +20,20 @@ use crate::syntax::includes;
 
 pub const DIRECTORY: &str = ".glint-cache";
 
+/// The pack's first bytes; a file without them is ignored.
+const MAGIC: &[u8] = b"glint-cache-pack 1\n";
+/// A pack keeps the entries of older runs until it reaches this size.
+const PACK_LIMIT: usize = 64 << 20;
+
 pub struct Cache {
     dir: PathBuf,
     fingerprint: u128,
+    /// The pack as read at the start of the run, and where each entry is in it.
+    pack: Vec<u8>,
+    index: std::collections::HashMap<u128, (usize, usize)>,
+    /// Entries this run used or made, for the next pack.
+    touched: std::sync::Mutex<std::collections::HashMap<u128, String>>,
+    added: AtomicUsize,
     /// Keys already computed this run, by (path, stage, defines): a program's
     /// link key needs the keys of files the run has just checked.
     keys: std::sync::Mutex<std::collections::HashMap<(PathBuf, String), u128>>,
@@ -31,11 +44,18 @@ pub struct Cache {
 impl Cache {
     /// The cache under `root`, for runs whose settings hash to `fingerprint`.
     pub fn open(root: &Path, fingerprint: u128) -> Cache {
+        let dir = root
+            .join(DIRECTORY)
+            .join(format!("v{}", env!("CARGO_PKG_VERSION")));
+        let pack = std::fs::read(dir.join("pack")).unwrap_or_default();
+        let index = read_index(&pack);
         Cache {
-            dir: root
-                .join(DIRECTORY)
-                .join(format!("v{}", env!("CARGO_PKG_VERSION"))),
+            dir,
             fingerprint,
+            pack,
+            index,
+            touched: std::sync::Mutex::new(std::collections::HashMap::new()),
+            added: AtomicUsize::new(0),
             keys: std::sync::Mutex::new(std::collections::HashMap::new()),
             hits: AtomicUsize::new(0),
             misses: AtomicUsize::new(0),
@@ -78,14 +98,31 @@ impl Cache {
         hasher.digest128()
     }
 
-    fn entry(&self, key: u128) -> PathBuf {
-        let hex = format!("{key:032x}");
-        self.dir.join(&hex[..2]).join(&hex[2..])
+    /// An entry's text, from this run or the pack.
+    fn load(&self, key: u128) -> Option<String> {
+        if let Some(text) = self.touched.lock().ok()?.get(&key) {
+            return Some(text.clone());
+        }
+        let (start, len) = *self.index.get(&key)?;
+        let text = std::str::from_utf8(self.pack.get(start..start + len)?)
+            .ok()?
+            .to_owned();
+        if let Ok(mut touched) = self.touched.lock() {
+            touched.insert(key, text.clone());
+        }
+        Some(text)
+    }
+
+    fn store(&self, key: u128, text: String) {
+        if let Ok(mut touched) = self.touched.lock() {
+            touched.insert(key, text);
+            self.added.fetch_add(1, Ordering::Relaxed);
+        }
     }
 
     pub fn get(&self, key: u128, input: &Input) -> Option<Vec<FileReport>> {
-        let found = std::fs::read_to_string(self.entry(key))
-            .ok()
+        let found = self
+            .load(key)
             .and_then(|text| crate::report::cache::decode(&text, &input.path, &input.bytes));
         match found {
             Some(_) => self.hits.fetch_add(1, Ordering::Relaxed),
@@ -97,21 +134,20 @@ impl Cache {
     /// Stores an entry; a cache that cannot be written is skipped silently
     /// (the run's results do not depend on it).
     pub fn put(&self, key: u128, reports: &[FileReport]) {
-        self.write(&self.entry(key), crate::report::cache::encode(reports));
+        self.store(key, crate::report::cache::encode(reports));
     }
 
     /// The token hash of a file under a permutation's settings, through the cache.
     pub fn token_hash(&self, input: &Input, settings: &Settings) -> u128 {
         let key = self.key(input, settings) ^ 0x746f_6b65_6e73;
-        let path = self.entry(key);
-        if let Some(hash) = std::fs::read_to_string(&path)
-            .ok()
+        if let Some(hash) = self
+            .load(key)
             .and_then(|t| u128::from_str_radix(t.trim(), 16).ok())
         {
             return hash;
         }
         let hash = crate::lint::engine::token_hash(input, settings);
-        self.write(&path, format!("{hash:032x}"));
+        self.store(key, format!("{hash:032x}"));
         hash
     }
 
@@ -131,8 +167,8 @@ impl Cache {
         }
         let key = hasher.digest128();
         if let Some(first) = program.inputs.first() {
-            if let Some(mut reports) = std::fs::read_to_string(self.entry(key))
-                .ok()
+            if let Some(mut reports) = self
+                .load(key)
                 .and_then(|text| crate::report::cache::decode(&text, &first.path, &first.bytes))
             {
                 if reports.len() == 1 {
@@ -152,21 +188,46 @@ impl Cache {
         report
     }
 
-    fn write(&self, path: &Path, text: String) {
-        let Some(dir) = path.parent() else {
-            return;
-        };
-        if std::fs::create_dir_all(dir).is_err() {
+    /// Writes the pack when the run added entries: this run's entries, then
+    /// older ones while the pack stays under its size limit. A cache that
+    /// cannot be written is skipped silently (results do not depend on it).
+    pub fn finish(&self) {
+        if self.added.load(Ordering::Relaxed) == 0 {
             return;
         }
-        let temporary = dir.join(format!(
-            ".{}.{}.tmp",
-            path.file_name()
-                .map(|n| n.to_string_lossy().into_owned())
-                .unwrap_or_default(),
-            std::process::id()
-        ));
-        if std::fs::write(&temporary, text).is_ok() && std::fs::rename(&temporary, path).is_err() {
+        let Ok(touched) = self.touched.lock() else {
+            return;
+        };
+        let mut out = MAGIC.to_vec();
+        let push = |out: &mut Vec<u8>, key: u128, text: &[u8]| {
+            out.extend_from_slice(&key.to_le_bytes());
+            out.extend_from_slice(&(text.len() as u32).to_le_bytes());
+            out.extend_from_slice(text);
+        };
+        let mut keys: Vec<&u128> = touched.keys().collect();
+        keys.sort();
+        for key in keys {
+            push(&mut out, *key, touched[key].as_bytes());
+        }
+        let mut older: Vec<(&u128, &(usize, usize))> = self
+            .index
+            .iter()
+            .filter(|(key, _)| !touched.contains_key(key))
+            .collect();
+        older.sort();
+        for (key, (start, len)) in older {
+            if out.len() + len + 20 > PACK_LIMIT {
+                break;
+            }
+            push(&mut out, *key, &self.pack[*start..start + len]);
+        }
+        if std::fs::create_dir_all(&self.dir).is_err() {
+            return;
+        }
+        let temporary = self.dir.join(format!(".pack.{}.tmp", std::process::id()));
+        if std::fs::write(&temporary, &out).is_ok()
+            && std::fs::rename(&temporary, self.dir.join("pack")).is_err()
+        {
             let _ = std::fs::remove_file(&temporary);
         }
     }
@@ -188,6 +249,26 @@ impl Cache {
         }
         reports
     }
+}
+
+/// The entries of a pack: key → (start, length) of its text.
+fn read_index(pack: &[u8]) -> std::collections::HashMap<u128, (usize, usize)> {
+    let mut index = std::collections::HashMap::new();
+    let Some(mut rest) = pack.strip_prefix(MAGIC) else {
+        return index;
+    };
+    let mut at = MAGIC.len();
+    while rest.len() >= 20 {
+        let key = u128::from_le_bytes(rest[..16].try_into().expect("16 bytes"));
+        let len = u32::from_le_bytes(rest[16..20].try_into().expect("4 bytes")) as usize;
+        if rest.len() < 20 + len {
+            break;
+        }
+        index.insert(key, (at + 20, len));
+        rest = &rest[20 + len..];
+        at += 20 + len;
+    }
+    index
 }
 
 /// Where an include is found, as `syntax::includes::resolve` looks (the

@@ -1124,9 +1124,9 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
                 .flatten()
                 .collect();
         // The config's programs whose shaders are all among the inputs.
-        let checked: std::collections::HashMap<PathBuf, Input> = inputs
+        let checked: std::collections::HashMap<PathBuf, &Input> = inputs
             .iter()
-            .map(|i| (programs::normal(&i.path), i.clone()))
+            .map(|i| (programs::normal(&i.path), i))
             .collect();
         let mut programs = Vec::new();
         for program in configured_programs(config_path.as_deref(), None)? {
@@ -1163,6 +1163,9 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
     reports.sort_by(|a, b| {
         (&a.path, a.stage, &a.stage_macro).cmp(&(&b.path, b.stage, &b.stage_macro))
     });
+    if let Some(cache) = &cache {
+        cache.finish();
+    }
     let mut results = results;
     let cross =
         oracles.map(|o| oracle::run(o, &settings, &mut reports, &mut results.links, args.jobs));

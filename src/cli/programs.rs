@@ -216,7 +216,7 @@ pub fn variants(
     programs: &[ResolvedProgram],
     settings: &crate::lint::Settings,
     jobs: Option<usize>,
-    known: &std::collections::HashMap<PathBuf, crate::lint::Input>,
+    known: &std::collections::HashMap<PathBuf, &crate::lint::Input>,
     hash: impl Fn(&crate::lint::Input, &crate::lint::Settings) -> u128 + Sync + Send,
 ) -> Result<(Vec<Variant>, PermutationCount), ToolError> {
     let mut count = PermutationCount::default();
@@ -227,7 +227,7 @@ pub fn variants(
             match known.get(&normal(file)) {
                 Some(input) => inputs.push(crate::lint::Input {
                     path: file.clone(),
-                    ..input.clone()
+                    ..(*input).clone()
                 }),
                 None => inputs.extend(read(std::slice::from_ref(file))?),
             }
