@@ -76,7 +76,8 @@ pub fn cost_of(
         first.version.number,
         first.version.is_es(),
     );
-    let uniform = crate::flow::branch_uniformity(unit, &resolution, &parsed.renames);
+    let analysis = crate::flow::uniformity::analyse(unit, &resolution, &parsed.renames, true);
+    let uniform = crate::flow::branch_uniformity(unit, &analysis);
     let dead = crate::sema::dead::analyse(unit, &resolution, &parsed.renames);
     let cost = crate::flow::cost::analyse(
         unit,

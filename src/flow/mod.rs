@@ -11,8 +11,7 @@ use std::collections::HashMap;
 
 use glsl_lang::visitor::{Host, Visit, Visitor};
 
-use crate::sema::resolve::{node_span, Resolution};
-use crate::syntax::keywords::Renames;
+use crate::sema::resolve::node_span;
 use crate::syntax::{ast, Span};
 
 /// The jumps inside each loop (nested loops' own `break`s included: a
@@ -62,12 +61,12 @@ impl Visitor for Loops {
 /// `break`, `return` or `discard` inside it runs in non-uniform control flow
 /// (the loop "runs as long as its slowest invocation"). Statements missing
 /// from the map are unknown.
+///
+/// `analysis` must have been run with its per-statement facts.
 pub fn branch_uniformity(
     unit: &ast::TranslationUnit,
-    resolution: &Resolution,
-    renames: &Renames,
+    analysis: &uniformity::Analysis,
 ) -> HashMap<Span, Option<Vec<(Span, String)>>> {
-    let analysis = uniformity::analyse(unit, resolution, renames, true);
     let facts: HashMap<Span, &uniformity::StatementFact> =
         analysis.statements.iter().map(|f| (f.span, f)).collect();
     let mut loops = Loops {

@@ -48,6 +48,8 @@ pub struct LintContext<'a> {
         &'a std::collections::HashMap<crate::syntax::Span, crate::sema::types::Ty>,
     /// The cost model with branch uniformity and cause chains, computed on first use.
     pub cost: std::cell::OnceCell<Option<Costing>>,
+    /// Dead values, computed on first use (`dead-value` and the cost model).
+    pub dead: std::cell::OnceCell<Option<crate::sema::dead::DeadValues>>,
 }
 
 impl LintContext<'_> {
@@ -92,11 +94,30 @@ impl LintContext<'_> {
                     return None;
                 }
                 let unit = self.parse.unit.as_ref()?;
+                // With the per-statement facts: the cost model reads them too.
                 Some(crate::flow::uniformity::analyse(
                     unit,
                     self.resolution?,
                     &self.parse.renames,
-                    false,
+                    true,
+                ))
+            })
+            .as_ref()
+    }
+
+    /// The locals whose values are never used (`sema::dead`), computed once;
+    /// `None` when the file did not parse cleanly.
+    pub fn dead(&self) -> Option<&crate::sema::dead::DeadValues> {
+        self.dead
+            .get_or_init(|| {
+                if !self.parse.errors.is_empty() {
+                    return None;
+                }
+                let unit = self.parse.unit.as_ref()?;
+                Some(crate::sema::dead::analyse(
+                    unit,
+                    self.resolution?,
+                    &self.parse.renames,
                 ))
             })
             .as_ref()
@@ -116,9 +137,8 @@ impl LintContext<'_> {
                     .iter()
                     .find(|p| p.name == self.settings.cost_profile)
                     .or_else(|| crate::flow::cost::profiles().first())?;
-                let uniformity =
-                    crate::flow::branch_uniformity(unit, resolution, &self.parse.renames);
-                let dead = crate::sema::dead::analyse(unit, resolution, &self.parse.renames);
+                let uniformity = crate::flow::branch_uniformity(unit, self.uniformity()?);
+                let dead = self.dead()?;
                 let cost = crate::flow::cost::analyse(
                     unit,
                     resolution,

@@ -341,6 +341,7 @@ fn check_one(
         uniformity: std::cell::OnceCell::new(),
         expression_types: &expression_types,
         cost: std::cell::OnceCell::new(),
+        dead: std::cell::OnceCell::new(),
         resolution: resolution.as_ref(),
         path: &input.path,
         stage: stage.map(|s| s.0),

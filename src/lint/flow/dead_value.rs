@@ -51,13 +51,9 @@ declare_rule! {
 }
 
 fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
-    let (Some(unit), Some(resolution)) = (&context.parse.unit, context.resolution) else {
+    let Some(dead) = context.dead() else {
         return;
     };
-    if !context.parse.errors.is_empty() {
-        return;
-    }
-    let dead = crate::sema::dead::analyse(unit, resolution, &context.parse.renames);
     for value in &dead.values {
         let mut diagnostic = Diagnostic::new(
             &DEAD_VALUE,

@@ -210,7 +210,9 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     if walk.found.is_empty() {
         return;
     }
-    let analysis = crate::flow::uniformity::analyse(unit, resolution, renames, true);
+    let Some(analysis) = context.uniformity() else {
+        return;
+    };
     for (span, name) in walk.found {
         let Some(fact) = analysis.statements.iter().find(|f| f.span == span) else {
             continue;
