@@ -17,7 +17,7 @@ mod flow;
 mod meta;
 pub(crate) mod names;
 mod semantic;
-pub(crate) mod stages;
+mod stages;
 mod types;
 mod uniformity;
 

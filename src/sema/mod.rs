@@ -5,6 +5,7 @@ pub mod builtins;
 pub mod calls;
 pub mod consteval;
 pub mod dead;
+pub mod effects;
 pub mod definite;
 pub mod emits;
 pub mod overloads;

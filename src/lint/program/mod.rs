@@ -27,7 +27,6 @@ pub mod unused_uniform;
 use std::collections::{BTreeMap, BTreeSet, HashSet};
 use std::path::PathBuf;
 
-use glsl_lang::visitor::{Host, Visit, Visitor};
 
 use super::diagnostic::Diagnostic;
 use super::registry::RULES;
@@ -297,44 +296,9 @@ pub fn per_vertex(ty: &Ty, stage: Stage, outputs: bool, patch: bool) -> Ty {
     }
 }
 
-/// Called function names and assigned variable names of a tree.
-struct Facts<'a> {
-    renames: &'a Renames,
-    calls: BTreeSet<String>,
-    writes: BTreeSet<String>,
-}
-
-impl Visitor for Facts<'_> {
-    fn visit_expr(&mut self, expr: &ast::Expr) -> Visit {
-        match &expr.content {
-            ast::ExprData::FunCall(function, _) => {
-                if let ast::FunIdentifierData::Expr(callee) = &function.content {
-                    if let ast::ExprData::Variable(name) = &callee.content {
-                        self.calls.insert(self.renames.original(&name.0).to_owned());
-                    }
-                }
-            }
-            ast::ExprData::Assignment(target, _, _) => {
-                if let Some(name) = crate::sema::resolve::root_variable(target) {
-                    self.writes
-                        .insert(self.renames.original(&name.0).to_owned());
-                }
-            }
-            _ => {}
-        }
-        Visit::Children
-    }
-}
-
 /// The names of the functions a function definition calls.
 pub fn calls_of(definition: &ast::FunctionDefinition, renames: &Renames) -> BTreeSet<String> {
-    let mut facts = Facts {
-        renames,
-        calls: BTreeSet::new(),
-        writes: BTreeSet::new(),
-    };
-    definition.visit(&mut facts);
-    facts.calls
+    crate::sema::effects::effects(definition, renames).calls
 }
 
 /// Whether a global is a member of an anonymous block (declared as a global
@@ -440,13 +404,8 @@ impl ProgramShader {
         renames: Renames,
         resolution: Resolution,
     ) -> ProgramShader {
-        let mut facts = Facts {
-            renames: &renames,
-            calls: BTreeSet::new(),
-            writes: BTreeSet::new(),
-        };
-        unit.visit(&mut facts);
-        let (calls, writes) = (facts.calls, facts.writes);
+        let facts = crate::sema::effects::effects(&unit, &renames);
+        let (calls, writes) = (facts.calls, facts.assigns);
         let used = resolution.uses.values().copied().collect();
         let locations = locations(&unit, &renames);
         let interpolation = interpolations(&unit, &renames);

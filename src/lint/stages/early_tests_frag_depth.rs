@@ -1,5 +1,5 @@
 use super::default_layouts;
-use super::writes::{closure, touches};
+use crate::sema::effects::{closure, touches};
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;

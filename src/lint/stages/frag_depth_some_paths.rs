@@ -1,6 +1,6 @@
 use std::collections::BTreeMap;
 
-use super::writes::{closure, main_body, touches, Effects};
+use crate::sema::effects::{closure, main_body, touches, Effects};
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;

@@ -15,7 +15,7 @@ pub mod position_not_written;
 pub mod tcs_output_index;
 pub mod tess_coord_z;
 pub mod tess_level_every_invocation;
-pub mod writes;
+
 
 use crate::sema::consteval;
 use crate::sema::resolve::node_span;

@@ -1,4 +1,4 @@
-use super::writes::{closure, main_body, touches};
+use crate::sema::effects::{closure, main_body, touches};
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;

@@ -3,7 +3,7 @@ use std::collections::BTreeMap;
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
-use crate::lint::stages::writes::{closure, touches, Effects};
+use crate::sema::effects::{closure, touches, Effects};
 use crate::sema::resolve::node_span;
 use crate::syntax::keywords::Renames;
 use crate::syntax::{ast, Span, Stage};
@@ -194,7 +194,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             .map(|i| resolution.symbols[*i].name.clone()),
     );
     let functions = closure(unit, renames);
-    let Some(main) = crate::lint::stages::writes::main_body(unit, renames) else {
+    let Some(main) = crate::sema::effects::main_body(unit, renames) else {
         return;
     };
     let mut walk = Walk {

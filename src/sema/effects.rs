@@ -1,5 +1,7 @@
-//! What statements assign and call, for the stage rules that follow one
-//! builtin output through `main` (`gl_FragDepth`, the geometry outputs).
+//! What a piece of the tree assigns and calls: the roots of the l-values it
+//! writes and the functions it calls, directly and closed over the shader's
+//! own functions. The stage rules that follow one builtin output through
+//! `main`, and the program rules (calls and writes across shaders), ask it.
 
 use std::collections::{BTreeMap, BTreeSet};
 
