@@ -566,6 +566,23 @@ fn parse_stage(word: Option<&String>) -> Result<Option<Stage>, ToolError> {
     }
 }
 
+/// One shader file, read, with the folder its `#include`s start from.
+pub(crate) fn read_input(file: &Path, stage: Option<Stage>) -> Result<Input, ToolError> {
+    let bytes = std::fs::read(file)
+        .map_err(|e| ToolError::Io(format!("cannot read `{}`: {e}", file.display())))?;
+    let directory = file
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."))
+        .to_path_buf();
+    Ok(Input {
+        path: file.to_path_buf(),
+        bytes,
+        stage,
+        directory,
+    })
+}
+
 /// The shaders under `paths` (`.` when empty), read; `-` is stdin when `stdin_ok`.
 fn collect_inputs(
     paths: &[PathBuf],
@@ -610,19 +627,7 @@ fn collect_inputs(
             )));
         }
         for file in found {
-            let bytes = std::fs::read(&file)
-                .map_err(|e| ToolError::Io(format!("cannot read `{}`: {e}", file.display())))?;
-            let directory = file
-                .parent()
-                .filter(|p| !p.as_os_str().is_empty())
-                .unwrap_or(Path::new("."))
-                .to_path_buf();
-            inputs.push(Input {
-                path: file,
-                bytes,
-                stage,
-                directory,
-            });
+            inputs.push(read_input(&file, stage)?);
         }
     }
     Ok(inputs)
@@ -1365,18 +1370,7 @@ fn debug(view: DebugView) -> Result<ExitCode, ToolError> {
         | DebugView::Symbols { file }
         | DebugView::Uniformity { file, .. } => file,
     };
-    let bytes = std::fs::read(file)
-        .map_err(|e| ToolError::Io(format!("cannot read `{}`: {e}", file.display())))?;
-    let input = Input {
-        path: file.clone(),
-        bytes,
-        stage: None,
-        directory: file
-            .parent()
-            .filter(|p| !p.as_os_str().is_empty())
-            .unwrap_or(Path::new("."))
-            .to_path_buf(),
-    };
+    let input = read_input(file, None)?;
     let (settings, _) = settings(&CommonArgs::default())?;
     let text = match view {
         DebugView::Tokens { .. } => crate::lint::engine::debug_tokens(&input, &settings),

@@ -176,25 +176,11 @@ pub fn with_defines(settings: &crate::lint::Settings, defines: &[Define]) -> cra
     settings
 }
 
-/// Reads the files of the programs, once each.
+/// Reads the files of the programs.
 pub fn read(files: &[PathBuf]) -> Result<Vec<crate::lint::Input>, ToolError> {
     files
         .iter()
-        .map(|file| {
-            let bytes = std::fs::read(file)
-                .map_err(|e| ToolError::Io(format!("cannot read `{}`: {e}", file.display())))?;
-            let directory = file
-                .parent()
-                .filter(|p| !p.as_os_str().is_empty())
-                .unwrap_or(Path::new("."))
-                .to_path_buf();
-            Ok(crate::lint::Input {
-                path: file.clone(),
-                bytes,
-                stage: None,
-                directory,
-            })
-        })
+        .map(|file| super::read_input(file, None))
         .collect()
 }
 

@@ -358,31 +358,6 @@ impl<'a> Walker<'a> {
         }
     }
 
-    fn binary_key(op: &ast::BinaryOpData) -> &'static str {
-        use ast::BinaryOpData as B;
-        match op {
-            B::Or => "||",
-            B::Xor => "^^",
-            B::And => "&&",
-            B::BitOr => "|",
-            B::BitXor => "^",
-            B::BitAnd => "&",
-            B::Equal => "==",
-            B::NonEqual => "!=",
-            B::Lt => "<",
-            B::Gt => ">",
-            B::Lte => "<=",
-            B::Gte => ">=",
-            B::LShift => "<<",
-            B::RShift => ">>",
-            B::Add => "+",
-            B::Sub => "-",
-            B::Mult => "*",
-            B::Div => "/",
-            B::Mod => "%",
-        }
-    }
-
     /// Whether an assignment's target lives outside registers: an output,
     /// a buffer or shared variable, or a built-in output (`gl_Position`...).
     fn stores_to_memory(&self, target: &ast::Expr) -> bool {
@@ -457,7 +432,7 @@ impl<'a> Walker<'a> {
                     let (ta, tb) = (self.ty(a), self.ty(b));
                     return cost.plus(self.multiply(span, &ta, &tb, &result));
                 }
-                let key = Self::binary_key(&op.content);
+                let key = crate::sema::typecheck::binary_symbol(&op.content);
                 let count = match key {
                     "&&" | "||" | "^^" | "==" | "!=" => components(&self.ty(a)),
                     _ => components(&result),

@@ -66,6 +66,19 @@ fn branch(b: &Branch, source: &SourceFile, causes: &[(u32, String)]) -> Value {
     })
 }
 
+/// The lines inside an `if` or `switch` that may diverge.
+fn divergent_lines(report: &CostReport<'_>) -> std::collections::BTreeSet<u32> {
+    let mut lines = std::collections::BTreeSet::new();
+    for b in &report.cost.branches {
+        if b.uniform != Some(true) && b.kind != crate::flow::cost::BranchKind::Loop {
+            let from = report.source.line_col(b.span.start as usize).line;
+            let to = report.source.line_col(b.span.end as usize).line;
+            lines.extend(from..=to);
+        }
+    }
+    lines
+}
+
 /// Cost per source line (1-based), from the costs at byte offsets.
 pub fn lines(report: &CostReport<'_>) -> BTreeMap<u32, f64> {
     let mut out = BTreeMap::new();
@@ -180,14 +193,7 @@ pub fn render_annotated(reports: &[CostReport<'_>]) -> String {
     let mut out = String::new();
     for report in reports {
         let per_line = lines(report);
-        let mut divergent = std::collections::BTreeSet::new();
-        for b in &report.cost.branches {
-            if b.uniform != Some(true) && b.kind != crate::flow::cost::BranchKind::Loop {
-                let from = report.source.line_col(b.span.start as usize).line;
-                let to = report.source.line_col(b.span.end as usize).line;
-                divergent.extend(from..=to);
-            }
-        }
+        let divergent = divergent_lines(report);
         let _ = writeln!(out, "{} ({} profile)", report.path, report.cost.profile);
         for (index, text) in report.source.text.lines().enumerate() {
             let line = index as u32 + 1;
@@ -258,14 +264,7 @@ pub fn render_html(reports: &[CostReport<'_>]) -> String {
             );
         }
         out.push_str("</table>\n<table class=\"src\">\n");
-        let mut divergent = std::collections::BTreeSet::new();
-        for b in &report.cost.branches {
-            if b.uniform != Some(true) && b.kind != crate::flow::cost::BranchKind::Loop {
-                let from = report.source.line_col(b.span.start as usize).line;
-                let to = report.source.line_col(b.span.end as usize).line;
-                divergent.extend(from..=to);
-            }
-        }
+        let divergent = divergent_lines(report);
         for (index, text) in report.source.text.lines().enumerate() {
             let line = index as u32 + 1;
             let cost = per_line.get(&line).copied();

@@ -150,6 +150,32 @@ fn run(
     (checker.problems, checker.types.unwrap_or_default())
 }
 
+/// A binary operator as written.
+pub fn binary_symbol(op: &ast::BinaryOpData) -> &'static str {
+    use ast::BinaryOpData as B;
+    match op {
+        B::Or => "||",
+        B::Xor => "^^",
+        B::And => "&&",
+        B::BitOr => "|",
+        B::BitXor => "^",
+        B::BitAnd => "&",
+        B::Equal => "==",
+        B::NonEqual => "!=",
+        B::Lt => "<",
+        B::Gt => ">",
+        B::Lte => "<=",
+        B::Gte => ">=",
+        B::LShift => "<<",
+        B::RShift => ">>",
+        B::Add => "+",
+        B::Sub => "-",
+        B::Mult => "*",
+        B::Div => "/",
+        B::Mod => "%",
+    }
+}
+
 /// One declared overload of a user function.
 #[derive(Debug, Clone)]
 struct Signature {
@@ -1311,27 +1337,7 @@ impl Checker<'_> {
 
     fn binary(&mut self, expr: &ast::Expr, op: &ast::BinaryOpData, l: Ty, r: Ty) -> Ty {
         use ast::BinaryOpData as B;
-        let symbol = match op {
-            B::Or => "||",
-            B::Xor => "^^",
-            B::And => "&&",
-            B::BitOr => "|",
-            B::BitXor => "^",
-            B::BitAnd => "&",
-            B::Equal => "==",
-            B::NonEqual => "!=",
-            B::Lt => "<",
-            B::Gt => ">",
-            B::Lte => "<=",
-            B::Gte => ">=",
-            B::LShift => "<<",
-            B::RShift => ">>",
-            B::Add => "+",
-            B::Sub => "-",
-            B::Mult => "*",
-            B::Div => "/",
-            B::Mod => "%",
-        };
+        let symbol = binary_symbol(op);
         let known = l.is_known() && r.is_known();
         let operands = |checker: &mut Self, note: Option<String>| {
             checker.problem(

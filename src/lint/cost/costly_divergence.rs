@@ -1,4 +1,4 @@
-use super::with_causes;
+use super::{chain_of, with_causes};
 use crate::declare_rule;
 use crate::flow::cost::BranchKind;
 use crate::lint::context::LintContext;
@@ -99,12 +99,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             branch.if_uniform,
             costing.cost.profile
         ));
-        let chain = costing
-            .uniformity
-            .get(&branch.span)
-            .cloned()
-            .flatten()
-            .unwrap_or_default();
+        let chain = chain_of(costing, branch);
         diagnostic = with_causes(diagnostic, None, &chain);
         let cheap = branch.sides.iter().all(|s| *s <= 8.0);
         diagnostic = diagnostic.help(if branch.samples {

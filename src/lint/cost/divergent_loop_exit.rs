@@ -1,4 +1,4 @@
-use super::with_causes;
+use super::{chain_of, with_causes};
 use crate::declare_rule;
 use crate::flow::cost::{BranchKind, Trips};
 use crate::lint::context::LintContext;
@@ -70,12 +70,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         if branch.kind != BranchKind::Loop || branch.uniform != Some(false) {
             continue;
         }
-        let chain = costing
-            .uniformity
-            .get(&branch.span)
-            .cloned()
-            .flatten()
-            .unwrap_or_default();
+        let chain = chain_of(costing, branch);
         let trips = match branch.trips {
             Some(Trips::Known(n)) => format!(
                 "up to {n} trips of {:.0} each",

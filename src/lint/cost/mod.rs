@@ -8,6 +8,19 @@ pub mod nested_divergence;
 use crate::lint::diagnostic::Diagnostic;
 use crate::syntax::Span;
 
+/// The cause chain of a branch that may diverge (empty when none is recorded).
+pub fn chain_of(
+    costing: &crate::lint::context::Costing,
+    branch: &crate::flow::cost::Branch,
+) -> Vec<(Span, String)> {
+    costing
+        .uniformity
+        .get(&branch.span)
+        .cloned()
+        .flatten()
+        .unwrap_or_default()
+}
+
 /// Adds a cause chain as labels, the first step "control flow depends on
 /// a possibly non-uniform value" at the condition.
 pub fn with_causes(

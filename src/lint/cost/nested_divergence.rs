@@ -1,4 +1,4 @@
-use super::with_causes;
+use super::{chain_of, with_causes};
 use crate::declare_rule;
 use crate::flow::cost::BranchKind;
 use crate::lint::context::LintContext;
@@ -69,12 +69,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         {
             continue;
         }
-        let chain = costing
-            .uniformity
-            .get(&branch.span)
-            .cloned()
-            .flatten()
-            .unwrap_or_default();
+        let chain = chain_of(costing, branch);
         let diagnostic = Diagnostic::new(
             &NESTED_DIVERGENCE,
             branch.condition.unwrap_or(branch.span),

@@ -27,7 +27,6 @@ pub mod unused_uniform;
 use std::collections::{BTreeMap, BTreeSet, HashSet};
 use std::path::PathBuf;
 
-
 use super::diagnostic::Diagnostic;
 use super::registry::RULES;
 use super::rule::Check;

@@ -54,6 +54,9 @@ declare_rule! {
 }
 
 fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
+    // Each producer's cost model, computed once, when an output goes unread.
+    let mut costs: std::collections::HashMap<u32, Option<crate::flow::cost::ShaderCost>> =
+        std::collections::HashMap::new();
     for (producer, consumer) in context.pairs() {
         let outputs = context.interface(producer, true);
         let inputs = context.interface(consumer, false);
@@ -75,7 +78,11 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
                         consumer.name()
                     ),
                 )
-                .note(match write_cost(output.shader, &output.shader.resolution.symbols[output.symbol].name) {
+                .note(match write_cost(
+                    output.shader,
+                    &output.shader.resolution.symbols[output.symbol].name,
+                    costs.entry(output.shader.file).or_insert_with(|| shader_cost(output.shader)).as_ref(),
+                ) {
                     Some(cost) if cost > 0.0 => format!(
                         "it costs interpolation and varying space for nothing, and the statements that write it {cost:.0} slots per invocation (`glint cost`, scalar profile)"
                     ),
@@ -90,9 +97,8 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
     }
 }
 
-/// What the statements that assign `name` cost, by the cost model (scalar
-/// profile, branches of unknown uniformity), once per run of their function.
-fn write_cost(shader: &ProgramShader, name: &str) -> Option<f64> {
+/// A shader's cost model (scalar profile, branches of unknown uniformity).
+fn shader_cost(shader: &ProgramShader) -> Option<crate::flow::cost::ShaderCost> {
     let types = crate::sema::typecheck::expression_types(
         &shader.unit,
         &shader.resolution,
@@ -102,7 +108,7 @@ fn write_cost(shader: &ProgramShader, name: &str) -> Option<f64> {
     );
     let profile = crate::flow::cost::profiles().first()?;
     let dead = std::collections::HashSet::new();
-    let cost = crate::flow::cost::analyse(
+    Some(crate::flow::cost::analyse(
         &shader.unit,
         &shader.resolution,
         &shader.renames,
@@ -113,7 +119,16 @@ fn write_cost(shader: &ProgramShader, name: &str) -> Option<f64> {
             loops_once: false,
             dead: &dead,
         },
-    );
+    ))
+}
+
+/// What the statements that assign `name` cost, once per run of their function.
+fn write_cost(
+    shader: &ProgramShader,
+    name: &str,
+    cost: Option<&crate::flow::cost::ShaderCost>,
+) -> Option<f64> {
+    let cost = cost?;
     // The spans of the expression statements that assign it.
     struct Writes<'a> {
         renames: &'a crate::syntax::keywords::Renames,

@@ -1,8 +1,8 @@
 use super::default_layouts;
-use crate::sema::effects::{closure, touches};
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
+use crate::sema::effects::{closure, touches};
 use crate::sema::resolve::node_span;
 use crate::syntax::{ast, Stage};
 

@@ -1,9 +1,9 @@
 use std::collections::BTreeMap;
 
-use crate::sema::effects::{closure, main_body, touches, Effects};
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
+use crate::sema::effects::{closure, main_body, touches, Effects};
 use crate::sema::resolve::node_span;
 use crate::syntax::keywords::Renames;
 use crate::syntax::{ast, Span, Stage};

@@ -16,7 +16,6 @@ pub mod tcs_output_index;
 pub mod tess_coord_z;
 pub mod tess_level_every_invocation;
 
-
 use crate::sema::consteval;
 use crate::sema::resolve::node_span;
 use crate::syntax::keywords::Renames;

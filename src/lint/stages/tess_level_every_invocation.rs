@@ -1,7 +1,7 @@
-use crate::sema::effects::{closure, main_body, touches};
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
+use crate::sema::effects::{closure, main_body, touches};
 use crate::sema::resolve::node_span;
 use crate::syntax::Stage;
 
