@@ -111,6 +111,9 @@ pub enum FixAvailability {
 pub enum Check {
     File(fn(&LintContext<'_>, &mut Vec<Diagnostic>)),
     Program(fn(&crate::lint::program::ProgramContext<'_>, &mut Vec<Diagnostic>)),
+    /// Reported by another part of glint, named here (the engine when a check
+    /// panics, the suppression pass, the oracles): no check of its own.
+    Reported(&'static str),
 }
 
 impl Check {
@@ -219,6 +222,27 @@ macro_rules! declare_rule {
             fix: $crate::lint::rule::FixAvailability::$fix,
             docs: concat!($($doc, "\n"),*),
             check: $crate::lint::rule::Check::File($check),
+        };
+    };
+    (
+        $(#[doc = $doc:literal])*
+        $vis:vis static $ident:ident = {
+            code: $code:literal,
+            name: $name:literal,
+            category: $category:ident,
+            stages: $stages:expr,
+            fix: $fix:ident,
+            reported_by: $by:literal $(,)?
+        }
+    ) => {
+        $vis static $ident: $crate::lint::rule::Rule = $crate::lint::rule::Rule {
+            code: $code,
+            name: $name,
+            category: $crate::lint::rule::Category::$category,
+            stages: $stages,
+            fix: $crate::lint::rule::FixAvailability::$fix,
+            docs: concat!($($doc, "\n"),*),
+            check: $crate::lint::rule::Check::Reported($by),
         };
     };
     (

@@ -1,6 +1,4 @@
 use crate::declare_rule;
-use crate::lint::context::LintContext;
-use crate::lint::diagnostic::Diagnostic;
 
 declare_rule! {
     /// ## What it does
@@ -29,9 +27,6 @@ declare_rule! {
         category: Suspicious,
         stages: None,
         fix: None,
-        check: check,
+        reported_by: "the engine, when checking a file panics",
     }
 }
-
-/// The CLI reports this rule when checking a file panics.
-fn check(_context: &LintContext<'_>, _out: &mut Vec<Diagnostic>) {}

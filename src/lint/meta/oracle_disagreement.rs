@@ -1,5 +1,4 @@
 use crate::declare_rule;
-use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
 use crate::lint::engine::{FileReport, Verdict};
 use crate::lint::settings::Settings;
@@ -47,12 +46,9 @@ declare_rule! {
         category: Notice,
         stages: None,
         fix: None,
-        check: check,
+        reported_by: "the oracle layer, after the cross-checks ran (`cross_check_file`)",
     }
 }
-
-/// The CLI reports this rule after the oracles ran (`cross_check_file`).
-fn check(_context: &LintContext<'_>, _out: &mut Vec<Diagnostic>) {}
 
 /// Whether glint and the oracle disagree on a shader's compile verdict.
 pub fn file_disagrees(report: &FileReport, oracle: &OracleReport) -> bool {

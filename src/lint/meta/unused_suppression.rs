@@ -1,6 +1,4 @@
 use crate::declare_rule;
-use crate::lint::context::LintContext;
-use crate::lint::diagnostic::Diagnostic;
 
 declare_rule! {
     /// ## What it does
@@ -33,9 +31,6 @@ declare_rule! {
         category: Suspicious,
         stages: None,
         fix: None,
-        check: check,
+        reported_by: "the suppression pass (`lint::suppression`)",
     }
 }
-
-/// The engine reports this rule after suppressions are applied (see `lint::suppression`).
-fn check(_context: &LintContext<'_>, _out: &mut Vec<Diagnostic>) {}
