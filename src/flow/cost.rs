@@ -54,8 +54,14 @@ struct AccessRow {
     category: String,
 }
 
+#[derive(Debug, Clone, Deserialize)]
+struct SelectRow {
+    max_side: f64,
+}
+
 #[derive(Debug, Deserialize)]
 struct CostFile {
+    select: SelectRow,
     #[serde(rename = "profile")]
     profiles: Vec<Profile>,
     #[serde(rename = "operator")]
@@ -71,6 +77,12 @@ const COST: &str = include_str!(concat!(env!("OUT_DIR"), "/cost.json"));
 fn table() -> &'static CostFile {
     static TABLE: OnceLock<CostFile> = OnceLock::new();
     TABLE.get_or_init(|| serde_json::from_str(COST).expect("rules/cost.toml"))
+}
+
+/// The dearest side (in slots) of an `if` that compilers still flatten into a
+/// select (`[select]` in `rules/cost.toml`).
+pub fn select_limit() -> f64 {
+    table().select.max_side
 }
 
 /// The profiles of `rules/cost.toml`.
@@ -231,8 +243,14 @@ pub struct Branch {
     pub sides: Vec<f64>,
     /// Whether a side samples a texture.
     pub samples: bool,
-    /// Inside a branch that may diverge.
+    /// Inside a branch that may diverge. An `if` that is the `else` of another
+    /// (`else if`) is nested only where the chain's first `if` is.
     pub nested_in_divergent: bool,
+    /// An `if` whose sides are at most one assignment each (or such an `if`)
+    /// of arithmetic only (no texture, memory or user function), each within
+    /// `select_limit()`. Compilers evaluate both sides and select, whatever
+    /// the invocations do, so divergence adds nothing to it.
+    pub selectable: bool,
     pub trips: Option<Trips>,
 }
 
@@ -276,6 +294,15 @@ struct Walker<'a> {
     function: String,
     multiplier: f64,
     divergent_depth: usize,
+    /// Set just before the `else` of an `if` is walked when that `else` is an
+    /// `if`: whether the chain's first `if` is nested in a divergent branch.
+    else_if_nested: Option<bool>,
+    /// Whether the last `if` walked is selectable (see `Branch::selectable`).
+    last_selectable: bool,
+    /// Calls of user functions, of builtins that are not arithmetic, and
+    /// stores to memory (`buffer`, `shared`) so far, counted to tell
+    /// arithmetic sides.
+    effects: usize,
     unknown_trips: bool,
     branches: Vec<Branch>,
     at: BTreeMap<usize, f64>,
@@ -374,6 +401,36 @@ impl<'a> Walker<'a> {
         }
     }
 
+    /// Whether a side just walked, of cost `cost`, is cheap enough to select:
+    /// an `if` side (an `else if`) when that `if` is selectable, any other
+    /// side when it costs at most the table's limit.
+    fn side_fits(&self, side: &ast::Statement, cost: f64) -> bool {
+        let mut side = side;
+        while let ast::StatementData::Compound(compound) = &side.content {
+            match compound.statement_list.as_slice() {
+                [only] => side = only,
+                _ => break,
+            }
+        }
+        match &side.content {
+            ast::StatementData::Selection(_) => self.last_selectable,
+            _ => cost <= select_limit(),
+        }
+    }
+
+    /// Whether an l-value is in a `buffer` block or `shared`: memory other
+    /// invocations see, unlike an output.
+    fn stores_to_shared_memory(&self, target: &ast::Expr) -> bool {
+        crate::sema::resolve::root_variable(target)
+            .and_then(|root| self.resolution.symbol_used(root))
+            .is_some_and(|index| {
+                matches!(
+                    self.resolution.storage.get(&index).copied(),
+                    Some("buffer" | "shared")
+                )
+            })
+    }
+
     fn multiply(&mut self, span: Span, a: &Ty, b: &Ty, result: &Ty) -> PathCost {
         let mads = match (a, b) {
             (Ty::Matrix(c, r), Ty::Vector(_, _)) => f64::from(*c) * f64::from(*r),
@@ -449,6 +506,9 @@ impl<'a> Walker<'a> {
             E::Assignment(target, op, value) => {
                 let mut cost = self.expr(target).plus(self.expr(value));
                 if self.stores_to_memory(target) {
+                    if self.stores_to_shared_memory(target) {
+                        self.effects += 1;
+                    }
                     let count = components(&self.ty(target));
                     cost = cost.plus(self.operator("store", span, count));
                 }
@@ -482,6 +542,7 @@ impl<'a> Walker<'a> {
                         };
                         let name = self.renames.original(&name.0).to_owned();
                         if let Some(definition) = self.definitions.get(&name).copied() {
+                            self.effects += 1;
                             return cost.plus(self.call(&name, definition));
                         }
                         if let Some(row) = self.functions.get(name.as_str()).copied() {
@@ -497,29 +558,38 @@ impl<'a> Walker<'a> {
                             } else {
                                 row.weight
                             };
-                            return cost.plus(self.charge(
-                                span,
-                                amount,
-                                Category::parse(&row.category),
-                            ));
+                            let category = Category::parse(&row.category);
+                            if !matches!(category, Category::Alu) {
+                                self.effects += 1;
+                            }
+                            return cost.plus(self.charge(span, amount, category));
                         }
                         cost
                     }
                     ast::FunIdentifierData::TypeSpecifier(_) => {
-                        // A constructor converts when the base type changes.
+                        // A constructor converts each argument whose base
+                        // type differs from the result's; the compiler folds
+                        // the conversion of a literal.
                         let result = self.ty(expr);
-                        let from = arguments.first().map(|a| self.ty(a));
                         let base = |t: &Ty| match t {
                             Ty::Scalar(b) | Ty::Vector(b, _) => Some(*b),
                             Ty::Matrix(..) => Some(Base::Float),
                             _ => None,
                         };
-                        match (base(&result), from.as_ref().and_then(base)) {
-                            (Some(a), Some(b)) if a != b => {
-                                let count = components(&result);
-                                cost.plus(self.operator("constructor", span, count))
-                            }
-                            _ => cost,
+                        let Some(to) = base(&result) else {
+                            return cost;
+                        };
+                        let count: f64 = arguments
+                            .iter()
+                            .filter(|a| !is_literal(a))
+                            .map(|a| self.ty(a))
+                            .filter(|t| base(t).is_some_and(|b| b != to))
+                            .map(|t| components(&t))
+                            .sum();
+                        if count > 0.0 {
+                            cost.plus(self.operator("constructor", span, count.min(components(&result))))
+                        } else {
+                            cost
                         }
                     }
                 }
@@ -624,7 +694,10 @@ impl<'a> Walker<'a> {
                 let span = node_span(statement);
                 let uniform = (self.uniform)(span);
                 let divergent = uniform != Some(true);
-                let nested = self.divergent_depth > 0;
+                let nested = self
+                    .else_if_nested
+                    .take()
+                    .unwrap_or(self.divergent_depth > 0);
                 let condition = self.expr(&selection.cond);
                 let (then, otherwise) = match &selection.rest.content {
                     ast::SelectionRestStatementData::Statement(then) => (then, None),
@@ -632,11 +705,27 @@ impl<'a> Walker<'a> {
                         (then, Some(otherwise))
                     }
                 };
+                let effects_before = self.effects;
                 let a = self.side(divergent, |w| w.statement(then));
+                let then_fits = self.side_fits(then, a.divergent.total());
                 let b = match otherwise {
-                    Some(o) => self.side(divergent, |w| w.statement(o)),
+                    Some(o) => self.side(divergent, |w| {
+                        if matches!(o.content, S::Selection(_)) {
+                            w.else_if_nested = Some(nested);
+                        }
+                        let cost = w.statement(o);
+                        w.else_if_nested = None;
+                        cost
+                    }),
                     None => PathCost::default(),
                 };
+                let else_fits = otherwise.is_none_or(|o| self.side_fits(o, b.divergent.total()));
+                let selectable = self.effects == effects_before
+                    && then_fits
+                    && else_fits
+                    && flattenable(then)
+                    && otherwise.is_none_or(|o| flattenable(o));
+                self.last_selectable = selectable;
                 let cost = PathCost {
                     best: condition.best.plus(a.best.cheaper(b.best)),
                     worst: condition.worst.plus(a.worst.dearer(b.worst)),
@@ -660,6 +749,7 @@ impl<'a> Walker<'a> {
                     sides: vec![a.divergent.total(), b.divergent.total()],
                     samples: a.divergent.texture + b.divergent.texture > 0.0,
                     nested_in_divergent: nested,
+                    selectable,
                     trips: None,
                 });
                 cost
@@ -712,6 +802,7 @@ impl<'a> Walker<'a> {
                     sides: cases.iter().map(|c| c.divergent.total()).collect(),
                     samples: all.texture > 0.0,
                     nested_in_divergent: nested,
+                    selectable: false,
                     trips: None,
                 });
                 PathCost {
@@ -799,6 +890,7 @@ impl<'a> Walker<'a> {
             sides: vec![each.divergent.total()],
             samples: each.divergent.texture > 0.0,
             nested_in_divergent: nested,
+            selectable: false,
             trips: Some(trips),
         });
         total
@@ -974,6 +1066,9 @@ pub fn analyse(
         function: String::new(),
         multiplier: 1.0,
         divergent_depth: 0,
+        else_if_nested: None,
+        effects: 0,
+        last_selectable: false,
         unknown_trips: false,
         branches: Vec::new(),
         at: BTreeMap::new(),
@@ -1008,5 +1103,44 @@ pub fn analyse(
         functions: costs,
         branches,
         at: walker.at,
+    }
+}
+
+/// Whether a side of an `if` is at most one assignment, or an `if` whose
+/// sides are: the shape compilers turn into a select.
+fn flattenable(statement: &ast::Statement) -> bool {
+    use ast::StatementData as S;
+    match &statement.content {
+        S::Expression(expression) => match &expression.0 {
+            None => true,
+            Some(expr) => matches!(expr.content, ast::ExprData::Assignment(..)),
+        },
+        S::Compound(compound) => match compound.statement_list.as_slice() {
+            [] => true,
+            [only] => flattenable(only),
+            _ => false,
+        },
+        S::Selection(selection) => match &selection.rest.content {
+            ast::SelectionRestStatementData::Statement(then) => flattenable(then),
+            ast::SelectionRestStatementData::Else(then, otherwise) => {
+                flattenable(then) && flattenable(otherwise)
+            }
+        },
+        _ => false,
+    }
+}
+
+/// A literal, possibly negated: its conversions are folded.
+fn is_literal(expr: &ast::Expr) -> bool {
+    match &expr.content {
+        ast::ExprData::IntConst(_)
+        | ast::ExprData::UIntConst(_)
+        | ast::ExprData::BoolConst(_)
+        | ast::ExprData::FloatConst(_)
+        | ast::ExprData::DoubleConst(_) => true,
+        ast::ExprData::Unary(op, operand) => {
+            matches!(op.content, ast::UnaryOpData::Minus) && is_literal(operand)
+        }
+        _ => false,
     }
 }

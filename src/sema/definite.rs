@@ -4,10 +4,20 @@
 //!
 //! The analysis follows the statements, not a control-flow graph: `if`
 //! branches meet at their end, loops are assumed to run zero times (once for
-//! `do`-`while` and for a `for` whose literal bounds make it run), `break` states meet after the loop, `return`, `discard`
-//! and `continue` end a path. A write to any part of a variable (an element, a
-//! component) counts as a write of all of it, so that what is reported is
-//! never assigned at all on the paths that reach the read.
+//! `do`-`while` and for a `for` whose literal bounds make it run), `break`
+//! states meet after the loop, `return`, `discard` and `continue` end a path.
+//! A write to any part of a variable (an element, a component) counts as a
+//! write of all of it, so that what is reported is never assigned at all on
+//! the paths that reach the read.
+//!
+//! Only what the text proves is reported. A read that a condition guards,
+//! when that condition came after the `if`, loop or `switch` that assigned the
+//! variable on some paths only, is not reported (the conditions may be the
+//! same); nor is a read guarded inside a loop that assigns the variable later
+//! in its body (a later trip reads the earlier trip's value), unless the
+//! variable is declared inside that loop. An `inout` parameter of a user
+//! function whose body assigns it before any read is written, not read, by a
+//! call.
 
 use std::collections::{HashMap, HashSet};
 
@@ -83,14 +93,26 @@ pub fn analyse(
         directions,
         tracked: HashMap::new(),
         partly: HashMap::new(),
+        declared_in: HashMap::new(),
+        written: Vec::new(),
+        loops: Vec::new(),
+        pending: Vec::new(),
+        depth: 0,
         reported: HashSet::new(),
         breaks: Vec::new(),
         findings: Findings::default(),
     };
-    for external in &unit.0 {
-        if let ast::ExternalDeclarationData::FunctionDefinition(definition) = &external.content {
-            analyser.function(definition);
-        }
+    let definitions: Vec<&ast::FunctionDefinition> = unit
+        .0
+        .iter()
+        .filter_map(|external| match &external.content {
+            ast::ExternalDeclarationData::FunctionDefinition(definition) => Some(definition),
+            _ => None,
+        })
+        .collect();
+    analyser.inout_parameters_read(&definitions);
+    for definition in definitions {
+        analyser.function(definition);
     }
     analyser.findings
 }
@@ -166,8 +188,25 @@ struct Analyser<'a> {
     /// Symbol index by the span of its declaration.
     /// Locals declared without a value, by symbol index: where.
     tracked: HashMap<usize, Span>,
-    /// Where a tracked local became assigned on some paths only.
-    partly: HashMap<usize, Span>,
+    /// How many loops enclose the declaration of each tracked local: a loop
+    /// inside the declaration's scope declares a new variable at each trip.
+    declared_in: HashMap<usize, usize>,
+    /// Where a tracked local became assigned on some paths only (an `if` or a
+    /// `switch`), and the branch depth of that statement.
+    partly: HashMap<usize, (Span, usize)>,
+    /// Every write so far in the function, in the order of the text.
+    written: Vec<usize>,
+    /// The depth of the body of each enclosing loop, innermost last.
+    loops: Vec<usize>,
+    /// Reads inside a loop that no assignment before them reaches, with their
+    /// symbol and the number of enclosing loops (the outermost ones) in whose
+    /// body a condition guards them: a write later in such a loop may reach
+    /// the read on a later trip (`if (i > 0) … x; x = …;`), so the read is
+    /// reported only if none of those loops writes the variable.
+    pending: Vec<(UninitialisedRead, usize, usize)>,
+    /// How many branches, loop bodies and `switch` bodies enclose the
+    /// statement being analysed.
+    depth: usize,
     reported: HashSet<usize>,
     /// The states at the `break`s of each enclosing loop or `switch`.
     breaks: Vec<State>,
@@ -176,8 +215,35 @@ struct Analyser<'a> {
 
 impl Analyser<'_> {
     fn function(&mut self, definition: &ast::FunctionDefinition) {
+        self.function_with(definition, &HashMap::new());
+    }
+
+    /// Analyses a function whose parameters in `unset` (symbol indices) are
+    /// treated as locals declared without a value.
+    fn function_with(
+        &mut self,
+        definition: &ast::FunctionDefinition,
+        unset: &HashMap<usize, usize>,
+    ) {
         self.tracked.clear();
+        self.declared_in.clear();
+        self.reported.clear();
         self.partly.clear();
+        self.written.clear();
+        self.loops.clear();
+        self.pending.clear();
+        self.depth = 0;
+        for parameter in &definition.prototype.parameters {
+            if let ast::FunctionParameterDeclarationData::Named(_, declarator) = &parameter.content
+            {
+                let name = &declarator.ident.ident;
+                if let Some(index) = self.symbol_declared(name) {
+                    if unset.contains_key(&index) {
+                        self.tracked.insert(index, node_span(name));
+                    }
+                }
+            }
+        }
         let mut state: State = Some(HashSet::new());
         for statement in &definition.statement.statement_list {
             state = self.statement(statement, state);
@@ -198,6 +264,58 @@ impl Analyser<'_> {
         }
     }
 
+    /// Finds the `inout` parameters of user functions that the body never
+    /// reads before assigning them, and marks them as written only in the
+    /// directions, so that passing a local without a value to one (a function
+    /// that fills two matrices through `inout`) is not a read of that local.
+    fn inout_parameters_read(&mut self, definitions: &[&ast::FunctionDefinition]) {
+        let mut unread: Vec<(String, usize, usize)> = Vec::new();
+        for definition in definitions {
+            let parameters = &definition.prototype.parameters;
+            let mut inout = HashMap::new();
+            for (i, parameter) in parameters.iter().enumerate() {
+                let ast::FunctionParameterDeclarationData::Named(qualifier, declarator) =
+                    &parameter.content
+                else {
+                    continue;
+                };
+                if parameter_direction(qualifier.as_ref()) != (true, true) {
+                    continue;
+                }
+                if let Some(index) = self.symbol_declared(&declarator.ident.ident) {
+                    inout.insert(index, i);
+                }
+            }
+            if inout.is_empty() {
+                continue;
+            }
+            self.function_with(definition, &inout);
+            let read: HashSet<usize> = std::mem::take(&mut self.findings.uninitialised)
+                .iter()
+                .filter_map(|r| {
+                    inout
+                        .iter()
+                        .find(|(&index, _)| self.tracked.get(&index) == Some(&r.declared))
+                        .map(|(_, &i)| i)
+                })
+                .collect();
+            self.findings = Findings::default();
+            let name = self.renames.original(&definition.prototype.name.0).to_owned();
+            for &i in inout.values() {
+                if !read.contains(&i) {
+                    unread.push((name.clone(), parameters.len(), i));
+                }
+            }
+        }
+        for (name, count, i) in unread {
+            for overload in self.directions.get_mut(&name).into_iter().flatten() {
+                if overload.len() == count {
+                    overload[i] = (false, true);
+                }
+            }
+        }
+    }
+
     /// Records the assignments of `before` that `after` lost at `at`.
     fn note_partial(&mut self, branches: &[&State], at: Span) {
         let mut any = HashSet::new();
@@ -211,7 +329,7 @@ impl Analyser<'_> {
         }
         let all = all.unwrap_or_default();
         for index in any.difference(&all) {
-            self.partly.entry(*index).or_insert(at);
+            self.partly.entry(*index).or_insert((at, self.depth));
         }
     }
 
@@ -227,13 +345,13 @@ impl Analyser<'_> {
                 let state = self.expr(&selection.cond, state);
                 match &selection.rest.content {
                     ast::SelectionRestStatementData::Statement(then) => {
-                        let after_then = self.statement(then, state.clone());
+                        let after_then = self.branch(then, state.clone());
                         self.note_partial(&[&after_then, &state], node_span(statement));
                         meet(after_then, state)
                     }
                     ast::SelectionRestStatementData::Else(then, otherwise) => {
-                        let after_then = self.statement(then, state.clone());
-                        let after_else = self.statement(otherwise, state);
+                        let after_then = self.branch(then, state.clone());
+                        let after_else = self.branch(otherwise, state);
                         self.note_partial(&[&after_then, &after_else], node_span(statement));
                         meet(after_then, after_else)
                     }
@@ -251,7 +369,7 @@ impl Analyser<'_> {
                         current = meet(current, entry.clone());
                         continue;
                     }
-                    current = self.statement(statement, current);
+                    current = self.branch(statement, current);
                 }
                 let broken = self.breaks.pop().flatten();
                 ends.push(current);
@@ -263,7 +381,7 @@ impl Analyser<'_> {
                 self.note_partial(&refs, node_span(statement));
                 ends.into_iter().fold(None, meet)
             }
-            ast::StatementData::Iteration(iteration) => self.iteration(statement, iteration, state),
+            ast::StatementData::Iteration(iteration) => self.iteration(node_span(statement), iteration, state),
             ast::StatementData::Jump(jump) => match &jump.content {
                 ast::JumpStatementData::Return(Some(value)) => {
                     self.expr(value, state);
@@ -288,9 +406,46 @@ impl Analyser<'_> {
         }
     }
 
+    /// A statement that runs only on some paths: an arm of an `if`, a
+    /// statement of a `switch`, a loop body.
+    fn branch(&mut self, statement: &ast::Statement, state: State) -> State {
+        self.depth += 1;
+        let state = self.statement(statement, state);
+        self.depth -= 1;
+        state
+    }
+
     fn iteration(
         &mut self,
-        statement: &ast::Statement,
+        at: Span,
+        iteration: &ast::IterationStatement,
+        state: State,
+    ) -> State {
+        let start = self.written.len();
+        self.loops.push(self.depth + 1);
+        let state = self.loop_statement(at, iteration, state);
+        self.loops.pop();
+        let in_loop: HashSet<usize> = self.written[start..].iter().copied().collect();
+        let level = self.loops.len();
+        // Reads guarded inside this loop that a write in the loop may reach.
+        let declared_in = &self.declared_in;
+        self.pending.retain(|(_, index, guarded)| {
+            let outside = declared_in.get(index).is_none_or(|&loops| loops <= level);
+            !(level < *guarded && outside && in_loop.contains(index))
+        });
+        if self.loops.is_empty() {
+            for (read, index, _) in std::mem::take(&mut self.pending) {
+                if self.reported.insert(index) {
+                    self.findings.uninitialised.push(read);
+                }
+            }
+        }
+        state
+    }
+
+    fn loop_statement(
+        &mut self,
+        at: Span,
         iteration: &ast::IterationStatement,
         state: State,
     ) -> State {
@@ -305,8 +460,8 @@ impl Analyser<'_> {
         let after = match &iteration.content {
             ast::IterationStatementData::While(condition, body) => {
                 let state = self.condition(condition, state);
-                let end = self.statement(body, state.clone());
-                self.note_partial(&[&end, &state], node_span(statement));
+                let end = self.branch(body, state.clone());
+                self.note_partial(&[&end, &state], at);
                 if always(Some(condition)) {
                     None
                 } else {
@@ -314,7 +469,7 @@ impl Analyser<'_> {
                 }
             }
             ast::IterationStatementData::DoWhile(body, condition) => {
-                let end = self.statement(body, state);
+                let end = self.branch(body, state);
                 let end = self.expr(condition, end);
                 if matches!(condition.content, ast::ExprData::BoolConst(true)) {
                     None
@@ -334,7 +489,7 @@ impl Analyser<'_> {
                     Some(condition) => self.condition(condition, state),
                     None => state,
                 };
-                let end = self.statement(body, state.clone());
+                let end = self.branch(body, state.clone());
                 if let Some(post) = &rest.post_expr {
                     self.expr(post, end.clone());
                 }
@@ -343,7 +498,7 @@ impl Analyser<'_> {
                 } else if runs_once(init, rest.condition.as_ref()) {
                     end
                 } else {
-                    self.note_partial(&[&end, &state], node_span(statement));
+                    self.note_partial(&[&end, &state], at);
                     state
                 }
             }
@@ -383,6 +538,7 @@ impl Analyser<'_> {
                 None => {
                     if let Some(index) = self.symbol_declared(name) {
                         self.tracked.insert(index, node_span(name));
+                        self.declared_in.insert(index, self.loops.len());
                     }
                 }
             }
@@ -407,6 +563,7 @@ impl Analyser<'_> {
         let mut state = state;
         if let (Some(index), Some(set)) = (self.symbol_declared(name), state.as_mut()) {
             set.insert(index);
+            self.written.push(index);
         }
         state
     }
@@ -430,6 +587,7 @@ impl Analyser<'_> {
     fn write(&mut self, target: &ast::Expr, mut state: State) -> State {
         if let (Some(index), Some(set)) = (self.written_variable(target), state.as_mut()) {
             set.insert(index);
+            self.written.push(index);
         }
         state
     }
@@ -455,15 +613,35 @@ impl Analyser<'_> {
         let Some(&declared) = self.tracked.get(&index) else {
             return;
         };
-        if set.contains(&index) || !self.reported.insert(index) {
+        if set.contains(&index) {
             return;
         }
-        self.findings.uninitialised.push(UninitialisedRead {
+        let partly = self.partly.get(&index).copied();
+        // A read under a condition that came after the partial assignment may
+        // be guarded by the same condition (`if (a || b) x = …; if (a) … x`,
+        // `while (…) a[count++] = …; for (i < count) … a[i]`): the unassigned
+        // path is then not known to reach it.
+        if partly.is_some_and(|(_, depth)| self.depth > depth) {
+            return;
+        }
+        if self.reported.contains(&index) {
+            return;
+        }
+        let read = UninitialisedRead {
             name: self.renames.original(&name.0).to_owned(),
             span,
             declared,
-            partly_at: self.partly.get(&index).copied(),
-        });
+            partly_at: partly.map(|(at, _)| at),
+        };
+        // The enclosing loops in whose body a condition guards this read: the
+        // outermost ones, since bodies nest.
+        let guarded = self.loops.iter().filter(|&&body| self.depth > body).count();
+        if guarded == 0 {
+            self.reported.insert(index);
+            self.findings.uninitialised.push(read);
+        } else {
+            self.pending.push((read, index, guarded));
+        }
     }
 
     /// Whether argument `i` of a call to `name` with `count` arguments is

@@ -1,6 +1,6 @@
 use super::{chain_of, with_causes};
 use crate::declare_rule;
-use crate::flow::cost::BranchKind;
+use crate::flow::cost::{select_limit, BranchKind};
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
 
@@ -76,7 +76,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         return;
     }
     for branch in &costing.cost.branches {
-        if branch.kind == BranchKind::Loop || branch.uniform != Some(false) {
+        if branch.kind == BranchKind::Loop || branch.uniform != Some(false) || branch.selectable {
             continue;
         }
         let extra = branch.extra();
@@ -101,7 +101,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         ));
         let chain = chain_of(costing, branch);
         diagnostic = with_causes(diagnostic, None, &chain);
-        let cheap = branch.sides.iter().all(|s| *s <= 8.0);
+        let cheap = branch.sides.iter().all(|s| *s <= select_limit());
         diagnostic = diagnostic.help(if branch.samples {
             "move the texture fetches out of the branch (sample once before it), or branch on a uniform"
         } else if cheap {

@@ -65,6 +65,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         if branch.kind == BranchKind::Loop
             || branch.uniform != Some(false)
             || !branch.nested_in_divergent
+            || branch.selectable
             || branch.sides.iter().filter(|s| **s > 0.0).count() < 2
         {
             continue;
