@@ -20,7 +20,12 @@
 //! depend on which parameters are non-uniform (a bit per parameter), and are
 //! instantiated at each call. A restricted operation whose control is
 //! non-uniform inside its own function is recorded there; one that is
-//! non-uniform only because of a caller is recorded at the call.
+//! non-uniform only because of a caller is recorded at the call. The
+//! per-statement facts (branches, loops, jumps) of a function are made
+//! non-uniform, after every call is known, where they depend on a parameter
+//! that some call passes a non-uniform argument for: a loop in a helper that
+//! `main` calls with per-fragment values exits at a different trip in each
+//! invocation.
 
 use std::collections::{BTreeMap, HashMap, HashSet};
 
@@ -97,6 +102,10 @@ pub struct StatementFact {
     pub control: Option<CauseId>,
     /// The value of the condition or of the variables the statement assigns.
     pub values: Vec<(String, Option<CauseId>)>,
+    /// The parameters of the function (a bit per position) on which `control`
+    /// and each of `values` also depend; once every call is known, those that
+    /// some call passes a non-uniform argument for make them non-uniform.
+    pub params: (u64, Vec<u64>),
 }
 
 #[derive(Debug, Clone, Default)]
@@ -240,6 +249,7 @@ pub fn analyse(
         source_causes: HashMap::new(),
         budget: STATEMENT_BUDGET,
         read_only: HashSet::new(),
+        arguments: Vec::new(),
     };
     for external in &unit.0 {
         if let ast::ExternalDeclarationData::Declaration(declaration) = &external.content {
@@ -254,6 +264,7 @@ pub fn analyse(
     for _round in 0..8 {
         let before: HashSet<usize> = shared.globals.keys().copied().collect();
         shared.summaries.clear();
+        shared.arguments.clear();
         for &index in &order {
             let summary = FunctionAnalyser::run(&mut shared, definitions[index]);
             shared
@@ -270,13 +281,77 @@ pub fn analyse(
     if shared.budget == 0 {
         return Analysis::default();
     }
+    let parameters = parameter_causes(&mut shared);
     let mut analysis = shared.analysis;
     analysis.operations = shared.operations.into_values().collect();
     analysis.statements = shared
         .statements
         .map(|s| s.into_values().collect())
         .unwrap_or_default();
+    for fact in &mut analysis.statements {
+        let Some(causes) = parameters.get(&fact.function) else {
+            continue;
+        };
+        let through = |bits: u64| {
+            (0..causes.len().min(64))
+                .filter(|p| bits & (1 << p) != 0)
+                .find_map(|p| causes[p])
+        };
+        if fact.control.is_none() {
+            fact.control = through(fact.params.0);
+        }
+        for (i, (_, value)) in fact.values.iter_mut().enumerate() {
+            if value.is_none() {
+                *value = fact.params.1.get(i).copied().and_then(through);
+            }
+        }
+    }
     analysis
+}
+
+/// For each function, the cause that makes each parameter non-uniform: the
+/// first call (in source order) that passes it a non-uniform argument,
+/// directly or through the caller's own parameters; `None` where every call
+/// passes a uniform one.
+fn parameter_causes(shared: &mut Shared<'_>) -> HashMap<String, Vec<Option<CauseId>>> {
+    let mut causes: HashMap<String, Vec<Option<CauseId>>> = HashMap::new();
+    let edges = std::mem::take(&mut shared.arguments);
+    // Each pass can only fill more entries; a chain of calls needs one pass a step.
+    for _pass in 0..=edges.len().min(64) {
+        let mut changed = false;
+        for edge in &edges {
+            let known = causes
+                .get(&edge.callee)
+                .and_then(|c| c.get(edge.position).copied().flatten());
+            if known.is_some() {
+                continue;
+            }
+            let from = edge.value.cause.or_else(|| {
+                let caller = causes.get(&edge.caller)?;
+                (0..caller.len().min(64))
+                    .filter(|p| edge.value.params & (1 << p) != 0)
+                    .find_map(|p| caller[p])
+            });
+            let Some(from) = from else { continue };
+            let cause = shared.cause(
+                edge.at,
+                CauseKind::Argument {
+                    function: edge.callee.clone(),
+                },
+                Some(from),
+            );
+            let entry = causes.entry(edge.callee.clone()).or_default();
+            if entry.len() <= edge.position {
+                entry.resize(edge.position + 1, None);
+            }
+            entry[edge.position] = Some(cause);
+            changed = true;
+        }
+        if !changed {
+            break;
+        }
+    }
+    causes
 }
 
 /// Statement visits per shader before the analysis gives up: about a hundred
@@ -420,6 +495,19 @@ struct Shared<'a> {
     /// Statement visits left: loops nested very deep re-walk their inner
     /// bodies many times, and past this the analysis gives up (no findings).
     budget: usize,
+    /// Every argument of every user call in the last round (with the
+    /// per-statement facts only).
+    arguments: Vec<ArgumentEdge>,
+}
+
+/// An argument passed to a user function's parameter at one call.
+struct ArgumentEdge {
+    callee: String,
+    position: usize,
+    /// The argument.
+    at: Span,
+    caller: String,
+    value: Value,
 }
 
 impl Shared<'_> {
@@ -711,7 +799,7 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
         })
     }
 
-    fn record(&mut self, span: Span, control: Option<CauseId>, values: Vec<(String, Value)>) {
+    fn record(&mut self, span: Span, control: Value, values: Vec<(String, Value)>) {
         let function = self.function.clone();
         if let Some(statements) = &mut self.shared.statements {
             statements.insert(
@@ -719,7 +807,8 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
                 StatementFact {
                     span,
                     function,
-                    control,
+                    control: control.cause,
+                    params: (control.params, values.iter().map(|(_, v)| v.params).collect()),
                     values: values.into_iter().map(|(n, v)| (n, v.cause)).collect(),
                 },
             );
@@ -752,19 +841,19 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
                     }
                 }
                 if facts {
-                    self.record(span, control.cause, written);
+                    self.record(span, control, written);
                 }
             }
             ast::StatementData::Declaration(declaration) => {
                 let written = self.declaration(declaration, state);
                 if facts {
-                    self.record(span, control.cause, written);
+                    self.record(span, control, written);
                 }
             }
             ast::StatementData::Selection(selection) => {
                 let condition = self.expr(&selection.cond, state);
                 if facts {
-                    self.record(span, control.cause, vec![("condition".into(), condition)]);
+                    self.record(span, control, vec![("condition".into(), condition)]);
                 }
                 let saved = self.control;
                 self.control = self.under(node_span(&selection.cond), condition);
@@ -785,7 +874,7 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
             ast::StatementData::Switch(switch) => {
                 let head = self.expr(&switch.head, state);
                 if facts {
-                    self.record(span, control.cause, vec![("selector".into(), head)]);
+                    self.record(span, control, vec![("selector".into(), head)]);
                 }
                 let saved = self.control;
                 let saved_broken = state.broken;
@@ -830,7 +919,7 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
                     ast::JumpStatementData::Continue => "continue",
                 };
                 if facts {
-                    self.record(span, control.cause, Vec::new());
+                    self.record(span, control, Vec::new());
                 }
                 if !control.is_uniform() {
                     let exit = Value {
@@ -903,7 +992,7 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
             self.control = self.under(condition_span, looping);
             if self.shared.statements.is_some() {
                 let value = condition.unwrap_or_default();
-                self.record(span, control.cause, vec![("condition".into(), value)]);
+                self.record(span, control, vec![("condition".into(), value)]);
             }
             let body = match &iteration.content {
                 ast::IterationStatementData::While(_, body)
@@ -1361,6 +1450,18 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
             function: f.to_owned(),
         };
         let control = self.effective(state);
+        if self.shared.statements.is_some() {
+            for (position, value) in values.iter().enumerate().take(64) {
+                let at = arguments.get(position).map_or(span, node_span);
+                self.shared.arguments.push(ArgumentEdge {
+                    callee: function.to_owned(),
+                    position,
+                    at,
+                    caller: self.function.clone(),
+                    value: *value,
+                });
+            }
+        }
         for pending in &summary.pending {
             let inside = self.instantiate(
                 pending.control,
