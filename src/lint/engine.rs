@@ -204,6 +204,39 @@ fn multi_word_types(enabled: &HashSet<String>) -> Vec<&'static str> {
         .collect()
 }
 
+/// The extensions a shader enables with `#extension`, and those its target
+/// turns on by itself (GL_KHR_vulkan_glsl under `--target-env vulkan`).
+fn enabled_extensions(scan: &directives::DirectiveScan, settings: &Settings) -> HashSet<String> {
+    let mut enabled = scan.enabled_extensions();
+    enabled.extend(
+        tables()
+            .target_extensions(settings.target_env())
+            .map(|row| row.name.clone()),
+    );
+    enabled
+}
+
+/// Hides from the parser the syntax enabled extensions add that glsl-lang
+/// lacks (literal strings).
+fn extension_syntax(text: &mut String, enabled: &HashSet<String>) {
+    let strings = enabled
+        .iter()
+        .filter_map(|name| tables().extension(name))
+        .any(|row| row.string_literals);
+    if strings {
+        crate::syntax::extension_syntax::blank_string_literals(text);
+    }
+}
+
+/// The macros the target's own extensions predefine (`VULKAN 100`).
+fn target_defines(settings: &Settings) -> Vec<(String, Option<String>)> {
+    tables()
+        .target_extensions(settings.target_env())
+        .flat_map(|row| &row.defines)
+        .map(|(name, value)| (name.clone(), Some(value.clone())))
+        .collect()
+}
+
 fn masked_words_for(enabled: &HashSet<String>, version: &ShaderVersion) -> HashSet<&'static str> {
     let mut masked = tables()
         .masked_words(version.number, version.is_es())
@@ -230,10 +263,18 @@ fn builtin_type_names(
         extensions: enabled,
         arb_compatibility: settings.arb_compatibility,
     };
-    crate::sema::builtins::builtins()
+    let mut names: Vec<String> = crate::sema::builtins::builtins()
         .available_struct_names(&target)
         .map(str::to_owned)
-        .collect()
+        .collect();
+    // The types of the target's own extensions: no `#extension` tells the
+    // preprocessor's registry about them.
+    names.extend(
+        tables()
+            .target_extensions(settings.target_env())
+            .flat_map(|row| row.type_names.iter().cloned()),
+    );
+    names
 }
 
 fn check_one(
@@ -260,7 +301,7 @@ fn check_one(
             vec![refusal],
         );
     }
-    let enabled = scan.enabled_extensions();
+    let enabled = enabled_extensions(&scan, settings);
 
     let unknown: Vec<&str> = scan
         .extensions
@@ -278,6 +319,7 @@ fn check_one(
     };
 
     let mut defines = settings.defines.clone();
+    defines.extend(target_defines(settings));
     // GLSL 1.50 §3.3: a shader compiled for the compatibility profile sees
     // `GL_compatibility_profile` defined to 1 (versions with profiles only).
     if version.profile == Profile::Compatibility
@@ -295,6 +337,7 @@ fn check_one(
         blank_range(&mut main_for_parse.text, range);
     }
     join_type_words(&mut main_for_parse.text, &multi_word_types(&enabled));
+    extension_syntax(&mut main_for_parse.text, &enabled);
     let masked = masked_words_for(&enabled, &version);
     let type_names = builtin_type_names(version, stage.map(|s| s.0), &enabled, settings);
     let request = ParseRequest {
@@ -503,18 +546,16 @@ fn debug_request<'a>(
     let mut main = SourceFile::from_bytes(&input.path, &input.bytes);
     let scan = directives::scan(0, &main.text);
     let version = resolve_version(&scan, settings);
-    let enabled = scan.enabled_extensions();
+    let enabled = enabled_extensions(&scan, settings);
     let type_names = builtin_type_names(version, input.stage, &enabled, settings);
-    join_type_words(
-        &mut main.text,
-        &multi_word_types(&scan.enabled_extensions()),
-    );
+    join_type_words(&mut main.text, &multi_word_types(&enabled));
+    extension_syntax(&mut main.text, &enabled);
     ParseRequest {
         type_names,
         main,
         main_directory: input.directory.clone(),
         default_version: version.number,
-        masked_words: masked_words_for(&scan.enabled_extensions(), &version),
+        masked_words: masked_words_for(&enabled, &version),
         registry,
         defines: &settings.defines,
         include_roots: &settings.include_roots,

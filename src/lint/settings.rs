@@ -150,6 +150,15 @@ impl Default for Settings {
 }
 
 impl Settings {
+    /// The target's name in `rules/extensions.toml` (`target_env`).
+    pub fn target_env(&self) -> &'static str {
+        if self.vulkan {
+            "vulkan"
+        } else {
+            "opengl"
+        }
+    }
+
     /// The selection in force for `path`, after per-path overrides.
     pub fn selection_for(&self, path: &Path) -> Selection {
         let mut selection = self.selection.clone();

@@ -76,6 +76,15 @@ pub struct ExtensionRow {
     /// Enabling it brings the compatibility profile's builtins (`GL_ARB_compatibility`).
     #[serde(default)]
     pub compatibility_profile: bool,
+    /// The target (`vulkan`) under which it is on without `#extension`.
+    #[serde(default)]
+    pub target_env: Option<String>,
+    /// The macros it predefines, as (name, value).
+    #[serde(default)]
+    pub defines: Vec<(String, String)>,
+    /// It allows literal strings (GL_EXT_debug_printf).
+    #[serde(default)]
+    pub string_literals: bool,
 }
 
 #[derive(Debug, Deserialize)]
@@ -201,6 +210,14 @@ impl Tables {
 
     pub fn extension(&self, name: &str) -> Option<&ExtensionRow> {
         self.extension_index.get(name).map(|&i| &self.extensions[i])
+    }
+
+    /// The extensions that are on without `#extension` for a target
+    /// (`vulkan`, `opengl`).
+    pub fn target_extensions<'s>(&'s self, target: &'s str) -> impl Iterator<Item = &'s ExtensionRow> {
+        self.extensions
+            .iter()
+            .filter(move |row| row.target_env.as_deref() == Some(target))
     }
 
     /// Words that glsl-lang treats as keywords but that `version` leaves free as names.

@@ -4,6 +4,7 @@
 
 pub mod directives;
 pub mod expansion;
+pub mod extension_syntax;
 pub mod includes;
 pub mod keywords;
 pub mod parse;

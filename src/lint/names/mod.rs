@@ -99,6 +99,14 @@ pub fn spelled(context: &LintContext<'_>) -> String {
     }
 }
 
+fn capitalised(word: &str) -> String {
+    let mut chars = word.chars();
+    chars
+        .next()
+        .map(|c| c.to_uppercase().chain(chars).collect())
+        .unwrap_or_default()
+}
+
 fn dotted(number: u16) -> String {
     format!("{}.{:02}", number / 100, number % 100)
 }
@@ -134,6 +142,53 @@ pub fn explain_missing(
 ) -> Diagnostic {
     let es = context.version.is_es();
     let family = if es { "GLSL ES " } else { "GLSL " };
+    // A builtin of the target's own extensions (GL_KHR_vulkan_glsl): the
+    // target is what is wrong, not the version.
+    let targets: Vec<&str> = extensions
+        .iter()
+        .filter_map(|e| tables().extension(e))
+        .filter_map(|row| row.target_env.as_deref())
+        .collect();
+    if !extensions.is_empty() && targets.len() == extensions.len() {
+        let target = targets[0];
+        return diagnostic
+            .note(format!(
+                "`{name}` exists only when compiling for {} ({})",
+                capitalised(target),
+                extensions.join(", ")
+            ))
+            .help(format!(
+                "compile for it: `--target-env {target}`, or `target-env = \"{target}\"` in `glint.toml`"
+            ));
+    }
+    // A builtin this version has in other stages: the stage is probably
+    // wrong, and that is the one thing to say.
+    let mut stages: Vec<&str> = reasons
+        .iter()
+        .filter_map(|r| match r {
+            Missing::WrongStage { stages } => Some(stages.iter().map(String::as_str)),
+            _ => None,
+        })
+        .flatten()
+        .collect();
+    if !stages.is_empty() {
+        let order = |s: &&str| {
+            crate::syntax::stage::Stage::parse(s).map_or(usize::MAX, |stage| stage as usize)
+        };
+        stages.sort_by_key(order);
+        stages.dedup();
+        let first = stages[0];
+        let extension = crate::syntax::stage::Stage::parse(first).map_or(first, |s| s.extension());
+        return diagnostic
+            .note(format!(
+                "`{name}` exists only in {} shaders, and this one is checked as a {} shader",
+                stages.join(" and "),
+                context.stage.map_or("shader of unknown stage", |s| s.name())
+            ))
+            .help(format!(
+                "if this is a {first} shader, name the file `.{extension}` or add `#pragma shader_stage({first})`"
+            ));
+    }
     let mut help: Option<String> = None;
     // "Only in GLSL ES" says nothing when a row of this family exists.
     let in_family = reasons.iter().any(|r| !matches!(r, Missing::NotInFamily));

@@ -1,0 +1,117 @@
+//! Syntax that extensions add and glsl-lang does not parse, given glint's own
+//! support through byte-preserving rewrites of the text handed to the parser
+//! (as `keywords` does for version-dependent keywords):
+//!
+//! literal strings (GL_EXT_debug_printf, "Changes to Chapter 3", §3.1): a
+//! string outside comments and directives (`#include "a.glsl"`) becomes `0`
+//! and spaces of the same byte length, so every later span is unchanged; the
+//! argument it was is not judged (the extension's builtins are not
+//! catalogued).
+//!
+//! Not given yet: GL_EXT_buffer_reference's reference types. glsl-lang reads
+//! a block's name as an identifier only, so the name cannot also be a type
+//! for the uses after the block.
+
+/// Replaces every literal string outside comments and directives with `0`
+/// and spaces, byte for byte. A string not closed on its line is left alone
+/// (the parser reports it).
+pub fn blank_string_literals(text: &mut String) {
+    let mut ranges = Vec::new();
+    for_code(text, |bytes, i| {
+        if bytes[i] != b'"' {
+            return i + 1;
+        }
+        let mut j = i + 1;
+        while j < bytes.len() && bytes[j] != b'"' && bytes[j] != b'\n' {
+            j += if bytes[j] == b'\\' { 2 } else { 1 };
+        }
+        if j < bytes.len() && bytes[j] == b'"' {
+            ranges.push(i..j + 1);
+            j + 1
+        } else {
+            j
+        }
+    });
+    if ranges.is_empty() {
+        return;
+    }
+    let mut bytes = std::mem::take(text).into_bytes();
+    for range in ranges {
+        let start = range.start;
+        for (k, byte) in bytes[range].iter_mut().enumerate() {
+            *byte = if k == 0 { b'0' } else { b' ' };
+        }
+        debug_assert_eq!(bytes[start], b'0');
+    }
+    // Only whole strings (from `"` to `"`, multi-byte characters included)
+    // were replaced by ASCII, so the text is still UTF-8.
+    *text = String::from_utf8(bytes).unwrap_or_default();
+}
+
+/// Calls `visit(bytes, i)` at each byte of code (outside comments and
+/// preprocessor lines); `visit` returns the next position to look at.
+fn for_code(text: &str, mut visit: impl FnMut(&[u8], usize) -> usize) {
+    let bytes = text.as_bytes();
+    let mut i = 0;
+    let mut line_start = true;
+    while i < bytes.len() {
+        let c = bytes[i];
+        if c == b'\n' {
+            line_start = true;
+            i += 1;
+            continue;
+        }
+        if c == b' ' || c == b'\t' || c == b'\r' {
+            i += 1;
+            continue;
+        }
+        if line_start && c == b'#' {
+            // A directive, with its continuation lines.
+            while i < bytes.len() && bytes[i] != b'\n' {
+                if bytes[i] == b'\\' && bytes.get(i + 1) == Some(&b'\n') {
+                    i += 1;
+                }
+                i += 1;
+            }
+            continue;
+        }
+        line_start = false;
+        if c == b'/' && bytes.get(i + 1) == Some(&b'/') {
+            while i < bytes.len() && bytes[i] != b'\n' {
+                i += 1;
+            }
+            continue;
+        }
+        if c == b'/' && bytes.get(i + 1) == Some(&b'*') {
+            i += 2;
+            while i < bytes.len() && !(bytes[i] == b'*' && bytes.get(i + 1) == Some(&b'/')) {
+                i += 1;
+            }
+            i = (i + 2).min(bytes.len());
+            continue;
+        }
+        if !c.is_ascii() {
+            i += 1;
+            continue;
+        }
+        i = visit(bytes, i).max(i + 1);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn strings_become_zero_and_spaces() {
+        let mut text =
+            "#include \"a.h\"\n// \"no\"\nvoid main() { debugPrintfEXT(\"x=%d é\\\"\", 1); }\n"
+                .to_owned();
+        let before = text.len();
+        blank_string_literals(&mut text);
+        assert_eq!(text.len(), before);
+        assert!(text.starts_with("#include \"a.h\"\n// \"no\"\n"));
+        // `"x=%d é\""` is 11 bytes: `0` and ten spaces.
+        assert!(text.contains(&format!("debugPrintfEXT(0{}, 1)", " ".repeat(10))));
+    }
+}
