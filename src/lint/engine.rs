@@ -219,12 +219,13 @@ fn enabled_extensions(scan: &directives::DirectiveScan, settings: &Settings) -> 
 /// Hides from the parser the syntax enabled extensions add that glsl-lang
 /// lacks (literal strings).
 fn extension_syntax(text: &mut String, enabled: &HashSet<String>) {
-    let strings = enabled
-        .iter()
-        .filter_map(|name| tables().extension(name))
-        .any(|row| row.string_literals);
-    if strings {
-        crate::syntax::extension_syntax::blank_string_literals(text);
+    for name in enabled {
+        if let Some(function) = tables()
+            .extension(name)
+            .and_then(|row| row.string_argument.as_deref())
+        {
+            crate::syntax::extension_syntax::blank_string_literals(text, function);
+        }
     }
 }
 

@@ -82,9 +82,10 @@ pub struct ExtensionRow {
     /// The macros it predefines, as (name, value).
     #[serde(default)]
     pub defines: Vec<(String, String)>,
-    /// It allows literal strings (GL_EXT_debug_printf).
+    /// The function whose first argument may be a literal string
+    /// (`debugPrintfEXT`, GL_EXT_debug_printf).
     #[serde(default)]
-    pub string_literals: bool,
+    pub string_argument: Option<String>,
 }
 
 #[derive(Debug, Deserialize)]

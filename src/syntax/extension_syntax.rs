@@ -2,23 +2,26 @@
 //! support through byte-preserving rewrites of the text handed to the parser
 //! (as `keywords` does for version-dependent keywords):
 //!
-//! literal strings (GL_EXT_debug_printf, "Changes to Chapter 3", §3.1): a
-//! string outside comments and directives (`#include "a.glsl"`) becomes `0`
-//! and spaces of the same byte length, so every later span is unchanged; the
-//! argument it was is not judged (the extension's builtins are not
-//! catalogued).
+//! literal strings (GL_EXT_debug_printf, "Changes to Chapter 3", §3.1, and
+//! its §8.X: the first argument of `debugPrintfEXT` "must be a literal
+//! string"): that string, outside comments and directives (`#include
+//! "a.glsl"`), becomes `0` and spaces of the same byte length, so every later
+//! span is unchanged; the argument it was is not judged (the extension's
+//! builtins are not catalogued). A string anywhere else still fails to parse.
 //!
 //! Not given yet: GL_EXT_buffer_reference's reference types. glsl-lang reads
 //! a block's name as an identifier only, so the name cannot also be a type
 //! for the uses after the block.
 
-/// Replaces every literal string outside comments and directives with `0`
-/// and spaces, byte for byte. A string not closed on its line is left alone
-/// (the parser reports it).
-pub fn blank_string_literals(text: &mut String) {
+/// Replaces with `0` and spaces, byte for byte, each literal string outside
+/// comments and directives that is the first argument of a call of
+/// `function` (`debugPrintfEXT`), the one place a string may stand. Any other
+/// string, or one not closed on its line, is left to the parser, which
+/// rejects it.
+pub fn blank_string_literals(text: &mut String, function: &str) {
     let mut ranges = Vec::new();
     for_code(text, |bytes, i| {
-        if bytes[i] != b'"' {
+        if bytes[i] != b'"' || !follows_call_of(&bytes[..i], function) {
             return i + 1;
         }
         let mut j = i + 1;
@@ -46,6 +49,19 @@ pub fn blank_string_literals(text: &mut String) {
     // Only whole strings (from `"` to `"`, multi-byte characters included)
     // were replaced by ASCII, so the text is still UTF-8.
     *text = String::from_utf8(bytes).unwrap_or_default();
+}
+
+/// Whether `before` ends with `function (`, spaces allowed.
+fn follows_call_of(before: &[u8], function: &str) -> bool {
+    let trimmed = before.trim_ascii_end();
+    let Some(rest) = trimmed.strip_suffix(b"(") else {
+        return false;
+    };
+    let rest = rest.trim_ascii_end();
+    rest.ends_with(function.as_bytes())
+        && !rest[..rest.len() - function.len()]
+            .last()
+            .is_some_and(|c| c.is_ascii_alphanumeric() || *c == b'_')
 }
 
 /// Calls `visit(bytes, i)` at each byte of code (outside comments and
@@ -108,10 +124,18 @@ mod tests {
             "#include \"a.h\"\n// \"no\"\nvoid main() { debugPrintfEXT(\"x=%d é\\\"\", 1); }\n"
                 .to_owned();
         let before = text.len();
-        blank_string_literals(&mut text);
+        blank_string_literals(&mut text, "debugPrintfEXT");
         assert_eq!(text.len(), before);
         assert!(text.starts_with("#include \"a.h\"\n// \"no\"\n"));
         // `"x=%d é\""` is 11 bytes: `0` and ten spaces.
         assert!(text.contains(&format!("debugPrintfEXT(0{}, 1)", " ".repeat(10))));
+    }
+
+    #[test]
+    fn other_strings_stay() {
+        let source = "void f() { x = \"a\" + \"b\"; myDebugPrintfEXT(\"c\"); debugPrintfEXT(1, \"d\"); }";
+        let mut text = source.to_owned();
+        blank_string_literals(&mut text, "debugPrintfEXT");
+        assert_eq!(text, source);
     }
 }
