@@ -124,11 +124,13 @@ pub fn not_available(
     let mut extensions: Vec<String> = extensions.collect();
     extensions.sort();
     extensions.dedup();
-    let diagnostic = Diagnostic::new(
-        rule,
-        span,
-        format!("`{name}` is not available in {}", spelled(context)),
-    );
+    let wrong_stage = !reasons.is_empty()
+        && reasons.iter().all(|r| matches!(r, Missing::WrongStage { .. }));
+    let place = match context.stage {
+        Some(stage) if wrong_stage => format!("{} shaders", stage.name()),
+        _ => spelled(context),
+    };
+    let diagnostic = Diagnostic::new(rule, span, format!("`{name}` is not available in {place}"));
     explain_missing(diagnostic, name, reasons, context, &extensions)
 }
 
@@ -177,13 +179,19 @@ pub fn explain_missing(
         };
         stages.sort_by_key(order);
         stages.dedup();
+        let here = context.stage.map_or("shader of unknown stage", |s| s.name());
+        if stages.len() >= 3 {
+            // Everywhere but here: the stage is not what is wrong.
+            return diagnostic
+                .note(format!("`{name}` is not allowed in {here} shaders"))
+                .help(format!("remove `{name}` here; it belongs to the other stages"));
+        }
         let first = stages[0];
         let extension = crate::syntax::stage::Stage::parse(first).map_or(first, |s| s.extension());
         return diagnostic
             .note(format!(
-                "`{name}` exists only in {} shaders, and this one is checked as a {} shader",
+                "`{name}` exists only in {} shaders, and this one is checked as a {here} shader",
                 stages.join(" and "),
-                context.stage.map_or("shader of unknown stage", |s| s.name())
             ))
             .help(format!(
                 "if this is a {first} shader, name the file `.{extension}` or add `#pragma shader_stage({first})`"

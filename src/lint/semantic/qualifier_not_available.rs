@@ -96,6 +96,14 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             let Lookup::Unavailable(reasons) = builtins().qualifier(word, &target) else {
                 continue;
             };
+            // `layout(local_size_x = 8) in;` declares no variable: the stage
+            // rule for the qualifier's variables does not apply to it.
+            let only_stage = reasons
+                .iter()
+                .all(|r| matches!(r, crate::sema::builtins::Missing::WrongStage { .. }));
+            if only_stage && matches!(declaration.content, ast::DeclarationData::TypeOnly(_)) {
+                continue;
+            }
             let rows = builtins().qualifiers.iter().filter(|q| q.name == word);
             let extensions = rows.flat_map(|q| q.presence.extensions.iter().cloned());
             out.push(names::not_available(
