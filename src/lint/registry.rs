@@ -50,7 +50,7 @@ use super::program::{
 };
 use super::rule::Rule;
 use super::semantic::{
-    block_not_available::BLOCK_NOT_AVAILABLE, bool_interface::BOOL_INTERFACE,
+    array_of_arrays::ARRAY_OF_ARRAYS, block_not_available::BLOCK_NOT_AVAILABLE, bool_interface::BOOL_INTERFACE,
     discard_outside_fragment::DISCARD_OUTSIDE_FRAGMENT, fragment_output_mix::FRAGMENT_OUTPUT_MIX,
     function_redeclaration::FUNCTION_REDECLARATION,
     invalid_layout_qualifier::INVALID_LAYOUT_QUALIFIER, invalid_vertex_input::INVALID_VERTEX_INPUT,
@@ -173,6 +173,7 @@ pub static RULES: &[&Rule] = &[
     &LOCAL_STORAGE_QUALIFIER,
     &INVALID_VERTEX_INPUT,
     &OPAQUE_STORAGE,
+    &ARRAY_OF_ARRAYS,
     &UNINITIALIZED_VARIABLE,
     &MISSING_RETURN,
     &UNUSED_VARIABLE,
