@@ -208,6 +208,9 @@ pub struct FeatureRow {
     pub name: String,
     #[serde(flatten)]
     pub presence: Presence,
+    /// The sections that say where the feature is.
+    #[serde(default)]
+    pub spec: String,
 }
 
 #[derive(Deserialize)]

@@ -444,6 +444,27 @@ impl Checker<'_> {
             .is_none_or(|target| builtins().feature(name, target))
     }
 
+    /// "`what` in GLSL x.yz" (`what`: "… is not available") when the version lacks `feature`
+    /// (a row of `rules/language.toml`); whether it was reported.
+    fn lacks(&mut self, feature: &str, kind: ProblemKind, span: Span, what: &str) -> bool {
+        if self.feature(feature) {
+            return false;
+        }
+        let version = format!(
+            "GLSL {}{}.{:02}",
+            if self.es { "ES " } else { "" },
+            self.number / 100,
+            self.number % 100
+        );
+        let note = builtins()
+            .features
+            .iter()
+            .find(|row| row.name == feature)
+            .map(|row| format!("see {}", row.spec));
+        self.problem(kind, span, format!("{what} in {version}"), note);
+        true
+    }
+
     fn declared(&self, name: &ast::Identifier) -> Ty {
         self.resolution
             .symbol_declared(name)
@@ -963,6 +984,14 @@ impl Checker<'_> {
             ast::ExprData::Assignment(target, op, value) => {
                 self.check_lvalue(target);
                 let (t, v) = (self.expr(target), self.expr(value));
+                if matches!(t, Ty::Array(..)) {
+                    self.lacks(
+                        "array-assignment-and-equality",
+                        ProblemKind::ReadOnly,
+                        node_span(target),
+                        "assignment to a whole array is not available",
+                    );
+                }
                 if matches!(op.content, ast::AssignmentOpData::Equal)
                     && t.is_known()
                     && v.is_known()
@@ -1107,7 +1136,15 @@ impl Checker<'_> {
                         ast::ExprData::Dot(object, method)
                             if self.renames.original(&method.0) == "length" =>
                         {
-                            self.expr(object);
+                            let object_ty = self.expr(object);
+                            if matches!(object_ty, Ty::Array(..)) {
+                                self.lacks(
+                                    "array-length-method",
+                                    ProblemKind::Member,
+                                    node_span(method),
+                                    "the `length()` method of arrays is not available",
+                                );
+                            }
                             Ty::Scalar(Base::Int)
                         }
                         _ => Ty::Unknown,
@@ -1142,6 +1179,7 @@ impl Checker<'_> {
         let span = node_span(expr);
         match ty {
             Ty::Array(element, size) => {
+                self.lacks("array-constructors", ProblemKind::Constructor, span, "array constructors are not available");
                 if let Some(size) = size {
                     if *size as usize != arguments.len() {
                         self.problem(
@@ -1233,6 +1271,17 @@ impl Checker<'_> {
         arguments: &[ast::Expr],
         argument_types: &[Ty],
     ) {
+        if matches!(ty, Ty::Matrix(..))
+            && argument_types.iter().any(|t| matches!(t, Ty::Matrix(..)))
+            && self.lacks(
+                "matrix-from-matrix-constructors",
+                ProblemKind::Constructor,
+                span,
+                "a matrix constructor from a matrix is not available",
+            )
+        {
+            return;
+        }
         if arguments.is_empty() {
             self.problem(
                 ProblemKind::Constructor,
@@ -1653,6 +1702,16 @@ impl Checker<'_> {
                 Ty::Scalar(Base::Bool)
             }
             B::Equal | B::NonEqual => {
+                if (matches!(l, Ty::Array(..)) || matches!(r, Ty::Array(..)))
+                    && self.lacks(
+                        "array-assignment-and-equality",
+                        ProblemKind::Operands,
+                        node_span(expr),
+                        &format!("`{symbol}` on arrays is not available"),
+                    )
+                {
+                    return Ty::Scalar(Base::Bool);
+                }
                 if known
                     && !(assignable(&l, &r, self.number, self.es)
                         || assignable(&r, &l, self.number, self.es))
