@@ -650,3 +650,241 @@ fn item_8_memory_stays_bounded_on_pathological_inputs() {
         );
     }
 }
+
+/// Runs glint in `dir` with its own user cache folder (`XDG_CACHE_HOME`), so
+/// that no test reads or makes the user's secret key; (exit code, stdout,
+/// stderr).
+fn glint_in(
+    dir: &std::path::Path,
+    user_cache: &std::path::Path,
+    args: &[&str],
+) -> (i32, String, String) {
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_glint"))
+        .args(args)
+        .current_dir(dir)
+        .env("XDG_CACHE_HOME", user_cache)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let started = std::time::Instant::now();
+    // A hang (a FIFO read, a pack that never ends) fails the test, not the suite.
+    loop {
+        if child.try_wait().unwrap().is_some() {
+            break;
+        }
+        if started.elapsed() > std::time::Duration::from_secs(60) {
+            let _ = child.kill();
+            panic!("glint {args:?} hung");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    let out = child.wait_with_output().unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn pack_path(dir: &std::path::Path) -> std::path::PathBuf {
+    dir.join(".glint-cache")
+        .join(format!("v{}", env!("CARGO_PKG_VERSION")))
+        .join("pack")
+}
+
+const REJECTED: &str = "#version 330 core\nout vec4 c;\nvoid main() { c = vec3(1.0); }\n";
+
+#[test]
+fn item_9_an_edited_cache_entry_is_not_believed() {
+    let dir = tempfile::tempdir().unwrap();
+    let user = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("bad.frag"), REJECTED).unwrap();
+    let check = || {
+        glint_in(
+            dir.path(),
+            user.path(),
+            &["check", "--no-config", "--format", "json", "bad.frag"],
+        )
+    };
+    let (code, first, _) = check();
+    assert_eq!(code, 1, "{first}");
+    assert_eq!(check().0, 1, "from the cache");
+    // Edit the entry in place, keys and lengths intact: accept, and a message
+    // of our own, as the campaign did.
+    let pack = pack_path(dir.path());
+    let mut bytes = std::fs::read(&pack).unwrap();
+    let replace = |bytes: &mut Vec<u8>, from: &[u8], to: &[u8]| {
+        let at = bytes
+            .windows(from.len())
+            .position(|w| w == from)
+            .unwrap_or_else(|| panic!("{}", String::from_utf8_lossy(bytes)));
+        bytes[at..at + from.len()].copy_from_slice(to);
+    };
+    replace(&mut bytes, b"\"reject\":true", b"\"reject\":fals");
+    replace(
+        &mut bytes,
+        b"\"severity\":\"error\"",
+        b"\"severity\":\"hint!\"",
+    );
+    std::fs::write(&pack, &bytes).unwrap();
+    let (code, out, err) = check();
+    assert_eq!(code, 1, "an edited entry changed the verdict:\n{out}");
+    assert_eq!(out, first);
+    assert!(
+        err.contains("failed validation"),
+        "stderr: {err:?} out: {out}"
+    );
+    // A forged pack, with a well-formed entry under the right key but no MAC
+    // from our secret, naming /etc/passwd: a miss, never rendered.
+    let bytes = std::fs::read(&pack).unwrap();
+    let header = bytes.iter().position(|&b| b == b'\n').unwrap() + 1;
+    let key = &bytes[header..header + 16];
+    let forged_text = format!(
+        r#"[{{"stage":"fragment","stage_source":null,"version":[330,"core","directive"],"reject":false,"diagnostics":[{{"code":"GL0001","severity":"error","message":"injected","span":[1,0,40],"labels":[],"notes":[],"help":null,"fix":null}}],"sources":["/etc/passwd"],"stage_macro":null}}]"#
+    );
+    let mut forged = bytes[..header].to_vec();
+    forged.extend_from_slice(key);
+    forged.extend_from_slice(&(forged_text.len() as u32).to_le_bytes());
+    forged.extend_from_slice(&[0u8; 16]);
+    forged.extend_from_slice(forged_text.as_bytes());
+    std::fs::write(&pack, &forged).unwrap();
+    for format in ["human", "json"] {
+        let (code, out, err) = glint_in(
+            dir.path(),
+            user.path(),
+            &["check", "--no-config", "--format", format, "bad.frag"],
+        );
+        assert_eq!(code, 1, "{out}{err}");
+        assert!(!out.contains("injected") && !out.contains("root:"), "{out}");
+    }
+    // The secret lives in the user cache folder, readable by the user only.
+    use std::os::unix::fs::PermissionsExt;
+    let secret = user.path().join("glint/secret");
+    assert_eq!(
+        std::fs::metadata(&secret).unwrap().permissions().mode() & 0o777,
+        0o600
+    );
+}
+
+#[test]
+fn item_9_entries_are_validated_when_decoded() {
+    use glint::report::cache::{decode, encode};
+    let path = std::path::Path::new("a.frag");
+    let main = REJECTED.as_bytes();
+    let input = Input {
+        path: path.into(),
+        bytes: main.to_vec(),
+        stage: None,
+        directory: ".".into(),
+    };
+    let reports = check_source(&input, &Settings::default());
+    let text = encode(&reports);
+    let none = |_: &std::path::Path| None;
+    assert!(decode(&text, path, main, &none).is_some());
+    // A span past the end of the file, or in a file that does not exist.
+    let far = text.replacen("\"span\":[0,", "\"span\":[0,99999,99999],\"x\":[0,", 1);
+    assert!(decode(&far, path, main, &none).is_none(), "{far}");
+    let other = text.replacen("\"span\":[0,", "\"span\":[3,", 1);
+    assert!(decode(&other, path, main, &none).is_none(), "{other}");
+    let wrapped = text.replacen("\"span\":[0,", "\"span\":[4294967296,", 1);
+    assert!(decode(&wrapped, path, main, &none).is_none(), "{wrapped}");
+    // An included file the caller does not vouch for.
+    let named = text.replacen("\"sources\":[]", "\"sources\":[\"/etc/passwd\"]", 1);
+    assert!(decode(&named, path, main, &none).is_none(), "{named}");
+}
+
+#[test]
+fn item_10_a_pack_that_is_not_a_regular_file_is_ignored() {
+    let dir = tempfile::tempdir().unwrap();
+    let user = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("bad.frag"), REJECTED).unwrap();
+    let pack = pack_path(dir.path());
+    std::fs::create_dir_all(pack.parent().unwrap()).unwrap();
+    let check = || {
+        glint_in(
+            dir.path(),
+            user.path(),
+            &["check", "--no-config", "bad.frag"],
+        )
+    };
+    // A FIFO: opening it must not block.
+    let fifo = std::ffi::CString::new(pack.to_str().unwrap()).unwrap();
+    // SAFETY: a valid path; mkfifo only reads it.
+    assert_eq!(unsafe { libc::mkfifo(fifo.as_ptr(), 0o644) }, 0);
+    let (code, out, err) = check();
+    assert_eq!(code, 1, "{out}");
+    assert!(err.contains("not a regular file"), "{err}");
+    // A symlink to /dev/zero: never followed.
+    std::fs::remove_file(&pack).unwrap();
+    std::os::unix::fs::symlink("/dev/zero", &pack).unwrap();
+    let (code, _, err) = check();
+    assert_eq!(code, 1);
+    assert!(err.contains("symbolic link"), "{err}");
+    // Over the size cap (sparse): refused before reading.
+    std::fs::remove_file(&pack).unwrap();
+    let file = std::fs::File::create(&pack).unwrap();
+    file.set_len(65 << 20).unwrap();
+    drop(file);
+    let (code, _, err) = check();
+    assert_eq!(code, 1);
+    assert!(err.contains("over the limit"), "{err}");
+    // The run replaced the bad pack with a good one.
+    let (code, _, err) = check();
+    assert_eq!(code, 1);
+    assert!(err.is_empty(), "{err}");
+}
+
+#[test]
+fn item_11_cache_info_and_clean() {
+    let dir = tempfile::tempdir().unwrap();
+    let user = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("bad.frag"), REJECTED).unwrap();
+    let (_, out, _) = glint_in(dir.path(), user.path(), &["cache", "info", "--no-config"]);
+    assert!(
+        out.contains("no pack yet") && out.contains("entries: 0"),
+        "{out}"
+    );
+    glint_in(
+        dir.path(),
+        user.path(),
+        &["check", "--no-config", "bad.frag"],
+    );
+    let (code, out, _) = glint_in(dir.path(), user.path(), &["cache", "info", "--no-config"]);
+    assert_eq!(code, 0);
+    assert!(out.contains(".glint-cache"), "{out}");
+    assert!(out.contains("entries: 1 (1 valid)"), "{out}");
+    let (code, out, _) = glint_in(dir.path(), user.path(), &["cache", "clean", "--no-config"]);
+    assert_eq!(code, 0, "{out}");
+    assert!(out.contains("removed"), "{out}");
+    assert!(!dir.path().join(".glint-cache").exists());
+    // A project folder where the cache cannot be made (here `.glint-cache`
+    // is a file; a read-only folder is the other case): the user-level cache
+    // under `$XDG_CACHE_HOME`.
+    std::fs::write(dir.path().join(".glint-cache"), "not a folder").unwrap();
+    let (code, _, err) = glint_in(
+        dir.path(),
+        user.path(),
+        &["check", "--no-config", "bad.frag"],
+    );
+    assert_eq!(code, 1, "{err}");
+    assert_eq!(
+        std::fs::read_to_string(dir.path().join(".glint-cache")).unwrap(),
+        "not a folder"
+    );
+    let (_, out, _) = glint_in(dir.path(), user.path(), &["cache", "info", "--no-config"]);
+    assert!(
+        out.contains("user-level")
+            && out.contains(user.path().join("glint/projects").to_str().unwrap()),
+        "{out}"
+    );
+    assert!(out.contains("entries: 1 (1 valid)"), "{out}");
+    let (_, out, _) = glint_in(dir.path(), user.path(), &["cache", "clean", "--no-config"]);
+    assert!(out.contains("glint/projects"), "{out}");
+    assert!(!user
+        .path()
+        .join("glint/projects")
+        .read_dir()
+        .unwrap()
+        .any(|_| true));
+}

@@ -117,6 +117,11 @@ enum Command {
     GlOracle { request: PathBuf },
     /// Run the language server on stdin and stdout (`docs/lsp.md`).
     Lsp,
+    /// The result cache: where it is and what it holds (`info`), or remove it (`clean`).
+    Cache {
+        #[command(subcommand)]
+        action: cache::CacheAction,
+    },
     /// Show the resolved configuration.
     Config {
         #[arg(long)]
@@ -423,6 +428,7 @@ fn run(cli: Cli) -> Result<ExitCode, ToolError> {
             Ok(ExitCode::from(crate::oracle::gl::child_main(&request) as u8))
         }
         Some(Command::Cost(args)) => cost::run(args),
+        Some(Command::Cache { action }) => cache::run(action),
         Some(Command::Lsp) => match crate::lsp::run_stdio() {
             Ok(()) => Ok(ExitCode::SUCCESS),
             Err(error) => Err(ToolError::Io(format!(
@@ -1203,10 +1209,7 @@ fn open_cache(args: &CheckArgs, config_path: Option<&Path>) -> Option<cache::Cac
     if args.no_cache {
         return None;
     }
-    let root = match config_path.and_then(Path::parent) {
-        Some(dir) if !dir.as_os_str().is_empty() => dir.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
+    let root = cache::project_root(config_path);
     let mut hasher = xxhash_rust::xxh3::Xxh3::new();
     if let Some(path) = config_path {
         hasher.update(&std::fs::read(path).unwrap_or_default());

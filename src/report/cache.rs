@@ -2,6 +2,9 @@
 //! and back. Rules are stored by code and found again in the registry; the
 //! sources are stored as paths and read again by the caller (their contents
 //! are part of the cache key, so they are the ones that were checked).
+//! Decoding validates what it reads: rule codes that exist, spans inside the
+//! file they name on character boundaries, and only the included files the
+//! caller vouches for.
 
 use serde_json::{json, Value};
 
@@ -17,10 +20,11 @@ fn span(span: Span) -> Value {
 
 fn read_span(value: &Value) -> Option<Span> {
     let parts = value.as_array()?;
+    let number = |index: usize| u32::try_from(parts.get(index)?.as_u64()?).ok();
     Some(Span::new(
-        parts.first()?.as_u64()? as u32,
-        parts.get(1)?.as_u64()? as usize,
-        parts.get(2)?.as_u64()? as usize,
+        number(0)?,
+        number(1)? as usize,
+        number(2)? as usize,
     ))
 }
 
@@ -136,11 +140,18 @@ pub fn encode(reports: &[FileReport]) -> String {
     serde_json::to_string(&value).unwrap_or_default()
 }
 
-/// The reports back; `main` is the checked file. `None` when the entry is
-/// unreadable or names a rule or file that no longer exists.
-pub fn decode(text: &str, path: &std::path::Path, main: &[u8]) -> Option<Vec<FileReport>> {
+/// The reports back; `main` is the checked file, and `read_include` gives
+/// the bytes of an included file the entry names (`None` for a file the
+/// entry may not name). `None` when the entry is unreadable, names a rule or
+/// file that does not exist or is not allowed, or has a span outside its file.
+pub fn decode(
+    text: &str,
+    path: &std::path::Path,
+    main: &[u8],
+    read_include: &dyn Fn(&std::path::Path) -> Option<Vec<u8>>,
+) -> Option<Vec<FileReport>> {
     let value: Value = serde_json::from_str(text).ok()?;
-    value
+    let reports = value
         .as_array()?
         .iter()
         .map(|r| {
@@ -150,7 +161,7 @@ pub fn decode(text: &str, path: &std::path::Path, main: &[u8]) -> Option<Vec<Fil
             for include in r["sources"].as_array()? {
                 let include = std::path::PathBuf::from(include.as_str()?);
                 let bytes = if shown {
-                    std::fs::read(&include).ok()?
+                    read_include(&include)?
                 } else {
                     Vec::new()
                 };
@@ -190,5 +201,29 @@ pub fn decode(text: &str, path: &std::path::Path, main: &[u8]) -> Option<Vec<Fil
                 stage_macro: r["stage_macro"].as_str().map(str::to_owned),
             })
         })
-        .collect()
+        .collect::<Option<Vec<FileReport>>>()?;
+    reports.iter().all(spans_fit).then_some(reports)
+}
+
+/// Every span of the report lies inside the file it names, on character
+/// boundaries (the renderers slice the text with them).
+fn spans_fit(report: &FileReport) -> bool {
+    let fits = |span: Span| {
+        let files = report.sources.files();
+        let Some(file) = files.get(span.file as usize) else {
+            return false;
+        };
+        let (start, end) = (span.start as usize, span.end as usize);
+        start <= end
+            && end <= file.text.len()
+            && file.text.is_char_boundary(start)
+            && file.text.is_char_boundary(end)
+    };
+    report.diagnostics.iter().all(|d| {
+        fits(d.span)
+            && d.labels.iter().all(|l| fits(l.span))
+            && d.fix
+                .as_ref()
+                .is_none_or(|f| f.edits.iter().all(|e| fits(e.span)))
+    })
 }
