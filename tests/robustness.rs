@@ -888,3 +888,168 @@ fn item_11_cache_info_and_clean() {
         .unwrap()
         .any(|_| true));
 }
+
+const FIXABLE: &str = "#version 130\nuniform sampler2D tex;\nin vec2 uv;\nvarying vec4 tint;\nvoid main() { gl_FragColor = texture2D(tex, uv) * tint; }\n";
+
+fn fix_in(dir: &std::path::Path, args: &[&str]) -> (i32, String, String) {
+    let user = dir.join(".user-cache");
+    let mut all = vec!["fix", "--no-config"];
+    all.extend_from_slice(args);
+    glint_in(dir, &user, &all)
+}
+
+#[test]
+fn item_12_fix_writes_through_a_symlink_and_keeps_it() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir(dir.path().join("real")).unwrap();
+    std::fs::write(dir.path().join("real/shader.frag"), FIXABLE).unwrap();
+    std::os::unix::fs::symlink("real/shader.frag", dir.path().join("link.frag")).unwrap();
+    let (code, out, err) = fix_in(dir.path(), &["link.frag"]);
+    assert_eq!(code, 0, "{out}{err}");
+    let link = dir.path().join("link.frag");
+    assert!(std::fs::symlink_metadata(&link)
+        .unwrap()
+        .file_type()
+        .is_symlink());
+    let fixed = std::fs::read_to_string(dir.path().join("real/shader.frag")).unwrap();
+    assert!(fixed.contains("in vec4 tint;"), "{fixed}");
+    // No temporary left in either folder.
+    for folder in [dir.path().to_path_buf(), dir.path().join("real")] {
+        for entry in std::fs::read_dir(folder).unwrap() {
+            let name = entry.unwrap().file_name();
+            assert!(
+                !name.to_string_lossy().starts_with(".glint-fix-"),
+                "{name:?}"
+            );
+        }
+    }
+    // A dangling link is refused with a message, and stays a link.
+    std::os::unix::fs::symlink("missing.frag", dir.path().join("dangling.frag")).unwrap();
+    let (code, _, _) = fix_in(dir.path(), &["dangling.frag"]);
+    assert_ne!(code, 0);
+    assert!(std::fs::symlink_metadata(dir.path().join("dangling.frag"))
+        .unwrap()
+        .file_type()
+        .is_symlink());
+}
+
+#[test]
+fn item_13_hard_links_are_refused_or_written_in_place() {
+    use std::os::unix::fs::MetadataExt;
+    let dir = tempfile::tempdir().unwrap();
+    let first = dir.path().join("a.frag");
+    let second = dir.path().join("b.frag");
+    std::fs::write(&first, FIXABLE).unwrap();
+    std::fs::hard_link(&first, &second).unwrap();
+    let (code, _, err) = fix_in(dir.path(), &["a.frag"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(
+        err.contains("2 hard links") && err.contains("--force"),
+        "{err}"
+    );
+    assert_eq!(std::fs::read_to_string(&first).unwrap(), FIXABLE);
+    // --force writes through the inode: both names see the fix.
+    let (code, out, err) = fix_in(dir.path(), &["--force", "a.frag"]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert_eq!(std::fs::metadata(&first).unwrap().nlink(), 2);
+    assert_eq!(
+        std::fs::metadata(&first).unwrap().ino(),
+        std::fs::metadata(&second).unwrap().ino()
+    );
+    assert!(std::fs::read_to_string(&second)
+        .unwrap()
+        .contains("in vec4 tint;"));
+    let leftovers: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .filter(|n| n.to_string_lossy().starts_with(".glint-fix-"))
+        .collect();
+    assert!(leftovers.is_empty(), "{leftovers:?}");
+}
+
+#[test]
+fn item_14_read_only_files_need_force() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("ro.frag");
+    std::fs::write(&path, FIXABLE).unwrap();
+    std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o444)).unwrap();
+    let (code, out, err) = fix_in(dir.path(), &["ro.frag"]);
+    assert_eq!(code, 1, "{out}{err}");
+    assert!(
+        err.contains("read-only") && err.contains("--force"),
+        "{err}"
+    );
+    assert!(out.contains("fixed 0 problems in 0 files"), "{out}");
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), FIXABLE);
+    let (code, _, err) = fix_in(dir.path(), &["--force", "ro.frag"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(std::fs::read_to_string(&path)
+        .unwrap()
+        .contains("in vec4 tint;"));
+    // Still read-only afterwards.
+    assert_eq!(
+        std::fs::metadata(&path).unwrap().permissions().mode() & 0o777,
+        0o444
+    );
+    // migrate --write refuses the program as a whole.
+    let source = common::root().join("corpus/migrate/reflection");
+    for name in ["reflection.vert", "reflection.frag"] {
+        std::fs::copy(source.join(name), dir.path().join(name)).unwrap();
+    }
+    let vert = dir.path().join("reflection.vert");
+    let before = std::fs::read_to_string(&vert).unwrap();
+    let frag_before = std::fs::read_to_string(dir.path().join("reflection.frag")).unwrap();
+    std::fs::set_permissions(&vert, std::fs::Permissions::from_mode(0o444)).unwrap();
+    let user = dir.path().join(".user-cache");
+    let (code, out, _) = glint_in(
+        dir.path(),
+        &user,
+        &[
+            "migrate",
+            "--no-config",
+            "--write",
+            "reflection.vert",
+            "reflection.frag",
+        ],
+    );
+    assert_eq!(code, 1, "{out}");
+    assert!(out.contains("read-only"), "{out}");
+    assert_eq!(std::fs::read_to_string(&vert).unwrap(), before);
+    assert_eq!(
+        std::fs::read_to_string(dir.path().join("reflection.frag")).unwrap(),
+        frag_before,
+        "half a program was migrated"
+    );
+}
+
+#[test]
+fn item_15_stale_temporaries_of_killed_runs_are_removed() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("a.frag"), FIXABLE).unwrap();
+    // A process that has exited: its temporaries are stale.
+    let mut gone = std::process::Command::new("true").spawn().unwrap();
+    let dead = gone.id();
+    gone.wait().unwrap();
+    let stale = dir.path().join(format!(".glint-fix-{dead}-abc123.tmp"));
+    std::fs::write(&stale, "half a shader").unwrap();
+    // One of a run still going (this test's process) stays.
+    let live = dir
+        .path()
+        .join(format!(".glint-fix-{}-def456.tmp", std::process::id()));
+    std::fs::write(&live, "in progress").unwrap();
+    // An older glint's name, an hour old.
+    let old = dir.path().join(".glint-fix-Xy12Zq");
+    std::fs::write(&old, "older").unwrap();
+    std::fs::File::options()
+        .write(true)
+        .open(&old)
+        .unwrap()
+        .set_modified(std::time::SystemTime::now() - std::time::Duration::from_secs(7200))
+        .unwrap();
+    let (code, out, err) = fix_in(dir.path(), &["a.frag"]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(!stale.exists(), "a stale temporary survived");
+    assert!(!old.exists(), "an old temporary survived");
+    assert!(live.exists(), "a live run's temporary was removed");
+}

@@ -191,7 +191,8 @@ pub fn run(args: CostArgs) -> Result<ExitCode, ToolError> {
         eprintln!("note: not costed: {why}");
     }
     if let Some(path) = &args.html {
-        crate::fix::write_atomically(path, &crate::report::cost::render_html(&reports))
+        let html = crate::report::cost::render_html(&reports);
+        crate::fix::write::write_output(path, html.as_bytes(), Default::default())
             .map_err(|e| ToolError::Io(format!("cannot write `{}`: {e}", path.display())))?;
     }
     Ok(ExitCode::SUCCESS)

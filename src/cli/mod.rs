@@ -147,6 +147,9 @@ pub struct MigrateArgs {
     /// Print a diff and write nothing (the default).
     #[arg(long, conflicts_with = "write")]
     diff: bool,
+    /// With `--write`: also write read-only files, and files with hard links (in place).
+    #[arg(long, requires = "write")]
+    force: bool,
     /// Prefix of the names migration declares.
     #[arg(long, default_value = "glint_")]
     prefix: String,
@@ -188,6 +191,9 @@ pub struct FixArgs {
     /// Print a unified diff of the fixes and write nothing (exit 1 when there are any).
     #[arg(long)]
     diff: bool,
+    /// Also write read-only files, and files with hard links (in place).
+    #[arg(long)]
+    force: bool,
     /// The stage of every input.
     #[arg(long)]
     stage: Option<String>,
@@ -1079,6 +1085,14 @@ fn migrate_command(args: MigrateArgs) -> Result<ExitCode, ToolError> {
             }
         }
     }
+    if args.write {
+        let options = crate::fix::WriteOptions { force: args.force };
+        for result in results.iter_mut().filter(|r| r.refused.is_none()) {
+            if let Err(why) = write_migrated(&result.files, options)? {
+                result.refused = Some(why);
+            }
+        }
+    }
     let mut refused = false;
     let mut json_programs = Vec::new();
     let mut stdout = std::io::stdout().lock();
@@ -1092,14 +1106,6 @@ fn migrate_command(args: MigrateArgs) -> Result<ExitCode, ToolError> {
             refused = true;
             if args.format == ListFormat::Text {
                 let _ = writeln!(stdout, "not migrated: {}: {why}", names.join(" + "));
-            }
-        } else if args.write {
-            for file in &result.files {
-                if let Some(after) = file.after.as_ref().filter(|a| **a != file.before) {
-                    crate::fix::write_atomically(&file.path, after).map_err(|e| {
-                        ToolError::Io(format!("cannot write `{}`: {e}", file.path.display()))
-                    })?;
-                }
             }
         }
         if args.format == ListFormat::Json {
@@ -1150,6 +1156,36 @@ fn migrate_command(args: MigrateArgs) -> Result<ExitCode, ToolError> {
     })
 }
 
+/// Writes a migrated program's changed files, all or none: every file is
+/// asked first whether it may be written (`Ok(Err(why))` when one may not).
+fn write_migrated(
+    files: &[crate::migrate::FileResult],
+    options: crate::fix::WriteOptions,
+) -> Result<Result<(), String>, ToolError> {
+    let changed: Vec<(&Path, &str)> = files
+        .iter()
+        .filter_map(|f| {
+            f.after
+                .as_deref()
+                .filter(|a| *a != f.before)
+                .map(|a| (f.path.as_path(), a))
+        })
+        .collect();
+    for (path, _) in &changed {
+        if let Err(why) = crate::fix::write::plan(path, options) {
+            let shown = crate::syntax::parse::shown_path(path);
+            return Ok(Err(format!(
+                "`{shown}` is not written: {why}; left untouched"
+            )));
+        }
+    }
+    for (path, after) in changed {
+        crate::fix::write_atomically(path, after.as_bytes(), options)
+            .map_err(|e| ToolError::Io(format!("cannot write `{}`: {e}", path.display())))?;
+    }
+    Ok(Ok(()))
+}
+
 fn fix_command(args: FixArgs) -> Result<ExitCode, ToolError> {
     let (settings, _) = settings(&args.common)?;
     let stage = parse_stage(args.stage.as_ref())?;
@@ -1180,10 +1216,22 @@ fn fix_command(args: FixArgs) -> Result<ExitCode, ToolError> {
                     );
                     failed = true;
                 } else {
-                    crate::fix::write_atomically(&input.path, &text)
-                        .map_err(|e| ToolError::Io(format!("cannot write `{shown}`: {e}")))?;
-                    for line in &applied {
-                        let _ = writeln!(stdout, "{shown}: fixed {line}");
+                    let options = crate::fix::WriteOptions { force: args.force };
+                    match crate::fix::write_atomically(&input.path, text.as_bytes(), options) {
+                        Ok(()) => {
+                            for line in &applied {
+                                let _ = writeln!(stdout, "{shown}: fixed {line}");
+                            }
+                        }
+                        Err(crate::fix::WriteError::Refused(why)) => {
+                            eprintln!("glint: not fixing `{shown}`: {why}");
+                            fixed_files -= 1;
+                            fixes -= applied.len();
+                            failed = true;
+                        }
+                        Err(e) => {
+                            return Err(ToolError::Io(format!("cannot write `{shown}`: {e}")))
+                        }
                     }
                 }
             }

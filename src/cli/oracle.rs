@@ -610,7 +610,7 @@ pub fn translate_command(
     let bytes = crate::oracle::naga::translate(&shader_of(&report, &settings), target)
         .map_err(|why| ToolError::Usage(format!("cannot translate `{}`: {why}", file.display())))?;
     match output {
-        Some(path) => std::fs::write(path, &bytes)
+        Some(path) => crate::fix::write::write_output(path, &bytes, Default::default())
             .map_err(|e| ToolError::Io(format!("cannot write `{}`: {e}", path.display())))?,
         None => {
             let mut stdout = std::io::stdout().lock();

@@ -4,9 +4,12 @@
 //! unsafe ones too when asked), and the result is checked again until no fix
 //! is left or nothing changes. A file that does not parse is never fixed. The
 //! edits touch only their spans: every other byte stays as it was. Writing is
-//! the caller's (`cli`), through [`write_atomically`].
+//! the caller's (`cli`), through [`write_atomically`], which keeps every
+//! link and refuses read-only files (`write.rs`).
 
-use std::path::Path;
+pub mod write;
+
+pub use write::{write_atomically, WriteError, WriteOptions};
 
 use crate::lint::diagnostic::{Applicability, Edit};
 use crate::lint::{check_source, Category, Input, Settings};
@@ -126,27 +129,6 @@ pub fn unified_diff(path: &str, before: &str, after: &str) -> String {
         .context_radius(3)
         .header(&format!("a/{path}"), &format!("b/{path}"))
         .to_string()
-}
-
-/// Replaces `path`'s contents with `text` without ever leaving a partial file:
-/// the text goes to a temporary file in the same folder, which is then renamed
-/// over the original (keeping its permissions).
-pub fn write_atomically(path: &Path, text: &str) -> std::io::Result<()> {
-    use std::io::Write;
-    let folder = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let mut temporary = tempfile::Builder::new()
-        .prefix(".glint-fix-")
-        .tempfile_in(folder)?;
-    temporary.write_all(text.as_bytes())?;
-    temporary.as_file().sync_all()?;
-    if let Ok(metadata) = std::fs::metadata(path) {
-        let _ = std::fs::set_permissions(temporary.path(), metadata.permissions());
-    }
-    temporary.persist(path).map_err(|e| e.error)?;
-    Ok(())
 }
 
 #[cfg(test)]
