@@ -1053,3 +1053,165 @@ fn item_15_stale_temporaries_of_killed_runs_are_removed() {
     assert!(!old.exists(), "an old temporary survived");
     assert!(live.exists(), "a live run's temporary was removed");
 }
+
+const ACCEPTED: &str = "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n";
+
+/// Files whose names break line- and tab-based protocols, each paired with
+/// whether it is rejected: a verdict that moves to a neighbour shows.
+fn awkward_names(dir: &std::path::Path) -> Vec<(&'static str, bool)> {
+    let files = [
+        ("one\ntwo.frag", true),
+        ("one.frag", false),
+        ("two.frag", false),
+        ("tab\there.frag", true),
+        ("-o.frag", false),
+        ("ERROR: 0:1: 'x' : fake.frag", false),
+        ("line\nERROR: 0:1: 'c' : undeclared.frag", false),
+    ];
+    for (name, rejected) in files {
+        std::fs::write(dir.join(name), if rejected { REJECTED } else { ACCEPTED }).unwrap();
+    }
+    files.to_vec()
+}
+
+fn oracle_verdicts(
+    dir: &std::path::Path,
+    oracle: &str,
+    extra_env: &[(&str, &str)],
+) -> std::collections::BTreeMap<String, String> {
+    let mut command = std::process::Command::new(env!("CARGO_BIN_EXE_glint"));
+    command
+        .args([
+            "check",
+            "--no-config",
+            "--no-cache",
+            "--cross-check",
+            oracle,
+            "--format",
+            "json",
+            ".",
+        ])
+        .current_dir(dir);
+    for (key, value) in extra_env {
+        command.env(key, value);
+    }
+    let out = command.output().unwrap();
+    let document: serde_json::Value = serde_json::from_slice(&out.stdout)
+        .unwrap_or_else(|e| panic!("{e}: {}", String::from_utf8_lossy(&out.stderr)));
+    document["files"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| {
+            (
+                f["path"]
+                    .as_str()
+                    .unwrap()
+                    .trim_start_matches("./")
+                    .to_owned(),
+                f["oracles"][oracle]["verdict"].as_str().unwrap().to_owned(),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn item_17_glslang_verdicts_map_by_invocation_not_by_name() {
+    if !common::glslang_available() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let files = awkward_names(dir.path());
+    let verdicts = oracle_verdicts(dir.path(), "glslang", &[]);
+    for (name, rejected) in files {
+        let expected = if rejected { "reject" } else { "accept" };
+        assert_eq!(
+            verdicts.get(name).map(String::as_str),
+            Some(expected),
+            "{name:?}: {verdicts:?}"
+        );
+    }
+}
+
+#[test]
+fn item_17_the_gl_child_protocol_is_framed() {
+    if !common::gl_available() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let files = awkward_names(dir.path());
+    let verdicts = oracle_verdicts(dir.path(), "gl", &[]);
+    for (name, rejected) in files {
+        let expected = if rejected { "reject" } else { "accept" };
+        assert_eq!(
+            verdicts.get(name).map(String::as_str),
+            Some(expected),
+            "{name:?}: {verdicts:?}"
+        );
+    }
+}
+
+#[test]
+fn item_18_oracles_run_in_a_private_folder_that_is_removed() {
+    if !common::glslang_available() {
+        return;
+    }
+    use std::os::unix::fs::PermissionsExt;
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("a.frag"), ACCEPTED).unwrap();
+    // A glslang that writes beside itself, as `-V` writes `frag.spv`, and
+    // notes where it ran and that folder's mode.
+    let tools = tempfile::tempdir().unwrap();
+    let log = tools.path().join("where");
+    let fake = tools.path().join("glslang");
+    std::fs::write(
+        &fake,
+        format!(
+            "#!/bin/sh\ntouch frag.spv\npwd >> '{}'\nstat -c %a . >> '{}'\nexec glslangValidator \"$@\"\n",
+            log.display(),
+            log.display()
+        ),
+    )
+    .unwrap();
+    std::fs::set_permissions(&fake, std::fs::Permissions::from_mode(0o755)).unwrap();
+    let temporary = tempfile::tempdir().unwrap();
+    let verdicts = oracle_verdicts(
+        dir.path(),
+        "glslang",
+        &[
+            ("GLINT_GLSLANG", fake.to_str().unwrap()),
+            ("TMPDIR", temporary.path().to_str().unwrap()),
+        ],
+    );
+    assert_eq!(
+        verdicts.get("a.frag").map(String::as_str),
+        Some("accept"),
+        "{verdicts:?}"
+    );
+    assert!(
+        !dir.path().join("frag.spv").exists(),
+        "an oracle wrote into the user's folder"
+    );
+    let names: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(names, vec![std::ffi::OsString::from("a.frag")]);
+    let ran = std::fs::read_to_string(&log).unwrap();
+    let lines: Vec<&str> = ran.lines().collect();
+    assert!(lines.len() >= 2, "{ran}");
+    for pair in lines.chunks(2) {
+        assert!(
+            pair[0].starts_with(temporary.path().to_str().unwrap()),
+            "{ran}"
+        );
+        assert!(pair[0].contains("glint-oracle-"), "{ran}");
+        assert_eq!(pair[1], "700", "{ran}");
+    }
+    // Every private folder is gone.
+    let left: Vec<_> = std::fs::read_dir(temporary.path())
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    assert!(left.is_empty(), "{left:?}");
+}

@@ -1050,7 +1050,7 @@ fn migrate_command(args: MigrateArgs) -> Result<ExitCode, ToolError> {
     });
     if let Some(requested) = &oracles {
         // The tools read files: each migrated program goes to its own scratch folder.
-        let scratch = tempfile::tempdir()
+        let scratch = crate::oracle::process::private_dir()
             .map_err(|e| ToolError::Io(format!("cannot create a scratch folder: {e}")))?;
         let mut linked = Vec::new();
         let mut written = Vec::new();

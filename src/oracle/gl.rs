@@ -13,11 +13,19 @@
 //! with the cache, Mesa was seen to call a fragment shader compiled because
 //! the same text had compiled as a vertex shader.
 //!
-//! The request is a text file, one job a line, fields separated by tabs:
-//! `compile PROFILE STAGE PATH` or `link PROFILE STAGE PATH STAGE PATH...`.
-//! The child answers on stdout, one record a line: `renderer`, `version` and
-//! `glsl` (the driver's strings), then per job `start N`, `log N LINE`... and
-//! `done N accept|reject`.
+//! The request and the answer are framed, so that no file name and no driver
+//! output can be read as something else: every field is a netstring,
+//! `LENGTH:BYTES,`. The request (a file in a private folder) holds per job
+//! the fields `compile`|`link`, `core`|`compat`, the shader count, then per
+//! shader its stage and its absolute path (raw bytes: any name, newlines and
+//! tabs included). The child answers on a descriptor of its own (its stdout
+//! is pointed at its stderr before the driver loads, so that a driver that
+//! prints cannot break the answer), in records of three fields: `renderer`,
+//! `version` and `glsl` (the driver's strings), then per job `start N`,
+//! `log N SHADER<TAB>LINE`... and `done N accept|reject`. The parent checks
+//! that every record is whole and names the job in progress; the first one
+//! that does not ends the child's answer there, and the jobs left go to a new
+//! child, so one bad answer never moves a verdict to another job.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -164,22 +172,13 @@ fn run_child(
             error: ChildError::NoDriver(why),
         })
     };
-    let mut request = tempfile::NamedTempFile::new()
-        .map_err(|e| fail(format!("cannot write the GL request: {e}")))?;
-    let mut text = String::new();
-    for job in jobs {
-        let profile = job.shaders.first().map_or("core", profile_word);
-        text.push_str(if job.link { "link" } else { "compile" });
-        text.push('\t');
-        text.push_str(profile);
-        for shader in &job.shaders {
-            let stage = shader.stage.map_or("unknown", stage_word);
-            text.push_str(&format!("\t{stage}\t{}", shader.path.display()));
-        }
-        text.push('\n');
-    }
-    request
-        .write_all(text.as_bytes())
+    let scratch = super::process::private_dir().map_err(|e| {
+        fail(format!(
+            "cannot make a private folder for the GL child: {e}"
+        ))
+    })?;
+    let request_path = scratch.path().join("request");
+    std::fs::write(&request_path, encode_request(jobs))
         .map_err(|e| fail(format!("cannot write the GL request: {e}")))?;
     let exe = options
         .glint_exe
@@ -190,7 +189,7 @@ fn run_child(
     let finished = run_with_timeout(
         Command::new(exe)
             .arg("__gl-oracle")
-            .arg(request.path())
+            .arg(&request_path)
             .env("MESA_SHADER_CACHE_DISABLE", "true"),
         options.timeout,
     );
@@ -242,48 +241,155 @@ fn run_child(
     }))
 }
 
+/// Appends one netstring, `LENGTH:BYTES,`.
+fn frame(out: &mut Vec<u8>, field: &[u8]) {
+    out.extend_from_slice(field.len().to_string().as_bytes());
+    out.push(b':');
+    out.extend_from_slice(field);
+    out.push(b',');
+}
+
+/// Takes one netstring off the front of `input`; `None` when it is not one
+/// (then `input` is left as it was).
+fn unframe<'a>(input: &mut &'a [u8]) -> Option<&'a [u8]> {
+    let colon = input.iter().take(20).position(|&b| b == b':')?;
+    let digits = std::str::from_utf8(&input[..colon]).ok()?;
+    if digits.is_empty() || !digits.bytes().all(|b| b.is_ascii_digit()) {
+        return None;
+    }
+    let length: usize = digits.parse().ok()?;
+    let rest = &input[colon + 1..];
+    if rest.len() < length + 1 || rest[length] != b',' {
+        return None;
+    }
+    let field = &rest[..length];
+    *input = &rest[length + 1..];
+    Some(field)
+}
+
+fn encode_request(jobs: &[GlJob]) -> Vec<u8> {
+    use std::os::unix::ffi::OsStrExt;
+    let mut out = Vec::new();
+    for job in jobs {
+        let profile = job.shaders.first().map_or("core", profile_word);
+        frame(&mut out, if job.link { b"link" } else { b"compile" });
+        frame(&mut out, profile.as_bytes());
+        frame(&mut out, job.shaders.len().to_string().as_bytes());
+        for shader in &job.shaders {
+            frame(
+                &mut out,
+                shader.stage.map_or("unknown", stage_word).as_bytes(),
+            );
+            let path = if shader.path.is_absolute() {
+                shader.path.clone()
+            } else {
+                std::env::current_dir()
+                    .map(|cwd| cwd.join(&shader.path))
+                    .unwrap_or_else(|_| shader.path.clone())
+            };
+            frame(&mut out, path.as_os_str().as_bytes());
+        }
+    }
+    out
+}
+
+/// One job of a request, as the child reads it.
+struct RequestedJob {
+    link: bool,
+    core: bool,
+    shaders: Vec<(String, PathBuf)>,
+}
+
+fn decode_request(mut input: &[u8]) -> Result<Vec<RequestedJob>, String> {
+    use std::os::unix::ffi::OsStrExt;
+    let mut jobs = Vec::new();
+    let text = |field: &[u8]| String::from_utf8_lossy(field).into_owned();
+    while !input.is_empty() {
+        let bad = || format!("the GL request is malformed at job {}", jobs.len());
+        let kind = unframe(&mut input).ok_or_else(bad)?;
+        let profile = unframe(&mut input).ok_or_else(bad)?;
+        let count: usize = std::str::from_utf8(unframe(&mut input).ok_or_else(bad)?)
+            .ok()
+            .and_then(|c| c.parse().ok())
+            .ok_or_else(bad)?;
+        let mut shaders = Vec::new();
+        for _ in 0..count {
+            let stage = text(unframe(&mut input).ok_or_else(bad)?);
+            let path = PathBuf::from(std::ffi::OsStr::from_bytes(
+                unframe(&mut input).ok_or_else(bad)?,
+            ));
+            shaders.push((stage, path));
+        }
+        jobs.push(RequestedJob {
+            link: kind == b"link",
+            core: profile == b"core",
+            shaders,
+        });
+    }
+    Ok(jobs)
+}
+
 struct ChildOutput {
     info: Option<DriverInfo>,
     done: Vec<OracleReport>,
 }
 
+/// Reads the child's records (see the module documentation). Parsing stops
+/// at the first record that is not whole, not known, or not about the job in
+/// progress: the jobs finished before it keep their verdicts, the rest are
+/// the caller's to run again.
 fn parse_child_output(stdout: &str, jobs: &[GlJob]) -> ChildOutput {
     let mut info = DriverInfo::default();
     let mut have_info = false;
     let mut done = Vec::new();
     let mut log: Vec<String> = Vec::new();
-    for line in stdout.lines() {
-        let mut fields = line.splitn(3, '\t');
-        let key = fields.next().unwrap_or("");
-        let second = fields.next().unwrap_or("");
-        let third = fields.next().unwrap_or("");
-        match key {
-            "renderer" => {
-                info.renderer = second.to_owned();
+    let mut started: Option<usize> = None;
+    let mut input = stdout.as_bytes();
+    loop {
+        let mut record = input;
+        let (Some(key), Some(index), Some(payload)) = (
+            unframe(&mut record),
+            unframe(&mut record),
+            unframe(&mut record),
+        ) else {
+            break;
+        };
+        input = record;
+        let payload = String::from_utf8_lossy(payload);
+        let index: Option<usize> = std::str::from_utf8(index).ok().and_then(|i| i.parse().ok());
+        match (key, index) {
+            (b"renderer", _) if started.is_none() => {
+                info.renderer = payload.into_owned();
                 have_info = true;
             }
-            "version" => info.version = second.to_owned(),
-            "glsl" => info.glsl_version = second.to_owned(),
-            "start" => log.clear(),
-            "log" => log.push(third.to_owned()),
-            "done" => {
-                let index: usize = second.parse().unwrap_or(done.len());
+            (b"version", _) if started.is_none() => info.version = payload.into_owned(),
+            (b"glsl", _) if started.is_none() => info.glsl_version = payload.into_owned(),
+            (b"start", Some(index))
+                if started.is_none() && index == done.len() && index < jobs.len() =>
+            {
+                started = Some(index);
+                log.clear();
+            }
+            (b"log", Some(index)) if started == Some(index) => log.push(payload.into_owned()),
+            (b"done", Some(index)) if started == Some(index) => {
+                let verdict = match payload.as_ref() {
+                    "accept" => OracleVerdict::Accept,
+                    "reject" => OracleVerdict::Reject,
+                    _ => break,
+                };
                 let job = jobs.get(index);
                 let messages = log.iter().flat_map(|l| parse_info_log(l, job)).collect();
                 done.push(OracleReport {
                     oracle: ORACLE,
-                    verdict: if third == "accept" {
-                        OracleVerdict::Accept
-                    } else {
-                        OracleVerdict::Reject
-                    },
+                    verdict,
                     messages,
                     time_ms: 0.0,
                     detail: None,
                 });
                 log.clear();
+                started = None;
             }
-            _ => {}
+            _ => break,
         }
     }
     ChildOutput {
@@ -414,10 +520,24 @@ pub fn parse_log_line(text: &str) -> Option<OracleMessage> {
 /// the records described above. Exit 0 when every job ran, 3 when no driver
 /// could be reached (the reason on stderr).
 pub fn child_main(request: &Path) -> i32 {
-    let text = match std::fs::read_to_string(request) {
-        Ok(text) => text,
+    let bytes = match std::fs::read(request) {
+        Ok(bytes) => bytes,
         Err(e) => {
             eprintln!("cannot read the GL request `{}`: {e}", request.display());
+            return 2;
+        }
+    };
+    let jobs = match decode_request(&bytes) {
+        Ok(jobs) => jobs,
+        Err(why) => {
+            eprintln!("{why}");
+            return 2;
+        }
+    };
+    let mut answer = match answer_channel() {
+        Ok(answer) => answer,
+        Err(e) => {
+            eprintln!("cannot set up the GL child's answer: {e}");
             return 2;
         }
     };
@@ -428,17 +548,22 @@ pub fn child_main(request: &Path) -> i32 {
             return 3;
         }
     };
-    let mut stdout = std::io::stdout().lock();
+    let mut record = |key: &str, index: usize, payload: &str| {
+        let mut out = Vec::new();
+        frame(&mut out, key.as_bytes());
+        frame(&mut out, index.to_string().as_bytes());
+        frame(&mut out, payload.as_bytes());
+        let _ = answer.write_all(&out);
+        let _ = answer.flush();
+    };
     let info = driver.info();
-    let _ = writeln!(stdout, "renderer\t{}", info.renderer);
-    let _ = writeln!(stdout, "version\t{}", info.version);
-    let _ = writeln!(stdout, "glsl\t{}", info.glsl_version);
-    let _ = stdout.flush();
-    let has_jobs = !text.trim().is_empty();
+    record("renderer", 0, &info.renderer);
+    record("version", 0, &info.version);
+    record("glsl", 0, &info.glsl_version);
     match std::env::var(CHILD_TEST_HOOK)
         .as_deref()
         .ok()
-        .filter(|_| has_jobs)
+        .filter(|_| !jobs.is_empty())
     {
         Some("abort") => std::process::abort(),
         Some("hang") => loop {
@@ -446,34 +571,38 @@ pub fn child_main(request: &Path) -> i32 {
         },
         _ => {}
     }
-    for (index, line) in text.lines().enumerate() {
-        let fields: Vec<&str> = line.split('\t').collect();
-        if fields.len() < 4 {
-            continue;
-        }
-        let link = fields[0] == "link";
-        let core = fields[1] == "core";
-        let shaders: Vec<(&str, PathBuf)> = fields[2..]
-            .chunks(2)
-            .filter(|c| c.len() == 2)
-            .map(|c| (c[0], PathBuf::from(c[1])))
+    for (index, job) in jobs.iter().enumerate() {
+        record("start", index, "");
+        let shaders: Vec<(&str, PathBuf)> = job
+            .shaders
+            .iter()
+            .map(|(stage, path)| (stage.as_str(), path.clone()))
             .collect();
-        let _ = writeln!(stdout, "start\t{index}");
-        let _ = stdout.flush();
-        let (accepted, log) = driver.run(core, &shaders, link);
+        let (accepted, log) = driver.run(job.core, &shaders, job.link);
         for (shader, text) in log {
             for line in text.lines().filter(|l| !l.trim().is_empty()) {
-                let _ = writeln!(stdout, "log\t{index}\t{shader}\t{line}");
+                record("log", index, &format!("{shader}\t{line}"));
             }
         }
-        let _ = writeln!(
-            stdout,
-            "done\t{index}\t{}",
-            if accepted { "accept" } else { "reject" }
-        );
-        let _ = stdout.flush();
+        record("done", index, if accepted { "accept" } else { "reject" });
     }
     0
+}
+
+/// The child's answer goes to a duplicate of its stdout, and its stdout is
+/// pointed at its stderr: whatever the driver prints cannot be read as an
+/// answer.
+fn answer_channel() -> std::io::Result<std::fs::File> {
+    use std::os::fd::FromRawFd;
+    // SAFETY: dup and dup2 on the process's own standard descriptors; the
+    // duplicate is owned by the File from here on.
+    unsafe {
+        let answer = libc::dup(1);
+        if answer < 0 || libc::dup2(2, 1) < 0 {
+            return Err(std::io::Error::last_os_error());
+        }
+        Ok(std::fs::File::from_raw_fd(answer))
+    }
 }
 
 mod driver {
@@ -744,6 +873,73 @@ mod driver {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn job(path: &str) -> GlJob {
+        GlJob {
+            shaders: vec![OracleShader {
+                path: PathBuf::from(path),
+                text: None,
+                stage: Some(Stage::Fragment),
+                version: ShaderVersion {
+                    number: 330,
+                    profile: Profile::Core,
+                    source: crate::sema::version::VersionSource::Directive,
+                },
+                has_version_directive: true,
+                defines: Vec::new(),
+                include_roots: Vec::new(),
+                vulkan: false,
+            }],
+            link: false,
+        }
+    }
+
+    fn record(out: &mut Vec<u8>, key: &str, index: usize, payload: &str) {
+        frame(out, key.as_bytes());
+        frame(out, index.to_string().as_bytes());
+        frame(out, payload.as_bytes());
+    }
+
+    use crate::sema::version::ShaderVersion;
+
+    #[test]
+    fn a_request_keeps_names_with_newlines_and_tabs() {
+        let jobs = [job("/a\nb\tc.frag"), job("/plain.frag")];
+        let decoded = decode_request(&encode_request(&jobs)).unwrap();
+        assert_eq!(decoded.len(), 2);
+        assert_eq!(decoded[0].shaders[0].1, PathBuf::from("/a\nb\tc.frag"));
+        assert_eq!(decoded[1].shaders[0].0, "fragment");
+        assert!(decode_request(b"7:compile,4:core,1:1,").is_err());
+    }
+
+    #[test]
+    fn a_bad_record_ends_the_answer_and_never_moves_a_verdict() {
+        let jobs = [job("/a.frag"), job("/b.frag"), job("/c.frag")];
+        let mut out = Vec::new();
+        record(&mut out, "renderer", 0, "llvmpipe");
+        record(&mut out, "start", 0, "");
+        record(&mut out, "done", 0, "reject");
+        // A record for a job that is not in progress (job 2's verdict where
+        // job 1's should be): the answer ends here.
+        record(&mut out, "start", 1, "");
+        record(&mut out, "done", 2, "accept");
+        record(&mut out, "done", 1, "accept");
+        let parsed = parse_child_output(std::str::from_utf8(&out).unwrap(), &jobs);
+        assert_eq!(parsed.info.unwrap().renderer, "llvmpipe");
+        let verdicts: Vec<_> = parsed.done.iter().map(|r| r.verdict).collect();
+        assert_eq!(verdicts, vec![OracleVerdict::Reject]);
+        // Stray text, a truncated record or an unknown verdict: the same.
+        for tail in ["stray driver output\n", "5:sta", "4:done,1:1,5:maybe,"] {
+            let mut out = Vec::new();
+            record(&mut out, "start", 0, "");
+            record(&mut out, "done", 0, "accept");
+            record(&mut out, "start", 1, "");
+            out.extend_from_slice(tail.as_bytes());
+            record(&mut out, "done", 1, "reject");
+            let parsed = parse_child_output(std::str::from_utf8(&out).unwrap(), &jobs);
+            assert_eq!(parsed.done.len(), 1, "{tail:?}");
+        }
+    }
 
     #[test]
     fn mesa_nvidia_and_amd_lines_give_their_line() {

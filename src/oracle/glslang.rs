@@ -102,7 +102,15 @@ fn define_flags(shader: &OracleShader) -> Vec<String> {
         });
     }
     for root in &shader.include_roots {
-        flags.push(format!("-I{}", root.display()));
+        flags.push(format!("-I{}", absolute(root).display()));
+    }
+    // glslang sees the staged link (see [`Staged`]), whose folder is not the
+    // file's: the file's own folder comes last, which glslang searches first.
+    let own = absolute(&shader.path);
+    if shader.text.is_none() {
+        if let Some(folder) = own.parent() {
+            flags.push(format!("-I{}", folder.display()));
+        }
     }
     flags
 }
@@ -145,7 +153,7 @@ pub fn check_batch(shaders: &[&OracleShader], options: &OracleOptions) -> Vec<Or
             })
             .collect();
     };
-    let staged = match Staged::new(shaders) {
+    let staged = match Staged::new(shaders.iter().copied()) {
         Ok(staged) => staged,
         Err(error) => {
             return shaders
@@ -188,6 +196,7 @@ pub fn check_batch(shaders: &[&OracleShader], options: &OracleOptions) -> Vec<Or
         return vec![report];
     }
     let sections = split_by_file(&finished.stdout, &staged.paths);
+    drop(staged);
     let any_error = sections
         .iter()
         .flatten()
@@ -272,9 +281,14 @@ pub fn check_program(shaders: &[OracleShader], options: &OracleOptions) -> Oracl
         flags.extend(version_flags(first));
         flags.extend(define_flags(first));
     }
-    let paths: Vec<PathBuf> = shaders.iter().map(|s| not_an_option(&s.path)).collect();
+    let staged = match Staged::new(shaders.iter()) {
+        Ok(staged) => staged,
+        Err(error) => return OracleReport::undecided(ORACLE, OracleVerdict::Failed, error),
+    };
     let result = run_with_timeout(
-        Command::new(&options.glslang).args(&flags).args(&paths),
+        Command::new(&options.glslang)
+            .args(&flags)
+            .args(&staged.paths),
         options.timeout,
     );
     let finished = match result {
@@ -301,10 +315,9 @@ pub fn check_program(shaders: &[OracleShader], options: &OracleOptions) -> Oracl
     }
     let mut messages = Vec::new();
     let mut rejects = finished.code != Some(0);
-    for (section, path) in split_by_file(&finished.stdout, &paths)
-        .into_iter()
-        .zip(&paths)
-    {
+    let sections = split_by_file(&finished.stdout, &staged.paths);
+    drop(staged);
+    for (section, path) in sections.into_iter().zip(shaders.iter().map(|s| &s.path)) {
         for message in section {
             rejects |= message.severity == MessageSeverity::Error;
             if message.is_link() {
@@ -330,39 +343,43 @@ pub fn check_program(shaders: &[OracleShader], options: &OracleOptions) -> Oracl
     }
 }
 
-/// Inputs that are not files (stdin) are written to a temporary file with
-/// their stage's extension; files are passed as given.
-/// A path glslang cannot read as an option: `-o.frag` becomes `./-o.frag`
-/// (glslangValidator has no end-of-options marker).
-fn not_an_option(path: &Path) -> PathBuf {
-    if path.as_os_str().to_string_lossy().starts_with('-') {
-        Path::new(".").join(path)
-    } else {
-        path.to_path_buf()
+/// `path` made absolute against the working directory (oracles run in a
+/// private folder of their own).
+fn absolute(path: &Path) -> PathBuf {
+    if path.is_absolute() {
+        return path.to_path_buf();
     }
+    std::env::current_dir()
+        .map(|cwd| cwd.join(path))
+        .unwrap_or_else(|_| path.to_path_buf())
 }
 
+/// The files of one glslang invocation, under names of glint's own making in
+/// a private folder (mode 0700, an unpredictable name, removed when dropped):
+/// `glint-staged-N.EXT` for the invocation's Nth shader, a symbolic link to
+/// the file (or the text of stdin, written out). glslang prints these names
+/// as its per-file headers, so its output maps to files by position in the
+/// invocation, whatever the user's names hold (newlines, tabs, a leading
+/// `-`, another file's name).
 struct Staged {
     paths: Vec<PathBuf>,
-    _dir: Option<tempfile::TempDir>,
+    _dir: tempfile::TempDir,
 }
 
 impl Staged {
-    fn new(shaders: &[&OracleShader]) -> Result<Staged, String> {
-        let mut dir = None;
+    fn new<'a>(shaders: impl Iterator<Item = &'a OracleShader>) -> Result<Staged, String> {
+        let dir = super::process::private_dir()
+            .map_err(|e| format!("cannot make a private folder for glslang: {e}"))?;
         let mut paths = Vec::new();
-        for (index, shader) in shaders.iter().enumerate() {
-            let Some(text) = &shader.text else {
-                paths.push(not_an_option(&shader.path));
-                continue;
-            };
-            if dir.is_none() {
-                dir = Some(tempfile::tempdir().map_err(|e| format!("cannot stage stdin: {e}"))?);
-            }
-            let folder = dir.as_ref().expect("just created").path();
+        for (index, shader) in shaders.enumerate() {
             let extension = shader.stage.map_or("glsl", stage_word);
-            let path = folder.join(format!("stdin{index}.{extension}"));
-            std::fs::write(&path, text).map_err(|e| format!("cannot stage stdin: {e}"))?;
+            let path = dir.path().join(format!("glint-staged-{index}.{extension}"));
+            match &shader.text {
+                Some(text) => std::fs::write(&path, text)
+                    .map_err(|e| format!("cannot stage stdin for glslang: {e}"))?,
+                None => std::os::unix::fs::symlink(absolute(&shader.path), &path)
+                    .map_err(|e| format!("cannot stage a file for glslang: {e}"))?,
+            }
             paths.push(path);
         }
         Ok(Staged { paths, _dir: dir })

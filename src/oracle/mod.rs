@@ -166,11 +166,25 @@ impl Default for OracleOptions {
     fn default() -> OracleOptions {
         OracleOptions {
             timeout: Duration::from_secs(20),
-            glslang: std::env::var_os("GLINT_GLSLANG")
-                .map(PathBuf::from)
-                .unwrap_or_else(|| PathBuf::from("glslangValidator")),
+            glslang: program_path(
+                std::env::var_os("GLINT_GLSLANG")
+                    .map(PathBuf::from)
+                    .unwrap_or_else(|| PathBuf::from("glslangValidator")),
+            ),
             batch: 32,
             glint_exe: None,
         }
     }
+}
+
+/// A program named by a relative path with a folder (`./bin/glslang`) made
+/// absolute: oracles run in a private working directory, where the relative
+/// path would name nothing. A bare name is looked up on `PATH` as before.
+pub fn program_path(path: PathBuf) -> PathBuf {
+    if path.is_relative() && path.components().count() > 1 {
+        if let Ok(cwd) = std::env::current_dir() {
+            return cwd.join(path);
+        }
+    }
+    path
 }

@@ -43,13 +43,38 @@ fn kill_group(child: &mut std::process::Child) {
     let _ = child.kill();
 }
 
+/// A private folder for one oracle call: mode 0700, a name nobody can
+/// predict (so no other user can plant or read files in it), removed when
+/// dropped.
+pub fn private_dir() -> std::io::Result<tempfile::TempDir> {
+    use std::os::unix::fs::PermissionsExt;
+    tempfile::Builder::new()
+        .prefix("glint-oracle-")
+        .permissions(std::fs::Permissions::from_mode(0o700))
+        .tempdir()
+}
+
 /// Runs `command` with stdin closed, collecting its output, and kills it when
-/// it outlives `timeout`.
+/// it outlives `timeout`. Unless the caller chose one, its working directory
+/// is a fresh [`private_dir`], removed afterwards: whatever a tool writes
+/// beside itself (glslang's `frag.spv`) never lands in the user's folder.
+/// Paths in its arguments must therefore be absolute.
 pub fn run_with_timeout(
     command: &mut Command,
     timeout: Duration,
 ) -> Result<Finished, ProcessError> {
     let program = command.get_program().to_string_lossy().into_owned();
+    let _scratch = match command.get_current_dir() {
+        Some(_) => None,
+        None => {
+            let dir = private_dir().map_err(|source| ProcessError::Spawn {
+                program: program.clone(),
+                source,
+            })?;
+            command.current_dir(dir.path());
+            Some(dir)
+        }
+    };
     let start = Instant::now();
     // Its own process group, so that a timeout kills whatever it started too.
     #[cfg(unix)]
