@@ -200,7 +200,188 @@ pub fn before_parse(
         let at = scan.max_nesting_at.unwrap_or(Span::new(0, 0, 0));
         return Some(bracket_nesting(scan.max_nesting, at));
     }
+    if let Some((operators, offset)) = longest_operator_chain(bytes) {
+        if operators > MAX_NESTING {
+            return Some(expression_nesting(
+                operators,
+                Span::new(0, offset, offset + 1),
+            ));
+        }
+    }
     None
+}
+
+/// The longest chain of binary operators of one precedence level in one
+/// expression of the text (`a+a+…+a`), and where it starts (its first
+/// operator): a
+/// lower bound on the depth of the tree glsl-lang would build, since each
+/// operator of such a chain nests the ones before it. The parser's tree for
+/// a chain past [`MAX_NESTING`] takes about 70 bytes a source byte before
+/// [`after_parse`] could refuse it; this scan refuses it first.
+///
+/// It counts only what the parser will certainly see: `None` for a file with
+/// conditional directives (`#if`, `#ifdef`…), whose text may not be compiled;
+/// directive lines and comments are skipped; a `+` or `-` after an operator,
+/// an opening bracket, a separator or a keyword that ends no operand is a
+/// sign, not a binary operator. Separators (`;` `,` `?` `:` braces and the
+/// assignments) end every chain; a looser operator ends the tighter chains
+/// (`a*b + c*d`: two chains of one `*`, one of one `+`).
+pub fn longest_operator_chain(text: &[u8]) -> Option<(usize, usize)> {
+    // Precedence levels of GLSL 4.60 §5.1, tightest first: * / %, + -,
+    // << >>, < > <= >=, == !=, &, ^, |, &&, ^^, ||.
+    const LEVELS: usize = 11;
+    // Per open bracket: each level's chain length, and its first operator.
+    let mut levels: Vec<[(usize, usize); LEVELS]> = vec![[(0, 0); LEVELS]];
+    let mut longest = (0usize, 0usize);
+    // Whether the last token ended an operand (so `+`/`-` is binary).
+    let mut after_operand = false;
+    let mut at_line_start = true;
+    let mut index = 0;
+    let length = text.len();
+    while index < length {
+        let byte = text[index];
+        // Directive lines, with their continuations.
+        if at_line_start && byte == b'#' {
+            let mut end = index + 1;
+            while end < length && (text[end] == b' ' || text[end] == b'\t') {
+                end += 1;
+            }
+            if text[end..].starts_with(b"if") || text[end..].starts_with(b"el") {
+                return None;
+            }
+            while end < length && text[end] != b'\n' {
+                if text[end] == b'\\' && end + 1 < length && text[end + 1] == b'\n' {
+                    end += 1;
+                }
+                end += 1;
+            }
+            index = end;
+            continue;
+        }
+        // Comments are spaces (a directive may follow one on its line).
+        if byte == b'/' && text.get(index + 1) == Some(&b'/') {
+            while index < length && text[index] != b'\n' {
+                index += 1;
+            }
+            continue;
+        }
+        if byte == b'/' && text.get(index + 1) == Some(&b'*') {
+            index += 2;
+            while index < length && !(text[index] == b'*' && text.get(index + 1) == Some(&b'/')) {
+                index += 1;
+            }
+            index += 2;
+            continue;
+        }
+        match byte {
+            b'\n' => {
+                at_line_start = true;
+                index += 1;
+                continue;
+            }
+            b' ' | b'\t' | b'\r' | 0x0b | 0x0c => {
+                index += 1;
+                continue;
+            }
+            _ => at_line_start = false,
+        }
+        if byte.is_ascii_alphanumeric() || byte == b'_' || byte == b'.' {
+            let start = index;
+            while index < length
+                && (text[index].is_ascii_alphanumeric()
+                    || text[index] == b'_'
+                    || text[index] == b'.')
+            {
+                // An exponent's sign belongs to the number: `1e+5`.
+                if matches!(text[index], b'e' | b'E')
+                    && text[start].is_ascii_digit()
+                    && matches!(text.get(index + 1), Some(b'+' | b'-'))
+                {
+                    index += 1;
+                }
+                index += 1;
+            }
+            let word = &text[start..index];
+            after_operand = !matches!(word, b"return" | b"case" | b"else" | b"do");
+            continue;
+        }
+        let next = text.get(index + 1).copied();
+        let third = text.get(index + 2).copied();
+        // (token length, precedence level or a kind)
+        enum Token {
+            Binary(usize),
+            Separator,
+            Open,
+            Close,
+            Postfix,
+            Prefix,
+        }
+        let (size, token) = match (byte, next, third) {
+            (b'<', Some(b'<'), Some(b'=')) | (b'>', Some(b'>'), Some(b'=')) => {
+                (3, Token::Separator)
+            }
+            (b'+', Some(b'+'), _) | (b'-', Some(b'-'), _) => (
+                2,
+                if after_operand {
+                    Token::Postfix
+                } else {
+                    Token::Prefix
+                },
+            ),
+            (b'*' | b'/' | b'%' | b'+' | b'-' | b'&' | b'|' | b'^', Some(b'='), _) => {
+                (2, Token::Separator)
+            }
+            (b'=' | b'!', Some(b'='), _) => (2, Token::Binary(4)),
+            (b'<' | b'>', Some(b'='), _) => (2, Token::Binary(3)),
+            (b'<', Some(b'<'), _) | (b'>', Some(b'>'), _) => (2, Token::Binary(2)),
+            (b'&', Some(b'&'), _) => (2, Token::Binary(8)),
+            (b'^', Some(b'^'), _) => (2, Token::Binary(9)),
+            (b'|', Some(b'|'), _) => (2, Token::Binary(10)),
+            (b'*' | b'/' | b'%', _, _) => (1, Token::Binary(0)),
+            (b'+' | b'-', _, _) if after_operand => (1, Token::Binary(1)),
+            (b'+' | b'-' | b'!' | b'~', _, _) => (1, Token::Prefix),
+            (b'<' | b'>', _, _) => (1, Token::Binary(3)),
+            (b'&', _, _) => (1, Token::Binary(5)),
+            (b'^', _, _) => (1, Token::Binary(6)),
+            (b'|', _, _) => (1, Token::Binary(7)),
+            (b'(' | b'[', _, _) => (1, Token::Open),
+            (b')' | b']', _, _) => (1, Token::Close),
+            _ => (1, Token::Separator),
+        };
+        match token {
+            Token::Binary(level) => {
+                let chains = levels.last_mut().expect("never empty");
+                chains[..level].fill((0, 0));
+                let chain = &mut chains[level];
+                if chain.0 == 0 {
+                    chain.1 = index;
+                }
+                chain.0 += 1;
+                if chain.0 > longest.0 {
+                    longest = *chain;
+                }
+                after_operand = false;
+            }
+            Token::Separator => {
+                levels.last_mut().expect("never empty").fill((0, 0));
+                after_operand = false;
+            }
+            Token::Open => {
+                levels.push([(0, 0); LEVELS]);
+                after_operand = false;
+            }
+            Token::Close => {
+                if levels.len() > 1 {
+                    levels.pop();
+                }
+                after_operand = true;
+            }
+            Token::Postfix => after_operand = true,
+            Token::Prefix => after_operand = false,
+        }
+        index += size;
+    }
+    Some(longest)
 }
 
 /// The refusal a file gets once parsed: preprocessing past the token cap, or an
@@ -233,5 +414,39 @@ pub fn parse_within_limits(
     match after_parse(&mut parsed) {
         Some(refusal) => Err(Box::new(refusal)),
         None => Ok(parsed),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::longest_operator_chain;
+
+    fn chain(text: &str) -> Option<usize> {
+        longest_operator_chain(text.as_bytes()).map(|(length, _)| length)
+    }
+
+    #[test]
+    fn chains_count_operators_of_one_level_in_one_expression() {
+        assert_eq!(chain("float x = a+a+a+a;"), Some(3));
+        // A looser operator ends the tighter chains; brackets open their own.
+        assert_eq!(chain("x = a*b + c*d + e*f;"), Some(2));
+        assert_eq!(chain("x = (a+b+c) * (d+e);"), Some(2));
+        assert_eq!(chain("f(a+b, c+d+e);"), Some(2));
+        // Signs and increments are not binary operators.
+        assert_eq!(chain("x = - - - -a; y = a++ + ++b; return -a-b;"), Some(1));
+        assert_eq!(chain("x = 1e+5 + 2.0e-3;"), Some(1));
+        // Separators end chains: statements, assignments, commas.
+        assert_eq!(chain("a+b; c+d; x += a+b;"), Some(1));
+        // Comments and directives are not code; conditionals are not scanned.
+        assert_eq!(
+            chain("// a+b+c+d\n/* a+b+c */ #define X a+b+c+d\nx = a;"),
+            Some(0)
+        );
+        assert_eq!(chain("#ifdef X\nx = a+b+c;\n#endif\n"), None);
+    }
+
+    #[test]
+    fn the_chain_starts_at_its_first_operator() {
+        assert_eq!(longest_operator_chain(b"x = a + b + c;"), Some((2, 6)));
     }
 }
