@@ -759,9 +759,7 @@ fn item_9_an_edited_cache_entry_is_not_believed() {
     let bytes = std::fs::read(&pack).unwrap();
     let header = bytes.iter().position(|&b| b == b'\n').unwrap() + 1;
     let key = &bytes[header..header + 16];
-    let forged_text = format!(
-        r#"[{{"stage":"fragment","stage_source":null,"version":[330,"core","directive"],"reject":false,"diagnostics":[{{"code":"GL0001","severity":"error","message":"injected","span":[1,0,40],"labels":[],"notes":[],"help":null,"fix":null}}],"sources":["/etc/passwd"],"stage_macro":null}}]"#
-    );
+    let forged_text = r#"[{"stage":"fragment","stage_source":null,"version":[330,"core","directive"],"reject":false,"diagnostics":[{"code":"GL0001","severity":"error","message":"injected","span":[1,0,40],"labels":[],"notes":[],"help":null,"fix":null}],"sources":["/etc/passwd"],"stage_macro":null}]"#;
     let mut forged = bytes[..header].to_vec();
     forged.extend_from_slice(key);
     forged.extend_from_slice(&(forged_text.len() as u32).to_le_bytes());
