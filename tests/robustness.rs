@@ -850,6 +850,16 @@ fn item_10_a_pack_that_is_not_a_regular_file_is_ignored() {
     let (code, _, err) = check();
     assert_eq!(code, 1);
     assert!(err.is_empty(), "{err}");
+    // A cache folder that is a link to somewhere else is never written into.
+    let elsewhere = tempfile::tempdir().unwrap();
+    std::fs::remove_dir_all(dir.path().join(".glint-cache")).unwrap();
+    std::os::unix::fs::symlink(elsewhere.path(), dir.path().join(".glint-cache")).unwrap();
+    let (code, _, _) = check();
+    assert_eq!(code, 1);
+    assert!(std::fs::read_dir(elsewhere.path())
+        .unwrap()
+        .next()
+        .is_none());
 }
 
 #[test]
@@ -898,6 +908,10 @@ fn item_11_cache_info_and_clean() {
     assert!(out.contains("entries: 1 (1 valid)"), "{out}");
     let (_, out, _) = glint_in(dir.path(), user.path(), &["cache", "clean", "--no-config"]);
     assert!(out.contains("glint/projects"), "{out}");
+    assert_eq!(
+        std::fs::read_to_string(dir.path().join(".glint-cache")).unwrap(),
+        "not a folder"
+    );
     assert!(!user
         .path()
         .join("glint/projects")

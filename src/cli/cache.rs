@@ -717,6 +717,12 @@ fn write_pack(location: &Location, bytes: &[u8]) -> std::io::Result<()> {
         .recursive(true)
         .mode(if location.user_level { 0o700 } else { 0o777 })
         .create(&location.dir)?;
+    // The cache's own folders, not links to somewhere else to write into.
+    for folder in [&location.top, &location.dir] {
+        if std::fs::symlink_metadata(folder)?.file_type().is_symlink() {
+            return Err(std::io::Error::other("a cache folder is a symbolic link"));
+        }
+    }
     let mut temporary = tempfile::Builder::new()
         .prefix(".pack.")
         .suffix(".tmp")
@@ -787,11 +793,11 @@ pub fn clean(root: &Path) -> std::io::Result<Vec<PathBuf>> {
         tops.push(location.top);
     }
     for top in tops {
+        // Only a folder is glint's: a file or link of that name is left alone
+        // (and a link is never followed).
         match std::fs::symlink_metadata(&top) {
-            Err(_) => continue,
-            // A link is removed, never followed.
-            Ok(m) if !m.is_dir() => std::fs::remove_file(&top)?,
-            Ok(_) => std::fs::remove_dir_all(&top)?,
+            Ok(m) if m.is_dir() => std::fs::remove_dir_all(&top)?,
+            _ => continue,
         }
         removed.push(top);
     }

@@ -10,8 +10,8 @@
 //! - a read-only file is refused unless `--force`, as an editor would;
 //! - otherwise the new contents go to a temporary sibling,
 //!   `.glint-fix-<pid>-<random>.tmp` (made with `O_EXCL`, mode 0600), which
-//!   is synced, given the file's permissions, renamed over the file, and the
-//!   folder synced. Temporaries that a killed run left (its process is gone)
+//!   is synced, given the file's permissions, renamed over the file, with
+//!   the folder synced before and after the rename. Temporaries that a killed run left (its process is gone)
 //!   are removed the next time glint writes into that folder.
 
 use std::collections::HashSet;
@@ -141,12 +141,17 @@ fn replace(target: &Path, folder: &Path, bytes: &[u8]) -> Result<(), WriteError>
         std::fs::set_permissions(file.path(), metadata.permissions())?;
     }
     file.as_file().sync_all()?;
+    // The temporary's entry is on disk before the rename, and the rename after.
+    sync_folder(folder)?;
     file.persist(target).map_err(|e| e.error)?;
     sync_folder(folder)?;
     Ok(())
 }
 
 fn write_in_place(target: &Path, folder: &Path, bytes: &[u8]) -> Result<(), WriteError> {
+    use std::io::{Seek, SeekFrom};
+    // Opened first: a file that cannot be written leaves no copy behind.
+    let mut file = std::fs::OpenOptions::new().write(true).open(target)?;
     let old = std::fs::read(target)?;
     let mut backup = temporary(folder, BACKUP_SUFFIX)?;
     backup.write_all(&old)?;
@@ -154,10 +159,8 @@ fn write_in_place(target: &Path, folder: &Path, bytes: &[u8]) -> Result<(), Writ
     sync_folder(folder)?;
     // Keep the copy on disk if anything below fails: it is the old text.
     let (_, backup_path) = backup.keep().map_err(|e| e.error)?;
-    let mut file = std::fs::OpenOptions::new()
-        .write(true)
-        .truncate(true)
-        .open(target)?;
+    file.set_len(0)?;
+    file.seek(SeekFrom::Start(0))?;
     file.write_all(bytes)?;
     file.sync_all()?;
     std::fs::remove_file(&backup_path)?;
