@@ -117,6 +117,11 @@ enum Command {
     GlOracle { request: PathBuf },
     /// Run the language server on stdin and stdout (`docs/lsp.md`).
     Lsp,
+    /// The result cache: where it is and what it holds (`info`), or remove it (`clean`).
+    Cache {
+        #[command(subcommand)]
+        action: cache::CacheAction,
+    },
     /// Show the resolved configuration.
     Config {
         #[arg(long)]
@@ -142,6 +147,9 @@ pub struct MigrateArgs {
     /// Print a diff and write nothing (the default).
     #[arg(long, conflicts_with = "write")]
     diff: bool,
+    /// With `--write`: also write read-only files, and files with hard links (in place).
+    #[arg(long, requires = "write")]
+    force: bool,
     /// Prefix of the names migration declares.
     #[arg(long, default_value = "glint_")]
     prefix: String,
@@ -183,6 +191,9 @@ pub struct FixArgs {
     /// Print a unified diff of the fixes and write nothing (exit 1 when there are any).
     #[arg(long)]
     diff: bool,
+    /// Also write read-only files, and files with hard links (in place).
+    #[arg(long)]
+    force: bool,
     /// The stage of every input.
     #[arg(long)]
     stage: Option<String>,
@@ -423,6 +434,7 @@ fn run(cli: Cli) -> Result<ExitCode, ToolError> {
             Ok(ExitCode::from(crate::oracle::gl::child_main(&request) as u8))
         }
         Some(Command::Cost(args)) => cost::run(args),
+        Some(Command::Cache { action }) => cache::run(action),
         Some(Command::Lsp) => match crate::lsp::run_stdio() {
             Ok(()) => Ok(ExitCode::SUCCESS),
             Err(error) => Err(ToolError::Io(format!(
@@ -1038,7 +1050,7 @@ fn migrate_command(args: MigrateArgs) -> Result<ExitCode, ToolError> {
     });
     if let Some(requested) = &oracles {
         // The tools read files: each migrated program goes to its own scratch folder.
-        let scratch = tempfile::tempdir()
+        let scratch = crate::oracle::process::private_dir()
             .map_err(|e| ToolError::Io(format!("cannot create a scratch folder: {e}")))?;
         let mut linked = Vec::new();
         let mut written = Vec::new();
@@ -1073,6 +1085,14 @@ fn migrate_command(args: MigrateArgs) -> Result<ExitCode, ToolError> {
             }
         }
     }
+    if args.write {
+        let options = crate::fix::WriteOptions { force: args.force };
+        for result in results.iter_mut().filter(|r| r.refused.is_none()) {
+            if let Err(why) = write_migrated(&result.files, options)? {
+                result.refused = Some(why);
+            }
+        }
+    }
     let mut refused = false;
     let mut json_programs = Vec::new();
     let mut stdout = std::io::stdout().lock();
@@ -1086,14 +1106,6 @@ fn migrate_command(args: MigrateArgs) -> Result<ExitCode, ToolError> {
             refused = true;
             if args.format == ListFormat::Text {
                 let _ = writeln!(stdout, "not migrated: {}: {why}", names.join(" + "));
-            }
-        } else if args.write {
-            for file in &result.files {
-                if let Some(after) = file.after.as_ref().filter(|a| **a != file.before) {
-                    crate::fix::write_atomically(&file.path, after).map_err(|e| {
-                        ToolError::Io(format!("cannot write `{}`: {e}", file.path.display()))
-                    })?;
-                }
             }
         }
         if args.format == ListFormat::Json {
@@ -1144,6 +1156,36 @@ fn migrate_command(args: MigrateArgs) -> Result<ExitCode, ToolError> {
     })
 }
 
+/// Writes a migrated program's changed files, all or none: every file is
+/// asked first whether it may be written (`Ok(Err(why))` when one may not).
+fn write_migrated(
+    files: &[crate::migrate::FileResult],
+    options: crate::fix::WriteOptions,
+) -> Result<Result<(), String>, ToolError> {
+    let changed: Vec<(&Path, &str)> = files
+        .iter()
+        .filter_map(|f| {
+            f.after
+                .as_deref()
+                .filter(|a| *a != f.before)
+                .map(|a| (f.path.as_path(), a))
+        })
+        .collect();
+    for (path, _) in &changed {
+        if let Err(why) = crate::fix::write::plan(path, options) {
+            let shown = crate::syntax::parse::shown_path(path);
+            return Ok(Err(format!(
+                "`{shown}` is not written: {why}; left untouched"
+            )));
+        }
+    }
+    for (path, after) in changed {
+        crate::fix::write_atomically(path, after.as_bytes(), options)
+            .map_err(|e| ToolError::Io(format!("cannot write `{}`: {e}", path.display())))?;
+    }
+    Ok(Ok(()))
+}
+
 fn fix_command(args: FixArgs) -> Result<ExitCode, ToolError> {
     let (settings, _) = settings(&args.common)?;
     let stage = parse_stage(args.stage.as_ref())?;
@@ -1174,10 +1216,22 @@ fn fix_command(args: FixArgs) -> Result<ExitCode, ToolError> {
                     );
                     failed = true;
                 } else {
-                    crate::fix::write_atomically(&input.path, &text)
-                        .map_err(|e| ToolError::Io(format!("cannot write `{shown}`: {e}")))?;
-                    for line in &applied {
-                        let _ = writeln!(stdout, "{shown}: fixed {line}");
+                    let options = crate::fix::WriteOptions { force: args.force };
+                    match crate::fix::write_atomically(&input.path, text.as_bytes(), options) {
+                        Ok(()) => {
+                            for line in &applied {
+                                let _ = writeln!(stdout, "{shown}: fixed {line}");
+                            }
+                        }
+                        Err(crate::fix::WriteError::Refused(why)) => {
+                            eprintln!("glint: not fixing `{shown}`: {why}");
+                            fixed_files -= 1;
+                            fixes -= applied.len();
+                            failed = true;
+                        }
+                        Err(e) => {
+                            return Err(ToolError::Io(format!("cannot write `{shown}`: {e}")))
+                        }
                     }
                 }
             }
@@ -1203,10 +1257,7 @@ fn open_cache(args: &CheckArgs, config_path: Option<&Path>) -> Option<cache::Cac
     if args.no_cache {
         return None;
     }
-    let root = match config_path.and_then(Path::parent) {
-        Some(dir) if !dir.as_os_str().is_empty() => dir.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
+    let root = cache::project_root(config_path);
     let mut hasher = xxhash_rust::xxh3::Xxh3::new();
     if let Some(path) = config_path {
         hasher.update(&std::fs::read(path).unwrap_or_default());
