@@ -50,6 +50,8 @@ pub struct LintContext<'a> {
     pub cost: std::cell::OnceCell<Option<Costing>>,
     /// Dead values, computed on first use (`dead-value` and the cost model).
     pub dead: std::cell::OnceCell<Option<crate::sema::dead::DeadValues>>,
+    /// Declarations out of place (`sema::placement`), computed on first use.
+    pub placement: std::cell::OnceCell<Option<crate::sema::placement::Placement>>,
 }
 
 impl LintContext<'_> {
@@ -119,6 +121,17 @@ impl LintContext<'_> {
                     self.resolution?,
                     &self.parse.renames,
                 ))
+            })
+            .as_ref()
+    }
+
+    /// Where declarations stand (`sema::placement`), computed once; `None`
+    /// when there is no tree.
+    pub fn placement(&self) -> Option<&crate::sema::placement::Placement> {
+        self.placement
+            .get_or_init(|| {
+                let unit = self.parse.unit.as_ref()?;
+                Some(crate::sema::placement::analyse(unit))
             })
             .as_ref()
     }

@@ -53,8 +53,9 @@ use super::semantic::{
     array_of_arrays::ARRAY_OF_ARRAYS, block_not_available::BLOCK_NOT_AVAILABLE, bool_interface::BOOL_INTERFACE,
     discard_outside_fragment::DISCARD_OUTSIDE_FRAGMENT, fragment_output_mix::FRAGMENT_OUTPUT_MIX,
     function_redeclaration::FUNCTION_REDECLARATION,
-    invalid_layout_qualifier::INVALID_LAYOUT_QUALIFIER, invalid_vertex_input::INVALID_VERTEX_INPUT,
+    invalid_invariant::INVALID_INVARIANT, invalid_layout_qualifier::INVALID_LAYOUT_QUALIFIER, invalid_vertex_input::INVALID_VERTEX_INPUT,
     jump_outside_loop::JUMP_OUTSIDE_LOOP, late_redeclaration::LATE_REDECLARATION,
+    local_function_declaration::LOCAL_FUNCTION_DECLARATION,
     local_storage_qualifier::LOCAL_STORAGE_QUALIFIER, location_aliasing::LOCATION_ALIASING,
     main_signature::MAIN_SIGNATURE, missing_default_precision::MISSING_DEFAULT_PRECISION,
     missing_sampler_precision::MISSING_SAMPLER_PRECISION, opaque_storage::OPAQUE_STORAGE,
@@ -74,7 +75,7 @@ use super::stages::{
 use super::syntax_rules::{
     byte_order_mark::BYTE_ORDER_MARK, include_cycle::INCLUDE_CYCLE,
     include_not_found::INCLUDE_NOT_FOUND, include_outside_roots::INCLUDE_OUTSIDE_ROOTS,
-    invalid_encoding::INVALID_ENCODING, preprocessor_error::PREPROCESSOR_ERROR,
+    invalid_encoding::INVALID_ENCODING, misplaced_pragma::MISPLACED_PRAGMA, preprocessor_error::PREPROCESSOR_ERROR,
     syntax_error::SYNTAX_ERROR,
 };
 use super::types::{
@@ -105,6 +106,7 @@ pub static RULES: &[&Rule] = &[
     &INCLUDE_NOT_FOUND,
     &INCLUDE_OUTSIDE_ROOTS,
     &INCLUDE_CYCLE,
+    &MISPLACED_PRAGMA,
     &MISSING_VERSION,
     &VERSION_NOT_FIRST,
     &UNKNOWN_VERSION,
@@ -174,6 +176,8 @@ pub static RULES: &[&Rule] = &[
     &INVALID_VERTEX_INPUT,
     &OPAQUE_STORAGE,
     &ARRAY_OF_ARRAYS,
+    &LOCAL_FUNCTION_DECLARATION,
+    &INVALID_INVARIANT,
     &UNINITIALIZED_VARIABLE,
     &MISSING_RETURN,
     &UNUSED_VARIABLE,

@@ -11,6 +11,7 @@ pub mod effects;
 pub mod emits;
 pub mod ids;
 pub mod overloads;
+pub mod placement;
 pub mod registry;
 pub mod resolve;
 pub mod suggest;

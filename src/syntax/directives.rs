@@ -15,6 +15,9 @@ pub struct DirectiveScan {
     pub token_before_version: Option<Span>,
     pub extensions: Vec<ExtensionDirective>,
     pub stage_pragmas: Vec<Word>,
+    /// The first word after `#pragma` of every pragma (`optimize`, `debug`,
+    /// `STDGL`...), with its span.
+    pub pragmas: Vec<Word>,
     pub includes: Vec<IncludeDirective>,
     pub suppressions: Vec<SuppressionComment>,
     /// Deepest nesting of `(`, `[` and `{`, and where it was reached.
@@ -450,6 +453,11 @@ impl Scanner<'_> {
                 });
             }
             return;
+        }
+        if name.text == "pragma" {
+            if let Some(pragma) = words.get(1) {
+                self.scan.pragmas.push(pragma.clone());
+            }
         }
         match name.text.as_str() {
             "version" => {

@@ -1,0 +1,94 @@
+use crate::declare_rule;
+use crate::lint::context::LintContext;
+use crate::lint::diagnostic::Diagnostic;
+use crate::sema::placement::InvariantStorage;
+use crate::syntax::Stage;
+
+declare_rule! {
+    /// ## What it does
+    /// Reports `invariant` where no version allows it: on a variable that is
+    /// not a shader output (a `uniform`, an `attribute`, a vertex shader's
+    /// `in`, a `buffer`, `shared` or `const` variable, a plain global), and
+    /// inside a function body.
+    ///
+    /// ## Why is this bad?
+    /// Invariance is a promise about how an output is computed, so that two
+    /// shaders that compute it the same way get the same value; an input or a
+    /// uniform has nothing to compute. The specification allows `invariant`
+    /// only on outputs (and, in some versions, the matching inputs of the next
+    /// stage), and only at global scope, and rejects the shader otherwise.
+    ///
+    /// ## Example
+    /// ```glsl
+    /// #version 120
+    /// invariant uniform vec4 offset;
+    /// void main() { gl_Position = gl_Vertex + offset; }
+    /// ```
+    ///
+    /// ## Use instead
+    /// ```glsl
+    /// #version 120
+    /// uniform vec4 offset;
+    /// invariant gl_Position;
+    /// void main() { gl_Position = gl_Vertex + offset; }
+    /// ```
+    ///
+    /// ## References
+    /// GLSL 1.20 §4.6.1 "The Invariant Qualifier" ("Only variables output from a
+    /// vertex shader can be candidates for invariance", "All uses of invariant must
+    /// be at the global scope"); GLSL 1.30 §4.6.1; GLSL 4.60 §4.8.1; ESSL 1.00
+    /// §4.6.1; ESSL 3.00 §4.6.1.
+    pub static INVALID_INVARIANT = {
+        code: "GL0236",
+        name: "invalid-invariant",
+        category: Semantic,
+        stages: None,
+        fix: None,
+        check: check,
+    }
+}
+
+fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
+    let Some(placement) = context.placement() else {
+        return;
+    };
+    for &span in &placement.local_invariants {
+        out.push(
+            Diagnostic::new(
+                &INVALID_INVARIANT,
+                span,
+                "`invariant` inside a function body",
+            )
+            .note("all uses of `invariant` must be at global scope")
+            .help("move the `invariant` declaration out of the function, before any use of the variable"),
+        );
+    }
+    for &(span, storage) in &placement.invariant_globals {
+        let input_of_vertex = storage == InvariantStorage::In && context.stage == Some(Stage::Vertex);
+        let never = matches!(
+            storage,
+            InvariantStorage::Uniform
+                | InvariantStorage::Attribute
+                | InvariantStorage::Buffer
+                | InvariantStorage::Shared
+                | InvariantStorage::Const
+                | InvariantStorage::None
+        );
+        if !(never || input_of_vertex) {
+            continue;
+        }
+        let what = match storage.keyword() {
+            Some("in") => "a vertex shader input (`in`)".to_owned(),
+            Some(keyword @ ("attribute" | "out")) => {
+                format!("an `{keyword}` variable")
+            }
+            Some(keyword) => format!("a `{keyword}` variable"),
+            None => "a variable that is not a shader output".to_owned(),
+        };
+        out.push(
+            Diagnostic::new(&INVALID_INVARIANT, span, format!("`invariant` on {what}"))
+                .note("only variables output from a shader can be declared invariant")
+                .help("remove `invariant`, or put it on the output computed from this value"),
+        );
+    }
+}

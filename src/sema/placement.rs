@@ -1,0 +1,135 @@
+//! Declarations the grammar accepts in places the specification does not:
+//! function prototypes and `invariant` inside function bodies, and
+//! `invariant` on variables that are not outputs. Also where the function
+//! bodies are, for directives that may appear only outside them.
+
+use glsl_lang::visitor::{Host, Visit, Visitor};
+
+use super::resolve::node_span;
+use crate::syntax::{ast, Span};
+
+/// The storage of a declaration qualified `invariant`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InvariantStorage {
+    Out,
+    In,
+    Varying,
+    Attribute,
+    Uniform,
+    Buffer,
+    Shared,
+    Const,
+    /// No storage qualifier: a plain global.
+    None,
+}
+
+impl InvariantStorage {
+    pub fn keyword(self) -> Option<&'static str> {
+        Some(match self {
+            InvariantStorage::Out => "out",
+            InvariantStorage::In => "in",
+            InvariantStorage::Varying => "varying",
+            InvariantStorage::Attribute => "attribute",
+            InvariantStorage::Uniform => "uniform",
+            InvariantStorage::Buffer => "buffer",
+            InvariantStorage::Shared => "shared",
+            InvariantStorage::Const => "const",
+            InvariantStorage::None => return None,
+        })
+    }
+}
+
+#[derive(Debug, Clone, Default)]
+pub struct Placement {
+    /// Function prototypes inside a function body (their name).
+    pub local_prototypes: Vec<Span>,
+    /// `invariant` declarations or qualifiers inside a function body.
+    pub local_invariants: Vec<Span>,
+    /// Global declarations with the `invariant` qualifier: the qualifier, and
+    /// the declaration's storage.
+    pub invariant_globals: Vec<(Span, InvariantStorage)>,
+    /// The body of every function definition.
+    pub bodies: Vec<Span>,
+}
+
+pub fn analyse(unit: &ast::TranslationUnit) -> Placement {
+    let mut finder = Finder {
+        placement: Placement::default(),
+        depth: 0,
+    };
+    unit.visit(&mut finder);
+    finder.placement
+}
+
+struct Finder {
+    placement: Placement,
+    /// Function bodies entered.
+    depth: usize,
+}
+
+fn invariant_of(qualifier: &ast::TypeQualifier) -> Option<(Span, InvariantStorage)> {
+    let invariant = qualifier
+        .qualifiers
+        .iter()
+        .find(|q| matches!(q.content, ast::TypeQualifierSpecData::Invariant))?;
+    let storage = qualifier
+        .qualifiers
+        .iter()
+        .find_map(|q| match &q.content {
+            ast::TypeQualifierSpecData::Storage(storage) => Some(match storage.content {
+                ast::StorageQualifierData::Out => InvariantStorage::Out,
+                ast::StorageQualifierData::In => InvariantStorage::In,
+                ast::StorageQualifierData::Varying => InvariantStorage::Varying,
+                ast::StorageQualifierData::Attribute => InvariantStorage::Attribute,
+                ast::StorageQualifierData::Uniform => InvariantStorage::Uniform,
+                ast::StorageQualifierData::Buffer => InvariantStorage::Buffer,
+                ast::StorageQualifierData::Shared => InvariantStorage::Shared,
+                ast::StorageQualifierData::Const => InvariantStorage::Const,
+                // `centroid`, `patch`, `sample`, memory qualifiers: not storage.
+                _ => return None,
+            }),
+            _ => None,
+        })
+        .unwrap_or(InvariantStorage::None);
+    Some((node_span(invariant), storage))
+}
+
+impl Visitor for Finder {
+    fn visit_function_definition(&mut self, definition: &ast::FunctionDefinition) -> Visit {
+        self.placement.bodies.push(node_span(&definition.statement));
+        self.depth += 1;
+        definition.statement.visit(self);
+        self.depth -= 1;
+        Visit::Parent
+    }
+
+    fn visit_declaration(&mut self, declaration: &ast::Declaration) -> Visit {
+        let qualifier = match &declaration.content {
+            ast::DeclarationData::FunctionPrototype(prototype) => {
+                if self.depth > 0 {
+                    self.placement.local_prototypes.push(node_span(&prototype.name));
+                }
+                return Visit::Parent;
+            }
+            ast::DeclarationData::Invariant(name) => {
+                if self.depth > 0 {
+                    self.placement.local_invariants.push(node_span(declaration));
+                }
+                let _ = name;
+                return Visit::Parent;
+            }
+            ast::DeclarationData::InitDeclaratorList(list) => list.head.ty.qualifier.as_ref(),
+            ast::DeclarationData::Block(block) => Some(&block.qualifier),
+            ast::DeclarationData::TypeOnly(qualifier) => Some(qualifier),
+            ast::DeclarationData::Precision(..) => None,
+        };
+        if let Some((span, storage)) = qualifier.and_then(invariant_of) {
+            if self.depth > 0 {
+                self.placement.local_invariants.push(span);
+            } else {
+                self.placement.invariant_globals.push((span, storage));
+            }
+        }
+        Visit::Parent
+    }
+}
