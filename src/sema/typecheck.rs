@@ -977,7 +977,21 @@ impl Checker<'_> {
                 let (a, b) = (self.expr(then), self.expr(otherwise));
                 if a == b {
                     a
+                } else if !a.is_known() || !b.is_known() {
+                    Ty::Unknown
+                } else if assignable(&a, &b, self.number, self.es) {
+                    b
+                } else if assignable(&b, &a, self.number, self.es) {
+                    a
                 } else {
+                    // GLSL 4.60 §5.7, ESSL 3.00 §5.7: the second and third
+                    // expressions must have one type, or convert to one.
+                    self.problem(
+                        ProblemKind::Operands,
+                        node_span(expr),
+                        format!("the sides of `?:` are a `{a}` and a `{b}`"),
+                        Some("the second and third expressions of `?:` must have the same type, or one must convert implicitly to the other's".into()),
+                    );
                     Ty::Unknown
                 }
             }
