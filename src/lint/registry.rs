@@ -61,7 +61,8 @@ use super::semantic::{
     missing_sampler_precision::MISSING_SAMPLER_PRECISION, opaque_storage::OPAQUE_STORAGE,
     qualifier_not_available::QUALIFIER_NOT_AVAILABLE, recursion::RECURSION,
     redefinition::REDEFINITION, unsized_array::UNSIZED_ARRAY,
-    used_before_layout::USED_BEFORE_LAYOUT,
+    used_before_layout::USED_BEFORE_LAYOUT, void_parameter::VOID_PARAMETER,
+    precision_statement_type::PRECISION_STATEMENT_TYPE, return_type_qualifier::RETURN_TYPE_QUALIFIER,
 };
 use super::stages::{
     barrier_placement::BARRIER_PLACEMENT, beyond_minimum_limit::BEYOND_MINIMUM_LIMIT,
@@ -178,6 +179,9 @@ pub static RULES: &[&Rule] = &[
     &ARRAY_OF_ARRAYS,
     &LOCAL_FUNCTION_DECLARATION,
     &INVALID_INVARIANT,
+    &VOID_PARAMETER,
+    &RETURN_TYPE_QUALIFIER,
+    &PRECISION_STATEMENT_TYPE,
     &UNINITIALIZED_VARIABLE,
     &MISSING_RETURN,
     &UNUSED_VARIABLE,

@@ -1,7 +1,9 @@
-//! Declarations the grammar accepts in places the specification does not:
-//! function prototypes and `invariant` inside function bodies, and
-//! `invariant` on variables that are not outputs. Also where the function
-//! bodies are, for directives that may appear only outside them.
+//! Declarations the grammar accepts in forms or places the specification
+//! does not: function prototypes and `invariant` inside function bodies,
+//! `invariant` on variables that are not outputs, qualifiers on return types,
+//! `void` parameters beside others, `precision` statements for types that take
+//! none. Also where the function bodies are, for directives that may appear
+//! only outside them.
 
 use glsl_lang::visitor::{Host, Visit, Visitor};
 
@@ -50,6 +52,14 @@ pub struct Placement {
     pub invariant_globals: Vec<(Span, InvariantStorage)>,
     /// The body of every function definition.
     pub bodies: Vec<Span>,
+    /// Qualifiers other than precision on a function's return type.
+    pub return_qualifiers: Vec<Span>,
+    /// `void` parameters that are not the whole list `(void)`: beside other
+    /// parameters, named, or arrays.
+    pub void_parameters: Vec<Span>,
+    /// `precision` statements whose type is not `int`, `float` or opaque:
+    /// the type.
+    pub precision_types: Vec<Span>,
 }
 
 pub fn analyse(unit: &ast::TranslationUnit) -> Placement {
@@ -94,9 +104,57 @@ fn invariant_of(qualifier: &ast::TypeQualifier) -> Option<(Span, InvariantStorag
     Some((node_span(invariant), storage))
 }
 
+impl Finder {
+    fn prototype(&mut self, prototype: &ast::FunctionPrototype) {
+        if let Some(qualifier) = &prototype.ty.qualifier {
+            // A subroutine function may carry `layout(index = N)`
+            // (ARB_explicit_uniform_location §4.4.3).
+            let subroutine = qualifier.qualifiers.iter().any(|spec| {
+                matches!(&spec.content, ast::TypeQualifierSpecData::Storage(storage)
+                    if matches!(storage.content, ast::StorageQualifierData::Subroutine(_)))
+            });
+            for spec in &qualifier.qualifiers {
+                // Precision, and the qualifiers that name a function rather than
+                // qualify its value: `subroutine(...)`, and `precise` (gpu_shader5).
+                let allowed = match &spec.content {
+                    ast::TypeQualifierSpecData::Precision(_) | ast::TypeQualifierSpecData::Precise => true,
+                    ast::TypeQualifierSpecData::Layout(_) => subroutine,
+                    ast::TypeQualifierSpecData::Storage(storage) => {
+                        matches!(storage.content, ast::StorageQualifierData::Subroutine(_))
+                    }
+                    _ => false,
+                };
+                if !allowed {
+                    self.placement.return_qualifiers.push(node_span(spec));
+                }
+            }
+        }
+        let alone = prototype.parameters.len() == 1;
+        for parameter in &prototype.parameters {
+            let (ty, named) = match &parameter.content {
+                ast::FunctionParameterDeclarationData::Named(_, declarator) => {
+                    (&declarator.ty, true)
+                }
+                ast::FunctionParameterDeclarationData::Unnamed(_, ty) => (ty, false),
+            };
+            if matches!(ty.ty.content, ast::TypeSpecifierNonArrayData::Void)
+                && (!alone || named || ty.array_specifier.is_some())
+            {
+                self.placement.void_parameters.push(node_span(parameter));
+            }
+        }
+    }
+}
+
 impl Visitor for Finder {
+    fn visit_function_prototype(&mut self, prototype: &ast::FunctionPrototype) -> Visit {
+        self.prototype(prototype);
+        Visit::Children
+    }
+
     fn visit_function_definition(&mut self, definition: &ast::FunctionDefinition) -> Visit {
         self.placement.bodies.push(node_span(&definition.statement));
+        self.prototype(&definition.prototype);
         self.depth += 1;
         definition.statement.visit(self);
         self.depth -= 1;
@@ -109,7 +167,7 @@ impl Visitor for Finder {
                 if self.depth > 0 {
                     self.placement.local_prototypes.push(node_span(&prototype.name));
                 }
-                return Visit::Parent;
+                return Visit::Children;
             }
             ast::DeclarationData::Invariant(name) => {
                 if self.depth > 0 {
@@ -121,7 +179,19 @@ impl Visitor for Finder {
             ast::DeclarationData::InitDeclaratorList(list) => list.head.ty.qualifier.as_ref(),
             ast::DeclarationData::Block(block) => Some(&block.qualifier),
             ast::DeclarationData::TypeOnly(qualifier) => Some(qualifier),
-            ast::DeclarationData::Precision(..) => None,
+            ast::DeclarationData::Precision(_, ty) => {
+                use super::types::Ty;
+                let allowed = matches!(
+                    super::types::from_specifier(ty),
+                    Ty::Scalar(super::types::Base::Int | super::types::Base::Float)
+                        | Ty::Opaque(_)
+                        | Ty::Unknown
+                );
+                if !allowed {
+                    self.placement.precision_types.push(node_span(ty));
+                }
+                None
+            }
         };
         if let Some((span, storage)) = qualifier.and_then(invariant_of) {
             if self.depth > 0 {
