@@ -1119,6 +1119,7 @@ impl Checker<'_> {
             }
             ast::ExprData::FunCall(function, arguments) => {
                 let argument_types: Vec<Ty> = arguments.iter().map(|a| self.expr(a)).collect();
+                self.written_arguments(function, arguments);
                 if let Some(name) = self.builtin_callee(function) {
                     self.constant_arguments(&name, arguments);
                     self.argument_storage(&name, arguments);
@@ -1562,6 +1563,47 @@ impl Checker<'_> {
         }
     }
 
+    /// The arguments a call writes (`out` and `inout` parameters of every
+    /// overload with that many parameters) must be writable l-values.
+    fn written_arguments(&mut self, function: &ast::FunIdentifier, arguments: &[ast::Expr]) {
+        let ast::FunIdentifierData::Expr(callee) = &function.content else {
+            return;
+        };
+        let ast::ExprData::Variable(name) = &callee.content else {
+            return;
+        };
+        let original = self.renames.original(&name.0).to_owned();
+        let count = arguments.len();
+        let written: Vec<bool> = match self.signatures.get(&original) {
+            Some(candidates) => {
+                let matching: Vec<&Signature> =
+                    candidates.iter().filter(|c| c.parameters.len() == count).collect();
+                (0..count)
+                    .map(|i| !matching.is_empty() && matching.iter().all(|c| c.directions[i].1))
+                    .collect()
+            }
+            None => {
+                let rows: Vec<_> = builtins()
+                    .function_rows(&original)
+                    .filter(|row| row.params.len() == count)
+                    .collect();
+                (0..count)
+                    .map(|i| {
+                        !rows.is_empty()
+                            && rows.iter().all(|row| {
+                                row.params[i].starts_with("out ") || row.params[i].starts_with("inout ")
+                            })
+                    })
+                    .collect()
+            }
+        };
+        for (argument, writes) in arguments.iter().zip(written) {
+            if writes && matches!(argument.content, ast::ExprData::Variable(_)) {
+                self.check_lvalue(argument);
+            }
+        }
+    }
+
     /// Reports a write to a read-only variable (`const`, `uniform`, an input, a
     /// builtin input) or through a swizzle that repeats a component.
     fn check_lvalue(&mut self, target: &ast::Expr) {
@@ -1592,10 +1634,22 @@ impl Checker<'_> {
                 ast::ExprData::Variable(name) => {
                     let shown = self.renames.original(&name.0).to_owned();
                     let reason = match self.resolution.symbol_used(name).as_ref() {
-                        Some(index) => self.resolution.read_only.get(index).map(|r| match *r {
-                            "in" | "attribute" => "a stage input".to_owned(),
-                            other => format!("`{other}`"),
-                        }),
+                        Some(index) => self
+                            .resolution
+                            .read_only
+                            .get(index)
+                            .map(|r| match *r {
+                                "in" | "attribute" => "a stage input".to_owned(),
+                                other => format!("`{other}`"),
+                            })
+                            .or_else(|| {
+                                // A fragment shader's `varying` is its input.
+                                let fragment = self.target.and_then(|t| t.stage)
+                                    == Some(crate::syntax::Stage::Fragment);
+                                (fragment
+                                    && self.resolution.storage.get(index).copied() == Some("varying"))
+                                .then(|| "a stage input (a fragment shader's `varying`)".to_owned())
+                            }),
                         None => {
                             let rows: Vec<_> = builtins().variable_rows(&shown).collect();
                             let read_only = !rows.is_empty()
