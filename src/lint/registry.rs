@@ -25,6 +25,7 @@ use super::meta::{
     unused_suppression::UNUSED_SUPPRESSION,
 };
 use super::names::{
+    reserved_name::RESERVED_NAME,
     undeclared_function::UNDECLARED_FUNCTION, undeclared_identifier::UNDECLARED_IDENTIFIER,
 };
 use super::program::{
@@ -182,6 +183,7 @@ pub static RULES: &[&Rule] = &[
     &VOID_PARAMETER,
     &RETURN_TYPE_QUALIFIER,
     &PRECISION_STATEMENT_TYPE,
+    &RESERVED_NAME,
     &UNINITIALIZED_VARIABLE,
     &MISSING_RETURN,
     &UNUSED_VARIABLE,

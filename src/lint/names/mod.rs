@@ -1,6 +1,7 @@
 //! Rules about names: identifiers and functions that nothing declares, and
 //! builtins that exist, but not in this version, profile or stage.
 
+pub mod reserved_name;
 pub mod undeclared_function;
 pub mod undeclared_identifier;
 

@@ -1,0 +1,151 @@
+use crate::declare_rule;
+use crate::lint::context::LintContext;
+use crate::lint::diagnostic::Diagnostic;
+use crate::sema::builtins::builtins;
+use crate::sema::resolve::SymbolKind;
+use crate::syntax::Stage;
+
+declare_rule! {
+    /// ## What it does
+    /// Reports a declaration that uses the reserved `gl_` prefix: a function,
+    /// a variable that is no builtin, or a redeclaration of a builtin variable
+    /// with another storage or base type (`vec4 gl_TexCoord[2];` without
+    /// `varying`, `uniform float gl_ClipDistance[2];`). Redeclaring a builtin
+    /// with its own storage and type (to size it, to qualify it) is allowed.
+    ///
+    /// ## Why is this bad?
+    /// Names that begin with `gl_` belong to the implementation. The
+    /// specification forbids declaring them, except the builtin redeclarations
+    /// it lists, which keep the builtin's storage and type; a compiler rejects
+    /// anything else.
+    ///
+    /// ## Example
+    /// ```glsl
+    /// #version 110
+    /// uniform vec4 gl_TexCoord[2];
+    /// void main() { gl_Position = gl_Vertex; }
+    /// ```
+    ///
+    /// ## Use instead
+    /// ```glsl
+    /// #version 110
+    /// varying vec4 gl_TexCoord[2];
+    /// void main() { gl_Position = gl_Vertex; gl_TexCoord[0] = gl_MultiTexCoord0; }
+    /// ```
+    ///
+    /// ## References
+    /// GLSL 1.10 §3.7 "Identifiers" ("Identifiers starting with gl_ are reserved ... and
+    /// may not be declared in a shader as either a variable or a function"); GLSL 4.60
+    /// §3.7 and §7.1 (the redeclarations allowed); ESSL 1.00 §3.7; ESSL 3.00 §3.8.
+    pub static RESERVED_NAME = {
+        code: "GL0240",
+        name: "reserved-name",
+        category: Semantic,
+        stages: None,
+        fix: None,
+        check: check,
+    }
+}
+
+/// The builtin storage a declaration's storage keyword means in `stage`.
+fn normalised(storage: &str, stage: Option<Stage>) -> &str {
+    match storage {
+        "varying" if stage == Some(Stage::Fragment) => "in",
+        "varying" => "out",
+        "attribute" => "in",
+        other => other,
+    }
+}
+
+fn element(ty: &str) -> &str {
+    ty.split('[').next().unwrap_or(ty).trim()
+}
+
+fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
+    let Some(resolution) = context.resolution else {
+        return;
+    };
+    for (index, symbol) in resolution.symbols.iter().enumerate() {
+        if !symbol.name.starts_with("gl_") {
+            continue;
+        }
+        let name = &symbol.name;
+        match symbol.kind {
+            SymbolKind::Function => out.push(
+                Diagnostic::new(
+                    &RESERVED_NAME,
+                    symbol.span,
+                    format!("the function name `{name}` uses the reserved prefix `gl_`"),
+                )
+                .note("names that begin with `gl_` are reserved for the implementation")
+                .help("rename the function"),
+            ),
+            SymbolKind::Variable if symbol.depth == 0 => {
+                let rows: Vec<_> = builtins().variable_rows(name).collect();
+                if rows.is_empty() {
+                    out.push(
+                        Diagnostic::new(
+                            &RESERVED_NAME,
+                            symbol.span,
+                            format!("`{name}` uses the reserved prefix `gl_` and is no builtin"),
+                        )
+                        .note("names that begin with `gl_` are reserved for the implementation")
+                        .help("rename the variable"),
+                    );
+                    continue;
+                }
+                // The rows of this stage: a builtin redeclared where it does not
+                // exist is the availability rules' business.
+                let here: Vec<_> = rows
+                    .iter()
+                    .filter(|row| {
+                        row.presence.stages.is_empty()
+                            || context.stage.is_none_or(|stage| {
+                                row.presence.stages.iter().any(|s| s == stage.name())
+                            })
+                    })
+                    .collect();
+                // Members of a redeclared builtin block (`out gl_PerVertex { … }`)
+                // are judged with the block.
+                let in_builtin_block = resolution.members.iter().any(|(block, members)| {
+                    block.starts_with("gl_") && members.iter().any(|(member, _)| member == name)
+                });
+                if here.is_empty() || !symbol.ty.is_known() || in_builtin_block {
+                    continue;
+                }
+                let storage = resolution.storage.get(&index).copied().unwrap_or("");
+                let storage = normalised(storage, context.stage);
+                let declared = symbol.ty.to_string();
+                let matches = here.iter().any(|row| {
+                    row.storage == storage && element(&row.ty) == element(&declared)
+                });
+                if matches {
+                    continue;
+                }
+                let row = here[0];
+                let written = if storage.is_empty() {
+                    "no storage qualifier".to_owned()
+                } else {
+                    format!("`{storage}`")
+                };
+                out.push(
+                    Diagnostic::new(
+                        &RESERVED_NAME,
+                        symbol.span,
+                        format!("`{name}` is redeclared with another storage or type"),
+                    )
+                    .note(format!(
+                        "the builtin is `{} {}`; this declaration has {written} and type `{declared}`",
+                        row.storage, row.ty
+                    ))
+                    .help(format!(
+                        "a redeclaration keeps the builtin's storage and type: `{} {} {name}…`",
+                        row.storage,
+                        element(&row.ty)
+                    )),
+                );
+            }
+            _ => {}
+        }
+    }
+}
