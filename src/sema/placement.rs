@@ -60,6 +60,39 @@ pub struct Placement {
     /// `precision` statements whose type is not `int`, `float` or opaque:
     /// the type.
     pub precision_types: Vec<Span>,
+    /// The qualifiers of every variable declaration (globals and locals), for
+    /// the rules that judge their combinations.
+    pub qualified: Vec<Qualified>,
+    /// `const` on an `out` or `inout` parameter: the `const`.
+    pub const_written_parameters: Vec<Span>,
+}
+
+/// What a variable declaration's qualifiers say, and of what type.
+#[derive(Debug, Clone)]
+pub struct Qualified {
+    /// Inside a function body.
+    pub local: bool,
+    pub storage: InvariantStorage,
+    /// Whether the storage is `inout` (a global `inout` is not a storage the
+    /// grammar gives globals).
+    pub inout: bool,
+    /// An interpolation qualifier (`smooth`, `flat`, `noperspective`).
+    pub interpolation: Option<Span>,
+    /// A precision qualifier.
+    pub precision: Option<Span>,
+    /// The type: the specifier, and its kind.
+    pub ty: Span,
+    pub kind: TypeKind,
+    /// The declaration declares a struct type (`highp struct s { … };`).
+    pub declares_struct: bool,
+}
+
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum TypeKind {
+    Bool,
+    /// A struct declared in place or named (the name may also be another type).
+    Named(String),
+    Other,
 }
 
 pub fn analyse(unit: &ast::TranslationUnit) -> Placement {
@@ -82,11 +115,17 @@ fn invariant_of(qualifier: &ast::TypeQualifier) -> Option<(Span, InvariantStorag
         .qualifiers
         .iter()
         .find(|q| matches!(q.content, ast::TypeQualifierSpecData::Invariant))?;
-    let storage = qualifier
+    let storage = storage_of(qualifier).map_or(InvariantStorage::None, |(_, s)| s);
+    Some((node_span(invariant), storage))
+}
+
+/// The storage qualifier of a declaration, with its span.
+fn storage_of(qualifier: &ast::TypeQualifier) -> Option<(Span, InvariantStorage)> {
+    qualifier
         .qualifiers
         .iter()
         .find_map(|q| match &q.content {
-            ast::TypeQualifierSpecData::Storage(storage) => Some(match storage.content {
+            ast::TypeQualifierSpecData::Storage(storage) => Some((node_span(q), match storage.content {
                 ast::StorageQualifierData::Out => InvariantStorage::Out,
                 ast::StorageQualifierData::In => InvariantStorage::In,
                 ast::StorageQualifierData::Varying => InvariantStorage::Varying,
@@ -97,14 +136,51 @@ fn invariant_of(qualifier: &ast::TypeQualifier) -> Option<(Span, InvariantStorag
                 ast::StorageQualifierData::Const => InvariantStorage::Const,
                 // `centroid`, `patch`, `sample`, memory qualifiers: not storage.
                 _ => return None,
-            }),
+            })),
             _ => None,
         })
-        .unwrap_or(InvariantStorage::None);
-    Some((node_span(invariant), storage))
 }
 
 impl Finder {
+    fn qualified(&mut self, qualifier: &ast::TypeQualifier, ty: &ast::TypeSpecifier) {
+        use ast::TypeSpecifierNonArrayData as T;
+        let mut facts = Qualified {
+            local: self.depth > 0,
+            storage: InvariantStorage::None,
+            inout: false,
+            interpolation: None,
+            precision: None,
+            ty: node_span(ty),
+            kind: match &ty.ty.content {
+                T::Bool | T::BVec2 | T::BVec3 | T::BVec4 => TypeKind::Bool,
+                T::Struct(s) => TypeKind::Named(s.name.as_ref().map(|n| n.0.to_string()).unwrap_or_default()),
+                T::TypeName(name) => TypeKind::Named(name.0.to_string()),
+                _ => TypeKind::Other,
+            },
+            declares_struct: matches!(ty.ty.content, T::Struct(_)),
+        };
+        if let Some((_, storage)) = storage_of(qualifier) {
+            facts.storage = storage;
+        }
+        for spec in &qualifier.qualifiers {
+            match &spec.content {
+                ast::TypeQualifierSpecData::Interpolation(_) => {
+                    facts.interpolation.get_or_insert(node_span(spec));
+                }
+                ast::TypeQualifierSpecData::Precision(_) => {
+                    facts.precision.get_or_insert(node_span(spec));
+                }
+                ast::TypeQualifierSpecData::Storage(storage)
+                    if matches!(storage.content, ast::StorageQualifierData::InOut) =>
+                {
+                    facts.inout = true;
+                }
+                _ => {}
+            }
+        }
+        self.placement.qualified.push(facts);
+    }
+
     fn prototype(&mut self, prototype: &ast::FunctionPrototype) {
         if let Some(qualifier) = &prototype.ty.qualifier {
             // A subroutine function may carry `layout(index = N)`
@@ -131,6 +207,22 @@ impl Finder {
         }
         let alone = prototype.parameters.len() == 1;
         for parameter in &prototype.parameters {
+            let qualifier = match &parameter.content {
+                ast::FunctionParameterDeclarationData::Named(q, _)
+                | ast::FunctionParameterDeclarationData::Unnamed(q, _) => q.as_ref(),
+            };
+            if let Some(qualifier) = qualifier {
+                let constant = qualifier.qualifiers.iter().find(|q| {
+                    matches!(&q.content, ast::TypeQualifierSpecData::Storage(s) if matches!(s.content, ast::StorageQualifierData::Const))
+                });
+                let written = qualifier.qualifiers.iter().any(|q| {
+                    matches!(&q.content, ast::TypeQualifierSpecData::Storage(s)
+                        if matches!(s.content, ast::StorageQualifierData::Out | ast::StorageQualifierData::InOut))
+                });
+                if let (Some(constant), true) = (constant, written) {
+                    self.placement.const_written_parameters.push(node_span(constant));
+                }
+            }
             let (ty, named) = match &parameter.content {
                 ast::FunctionParameterDeclarationData::Named(_, declarator) => {
                     (&declarator.ty, true)
@@ -176,7 +268,12 @@ impl Visitor for Finder {
                 let _ = name;
                 return Visit::Parent;
             }
-            ast::DeclarationData::InitDeclaratorList(list) => list.head.ty.qualifier.as_ref(),
+            ast::DeclarationData::InitDeclaratorList(list) => {
+                if let Some(qualifier) = &list.head.ty.qualifier {
+                    self.qualified(qualifier, &list.head.ty.ty);
+                }
+                list.head.ty.qualifier.as_ref()
+            }
             ast::DeclarationData::Block(block) => Some(&block.qualifier),
             ast::DeclarationData::TypeOnly(qualifier) => Some(qualifier),
             ast::DeclarationData::Precision(_, ty) => {

@@ -7,6 +7,7 @@ pub mod discard_outside_fragment;
 pub mod fragment_output_mix;
 pub mod function_redeclaration;
 pub mod invalid_layout_qualifier;
+pub mod invalid_qualifier_use;
 pub mod invalid_invariant;
 pub mod invalid_vertex_input;
 pub mod jump_outside_loop;

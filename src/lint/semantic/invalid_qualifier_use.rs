@@ -1,0 +1,168 @@
+use crate::declare_rule;
+use crate::lint::context::LintContext;
+use crate::lint::diagnostic::Diagnostic;
+use crate::sema::builtins::builtins;
+use crate::sema::placement::{InvariantStorage, TypeKind};
+use crate::syntax::Stage;
+
+declare_rule! {
+    /// ## What it does
+    /// Reports qualifiers the specification does not allow together or in
+    /// that place:
+    /// - an interpolation qualifier (`smooth`, `flat`, `noperspective`) on a
+    ///   local variable, a vertex shader input, a fragment shader output, or
+    ///   a declaration whose storage is not `in` or `out` (`smooth varying`);
+    /// - a precision qualifier on a `bool` type or on a structure;
+    /// - `inout` on a global variable, and `const` on an `out` or `inout`
+    ///   parameter;
+    /// - a structure as a fragment shader output, or as an interface between
+    ///   stages before GLSL 1.50 and ESSL 3.00 (the `interface-structs` row
+    ///   of `rules/language.toml`).
+    ///
+    /// ## Why is this bad?
+    /// Each is a compile-time error: interpolation happens only between
+    /// stages, precision applies to numbers and opaque types, `inout` and
+    /// `const` describe parameters that are copied in and out or not written.
+    ///
+    /// ## Example
+    /// ```glsl
+    /// #version 130
+    /// smooth in vec4 position;
+    /// void main() { gl_Position = position; }
+    /// ```
+    ///
+    /// ## Use instead
+    /// ```glsl
+    /// #version 130
+    /// in vec4 position;
+    /// smooth out vec4 color;
+    /// void main() { gl_Position = position; color = position; }
+    /// ```
+    ///
+    /// ## References
+    /// GLSL 1.30 §4.3 ("interpolation qualifiers ... may only precede the qualifiers
+    /// in, centroid in, out, or centroid out") and §4.3.4-4.3.6; GLSL 4.60 §4.5
+    /// "Interpolation Qualifiers", §4.7.2 (precision on int, float and opaque types
+    /// only), §6.1.1 (parameter qualifiers); ESSL 1.00 §4.5.2; ESSL 3.00 §4.3 and §4.5.
+    pub static INVALID_QUALIFIER_USE = {
+        code: "GL0241",
+        name: "invalid-qualifier-use",
+        category: Semantic,
+        stages: None,
+        fix: None,
+        check: check,
+    }
+}
+
+fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
+    let Some(placement) = context.placement() else {
+        return;
+    };
+    let target = crate::lint::names::target(context, &context.enabled_extensions);
+    let interface_structs = builtins().feature("interface-structs", &target);
+    // Extensions that add interpolation qualifiers to `varying` (EXT_gpu_shader4).
+    let varying_interpolation = context.enabled_extensions.iter().any(|name| {
+        crate::sema::tables::tables()
+            .extension(name)
+            .is_some_and(|row| row.keywords.iter().any(|k| k == "flat" || k == "noperspective"))
+    });
+    let is_struct = |kind: &TypeKind| match kind {
+        TypeKind::Named(name) => {
+            context.resolution.is_some_and(|r| r.members.contains_key(name.as_str()))
+        }
+        _ => false,
+    };
+    let text = |span: crate::syntax::Span| {
+        context.text().get(span.start as usize..span.end as usize).unwrap_or("").to_owned()
+    };
+    for facts in &placement.qualified {
+        if let Some(span) = facts.interpolation {
+            let word = text(span);
+            let problem = match facts.storage {
+                _ if facts.local => Some("a local variable".to_owned()),
+                InvariantStorage::In if context.stage == Some(Stage::Vertex) => {
+                    Some("a vertex shader input".to_owned())
+                }
+                InvariantStorage::Out if context.stage == Some(Stage::Fragment) => {
+                    Some("a fragment shader output".to_owned())
+                }
+                InvariantStorage::In | InvariantStorage::Out => None,
+                InvariantStorage::Varying if varying_interpolation => None,
+                storage => Some(match storage.keyword() {
+                    Some(keyword) => format!("a `{keyword}` declaration"),
+                    None => "a declaration without `in` or `out`".to_owned(),
+                }),
+            };
+            if let Some(what) = problem {
+                out.push(
+                    Diagnostic::new(
+                        &INVALID_QUALIFIER_USE,
+                        span,
+                        format!("`{word}` on {what}"),
+                    )
+                    .note("interpolation qualifiers apply to the outputs of one stage and the inputs of the next, declared with `in` or `out`")
+                    .help(format!("remove `{word}`")),
+                );
+            }
+        }
+        if let Some(span) = facts.precision {
+            let what = if facts.kind == TypeKind::Bool {
+                Some("a boolean type")
+            } else if facts.declares_struct || is_struct(&facts.kind) {
+                Some("a structure")
+            } else {
+                None
+            };
+            if let Some(what) = what {
+                let word = text(span);
+                out.push(
+                    Diagnostic::new(&INVALID_QUALIFIER_USE, span, format!("`{word}` on {what}"))
+                        .note("precision qualifiers apply to integer, floating-point and opaque types only")
+                        .help(format!("remove `{word}`; qualify the structure's members instead")),
+                );
+            }
+        }
+        if facts.inout && !facts.local {
+            out.push(
+                Diagnostic::new(&INVALID_QUALIFIER_USE, facts.ty, "`inout` on a global variable")
+                    .note("`inout` qualifies function parameters only")
+                    .help("use `in` or `out`, or make it a parameter"),
+            );
+        }
+        if !facts.local && is_struct(&facts.kind) {
+            let fragment_output = facts.storage == InvariantStorage::Out
+                && context.stage == Some(Stage::Fragment);
+            let interface = matches!(facts.storage, InvariantStorage::Varying)
+                || (facts.storage == InvariantStorage::Out && context.stage != Some(Stage::Fragment))
+                || (facts.storage == InvariantStorage::In
+                    && !matches!(context.stage, Some(Stage::Vertex) | None));
+            if fragment_output {
+                out.push(
+                    Diagnostic::new(&INVALID_QUALIFIER_USE, facts.ty, "a structure as a fragment shader output")
+                        .note("fragment outputs are scalars, vectors and arrays of these; structures cannot be output")
+                        .help("declare one output per member"),
+                );
+            } else if interface && !interface_structs {
+                out.push(
+                    Diagnostic::new(
+                        &INVALID_QUALIFIER_USE,
+                        facts.ty,
+                        format!(
+                            "a structure as a stage interface in {}",
+                            crate::lint::names::spelled(context)
+                        ),
+                    )
+                    .note("before GLSL 1.50 and GLSL ES 3.00, structures cannot be inputs or outputs between stages")
+                    .help("pass each member as its own variable, or use a later version"),
+                );
+            }
+        }
+    }
+    for &span in &placement.const_written_parameters {
+        out.push(
+            Diagnostic::new(&INVALID_QUALIFIER_USE, span, "`const` on an `out` or `inout` parameter")
+                .note("`const` parameters are read-only, and `out` or `inout` parameters are written")
+                .help("remove `const`"),
+        );
+    }
+}
