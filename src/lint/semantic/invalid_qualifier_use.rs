@@ -26,6 +26,7 @@ declare_rule! {
     ///
     /// ## Example
     /// ```glsl
+    /// // file: shade.vert
     /// #version 130
     /// smooth in vec4 position;
     /// void main() { gl_Position = position; }
@@ -33,6 +34,7 @@ declare_rule! {
     ///
     /// ## Use instead
     /// ```glsl
+    /// // file: shade.vert
     /// #version 130
     /// in vec4 position;
     /// smooth out vec4 color;
