@@ -65,6 +65,9 @@ pub struct Placement {
     pub qualified: Vec<Qualified>,
     /// `const` on an `out` or `inout` parameter: the `const`.
     pub const_written_parameters: Vec<Span>,
+    /// A parameter's second direction (`in in`, `in out`) or second
+    /// qualifier of another kind it may carry once.
+    pub repeated_parameter_qualifiers: Vec<(Span, QualifierKind)>,
 }
 
 /// What a variable declaration's qualifiers say, and of what type.
@@ -85,6 +88,89 @@ pub struct Qualified {
     pub kind: TypeKind,
     /// The declaration declares a struct type (`highp struct s { … };`).
     pub declares_struct: bool,
+    /// A second qualifier of a kind a declaration may carry once (storage,
+    /// auxiliary storage, interpolation, precision, `invariant`, `precise`):
+    /// the second one, and the kind.
+    pub repeated: Option<(Span, QualifierKind)>,
+    /// An auxiliary storage qualifier (`centroid`, `sample`, `patch`).
+    pub auxiliary: Option<Span>,
+}
+
+/// The kinds of qualifiers a declaration has at most one of.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum QualifierKind {
+    Storage,
+    Auxiliary,
+    Interpolation,
+    Precision,
+    Invariant,
+    Precise,
+}
+
+impl QualifierKind {
+    pub fn name(self) -> &'static str {
+        match self {
+            QualifierKind::Storage => "storage",
+            QualifierKind::Auxiliary => "auxiliary storage",
+            QualifierKind::Interpolation => "interpolation",
+            QualifierKind::Precision => "precision",
+            QualifierKind::Invariant => "invariant",
+            QualifierKind::Precise => "precise",
+        }
+    }
+}
+
+/// The kind of a qualifier that a declaration may carry once; `None` for
+/// layout and memory qualifiers, which may repeat.
+fn kind_of(spec: &ast::TypeQualifierSpec) -> Option<QualifierKind> {
+    use ast::StorageQualifierData as S;
+    Some(match &spec.content {
+        ast::TypeQualifierSpecData::Storage(storage) => match storage.content {
+            S::Centroid | S::Patch | S::Sample => QualifierKind::Auxiliary,
+            S::Coherent | S::Volatile | S::Restrict | S::ReadOnly | S::WriteOnly => return None,
+            S::Subroutine(_) => return None,
+            _ => QualifierKind::Storage,
+        },
+        ast::TypeQualifierSpecData::Interpolation(_) => QualifierKind::Interpolation,
+        ast::TypeQualifierSpecData::Precision(_) => QualifierKind::Precision,
+        ast::TypeQualifierSpecData::Invariant => QualifierKind::Invariant,
+        ast::TypeQualifierSpecData::Precise => QualifierKind::Precise,
+        ast::TypeQualifierSpecData::Layout(_) => return None,
+    })
+}
+
+/// The second qualifier of a kind already seen in `specs`.
+/// `varying in` and `varying out` (EXT_gpu_shader4, EXT_geometry_shader4)
+/// count as one storage qualifier.
+fn repeated_kind<'s>(specs: impl Iterator<Item = &'s ast::TypeQualifierSpec>) -> Option<(Span, QualifierKind)> {
+    use ast::StorageQualifierData as S;
+    let mut seen = Vec::new();
+    let mut varying = false;
+    let mut direction = false;
+    for spec in specs {
+        if let ast::TypeQualifierSpecData::Storage(storage) = &spec.content {
+            match storage.content {
+                S::Varying if direction && !varying => {
+                    varying = true;
+                    continue;
+                }
+                S::In | S::Out if varying && !direction => {
+                    direction = true;
+                    continue;
+                }
+                S::Varying => varying = true,
+                S::In | S::Out => direction = true,
+                _ => {}
+            }
+        }
+        if let Some(kind) = kind_of(spec) {
+            if seen.contains(&kind) {
+                return Some((node_span(spec), kind));
+            }
+            seen.push(kind);
+        }
+    }
+    None
 }
 
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -158,6 +244,20 @@ impl Finder {
                 _ => TypeKind::Other,
             },
             declares_struct: matches!(ty.ty.content, T::Struct(_)),
+            repeated: repeated_kind(qualifier.qualifiers.iter()),
+            auxiliary: qualifier.qualifiers.iter().find_map(|q| match &q.content {
+                ast::TypeQualifierSpecData::Storage(storage)
+                    if matches!(
+                        storage.content,
+                        ast::StorageQualifierData::Centroid
+                            | ast::StorageQualifierData::Sample
+                            | ast::StorageQualifierData::Patch
+                    ) =>
+                {
+                    Some(node_span(q))
+                }
+                _ => None,
+            }),
         };
         if let Some((_, storage)) = storage_of(qualifier) {
             facts.storage = storage;
@@ -221,6 +321,21 @@ impl Finder {
                 });
                 if let (Some(constant), true) = (constant, written) {
                     self.placement.const_written_parameters.push(node_span(constant));
+                }
+                // `const in` is a parameter's pair: `const` is read-only-ness,
+                // `in` the direction; anything else repeats a kind.
+                let direction = |q: &&ast::TypeQualifierSpec| {
+                    matches!(&q.content, ast::TypeQualifierSpecData::Storage(s)
+                        if matches!(s.content, ast::StorageQualifierData::In | ast::StorageQualifierData::Out | ast::StorageQualifierData::InOut))
+                };
+                let directions: Vec<_> = qualifier.qualifiers.iter().filter(direction).collect();
+                let others = qualifier.qualifiers.iter().filter(|q| !direction(q));
+                if let Some(second) = directions.get(1) {
+                    self.placement
+                        .repeated_parameter_qualifiers
+                        .push((node_span(*second), QualifierKind::Storage));
+                } else if let Some(repeated) = repeated_kind(others) {
+                    self.placement.repeated_parameter_qualifiers.push(repeated);
                 }
             }
             let (ty, named) = match &parameter.content {

@@ -2,7 +2,7 @@ use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
 use crate::sema::builtins::builtins;
-use crate::sema::placement::{InvariantStorage, TypeKind};
+use crate::sema::placement::{InvariantStorage, QualifierKind, TypeKind};
 use crate::syntax::Stage;
 
 declare_rule! {
@@ -15,6 +15,10 @@ declare_rule! {
     /// - a precision qualifier on a `bool` type or on a structure;
     /// - `inout` on a global variable, and `const` on an `out` or `inout`
     ///   parameter;
+    /// - two qualifiers of a kind a declaration carries once (`in out`,
+    ///   `smooth flat`, `centroid centroid`, `const in` on a global; a
+    ///   parameter's `const in` is its pair), and `centroid` or `sample` on a
+    ///   vertex shader input or a fragment shader output;
     /// - a structure as a fragment shader output, or as an interface between
     ///   stages before GLSL 1.50 and ESSL 3.00 (the `interface-structs` row
     ///   of `rules/language.toml`).
@@ -45,7 +49,8 @@ declare_rule! {
     /// GLSL 1.30 §4.3 ("interpolation qualifiers ... may only precede the qualifiers
     /// in, centroid in, out, or centroid out") and §4.3.4-4.3.6; GLSL 4.60 §4.5
     /// "Interpolation Qualifiers", §4.7.2 (precision on int, float and opaque types
-    /// only), §6.1.1 (parameter qualifiers); ESSL 1.00 §4.5.2; ESSL 3.00 §4.3 and §4.5.
+    /// only), §4.10 "Order and Repetition of Qualification", §6.1.1 (parameter
+    /// qualifiers); ESSL 1.00 §4.5.2; ESSL 3.00 §4.3 and §4.5.
     pub static INVALID_QUALIFIER_USE = {
         code: "GL0241",
         name: "invalid-qualifier-use",
@@ -78,6 +83,24 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         context.text().get(span.start as usize..span.end as usize).unwrap_or("").to_owned()
     };
     for facts in &placement.qualified {
+        if let Some((span, kind)) = facts.repeated {
+            out.push(repeated(span, kind, text(span)));
+        }
+        if let Some(span) = facts.auxiliary {
+            let word = text(span);
+            let place = match (facts.storage, context.stage) {
+                (InvariantStorage::In, Some(Stage::Vertex)) => Some("a vertex shader input"),
+                (InvariantStorage::Out, Some(Stage::Fragment)) => Some("a fragment shader output"),
+                _ => None,
+            };
+            if let (Some(place), false) = (place, word == "patch") {
+                out.push(
+                    Diagnostic::new(&INVALID_QUALIFIER_USE, span, format!("`{word}` on {place}"))
+                        .note("auxiliary storage qualifiers apply to the interfaces between stages")
+                        .help(format!("remove `{word}`")),
+                );
+            }
+        }
         if let Some(span) = facts.interpolation {
             let word = text(span);
             let problem = match facts.storage {
@@ -160,6 +183,9 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             }
         }
     }
+    for &(span, kind) in &placement.repeated_parameter_qualifiers {
+        out.push(repeated(span, kind, text(span)));
+    }
     for &span in &placement.const_written_parameters {
         out.push(
             Diagnostic::new(&INVALID_QUALIFIER_USE, span, "`const` on an `out` or `inout` parameter")
@@ -167,4 +193,17 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 .help("remove `const`"),
         );
     }
+}
+
+fn repeated(span: crate::syntax::Span, kind: QualifierKind, word: String) -> Diagnostic {
+    Diagnostic::new(
+        &INVALID_QUALIFIER_USE,
+        span,
+        format!("a second {} qualifier, `{word}`", kind.name()),
+    )
+    .note(format!(
+        "a declaration carries at most one {} qualifier (layout and memory qualifiers may repeat)",
+        kind.name()
+    ))
+    .help(format!("remove `{word}` or the other {} qualifier", kind.name()))
 }
