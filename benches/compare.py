@@ -1,154 +1,113 @@
 #!/usr/bin/env python3
-"""Time `glint check` against `glslangValidator` on the same shaders.
+"""glint against glslangValidator, same files, same run, every core, cold.
 
 Usage:
-    python3 benches/compare.py [--glint PATH] [--runs N] [--jobs J] DIR...
+    python3 benches/compare.py [--glint PATH] [--jobs J] [--batch N]
+        [--sizes 1K,10K,...] [--timeout S] [--svg PATH] [--json PATH] [SUITE_DIR...]
 
-With no DIR, uses `corpus` and `../shared/corpus-glslang/files`, each one only
-if it exists. Relative paths are tried first from the current directory, then
-from the repository root (the parent of this script's folder).
+The measures (issue 13):
 
-Measures wall-clock time of whole processes, exactly as a user or a CI job
-would see it. Exit codes are ignored (both tools exit non-zero on invalid
-shaders), and so is output. Prints a Markdown report to stdout.
+- **suites**: each shared suite (`../shared/corpus-{glslang,piglit,real,libretro}`
+  by default). glint is one process, `check --no-cache --no-config --format
+  short` with every file named on the command line, on every core. glslang runs
+  `glslangValidator -C -S STAGE [-d] FILE...` with at most `--batch` (200)
+  files a process, grouped by stage, `--jobs` processes at a time. Both see
+  exactly the same files (those whose extension names a stage). Wall time and
+  CPU time (user + system of the children) are reported.
+- **one small file as a process**: the median of `--runs` runs of each tool.
+- **syntax errors**: a real shader, and the same shader with a few statements
+  broken, each checked by one glint process (median of `--runs`).
+- **large files**: generated fragment shaders of many small functions, from
+  1 KB to 50 MB: glint's preprocess + parse (`glint debug parse`), glint's
+  full check, and glslangValidator, each as one process, with peak RSS.
 
-Standard library only.
+Prints a Markdown report (machine, date) and writes an SVG plot of time
+against input size (log-log) drawn by this script; `--json` keeps the raw
+numbers. Standard library only.
 """
 
 from __future__ import annotations
 
 import argparse
+import datetime
+import json
+import math
 import os
 import platform
+import resource
 import shutil
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-SHADER_EXTENSIONS = {".vert", ".tesc", ".tese", ".geom", ".frag", ".comp"}
 REPO_ROOT = Path(__file__).resolve().parent.parent
-DEFAULT_DIRS = ["corpus", "../shared/corpus-glslang/files"]
-DEFAULT_GLINT = "target/release/glint"
-# Per-process limit, so that one hanging run cannot stall the whole bench.
-PROCESS_TIMEOUT_SECONDS = 120
-
-timeouts = 0
-
-
-def resolve(path_text: str) -> Path:
-    """Resolve from the current directory first, then from the repo root."""
-    path = Path(path_text)
-    if path.is_absolute() or path.exists():
-        return path
-    from_root = REPO_ROOT / path
-    return from_root if from_root.exists() else path
-
-
-def is_glslang_test_folder(directory: Path) -> bool:
-    """glslang's Test/ folder compiles files without #version as ES 1.00."""
-    parts = directory.resolve().parts
-    return len(parts) >= 2 and parts[-2:] == ("corpus-glslang", "files")
-
-
-def collect_shaders(directory: Path) -> list[Path]:
-    """Shader files under `directory`, by stage extension, sorted.
-
-    Skips everything else, including the .out/.txt/.h files in glslang's folder.
-    """
-    return sorted(
-        path
-        for path in directory.rglob("*")
-        if path.is_file() and path.suffix in SHADER_EXTENSIONS
-    )
+SHARED = REPO_ROOT.parent / "shared"
+DEFAULT_SUITES = ["corpus-glslang", "corpus-piglit", "corpus-real", "corpus-libretro"]
+DEFAULT_GLINT = REPO_ROOT / "target" / "release" / "glint"
+DEFAULT_SIZES = "1K,10K,100K,1M,4M,16M,50M"
+# Extension -> glslangValidator's `-S` word. glint reads the same extensions.
+STAGE_BY_EXTENSION = {
+    ".vert": "vert", ".vs": "vert",
+    ".frag": "frag", ".fs": "frag",
+    ".geom": "geom", ".gs": "geom",
+    ".comp": "comp", ".cs": "comp",
+    ".tesc": "tesc", ".tcs": "tesc",
+    ".tese": "tese", ".tes": "tese",
+}
+# A real shader (97 KB), with and without syntax errors.
+SYNTAX_ERROR_FILE = "corpus-libretro/files/crt/shaders/crt-royale/src/crt-royale-mask-resize-vertical.glsl.frag"
+TARGETS = {
+    "suite": 3.0,  # glslang time / glint time, at least
+    "small": 1 / 3,  # glint one-file time / glslang's, at most
+    "errors": 2.0,  # with errors / without, at most
+    "parse_mbps": 20.0,
+    "check_mbps": 5.0,
+    "rss_multiple": 30.0,
+    "check_50mb_seconds": 15.0,
+}
 
 
-def run_quietly(command: list[str]) -> float:
-    """Run one process, ignore its output and exit code; return wall seconds."""
-    global timeouts
+class Timing:
+    """One measured process (or group of processes)."""
+
+    def __init__(self, wall: float, cpu: float, rss_kib: int, timed_out: bool, code: int | None):
+        self.wall = wall
+        self.cpu = cpu
+        self.rss_kib = rss_kib
+        self.timed_out = timed_out
+        self.code = code
+
+
+def run(command: list[str], timeout: float) -> Timing:
+    """Runs one process with output discarded; wall, CPU and peak RSS from wait4."""
     start = time.perf_counter()
-    try:
-        subprocess.run(
-            command,
-            stdin=subprocess.DEVNULL,
-            stdout=subprocess.DEVNULL,
-            stderr=subprocess.DEVNULL,
-            timeout=PROCESS_TIMEOUT_SECONDS,
-            check=False,
-        )
-    except subprocess.TimeoutExpired:
-        timeouts += 1
-    return time.perf_counter() - start
+    process = subprocess.Popen(command, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    deadline = start + timeout
+    timed_out = False
+    while True:
+        pid, status, usage = os.wait4(process.pid, os.WNOHANG)
+        if pid:
+            break
+        if time.perf_counter() > deadline:
+            os.killpg(process.pid, 9)
+            pid, status, usage = os.wait4(process.pid, 0)
+            timed_out = True
+            break
+        time.sleep(0.002)
+    process.returncode = os.waitstatus_to_exitcode(status)
+    wall = time.perf_counter() - start
+    return Timing(wall, usage.ru_utime + usage.ru_stime, usage.ru_maxrss, timed_out, process.returncode)
 
 
-def median_seconds(command: list[str], runs: int) -> float:
-    run_quietly(command)  # warm-up: page cache, dynamic loader
-    return statistics.median(run_quietly(command) for _ in range(runs))
-
-
-def one_process_per_file(tool: list[str], files: list[Path], workers: int) -> float:
-    """Total wall seconds for `tool FILE` once per file, with `workers` at a time.
-
-    workers=1 is a plain sequential loop. workers>1 behaves like
-    `xargs -n 1 -P workers`.
-    """
-    commands = [tool + [str(path)] for path in files]
-    start = time.perf_counter()
-    if workers <= 1:
-        for command in commands:
-            run_quietly(command)
-    else:
-        with ThreadPoolExecutor(max_workers=workers) as pool:
-            list(pool.map(run_quietly, commands))
-    return time.perf_counter() - start
-
-
-def output_summary(command: list[str]) -> str:
-    """One untimed run: exit code and output size, to spot a stub or a crash."""
-    try:
-        result = subprocess.run(
-            command,
-            stdin=subprocess.DEVNULL,
-            capture_output=True,
-            text=True,
-            errors="replace",
-            timeout=PROCESS_TIMEOUT_SECONDS,
-            check=False,
-        )
-    except (OSError, subprocess.TimeoutExpired) as error:
-        return f"untimed check run failed: {error}"
-    lines = len(result.stdout.splitlines())
-    summary = f"exit code {result.returncode}, {lines} lines of output"
-    if result.returncode == 0 and lines == 0:
-        summary += " (nothing reported: is this build a stub?)"
-    return summary
-
-
-def glint_check_help(glint: str) -> str:
-    try:
-        result = subprocess.run(
-            [glint, "check", "--help"],
-            capture_output=True,
-            text=True,
-            timeout=30,
-            check=False,
-        )
-    except (OSError, subprocess.TimeoutExpired):
-        return ""
-    return result.stdout + result.stderr
-
-
-def first_line_of(command: list[str]) -> str:
-    try:
-        result = subprocess.run(
-            command, capture_output=True, text=True, timeout=30, check=False
-        )
-    except (OSError, subprocess.TimeoutExpired):
-        return "unknown"
-    lines = (result.stdout + result.stderr).strip().splitlines()
-    return lines[0].strip() if lines else "unknown"
+def median_run(command: list[str], runs: int, timeout: float) -> Timing:
+    run(command, timeout)  # warm-up: page cache, dynamic loader
+    timings = [run(command, timeout) for _ in range(runs)]
+    timings.sort(key=lambda t: t.wall)
+    return timings[len(timings) // 2]
 
 
 def cpu_model() -> str:
@@ -161,163 +120,307 @@ def cpu_model() -> str:
     return platform.processor() or "unknown"
 
 
-def cpu_count() -> int:
-    # Same as `nproc`: the CPUs this process may run on, not those installed.
+def first_line(command: list[str]) -> str:
     try:
-        return len(os.sched_getaffinity(0))
-    except AttributeError:
-        return os.cpu_count() or 1
+        result = subprocess.run(command, capture_output=True, text=True, timeout=30, check=False)
+    except (OSError, subprocess.TimeoutExpired):
+        return "unknown"
+    lines = (result.stdout + result.stderr).strip().splitlines()
+    return lines[0].strip() if lines else "unknown"
 
 
-def milliseconds(seconds: float | None) -> str:
-    return "n/a" if seconds is None else f"{seconds * 1000:.1f} ms"
+def collect(directory: Path) -> list[Path]:
+    return sorted(p for p in directory.rglob("*") if p.is_file() and p.suffix in STAGE_BY_EXTENSION)
 
 
-def ratio(glint_seconds: float | None, glslang_seconds: float | None) -> str:
-    if not glint_seconds or glslang_seconds is None:
+def suite_options(name: str) -> tuple[list[str], list[str]]:
+    """glint's and glslang's options for a suite: what a file without `#version` is."""
+    if name == "corpus-glslang":
+        # glslang's own tests: no #version means ES 1.00, glslang's default.
+        return ["--default-version", "100es"], []
+    return [], ["-d"]
+
+
+def time_suite(glint: str, glslang: str | None, name: str, files: list[Path], jobs: int, batch: int, timeout: float) -> dict:
+    glint_options, glslang_options = suite_options(name)
+    command = [glint, "check", "--no-cache", "--no-config", "--format", "short", "--jobs", str(jobs)] + glint_options + [str(f) for f in files]
+    glint_timing = run(command, timeout * 10)
+    result = {
+        "suite": name,
+        "files": len(files),
+        "bytes": sum(f.stat().st_size for f in files),
+        "glint_wall": glint_timing.wall,
+        "glint_cpu": glint_timing.cpu,
+        "glint_timed_out": glint_timing.timed_out,
+    }
+    if glslang:
+        by_stage: dict[str, list[Path]] = {}
+        for f in files:
+            by_stage.setdefault(STAGE_BY_EXTENSION[f.suffix], []).append(f)
+        commands = []
+        for stage, members in sorted(by_stage.items()):
+            for index in range(0, len(members), batch):
+                chunk = members[index:index + batch]
+                commands.append([glslang, "-C", "-S", stage] + glslang_options + [str(f) for f in chunk])
+        start = time.perf_counter()
+        with ThreadPoolExecutor(max_workers=jobs) as pool:
+            timings = list(pool.map(lambda c: run(c, timeout), commands))
+        result["glslang_wall"] = time.perf_counter() - start
+        result["glslang_cpu"] = sum(t.cpu for t in timings)
+        result["glslang_processes"] = len(commands)
+    return result
+
+
+def break_shader(text: str) -> str:
+    """The same shader with six statements broken, spread over the file: a `;`
+    dropped, a stray token, an unbalanced parenthesis, twice each."""
+    lines = text.split("\n")
+    statement_lines = [i for i, line in enumerate(lines) if line.rstrip().endswith(";") and "(" in line and not line.lstrip().startswith(("#", "//", "uniform", "in ", "out ", "layout"))]
+    if len(statement_lines) < 3:
+        statement_lines = [i for i, line in enumerate(lines) if line.rstrip().endswith(";")]
+    picks = [statement_lines[len(statement_lines) * k // 7] for k in range(1, 7)]
+    for kind, index in enumerate(picks):
+        if kind % 3 == 0:
+            lines[index] = lines[index].rstrip()[:-1]
+        elif kind % 3 == 1:
+            lines[index] = lines[index] + " @ ;"
+        else:
+            lines[index] = lines[index].replace("(", "((", 1)
+    return "\n".join(lines)
+
+
+def generated_shader(size: int) -> str:
+    """A fragment shader of about `size` bytes: many small functions,
+    each calling the previous one, and a `main` that calls the last."""
+    parts = ["#version 450\nlayout(location = 0) out vec4 color;\nfloat f0(float x) { return x; }\n"]
+    total = len(parts[0])
+    index = 1
+    tail_room = 120
+    while total + tail_room < size:
+        part = f"float f{index}(float x) {{ float y = x * 1.5 + {index % 97}.0; return f{index - 1}(y) * 0.5; }}\n"
+        parts.append(part)
+        total += len(part)
+        index += 1
+    parts.append(f"void main() {{ color = vec4(f{index - 1}(gl_FragCoord.x)); }}\n")
+    return "".join(parts)
+
+
+def parse_size(text: str) -> int:
+    text = text.strip().upper()
+    factor = 1
+    if text.endswith("K"):
+        factor, text = 1000, text[:-1]
+    elif text.endswith("M"):
+        factor, text = 1000 * 1000, text[:-1]
+    return int(float(text) * factor)
+
+
+def human_size(size: int) -> str:
+    if size >= 1000 * 1000:
+        return f"{size / 1e6:g} MB"
+    if size >= 1000:
+        return f"{size / 1e3:g} KB"
+    return f"{size} B"
+
+
+def seconds(value: float | None, timed_out: bool = False) -> str:
+    if value is None:
         return "n/a"
-    return f"{glslang_seconds / glint_seconds:.2f}×"
+    if timed_out:
+        return f"> {value:.0f} s (killed)"
+    if value < 1:
+        return f"{value * 1000:.1f} ms"
+    return f"{value:.2f} s"
 
 
-def pick_small_file(directories: list[Path], files_by_dir: dict[Path, list[Path]]) -> Path | None:
-    preferred = sorted(resolve("corpus/passthrough").glob("*.vert"))
-    if preferred:
-        return preferred[0]
-    candidates = [path for directory in directories for path in files_by_dir[directory]]
-    return min(candidates, key=lambda path: path.stat().st_size) if candidates else None
+def check_mark(ok: bool | None) -> str:
+    return "n/a" if ok is None else ("yes" if ok else "**no**")
+
+
+def svg_plot(points: list[dict], path: Path, title: str) -> None:
+    """Time against input size, log-log, one polyline per tool."""
+    series = [
+        ("glint check", "glint_check", "#1f77b4"),
+        ("glint preprocess + parse", "glint_parse", "#2ca02c"),
+        ("glslangValidator", "glslang", "#d62728"),
+    ]
+    values = [p[key] for p in points for _, key, _ in series if p.get(key) and not p.get(key + "_timed_out")]
+    if not values:
+        return
+    width, height, left, right, top, bottom = 720, 460, 70, 200, 40, 50
+    x_min, x_max = math.log10(min(p["size"] for p in points)), math.log10(max(p["size"] for p in points))
+    y_min, y_max = math.floor(math.log10(min(values))), math.ceil(math.log10(max(values)))
+    if x_max == x_min:
+        x_max += 1
+    if y_max == y_min:
+        y_max += 1
+
+    def x(size: float) -> float:
+        return left + (math.log10(size) - x_min) / (x_max - x_min) * (width - left - right)
+
+    def y(value: float) -> float:
+        return height - bottom - (math.log10(value) - y_min) / (y_max - y_min) * (height - top - bottom)
+
+    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" font-family="sans-serif" font-size="12">']
+    out.append(f'<rect width="{width}" height="{height}" fill="white"/>')
+    out.append(f'<text x="{left}" y="22" font-size="14">{title}</text>')
+    for exponent in range(y_min, y_max + 1):
+        value = 10 ** exponent
+        out.append(f'<line x1="{left}" x2="{width - right}" y1="{y(value):.1f}" y2="{y(value):.1f}" stroke="#ddd"/>')
+        label = f"{value * 1000:g} ms" if value < 1 else f"{value:g} s"
+        out.append(f'<text x="{left - 6}" y="{y(value) + 4:.1f}" text-anchor="end">{label}</text>')
+    for p in points:
+        out.append(f'<line x1="{x(p["size"]):.1f}" x2="{x(p["size"]):.1f}" y1="{top}" y2="{height - bottom}" stroke="#eee"/>')
+        out.append(f'<text x="{x(p["size"]):.1f}" y="{height - bottom + 16}" text-anchor="middle">{human_size(p["size"])}</text>')
+    out.append(f'<text x="{(left + width - right) / 2}" y="{height - 12}" text-anchor="middle">input size (one generated fragment shader)</text>')
+    for index, (label, key, colour) in enumerate(series):
+        measured = [(p["size"], p[key]) for p in points if p.get(key) and not p.get(key + "_timed_out")]
+        if measured:
+            coordinates = " ".join(f"{x(s):.1f},{y(v):.1f}" for s, v in measured)
+            out.append(f'<polyline points="{coordinates}" fill="none" stroke="{colour}" stroke-width="2"/>')
+            for s, v in measured:
+                out.append(f'<circle cx="{x(s):.1f}" cy="{y(v):.1f}" r="3" fill="{colour}"/>')
+        killed = [p["size"] for p in points if p.get(key + "_timed_out")]
+        for s in killed:
+            out.append(f'<text x="{x(s):.1f}" y="{top + 12}" fill="{colour}" text-anchor="middle">killed</text>')
+        legend_y = top + 20 + index * 20
+        out.append(f'<line x1="{width - right + 15}" x2="{width - right + 35}" y1="{legend_y}" y2="{legend_y}" stroke="{colour}" stroke-width="2"/>')
+        out.append(f'<text x="{width - right + 40}" y="{legend_y + 4}">{label}</text>')
+    out.append("</svg>")
+    path.write_text("\n".join(out) + "\n")
 
 
 def main() -> int:
-    parser = argparse.ArgumentParser(
-        description="Time glint check against glslangValidator on the same shaders."
-    )
-    parser.add_argument("--glint", default=DEFAULT_GLINT, help=f"glint binary (default {DEFAULT_GLINT})")
-    parser.add_argument("--runs", type=int, default=20, help="runs per tool for the one-file case (default 20)")
-    parser.add_argument("--folder-runs", type=int, default=1, help="repetitions of each whole-folder measurement; the median is reported (default 1)")
-    parser.add_argument("--jobs", type=int, default=2, help="parallel glslangValidator workers for the parallel row (default 2)")
-    parser.add_argument("dirs", nargs="*", metavar="DIR", help="folders of shaders (default: corpus and ../shared/corpus-glslang/files, when they exist)")
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--glint", default=str(DEFAULT_GLINT))
+    parser.add_argument("--jobs", type=int, default=len(os.sched_getaffinity(0)))
+    parser.add_argument("--batch", type=int, default=200, help="files per glslangValidator process (default 200)")
+    parser.add_argument("--runs", type=int, default=10, help="runs of each one-file measure; the median is kept (default 10)")
+    parser.add_argument("--sizes", default=DEFAULT_SIZES, help=f"generated file sizes (default {DEFAULT_SIZES})")
+    parser.add_argument("--timeout", type=float, default=120, help="seconds a process may take before it is killed (default 120)")
+    parser.add_argument("--svg", default=str(REPO_ROOT / "docs" / "performance.svg"))
+    parser.add_argument("--json", default=None, help="also write the raw numbers here")
+    parser.add_argument("--skip", default="", help="comma-separated parts to skip: suites,small,errors,large")
+    parser.add_argument("suites", nargs="*", metavar="SUITE_DIR")
     arguments = parser.parse_args()
-    runs = max(1, arguments.runs)
-    folder_runs = max(1, arguments.folder_runs)
-    jobs = max(1, arguments.jobs)
-
-    if arguments.dirs:
-        directories = [resolve(text) for text in arguments.dirs]
-        missing = [str(directory) for directory in directories if not directory.is_dir()]
-        if missing:
-            print(f"error: not a directory: {', '.join(missing)}", file=sys.stderr)
-            return 2
-    else:
-        directories = [resolve(text) for text in DEFAULT_DIRS]
-        directories = [directory for directory in directories if directory.is_dir()]
-    files_by_dir = {directory: collect_shaders(directory) for directory in directories}
-
-    glint_path = resolve(arguments.glint)
-    glint = str(glint_path) if glint_path.is_file() and os.access(glint_path, os.X_OK) else None
+    skip = set(filter(None, arguments.skip.split(",")))
+    glint = str(Path(arguments.glint).resolve())
+    if not os.access(glint, os.X_OK):
+        print(f"error: no glint at `{glint}` (cargo build --release)", file=sys.stderr)
+        return 2
     glslang = shutil.which("glslangValidator")
+    jobs = max(1, arguments.jobs)
+    suites = [Path(s) for s in arguments.suites] or [SHARED / s for s in DEFAULT_SUITES]
+    suites = [s for s in suites if s.is_dir()]
+    results: dict = {"date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")}
+    results["machine"] = f"{len(os.sched_getaffinity(0))} CPUs (nproc), {cpu_model()}, {platform.system()} {platform.release()}"
+    results["glint"] = first_line([glint, "--version"])
+    results["glslang"] = first_line([glslang, "--version"]) if glslang else None
 
     print("# glint vs glslangValidator")
     print()
-    print(f"- machine: {cpu_count()} CPUs (nproc), {cpu_model()}, {platform.system()} {platform.release()}")
-    print(f"- python: {platform.python_version()}")
-    if glint:
-        print(f"- glint: `{glint}` ({first_line_of([glint, '--version'])})")
-    else:
-        print(f"- glint: not found at `{arguments.glint}` (build it with `cargo build --release`); timing glslangValidator only")
-    if glslang:
-        print(f"- glslangValidator: `{glslang}` ({first_line_of([glslang, '--version'])})")
-    else:
-        print("- glslangValidator: not found on PATH (`apt-get install glslang-tools`); timing glint only")
-
-    if not glint and not glslang:
-        print("\nnothing to time")
-        return 1
-    if not directories:
-        print("\nno folders to time: pass one or more DIR")
-        return 1
-
-    glint_base: list[str] = []
-    glint_options_for_folders: list[str] = []
-    default_version_supported = False
-    if glint:
-        help_text = glint_check_help(glint)
-        glint_base = [glint, "check", "--format", "short"]
-        if "--no-cache" in help_text:
-            glint_options_for_folders.append("--no-cache")
-        default_version_supported = "--default-version" in help_text
-        print(f"- glint check options detected: --no-cache {'yes' if '--no-cache' in help_text else 'no'}, --default-version {'yes' if default_version_supported else 'no'}")
+    print(f"- date: {results['date']}")
+    print(f"- machine: {results['machine']}")
+    print(f"- glint: `{glint}` ({results['glint']}), {jobs} worker threads, `--no-cache`")
+    print(f"- glslangValidator: {results['glslang'] or 'not found on PATH'}, {arguments.batch} files a process, {jobs} processes at a time")
     print()
 
-    rows: list[tuple[str, str, str, str]] = []
-    legend: list[str] = []
+    if "suites" not in skip:
+        rows = []
+        for suite in suites:
+            files = collect(suite)
+            if not files:
+                continue
+            row = time_suite(glint, glslang, suite.name, files, jobs, arguments.batch, arguments.timeout)
+            rows.append(row)
+            print(f"  measured {suite.name}", file=sys.stderr)
+        results["suites"] = rows
+        print("| suite | files | glint wall | glint CPU | glslang wall | glslang CPU | ratio (wall) | ≥ 3× |")
+        print("|---|---:|---:|---:|---:|---:|---:|---|")
+        for row in rows:
+            ratio = row.get("glslang_wall", 0) / row["glint_wall"] if row.get("glslang_wall") else None
+            row["ratio"] = ratio
+            print(f"| {row['suite']} | {row['files']} | {seconds(row['glint_wall'])} | {seconds(row['glint_cpu'])} | {seconds(row.get('glslang_wall'))} | {seconds(row.get('glslang_cpu'))} | {'n/a' if ratio is None else f'{ratio:.2f}×'} | {check_mark(None if ratio is None else ratio >= TARGETS['suite'])} |")
+        print()
 
-    small = pick_small_file(directories, files_by_dir)
-    if small:
-        glint_seconds = median_seconds(glint_base + [str(small)], runs) if glint else None
-        glslang_seconds = median_seconds([glslang, str(small)], runs) if glslang else None
-        rows.append((f"A. one small file, whole process (`{small.name}`)", milliseconds(glint_seconds), milliseconds(glslang_seconds), ratio(glint_seconds, glslang_seconds)))
-        legend.append(
-            f"**A**: `{small}` ({small.stat().st_size} bytes). glint runs as `glint check --format short FILE` "
-            f"and glslang as `glslangValidator FILE`. Each gets one untimed warm-up, then the median of {runs} "
-            "runs. This is mostly process start-up."
-        )
+    with tempfile.TemporaryDirectory(prefix="glint-compare-") as scratch_name:
+        scratch = Path(scratch_name)
+        if "small" not in skip:
+            small = scratch / "small.vert"
+            small.write_text("#version 330 core\nlayout(location = 0) in vec3 position;\nuniform mat4 mvp;\nvoid main() { gl_Position = mvp * vec4(position, 1.0); }\n")
+            glint_timing = median_run([glint, "check", "--no-cache", "--no-config", str(small)], arguments.runs, arguments.timeout)
+            glslang_timing = median_run([glslang, str(small)], arguments.runs, arguments.timeout) if glslang else None
+            results["small"] = {"glint": glint_timing.wall, "glslang": glslang_timing.wall if glslang_timing else None}
+            share = glint_timing.wall / glslang_timing.wall if glslang_timing else None
+            print(f"One small file (a 4-line vertex shader) as a process, median of {arguments.runs}: glint {seconds(glint_timing.wall)}, glslangValidator {seconds(glslang_timing.wall if glslang_timing else None)}; glint / glslang = {'n/a' if share is None else f'{share:.2f}'} (target ≤ 0.33: {check_mark(None if share is None else share <= TARGETS['small'])})")
+            print()
 
-    for directory in directories:
-        files = files_by_dir[directory]
-        if not files:
-            print(f"note: no shader files in `{directory}`, skipped")
-            continue
-        label = f"{directory} ({len(files)} files)"
-        glint_command = glint_base + glint_options_for_folders
-        if is_glslang_test_folder(directory):
-            if default_version_supported:
-                glint_command = glint_command + ["--default-version", "100es"]
-            elif glint:
-                print(f"note: `glint check --help` lists no --default-version, so glint reads `{directory}` files without #version with its own default, not ES 1.00 like glslang")
-        glint_command = glint_command + [str(directory)]
+        if "errors" not in skip:
+            original = SHARED / SYNTAX_ERROR_FILE
+            if original.is_file():
+                text = original.read_text()
+                clean = scratch / "clean.frag"
+                broken = scratch / "broken.frag"
+                clean.write_text(text)
+                broken.write_text(break_shader(text))
+                clean_timing = median_run([glint, "check", "--no-cache", "--no-config", "--jobs", "1", str(clean)], arguments.runs, arguments.timeout)
+                broken_timing = median_run([glint, "check", "--no-cache", "--no-config", "--jobs", "1", str(broken)], arguments.runs, arguments.timeout)
+                errors_ratio = broken_timing.wall / clean_timing.wall
+                results["errors"] = {"file": SYNTAX_ERROR_FILE, "bytes": len(text), "clean": clean_timing.wall, "broken": broken_timing.wall, "ratio": errors_ratio}
+                print(f"Syntax errors: `{SYNTAX_ERROR_FILE}` ({len(text):,} bytes) as a process, median of {arguments.runs}: {seconds(clean_timing.wall)} as written, {seconds(broken_timing.wall)} with six statements broken; ratio {errors_ratio:.2f} (target ≤ 2: {check_mark(errors_ratio <= TARGETS['errors'])})")
+                print()
 
-        glint_seconds = (
-            statistics.median(run_quietly(glint_command) for _ in range(folder_runs)) if glint else None
-        )
-        sequential = parallel = None
-        if glslang:
-            sequential = statistics.median(one_process_per_file([glslang], files, 1) for _ in range(folder_runs))
-            parallel = statistics.median(one_process_per_file([glslang], files, jobs) for _ in range(folder_runs))
-        rows.append((f"B1. whole folder, glslang sequential: {label}", milliseconds(glint_seconds), milliseconds(sequential), ratio(glint_seconds, sequential)))
-        rows.append((f"B2. whole folder, glslang {jobs} workers: {label}", milliseconds(glint_seconds), milliseconds(parallel), ratio(glint_seconds, parallel)))
-        if glint:
-            legend.append(
-                f"**B, glint column** ({directory.name}): one process, `{' '.join(glint_command[1:])}`. "
-                f"glint walks the folder itself and uses every core it has. Untimed check run: {output_summary(glint_command)}."
-            )
+        if "large" not in skip:
+            points = []
+            print("| size | glint preprocess + parse | parse MB/s | glint check | check MB/s | peak RSS / size | glslangValidator |")
+            print("|---:|---:|---:|---:|---:|---:|---:|")
+            for size_text in arguments.sizes.split(","):
+                size = parse_size(size_text)
+                path = scratch / f"generated-{size}.frag"
+                path.write_text(generated_shader(size))
+                size = path.stat().st_size
+                runs = 3 if size < 1_000_000 else 1
+                parse = median_run([glint, "debug", "parse", str(path)], runs, arguments.timeout) if runs > 1 else run([glint, "debug", "parse", str(path)], arguments.timeout)
+                check = median_run([glint, "check", "--no-cache", "--no-config", str(path)], runs, arguments.timeout) if runs > 1 else run([glint, "check", "--no-cache", "--no-config", str(path)], arguments.timeout)
+                other = None
+                if glslang:
+                    other = median_run([glslang, str(path)], runs, arguments.timeout) if runs > 1 else run([glslang, str(path)], arguments.timeout)
+                point = {
+                    "size": size,
+                    "glint_parse": parse.wall, "glint_parse_timed_out": parse.timed_out or parse.code not in (0, 1),
+                    "glint_check": check.wall, "glint_check_timed_out": check.timed_out,
+                    "glint_check_rss": check.rss_kib * 1024,
+                    "glslang": other.wall if other else None, "glslang_timed_out": bool(other and other.timed_out),
+                }
+                points.append(point)
+                megabytes = size / 1e6
+                rss_multiple = point["glint_check_rss"] / size
+                parse_rate = "n/a" if point["glint_parse_timed_out"] else f"{megabytes / parse.wall:.1f}"
+                check_rate = "n/a" if check.timed_out else f"{megabytes / check.wall:.1f}"
+                print(f"| {human_size(size)} | {seconds(parse.wall, parse.timed_out)} | {parse_rate} | {seconds(check.wall, check.timed_out)} | {check_rate} | {rss_multiple:.1f}× | {seconds(other.wall if other else None, bool(other and other.timed_out))} |")
+                path.unlink()
+            results["large"] = points
+            print()
+            big = [p for p in points if p["size"] >= 1_000_000]
+            if big:
+                largest = max(big, key=lambda p: p["size"])
+                parse_ok = all(not p["glint_parse_timed_out"] and p["size"] / 1e6 / p["glint_parse"] >= TARGETS["parse_mbps"] for p in big)
+                check_ok = all(not p["glint_check_timed_out"] and p["size"] / 1e6 / p["glint_check"] >= TARGETS["check_mbps"] for p in big)
+                rss_ok = all(p["glint_check_rss"] / p["size"] <= TARGETS["rss_multiple"] for p in big)
+                print(f"Files of 1 MB and more: preprocess + parse ≥ 20 MB/s: {check_mark(parse_ok)}; full check ≥ 5 MB/s: {check_mark(check_ok)}; peak RSS ≤ 30× the source: {check_mark(rss_ok)}; the largest ({human_size(largest['size'])}) checked in {seconds(largest['glint_check'], largest['glint_check_timed_out'])} (target < 15 s for 50 MB).")
+                print()
+            svg_path = Path(arguments.svg)
+            svg_path.parent.mkdir(parents=True, exist_ok=True)
+            svg_plot(points, svg_path, f"glint and glslangValidator, time against input size ({results['date']})")
+            print(f"Plot: `{svg_path}`.")
+            print()
 
-    if glslang and any(row[0].startswith("B") for row in rows):
-        legend.append(
-            "**B1, glslangValidator column**: one `glslangValidator FILE` process per shader file, one after another "
-            "(one core). glslangValidator cannot check unrelated files in one call, because it links the files it is "
-            "given into a single program."
-        )
-        legend.append(
-            f"**B2, glslangValidator column**: the same one-process-per-file runs, {jobs} at a time "
-            f"(like `xargs -n 1 -P {jobs}`). This is the fair 'all cores' figure for glslang."
-        )
-    if folder_runs > 1:
-        legend.append(f"Every B figure is the median of {folder_runs} repetitions.")
-    legend.append(
-        "Shader files are collected recursively by extension (.vert .tesc .tese .geom .frag .comp). "
-        "Other files are skipped, such as glslang's .out/.txt/.h. Exit codes and output are ignored."
-    )
-    legend.append("**ratio** = glslangValidator time ÷ glint time. Above 1× means glint is faster.")
-
-    print("| case | glint | glslangValidator | ratio |")
-    print("|---|---:|---:|---:|")
-    for row in rows:
-        print("| " + " | ".join(row) + " |")
-    print()
-    for line in legend:
-        print(f"- {line}")
-    if timeouts:
-        print(f"- warning: {timeouts} process(es) hit the {PROCESS_TIMEOUT_SECONDS} s limit and were killed; their time counts as {PROCESS_TIMEOUT_SECONDS} s")
+    print("Every glint measure is cold (`--no-cache`) and ignores `glint.toml` (`--no-config`). "
+          "glslangValidator is batched: one process compiles up to "
+          f"{arguments.batch} unrelated files of one stage (`-S`), `-d` making files without `#version` desktop 1.10 "
+          "as glint reads them (ES 1.00 for corpus-glslang, both tools). The ratio is glslang's wall time over glint's.")
+    if arguments.json:
+        Path(arguments.json).write_text(json.dumps(results, indent=1) + "\n")
     return 0
 
 

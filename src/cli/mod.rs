@@ -196,6 +196,8 @@ enum DebugView {
     Tokens { file: PathBuf },
     /// The syntax tree.
     Ast { file: PathBuf },
+    /// Preprocess and parse only, with recovery: how many declarations and syntax errors.
+    Parse { file: PathBuf },
     /// Resolved declarations and the uses left to the builtin tables.
     Symbols { file: PathBuf },
     /// The uniformity analysis per statement, with the cause of each non-uniform verdict.
@@ -654,18 +656,70 @@ fn show_settings(settings: &Settings, config: Option<&Path>) -> String {
     out
 }
 
-/// Runs `job` over `items` on a pool whose threads have room for deeply nested shaders.
+/// The pool for `jobs` threads (`None`: every core), built once per process:
+/// its threads have the checking stack (`guard::FILE_STACK_BYTES`), room for
+/// the deepest tree `lint::limits` lets through.
+fn pool(jobs: Option<usize>) -> std::sync::Arc<rayon::ThreadPool> {
+    static POOLS: std::sync::Mutex<Vec<(usize, std::sync::Arc<rayon::ThreadPool>)>> =
+        std::sync::Mutex::new(Vec::new());
+    let threads = jobs.unwrap_or(0);
+    let mut pools = POOLS.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+    if let Some((_, pool)) = pools.iter().find(|(count, _)| *count == threads) {
+        return pool.clone();
+    }
+    let pool = std::sync::Arc::new(
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .stack_size(crate::lint::guard::FILE_STACK_BYTES)
+            .thread_name(|index| format!("glint-worker-{index}"))
+            .build()
+            .expect("a thread pool"),
+    );
+    pools.push((threads, pool.clone()));
+    pool
+}
+
+/// Runs `job` over `items` on the pool whose threads have room for deeply nested shaders.
 pub fn run_parallel<T: Sync, R: Send>(
     items: &[T],
     jobs: Option<usize>,
     job: impl Fn(&T) -> R + Sync + Send,
 ) -> Vec<R> {
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs.unwrap_or(0))
-        .stack_size(crate::lint::guard::FILE_STACK_BYTES)
-        .build()
-        .expect("a thread pool");
-    pool.install(|| items.par_iter().map(job).collect())
+    pool(jobs).install(|| items.par_iter().map(job).collect())
+}
+
+/// [`run_parallel`], the heaviest items first: each worker takes the heaviest
+/// item not yet started, so that a big file late in path order does not run
+/// alone at the end of the run. Results come back in the order of `items`.
+pub fn run_parallel_heaviest_first<T: Sync, R: Send>(
+    items: &[T],
+    jobs: Option<usize>,
+    weight: impl Fn(&T) -> usize,
+    job: impl Fn(&T) -> R + Sync + Send,
+) -> Vec<R> {
+    let mut order: Vec<usize> = (0..items.len()).collect();
+    order.sort_by_key(|&index| std::cmp::Reverse(weight(&items[index])));
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let slots: Vec<std::sync::Mutex<Option<R>>> =
+        items.iter().map(|_| std::sync::Mutex::new(None)).collect();
+    pool(jobs).broadcast(|_| loop {
+        let taken = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let Some(&index) = order.get(taken) else {
+            break;
+        };
+        let result = job(&items[index]);
+        *slots[index]
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner()) = Some(result);
+    });
+    slots
+        .into_iter()
+        .map(|slot| {
+            slot.into_inner()
+                .unwrap_or_else(|poisoned| poisoned.into_inner())
+                .expect("every item was taken by a worker")
+        })
+        .collect()
 }
 
 fn parse_stage(word: Option<&String>) -> Result<Option<Stage>, ToolError> {
@@ -1269,8 +1323,11 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
                 }
             }
         }
-        let reports: Vec<FileReport> =
-            run_parallel(&jobs, args.jobs, |(input, settings, label)| {
+        let reports: Vec<FileReport> = run_parallel_heaviest_first(
+            &jobs,
+            args.jobs,
+            |(input, _, _)| input.bytes.len(),
+            |(input, settings, label)| {
                 let mut reports = check_one(input, settings);
                 if let Some(label) = label {
                     for report in &mut reports {
@@ -1278,10 +1335,11 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
                     }
                 }
                 reports
-            })
-            .into_iter()
-            .flatten()
-            .collect();
+            },
+        )
+        .into_iter()
+        .flatten()
+        .collect();
         let links = link_all(&programs, &variants, args.jobs, &link_one);
         // Shaders under the paths that no program of the scene uses.
         let used: std::collections::HashSet<PathBuf> = programs
@@ -1316,11 +1374,15 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
             &args.paths,
             &settings,
         );
-        let reports: Vec<FileReport> =
-            run_parallel(&inputs, args.jobs, |input| check_one(input, &settings))
-                .into_iter()
-                .flatten()
-                .collect();
+        let reports: Vec<FileReport> = run_parallel_heaviest_first(
+            &inputs,
+            args.jobs,
+            |input| input.bytes.len(),
+            |input| check_one(input, &settings),
+        )
+        .into_iter()
+        .flatten()
+        .collect();
         // The config's programs whose shaders are all among the inputs.
         let checked: std::collections::HashMap<PathBuf, &Input> = inputs
             .iter()
@@ -1562,6 +1624,7 @@ fn debug(view: DebugView) -> Result<ExitCode, ToolError> {
     let file = match &view {
         DebugView::Tokens { file }
         | DebugView::Ast { file }
+        | DebugView::Parse { file }
         | DebugView::Symbols { file }
         | DebugView::Uniformity { file, .. } => file,
     };
@@ -1571,6 +1634,7 @@ fn debug(view: DebugView) -> Result<ExitCode, ToolError> {
     let text = crate::lint::guard::on_file_stack(|| match view {
         DebugView::Tokens { .. } => crate::lint::engine::debug_tokens(&input, &settings),
         DebugView::Ast { .. } => crate::lint::engine::debug_ast(&input, &settings),
+        DebugView::Parse { .. } => crate::lint::engine::debug_parse(&input, &settings),
         DebugView::Symbols { .. } => crate::lint::engine::debug_symbols(&input, &settings),
         DebugView::Uniformity { dot, .. } => {
             crate::lint::engine::debug_uniformity(&input, &settings, dot)

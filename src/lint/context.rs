@@ -36,8 +36,8 @@ pub struct LintContext<'a> {
     pub enabled_extensions: std::collections::HashSet<String>,
     /// What expression typing found, when the file parsed.
     pub type_problems: &'a [crate::sema::typecheck::TypeProblem],
-    /// Definite assignment and reachability, when the file parsed.
-    pub flow: &'a crate::sema::definite::Findings,
+    /// Definite assignment and reachability, computed on first use ([`Self::flow`]).
+    pub flow: std::cell::OnceCell<crate::sema::definite::Findings>,
     /// The minimum-version analysis, computed once on first use (`--min-version`).
     pub minimum: std::cell::OnceCell<Option<crate::lint::minimum::VersionReport>>,
     /// The uniformity analysis, computed once on first use (only the rules of
@@ -103,6 +103,18 @@ impl LintContext<'_> {
                 ))
             })
             .as_ref()
+    }
+
+    /// Definite assignment and reachability, computed once; empty when the file
+    /// did not parse cleanly, because recovery blanks statements and the paths
+    /// through a recovered tree are not the author's.
+    pub fn flow(&self) -> &crate::sema::definite::Findings {
+        self.flow.get_or_init(|| match (&self.parse.unit, self.resolution) {
+            (Some(unit), Some(resolution)) if self.parse.errors.is_empty() => {
+                crate::sema::definite::analyse(unit, resolution, &self.parse.renames)
+            }
+            _ => crate::sema::definite::Findings::default(),
+        })
     }
 
     /// The locals whose values are never used (`sema::dead`), computed once;

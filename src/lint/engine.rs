@@ -363,18 +363,10 @@ fn check_one(
         ),
         _ => Default::default(),
     };
-    // Recovery blanks statements, so paths through a file with syntax errors are
-    // not the author's: no flow findings there.
-    let flow = match (&parsed.unit, &resolution) {
-        (Some(unit), Some(resolution)) if parsed.errors.is_empty() => {
-            crate::sema::definite::analyse(unit, resolution, &parsed.renames)
-        }
-        _ => crate::sema::definite::Findings::default(),
-    };
     let context = LintContext {
         enabled_extensions: enabled.clone(),
         type_problems: &type_problems,
-        flow: &flow,
+        flow: std::cell::OnceCell::new(),
         minimum: std::cell::OnceCell::new(),
         uniformity: std::cell::OnceCell::new(),
         expression_types: &expression_types,
@@ -391,9 +383,15 @@ fn check_one(
         settings,
     };
     let mut found = Vec::new();
+    // A rule the selection leaves out runs only when its findings make the
+    // verdict (which is computed before selection): the analyses only it
+    // asks for are then never computed.
+    let selection = settings.selection_for(&input.path);
     for rule in RULES {
         if let super::rule::Check::File(check) = rule.check {
-            if rule.applies_to(context.stage) {
+            if rule.applies_to(context.stage)
+                && (rule.category.rejects() || selection.enabled(rule))
+            {
                 check(&context, &mut found);
             }
         }
@@ -543,6 +541,19 @@ pub fn parse_only(input: &Input, settings: &Settings) -> usize {
     parse(&debug_request(input, settings, &registry))
         .errors
         .len()
+}
+
+/// `glint debug parse`: the syntax layer alone, summarised in one line (what
+/// `benches/compare.py` times as preprocess + parse).
+pub fn debug_parse(input: &Input, settings: &Settings) -> String {
+    let unknown = unknown_extensions(input);
+    let registry = registry_with(&unknown.iter().map(String::as_str).collect::<Vec<_>>());
+    let parsed = parse(&debug_request(input, settings, &registry));
+    let declarations = parsed.unit.as_ref().map_or(0, |unit| unit.0.len());
+    format!(
+        "{declarations} external declarations, {} syntax errors\n",
+        parsed.errors.len()
+    )
 }
 
 /// `glint debug tokens`: the tokens glsl-lang's parser receives, with positions.

@@ -173,9 +173,7 @@ impl Graph<'_> {
             };
             let Some(local) = self
                 .resolution
-                .symbols
-                .iter()
-                .position(|s| s.span == node_span(name))
+                .symbol_declared(name)
                 .filter(|i| self.locals.contains(i))
             else {
                 self.root_all(initializer);

@@ -535,6 +535,6 @@ impl<I: LangLexerIterator> LangLexerIterator for CappedIter<I> {
             Self::Error,
         >,
     ) -> lang_util::error::ParseError<Self::Error> {
-        self.0.resolve_err(error)
+        super::parse::resolve_error(&self.0, error)
     }
 }

@@ -751,6 +751,151 @@ fn run_parser(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str, cap: u64
     }
 }
 
+/// The parser's error in lang-util's form, as the lexer's own `resolve_err`
+/// gives it, but with the expected-token list grouped by [`group_expected`]
+/// instead of lang-util's conversion, which rebuilds its token tables and
+/// hashes every token name on every error: that was 80% of the time of a
+/// suite with many syntax errors. The inner lexer gets the same error under a
+/// variant without a list (same position, same token), and the list is put
+/// back grouped.
+pub(super) fn resolve_error<I: glsl_lang::lexer::LangLexerIterator>(
+    inner: &I,
+    error: lalrpop_util::ParseError<lang_util::position::LexerPosition, glsl_lang::lexer::Token, I::Error>,
+) -> lang_util::error::ParseError<I::Error> {
+    use lalrpop_util::ParseError as Raw;
+    match error {
+        Raw::UnrecognizedToken { token, expected } => {
+            inner
+                .resolve_err(Raw::ExtraToken { token })
+                .map(|kind| match kind {
+                    ParseErrorKind::ExtraToken { token } => ParseErrorKind::UnrecognizedToken {
+                        token,
+                        expected: group_expected(&expected),
+                    },
+                    other => other,
+                })
+        }
+        Raw::UnrecognizedEof { location, expected } => inner
+            .resolve_err(Raw::InvalidToken { location })
+            .map(|kind| match kind {
+                ParseErrorKind::InvalidToken => ParseErrorKind::UnrecognizedEof {
+                    expected: group_expected(&expected),
+                },
+                other => other,
+            }),
+        other => inner.resolve_err(other),
+    }
+}
+
+/// The token kinds of glsl-lang's lexer (`type name`, `identifier`...) and
+/// their member tokens as bit sets, built once.
+struct TokenKinds {
+    /// Parser token name → bit.
+    bit: HashMap<&'static str, usize>,
+    /// Each kind, its members, and the kinds whose members include all of its own.
+    kinds: Vec<(&'static str, Vec<u64>)>,
+    covered_by: Vec<Vec<usize>>,
+}
+
+fn token_kinds() -> &'static TokenKinds {
+    static KINDS: std::sync::OnceLock<TokenKinds> = std::sync::OnceLock::new();
+    KINDS.get_or_init(|| {
+        let descriptors =
+            <glsl_lang::lexer::Token as lang_util::token::Token>::all_tokens();
+        let mut bit = HashMap::new();
+        for descriptor in descriptors {
+            let next = bit.len();
+            bit.entry(descriptor.parser_token).or_insert(next);
+        }
+        let words = bit.len().div_ceil(64);
+        let mut kinds: Vec<(&'static str, Vec<u64>)> = Vec::new();
+        for descriptor in descriptors {
+            let member = bit[descriptor.parser_token];
+            for kind in descriptor.kinds {
+                let index = match kinds.iter().position(|(name, _)| name == kind) {
+                    Some(index) => index,
+                    None => {
+                        kinds.push((kind, vec![0; words]));
+                        kinds.len() - 1
+                    }
+                };
+                kinds[index].1[member / 64] |= 1 << (member % 64);
+            }
+        }
+        let subset = |a: &[u64], b: &[u64]| a.iter().zip(b).all(|(a, b)| a & !b == 0);
+        let covered_by = kinds
+            .iter()
+            .map(|(name, members)| {
+                kinds
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, (other, others))| other != name && subset(members, others))
+                    .map(|(index, _)| index)
+                    .collect()
+            })
+            .collect();
+        TokenKinds {
+            bit,
+            kinds,
+            covered_by,
+        }
+    })
+}
+
+/// The expected tokens grouped as lang-util groups them (exactly its result):
+/// each kind all of whose tokens are expected stands for them, a kind whose
+/// tokens another such kind includes is dropped, the tokens no kind covers
+/// stay, and the list is sorted (names with spaces first, by name; then
+/// longer names first).
+fn group_expected(expected: &[String]) -> Vec<String> {
+    let table = token_kinds();
+    let words = table.bit.len().div_ceil(64);
+    let mut expected_bits = vec![0u64; words];
+    let mut unknown: Vec<&str> = Vec::new();
+    for name in expected {
+        match table.bit.get(name.as_str()) {
+            Some(&bit) => expected_bits[bit / 64] |= 1 << (bit % 64),
+            None => unknown.push(name),
+        }
+    }
+    let subset = |a: &[u64], b: &[u64]| a.iter().zip(b).all(|(a, b)| a & !b == 0);
+    let mut seen = vec![0u64; words];
+    let mut chosen = Vec::new();
+    for (index, (_, members)) in table.kinds.iter().enumerate() {
+        if subset(members, &expected_bits) {
+            for (seen, member) in seen.iter_mut().zip(members) {
+                *seen |= member;
+            }
+            chosen.push(index);
+        }
+    }
+    let mut result: Vec<&str> = chosen
+        .iter()
+        .filter(|&&index| {
+            !table.covered_by[index]
+                .iter()
+                .any(|other| chosen.contains(other))
+        })
+        .map(|&index| table.kinds[index].0)
+        .collect();
+    let mut leftovers: HashSet<&str> = unknown.into_iter().collect();
+    for name in expected {
+        if let Some(&bit) = table.bit.get(name.as_str()) {
+            if seen[bit / 64] & (1 << (bit % 64)) == 0 {
+                leftovers.insert(name);
+            }
+        }
+    }
+    result.extend(leftovers);
+    result.sort_unstable_by(|a, b| match (a.contains(' '), b.contains(' ')) {
+        (true, true) => a.cmp(b),
+        (true, false) => std::cmp::Ordering::Less,
+        (false, true) => std::cmp::Ordering::Greater,
+        (false, false) => a.len().cmp(&b.len()).reverse().then_with(|| a.cmp(b)),
+    });
+    result.into_iter().map(str::to_owned).collect()
+}
+
 /// `subroutine vec3 shadeModel(...);` declares `shadeModel` as a type that
 /// `subroutine uniform shadeModel name;` then uses. glsl-lang promotes a function
 /// prototype's name to a type name when its policy says so; the names come
@@ -1241,4 +1386,66 @@ pub fn tokens(request: &ParseRequest<'_>) -> (Vec<DebugToken>, Option<String>) {
     IN_PARSER.with(|flag| flag.set(false));
     let error = result.unwrap_or_else(|_| Some("the lexer stopped at the end of the file".into()));
     (out, error)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// lang-util's own grouping of an expected-token list, through its conversion.
+    fn lang_util_grouping(expected: &[String]) -> Vec<String> {
+        let raw: lalrpop_util::ParseError<
+            lang_util::position::LexerPosition,
+            glsl_lang::lexer::Token,
+            LexError,
+        > = lalrpop_util::ParseError::UnrecognizedEof {
+            location: Default::default(),
+            expected: expected.to_vec(),
+        };
+        match ParseErrorKind::from(raw) {
+            ParseErrorKind::UnrecognizedEof { expected } => expected,
+            other => panic!("unexpected conversion {other:?}"),
+        }
+    }
+
+    #[test]
+    fn grouping_the_expected_tokens_matches_lang_util() {
+        let names: Vec<String> =
+            <glsl_lang::lexer::Token as lang_util::token::Token>::all_tokens()
+                .iter()
+                .map(|d| d.parser_token.to_owned())
+                .collect();
+        let mut lists: Vec<Vec<String>> = vec![Vec::new(), names.clone()];
+        // Every kind whole, every kind but one member, and pseudo-random subsets.
+        let kinds = token_kinds();
+        for (_, members) in &kinds.kinds {
+            let whole: Vec<String> = names
+                .iter()
+                .filter(|n| {
+                    let bit = kinds.bit[n.as_str()];
+                    members[bit / 64] & (1 << (bit % 64)) != 0
+                })
+                .cloned()
+                .collect();
+            lists.push(whole.clone());
+            lists.push(whole[1..].to_vec());
+        }
+        let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
+        for round in 0..60 {
+            let keep = [2, 4, 8, 16][round % 4];
+            let list = names
+                .iter()
+                .filter(|_| {
+                    state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                    (state >> 33) % keep != 0
+                })
+                .cloned()
+                .chain(["\"not a token\"".to_owned()])
+                .collect();
+            lists.push(list);
+        }
+        for list in lists {
+            assert_eq!(group_expected(&list), lang_util_grouping(&list), "for {list:?}");
+        }
+    }
 }

@@ -57,7 +57,7 @@ declare_rule! {
 }
 
 fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
-    for missing in &context.flow.missing_returns {
+    for missing in &context.flow().missing_returns {
         let name = &missing.function;
         let mut diagnostic = Diagnostic::new(
             &MISSING_RETURN,

@@ -63,7 +63,7 @@ declare_rule! {
 }
 
 fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
-    for read in &context.flow.uninitialised {
+    for read in &context.flow().uninitialised {
         let name = &read.name;
         let mut diagnostic = match read.partly_at {
             Some(_) => Diagnostic::new(
