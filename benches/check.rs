@@ -1,6 +1,8 @@
 //! A plain benchmark harness (`cargo bench --bench check`): time per file for the
 //! parse alone and for the whole check, over `corpus/` and, when present,
-//! glslang's test shaders. The semantic layers must stay within twice the parse.
+//! the shared suites (glslang's tests, piglit, real and libretro shaders).
+//! The semantic layers should stay within twice the parse; the check of a
+//! big generated file must stay linear in its size, or the bench exits 1.
 
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -62,9 +64,11 @@ fn main() {
         };
         suites.push(("corpus-glslang", glslang, settings));
     }
-    let real = root.join("../shared/corpus-real");
-    if real.is_dir() {
-        suites.push(("corpus-real", real, Settings::default()));
+    for suite in ["corpus-real", "corpus-piglit", "corpus-libretro"] {
+        let dir = root.join("../shared").join(suite);
+        if dir.is_dir() {
+            suites.push((suite, dir, Settings::default()));
+        }
     }
     for (name, dir, settings) in suites {
         let inputs: Vec<Input> = shaders(&dir)
@@ -90,4 +94,58 @@ fn main() {
             check.as_secs_f64() / parse.as_secs_f64()
         );
     }
+    if !linear_in_size() {
+        std::process::exit(1);
+    }
+}
+
+/// A fragment shader of about `size` bytes: many small functions, each calling
+/// the one before (as `benches/compare.py` generates them).
+fn generated_shader(size: usize) -> String {
+    let mut text = String::from(
+        "#version 450\nlayout(location = 0) out vec4 color;\nfloat f0(float x) { return x; }\n",
+    );
+    let mut index = 1;
+    while text.len() + 120 < size {
+        text.push_str(&format!(
+            "float f{index}(float x) {{ float y = x * 1.5 + {}.0; return f{}(y) * 0.5; }}\n",
+            index % 97,
+            index - 1
+        ));
+        index += 1;
+    }
+    text.push_str(&format!(
+        "void main() {{ color = vec4(f{}(gl_FragCoord.x)); }}\n",
+        index - 1
+    ));
+    text
+}
+
+/// The regression guard for big files: the whole check of a generated shader
+/// four times bigger must cost less than eight times as much (linear, with
+/// room for noise). A quadratic pass (issue 13: 1 MB took 4.9 s, 8 MB 45 s)
+/// fails it.
+fn linear_in_size() -> bool {
+    let settings = Settings::default();
+    let mut per_byte = Vec::new();
+    for size in [250_000, 1_000_000] {
+        let bytes = generated_shader(size).into_bytes();
+        let input = Input {
+            path: PathBuf::from(format!("generated-{size}.frag")),
+            directory: PathBuf::from("."),
+            bytes,
+            stage: None,
+        };
+        let parse = time(&format!("generated {size} B: parse only"), std::slice::from_ref(&input), &settings, 1, true);
+        let check = time(&format!("generated {size} B: check"), std::slice::from_ref(&input), &settings, 1, false);
+        println!(
+            "generated {size} B: parse {:.1} MB/s, check {:.1} MB/s",
+            size as f64 / 1e6 / parse.as_secs_f64(),
+            size as f64 / 1e6 / check.as_secs_f64()
+        );
+        per_byte.push(check.as_secs_f64() / size as f64);
+    }
+    let growth = per_byte[1] / per_byte[0];
+    println!("cost per byte, 1 MB against 250 KB: {growth:.2} (must stay below 2)");
+    growth < 2.0
 }

@@ -48,6 +48,8 @@ pub struct LintContext<'a> {
         &'a std::collections::HashMap<crate::sema::ids::NodeId, crate::sema::types::Ty>,
     /// The cost model with branch uniformity and cause chains, computed on first use.
     pub cost: std::cell::OnceCell<Option<Costing>>,
+    /// The static call graph, computed on first use ([`Self::call_graph`]).
+    pub calls: std::cell::OnceCell<Option<crate::sema::calls::CallGraph>>,
     /// Dead values, computed on first use (`dead-value` and the cost model).
     pub dead: std::cell::OnceCell<Option<crate::sema::dead::DeadValues>>,
 }
@@ -115,6 +117,17 @@ impl LintContext<'_> {
             }
             _ => crate::sema::definite::Findings::default(),
         })
+    }
+
+    /// Calls from each defined function to the functions the shader defines
+    /// (`sema::calls::call_graph`), computed once; `None` without a tree.
+    pub fn call_graph(&self) -> Option<&crate::sema::calls::CallGraph> {
+        self.calls
+            .get_or_init(|| {
+                let unit = self.parse.unit.as_ref()?;
+                Some(crate::sema::calls::call_graph(unit, &self.parse.renames))
+            })
+            .as_ref()
     }
 
     /// The locals whose values are never used (`sema::dead`), computed once;

@@ -372,6 +372,7 @@ fn check_one(
         expression_types: &expression_types,
         cost: std::cell::OnceCell::new(),
         dead: std::cell::OnceCell::new(),
+        calls: std::cell::OnceCell::new(),
         resolution: resolution.as_ref(),
         path: &input.path,
         stage: stage.map(|s| s.0),

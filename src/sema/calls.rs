@@ -16,11 +16,12 @@ pub struct Recursion {
     pub cycle: Vec<String>,
 }
 
+/// Calls from each defined function to functions the shader defines, with
+/// where each call is written.
+pub type CallGraph = BTreeMap<String, Vec<(String, Span)>>;
+
 /// Calls from each defined function to functions the shader defines.
-pub fn call_graph(
-    unit: &ast::TranslationUnit,
-    renames: &Renames,
-) -> BTreeMap<String, Vec<(String, Span)>> {
+pub fn call_graph(unit: &ast::TranslationUnit, renames: &Renames) -> CallGraph {
     let defined: BTreeSet<String> = unit
         .0
         .iter()

@@ -100,11 +100,18 @@ pub fn source_tokens(files: &Reachable) -> u64 {
 /// since the preprocessor opens a guarded file again before skipping it.
 /// Nested calls deeper than a thousand count as infinite.
 pub fn estimate(files: &Reachable) -> f64 {
+    measure(files).1
+}
+
+/// [`source_tokens`] and [`estimate`] from one tokenization of the files.
+pub fn measure(files: &Reachable) -> (u64, f64) {
     let mut macros: HashMap<String, Vec<Macro>> = HashMap::new();
     let mut code: Vec<Vec<Token>> = Vec::new();
+    let mut source_tokens = 0u64;
     for text in &files.texts {
         let mut tokens = Vec::new();
         for line in lines(text) {
+            source_tokens += line.tokens.len() as u64;
             if !line.directive {
                 tokens.extend(line.tokens);
                 continue;
@@ -148,7 +155,7 @@ pub fn estimate(files: &Reachable) -> f64 {
         on_chain[file] = false;
         work.pop();
     }
-    total[0].unwrap_or(0.0)
+    (source_tokens, total[0].unwrap_or(0.0))
 }
 
 #[derive(Debug, Clone, PartialEq)]

@@ -436,7 +436,16 @@ pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
     let masked: HashSet<String> = request.masked_words.iter().map(|w| w.to_string()).collect();
 
     let mut errors: Vec<SyntaxError> = Vec::new();
-    for cycle in super::includes::find_cycles(&main_text, &request.main_directory, &roots) {
+    // A file without the word `include` (and no line continuation that could
+    // split it) opens no other file: the two directive scans that follow
+    // includes are spared.
+    let may_include = main_text.contains("include") || main_text.contains('\\');
+    let cycles = if may_include {
+        super::includes::find_cycles(&main_text, &request.main_directory, &roots)
+    } else {
+        Vec::new()
+    };
+    for cycle in cycles {
         let chain: Vec<String> = cycle.chain.iter().map(|p| shown_path(p)).collect();
         errors.push(SyntaxError {
             kind: SyntaxErrorKind::IncludeCycle,
@@ -449,13 +458,21 @@ pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
         });
         blank(&mut main_text, cycle.directive);
     }
-    let reachable = super::expansion::reachable(&main_text, &request.main_directory, &roots);
+    let reachable = if may_include {
+        super::expansion::reachable(&main_text, &request.main_directory, &roots)
+    } else {
+        super::expansion::Reachable {
+            texts: vec![main_text.clone()],
+            includes: vec![Vec::new()],
+        }
+    };
+    let (source_tokens, estimate) = super::expansion::measure(&reachable);
     let cap = super::expansion::cap(
-        super::expansion::source_tokens(&reachable),
+        source_tokens,
         request.max_expansion,
         crate::lint::limits::EXPANSION_ALLOWANCE,
     );
-    if super::expansion::estimate(&reachable) > cap as f64 {
+    if estimate > cap as f64 {
         let mut output = finish(request, main_text, Files::default(), None, errors, &renames);
         output.expansion_cap = Some(cap);
         return output;
@@ -464,6 +481,9 @@ pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
     let mut include_texts: HashMap<PathBuf, String> = HashMap::new();
     let mut seen_positions: HashSet<(usize, u32)> = HashSet::new();
     let mut attempts = 0;
+    // Built once: it defines a macro for every extension of the registry, which
+    // cost a seventh of each attempt on a suite with many syntax errors.
+    let state = processor_state(request);
 
     loop {
         let files = Rc::new(RefCell::new(Files::default()));
@@ -475,7 +495,7 @@ pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
             files: files.clone(),
             renames: renames.clone(),
         };
-        let attempt = run_parser(request, fs, &main_text, cap);
+        let attempt = run_parser(request, fs, &main_text, cap, state.clone());
         let files = Rc::try_unwrap(files)
             .map(RefCell::into_inner)
             .unwrap_or_else(|shared| std::mem::take(&mut *shared.borrow_mut()));
@@ -680,7 +700,13 @@ fn processor_state(request: &ParseRequest<'_>) -> glsl_lang_pp::processor::Proce
     state.finish()
 }
 
-fn run_parser(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str, cap: u64) -> Attempt {
+fn run_parser(
+    request: &ParseRequest<'_>,
+    fs: GlintFs,
+    main_text: &str,
+    cap: u64,
+    state: glsl_lang_pp::processor::ProcessorState,
+) -> Attempt {
     let include_texts: Rc<RefCell<Files>> = fs.files.clone();
     let roots = fs.roots.clone();
     let mut processor = Processor::new_with_fs(fs);
@@ -689,7 +715,7 @@ fn run_parser(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str, cap: u64
     let preprocessed = with_final_newline(main_text);
     let file = processor
         .open_source(&preprocessed, &request.main_directory)
-        .with_state(processor_state(request))
+        .with_state(state)
         .with_registry(request.registry);
     let options = ParseOptions {
         default_version: request.default_version,

@@ -3,7 +3,6 @@ use std::collections::BTreeSet;
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
-use crate::sema::calls::call_graph;
 use crate::sema::resolve::node_span;
 use crate::syntax::ast;
 
@@ -57,7 +56,9 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         return;
     }
     let renames = &context.parse.renames;
-    let graph = call_graph(unit, renames);
+    let Some(graph) = context.call_graph() else {
+        return;
+    };
     if !graph.contains_key("main") {
         return;
     }

@@ -1,7 +1,7 @@
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
-use crate::sema::calls::{call_graph, recursions};
+use crate::sema::calls::recursions;
 
 declare_rule! {
     /// ## What it does
@@ -47,11 +47,10 @@ declare_rule! {
 }
 
 fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
-    let Some(unit) = &context.parse.unit else {
+    let Some(graph) = context.call_graph() else {
         return;
     };
-    let graph = call_graph(unit, &context.parse.renames);
-    for recursion in recursions(&graph) {
+    for recursion in recursions(graph) {
         let first = &recursion.cycle[0];
         let message = if recursion.cycle.len() == 2 {
             format!("`{first}` calls itself")
