@@ -136,8 +136,20 @@ fn linear_in_size() -> bool {
             bytes,
             stage: None,
         };
-        let parse = time(&format!("generated {size} B: parse only"), std::slice::from_ref(&input), &settings, 1, true);
-        let check = time(&format!("generated {size} B: check"), std::slice::from_ref(&input), &settings, 1, false);
+        let parse = time(
+            &format!("generated {size} B: parse only"),
+            std::slice::from_ref(&input),
+            &settings,
+            1,
+            true,
+        );
+        let check = time(
+            &format!("generated {size} B: check"),
+            std::slice::from_ref(&input),
+            &settings,
+            1,
+            false,
+        );
         println!(
             "generated {size} B: parse {:.1} MB/s, check {:.1} MB/s",
             size as f64 / 1e6 / parse.as_secs_f64(),

@@ -663,7 +663,9 @@ fn pool(jobs: Option<usize>) -> std::sync::Arc<rayon::ThreadPool> {
     static POOLS: std::sync::Mutex<Vec<(usize, std::sync::Arc<rayon::ThreadPool>)>> =
         std::sync::Mutex::new(Vec::new());
     let threads = jobs.unwrap_or(0);
-    let mut pools = POOLS.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+    let mut pools = POOLS
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
     if let Some((_, pool)) = pools.iter().find(|(count, _)| *count == threads) {
         return pool.clone();
     }

@@ -111,12 +111,13 @@ impl LintContext<'_> {
     /// did not parse cleanly, because recovery blanks statements and the paths
     /// through a recovered tree are not the author's.
     pub fn flow(&self) -> &crate::sema::definite::Findings {
-        self.flow.get_or_init(|| match (&self.parse.unit, self.resolution) {
-            (Some(unit), Some(resolution)) if self.parse.errors.is_empty() => {
-                crate::sema::definite::analyse(unit, resolution, &self.parse.renames)
-            }
-            _ => crate::sema::definite::Findings::default(),
-        })
+        self.flow
+            .get_or_init(|| match (&self.parse.unit, self.resolution) {
+                (Some(unit), Some(resolution)) if self.parse.errors.is_empty() => {
+                    crate::sema::definite::analyse(unit, resolution, &self.parse.renames)
+                }
+                _ => crate::sema::definite::Findings::default(),
+            })
     }
 
     /// Calls from each defined function to the functions the shader defines

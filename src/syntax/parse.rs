@@ -786,21 +786,23 @@ fn run_parser(
 /// back grouped.
 pub(super) fn resolve_error<I: glsl_lang::lexer::LangLexerIterator>(
     inner: &I,
-    error: lalrpop_util::ParseError<lang_util::position::LexerPosition, glsl_lang::lexer::Token, I::Error>,
+    error: lalrpop_util::ParseError<
+        lang_util::position::LexerPosition,
+        glsl_lang::lexer::Token,
+        I::Error,
+    >,
 ) -> lang_util::error::ParseError<I::Error> {
     use lalrpop_util::ParseError as Raw;
     match error {
-        Raw::UnrecognizedToken { token, expected } => {
-            inner
-                .resolve_err(Raw::ExtraToken { token })
-                .map(|kind| match kind {
-                    ParseErrorKind::ExtraToken { token } => ParseErrorKind::UnrecognizedToken {
-                        token,
-                        expected: group_expected(&expected),
-                    },
-                    other => other,
-                })
-        }
+        Raw::UnrecognizedToken { token, expected } => inner
+            .resolve_err(Raw::ExtraToken { token })
+            .map(|kind| match kind {
+                ParseErrorKind::ExtraToken { token } => ParseErrorKind::UnrecognizedToken {
+                    token,
+                    expected: group_expected(&expected),
+                },
+                other => other,
+            }),
         Raw::UnrecognizedEof { location, expected } => inner
             .resolve_err(Raw::InvalidToken { location })
             .map(|kind| match kind {
@@ -826,8 +828,7 @@ struct TokenKinds {
 fn token_kinds() -> &'static TokenKinds {
     static KINDS: std::sync::OnceLock<TokenKinds> = std::sync::OnceLock::new();
     KINDS.get_or_init(|| {
-        let descriptors =
-            <glsl_lang::lexer::Token as lang_util::token::Token>::all_tokens();
+        let descriptors = <glsl_lang::lexer::Token as lang_util::token::Token>::all_tokens();
         let mut bit = HashMap::new();
         for descriptor in descriptors {
             let next = bit.len();
@@ -1436,11 +1437,10 @@ mod tests {
 
     #[test]
     fn grouping_the_expected_tokens_matches_lang_util() {
-        let names: Vec<String> =
-            <glsl_lang::lexer::Token as lang_util::token::Token>::all_tokens()
-                .iter()
-                .map(|d| d.parser_token.to_owned())
-                .collect();
+        let names: Vec<String> = <glsl_lang::lexer::Token as lang_util::token::Token>::all_tokens()
+            .iter()
+            .map(|d| d.parser_token.to_owned())
+            .collect();
         let mut lists: Vec<Vec<String>> = vec![Vec::new(), names.clone()];
         // Every kind whole, every kind but one member, and pseudo-random subsets.
         let kinds = token_kinds();
@@ -1462,8 +1462,10 @@ mod tests {
             let list = names
                 .iter()
                 .filter(|_| {
-                    state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-                    (state >> 33) % keep != 0
+                    state = state
+                        .wrapping_mul(6364136223846793005)
+                        .wrapping_add(1442695040888963407);
+                    !(state >> 33).is_multiple_of(keep)
                 })
                 .cloned()
                 .chain(["\"not a token\"".to_owned()])
@@ -1471,7 +1473,11 @@ mod tests {
             lists.push(list);
         }
         for list in lists {
-            assert_eq!(group_expected(&list), lang_util_grouping(&list), "for {list:?}");
+            assert_eq!(
+                group_expected(&list),
+                lang_util_grouping(&list),
+                "for {list:?}"
+            );
         }
     }
 }
