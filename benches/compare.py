@@ -4,6 +4,7 @@
 Usage:
     python3 benches/compare.py [--glint PATH] [--jobs J] [--batch N]
         [--sizes 1K,10K,...] [--timeout S] [--svg PATH] [--json PATH] [SUITE_DIR...]
+    python3 benches/compare.py --replot NUMBERS.json [--svg PATH]
 
 The measures (issue 13):
 
@@ -216,10 +217,10 @@ def parse_size(text: str) -> int:
 
 
 def human_size(size: int) -> str:
-    if size >= 1000 * 1000:
-        return f"{size / 1e6:g} MB"
-    if size >= 1000:
-        return f"{size / 1e3:g} KB"
+    if size >= 995_000:
+        return f"{size / 1e6:.3g} MB"
+    if size >= 995:
+        return f"{size / 1e3:.3g} KB"
     return f"{size} B"
 
 
@@ -301,8 +302,13 @@ def main() -> int:
     parser.add_argument("--svg", default=str(REPO_ROOT / "docs" / "performance.svg"))
     parser.add_argument("--json", default=None, help="also write the raw numbers here")
     parser.add_argument("--skip", default="", help="comma-separated parts to skip: suites,small,errors,large")
+    parser.add_argument("--replot", default=None, metavar="JSON", help="only redraw the SVG from the numbers a `--json` run kept")
     parser.add_argument("suites", nargs="*", metavar="SUITE_DIR")
     arguments = parser.parse_args()
+    if arguments.replot:
+        kept = json.loads(Path(arguments.replot).read_text())
+        svg_plot(kept["large"], Path(arguments.svg), f"glint and glslangValidator, time against input size ({kept['date']})")
+        return 0
     skip = set(filter(None, arguments.skip.split(",")))
     glint = str(Path(arguments.glint).resolve())
     if not os.access(glint, os.X_OK):
