@@ -54,6 +54,14 @@ fn main() {
         println!("benchmark: run with `cargo bench --bench check`");
         return;
     }
+    // glsl-lang-pp panics on some invalid input, which the parse catches; as
+    // in the CLI, those are not printed.
+    let default_hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        if !glint::syntax::parse::IN_PARSER.with(|flag| flag.get()) {
+            default_hook(info);
+        }
+    }));
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let mut suites = vec![("corpus", root.join("corpus"), Settings::default())];
     let glslang = root.join("../shared/corpus-glslang/files");
