@@ -36,8 +36,8 @@ pub struct LintContext<'a> {
     pub enabled_extensions: std::collections::HashSet<String>,
     /// What expression typing found, when the file parsed.
     pub type_problems: &'a [crate::sema::typecheck::TypeProblem],
-    /// Definite assignment and reachability, when the file parsed.
-    pub flow: &'a crate::sema::definite::Findings,
+    /// Definite assignment and reachability, computed on first use ([`Self::flow`]).
+    pub flow: std::cell::OnceCell<crate::sema::definite::Findings>,
     /// The minimum-version analysis, computed once on first use (`--min-version`).
     pub minimum: std::cell::OnceCell<Option<crate::lint::minimum::VersionReport>>,
     /// The uniformity analysis, computed once on first use (only the rules of
@@ -48,6 +48,8 @@ pub struct LintContext<'a> {
         &'a std::collections::HashMap<crate::sema::ids::NodeId, crate::sema::types::Ty>,
     /// The cost model with branch uniformity and cause chains, computed on first use.
     pub cost: std::cell::OnceCell<Option<Costing>>,
+    /// The static call graph, computed on first use ([`Self::call_graph`]).
+    pub calls: std::cell::OnceCell<Option<crate::sema::calls::CallGraph>>,
     /// Dead values, computed on first use (`dead-value` and the cost model).
     pub dead: std::cell::OnceCell<Option<crate::sema::dead::DeadValues>>,
     /// Declarations out of place (`sema::placement`), computed on first use.
@@ -103,6 +105,30 @@ impl LintContext<'_> {
                     &self.parse.renames,
                     true,
                 ))
+            })
+            .as_ref()
+    }
+
+    /// Definite assignment and reachability, computed once; empty when the file
+    /// did not parse cleanly, because recovery blanks statements and the paths
+    /// through a recovered tree are not the author's.
+    pub fn flow(&self) -> &crate::sema::definite::Findings {
+        self.flow
+            .get_or_init(|| match (&self.parse.unit, self.resolution) {
+                (Some(unit), Some(resolution)) if self.parse.errors.is_empty() => {
+                    crate::sema::definite::analyse(unit, resolution, &self.parse.renames)
+                }
+                _ => crate::sema::definite::Findings::default(),
+            })
+    }
+
+    /// Calls from each defined function to the functions the shader defines
+    /// (`sema::calls::call_graph`), computed once; `None` without a tree.
+    pub fn call_graph(&self) -> Option<&crate::sema::calls::CallGraph> {
+        self.calls
+            .get_or_init(|| {
+                let unit = self.parse.unit.as_ref()?;
+                Some(crate::sema::calls::call_graph(unit, &self.parse.renames))
             })
             .as_ref()
     }

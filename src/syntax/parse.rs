@@ -436,7 +436,16 @@ pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
     let masked: HashSet<String> = request.masked_words.iter().map(|w| w.to_string()).collect();
 
     let mut errors: Vec<SyntaxError> = Vec::new();
-    for cycle in super::includes::find_cycles(&main_text, &request.main_directory, &roots) {
+    // A file without the word `include` (and no line continuation that could
+    // split it) opens no other file: the two directive scans that follow
+    // includes are spared.
+    let may_include = main_text.contains("include") || main_text.contains('\\');
+    let cycles = if may_include {
+        super::includes::find_cycles(&main_text, &request.main_directory, &roots)
+    } else {
+        Vec::new()
+    };
+    for cycle in cycles {
         let chain: Vec<String> = cycle.chain.iter().map(|p| shown_path(p)).collect();
         errors.push(SyntaxError {
             kind: SyntaxErrorKind::IncludeCycle,
@@ -449,13 +458,21 @@ pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
         });
         blank(&mut main_text, cycle.directive);
     }
-    let reachable = super::expansion::reachable(&main_text, &request.main_directory, &roots);
+    let reachable = if may_include {
+        super::expansion::reachable(&main_text, &request.main_directory, &roots)
+    } else {
+        super::expansion::Reachable {
+            texts: vec![main_text.clone()],
+            includes: vec![Vec::new()],
+        }
+    };
+    let (source_tokens, estimate) = super::expansion::measure(&reachable);
     let cap = super::expansion::cap(
-        super::expansion::source_tokens(&reachable),
+        source_tokens,
         request.max_expansion,
         crate::lint::limits::EXPANSION_ALLOWANCE,
     );
-    if super::expansion::estimate(&reachable) > cap as f64 {
+    if estimate > cap as f64 {
         let mut output = finish(request, main_text, Files::default(), None, errors, &renames);
         output.expansion_cap = Some(cap);
         return output;
@@ -464,6 +481,9 @@ pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
     let mut include_texts: HashMap<PathBuf, String> = HashMap::new();
     let mut seen_positions: HashSet<(usize, u32)> = HashSet::new();
     let mut attempts = 0;
+    // Built once: it defines a macro for every extension of the registry, which
+    // cost a seventh of each attempt on a suite with many syntax errors.
+    let state = processor_state(request);
 
     loop {
         let files = Rc::new(RefCell::new(Files::default()));
@@ -475,7 +495,7 @@ pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
             files: files.clone(),
             renames: renames.clone(),
         };
-        let attempt = run_parser(request, fs, &main_text, cap);
+        let attempt = run_parser(request, fs, &main_text, cap, state.clone());
         let files = Rc::try_unwrap(files)
             .map(RefCell::into_inner)
             .unwrap_or_else(|shared| std::mem::take(&mut *shared.borrow_mut()));
@@ -680,7 +700,13 @@ fn processor_state(request: &ParseRequest<'_>) -> glsl_lang_pp::processor::Proce
     state.finish()
 }
 
-fn run_parser(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str, cap: u64) -> Attempt {
+fn run_parser(
+    request: &ParseRequest<'_>,
+    fs: GlintFs,
+    main_text: &str,
+    cap: u64,
+    state: glsl_lang_pp::processor::ProcessorState,
+) -> Attempt {
     let include_texts: Rc<RefCell<Files>> = fs.files.clone();
     let roots = fs.roots.clone();
     let mut processor = Processor::new_with_fs(fs);
@@ -689,7 +715,7 @@ fn run_parser(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str, cap: u64
     let preprocessed = with_final_newline(main_text);
     let file = processor
         .open_source(&preprocessed, &request.main_directory)
-        .with_state(processor_state(request))
+        .with_state(state)
         .with_registry(request.registry);
     let options = ParseOptions {
         default_version: request.default_version,
@@ -749,6 +775,152 @@ fn run_parser(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str, cap: u64
             describe_failure(*error, file_id, &text)
         }
     }
+}
+
+/// The parser's error in lang-util's form, as the lexer's own `resolve_err`
+/// gives it, but with the expected-token list grouped by [`group_expected`]
+/// instead of lang-util's conversion, which rebuilds its token tables and
+/// hashes every token name on every error: that was 80% of the time of a
+/// suite with many syntax errors. The inner lexer gets the same error under a
+/// variant without a list (same position, same token), and the list is put
+/// back grouped.
+pub(super) fn resolve_error<I: glsl_lang::lexer::LangLexerIterator>(
+    inner: &I,
+    error: lalrpop_util::ParseError<
+        lang_util::position::LexerPosition,
+        glsl_lang::lexer::Token,
+        I::Error,
+    >,
+) -> lang_util::error::ParseError<I::Error> {
+    use lalrpop_util::ParseError as Raw;
+    match error {
+        Raw::UnrecognizedToken { token, expected } => inner
+            .resolve_err(Raw::ExtraToken { token })
+            .map(|kind| match kind {
+                ParseErrorKind::ExtraToken { token } => ParseErrorKind::UnrecognizedToken {
+                    token,
+                    expected: group_expected(&expected),
+                },
+                other => other,
+            }),
+        Raw::UnrecognizedEof { location, expected } => inner
+            .resolve_err(Raw::InvalidToken { location })
+            .map(|kind| match kind {
+                ParseErrorKind::InvalidToken => ParseErrorKind::UnrecognizedEof {
+                    expected: group_expected(&expected),
+                },
+                other => other,
+            }),
+        other => inner.resolve_err(other),
+    }
+}
+
+/// The token kinds of glsl-lang's lexer (`type name`, `identifier`...) and
+/// their member tokens as bit sets, built once.
+struct TokenKinds {
+    /// Parser token name → bit.
+    bit: HashMap<&'static str, usize>,
+    /// Each kind, its members, and the kinds whose members include all of its own.
+    kinds: Vec<(&'static str, Vec<u64>)>,
+    covered_by: Vec<Vec<usize>>,
+}
+
+fn token_kinds() -> &'static TokenKinds {
+    static KINDS: std::sync::OnceLock<TokenKinds> = std::sync::OnceLock::new();
+    KINDS.get_or_init(|| {
+        let descriptors = <glsl_lang::lexer::Token as lang_util::token::Token>::all_tokens();
+        let mut bit = HashMap::new();
+        for descriptor in descriptors {
+            let next = bit.len();
+            bit.entry(descriptor.parser_token).or_insert(next);
+        }
+        let words = bit.len().div_ceil(64);
+        let mut kinds: Vec<(&'static str, Vec<u64>)> = Vec::new();
+        for descriptor in descriptors {
+            let member = bit[descriptor.parser_token];
+            for kind in descriptor.kinds {
+                let index = match kinds.iter().position(|(name, _)| name == kind) {
+                    Some(index) => index,
+                    None => {
+                        kinds.push((kind, vec![0; words]));
+                        kinds.len() - 1
+                    }
+                };
+                kinds[index].1[member / 64] |= 1 << (member % 64);
+            }
+        }
+        let subset = |a: &[u64], b: &[u64]| a.iter().zip(b).all(|(a, b)| a & !b == 0);
+        let covered_by = kinds
+            .iter()
+            .map(|(name, members)| {
+                kinds
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, (other, others))| other != name && subset(members, others))
+                    .map(|(index, _)| index)
+                    .collect()
+            })
+            .collect();
+        TokenKinds {
+            bit,
+            kinds,
+            covered_by,
+        }
+    })
+}
+
+/// The expected tokens grouped as lang-util groups them (exactly its result):
+/// each kind all of whose tokens are expected stands for them, a kind whose
+/// tokens another such kind includes is dropped, the tokens no kind covers
+/// stay, and the list is sorted (names with spaces first, by name; then
+/// longer names first).
+fn group_expected(expected: &[String]) -> Vec<String> {
+    let table = token_kinds();
+    let words = table.bit.len().div_ceil(64);
+    let mut expected_bits = vec![0u64; words];
+    let mut unknown: Vec<&str> = Vec::new();
+    for name in expected {
+        match table.bit.get(name.as_str()) {
+            Some(&bit) => expected_bits[bit / 64] |= 1 << (bit % 64),
+            None => unknown.push(name),
+        }
+    }
+    let subset = |a: &[u64], b: &[u64]| a.iter().zip(b).all(|(a, b)| a & !b == 0);
+    let mut seen = vec![0u64; words];
+    let mut chosen = Vec::new();
+    for (index, (_, members)) in table.kinds.iter().enumerate() {
+        if subset(members, &expected_bits) {
+            for (seen, member) in seen.iter_mut().zip(members) {
+                *seen |= member;
+            }
+            chosen.push(index);
+        }
+    }
+    let mut result: Vec<&str> = chosen
+        .iter()
+        .filter(|&&index| {
+            !table.covered_by[index]
+                .iter()
+                .any(|other| chosen.contains(other))
+        })
+        .map(|&index| table.kinds[index].0)
+        .collect();
+    let mut leftovers: HashSet<&str> = unknown.into_iter().collect();
+    for name in expected {
+        if let Some(&bit) = table.bit.get(name.as_str()) {
+            if seen[bit / 64] & (1 << (bit % 64)) == 0 {
+                leftovers.insert(name);
+            }
+        }
+    }
+    result.extend(leftovers);
+    result.sort_unstable_by(|a, b| match (a.contains(' '), b.contains(' ')) {
+        (true, true) => a.cmp(b),
+        (true, false) => std::cmp::Ordering::Less,
+        (false, true) => std::cmp::Ordering::Greater,
+        (false, false) => a.len().cmp(&b.len()).reverse().then_with(|| a.cmp(b)),
+    });
+    result.into_iter().map(str::to_owned).collect()
 }
 
 /// `subroutine vec3 shadeModel(...);` declares `shadeModel` as a type that
@@ -1241,4 +1413,71 @@ pub fn tokens(request: &ParseRequest<'_>) -> (Vec<DebugToken>, Option<String>) {
     IN_PARSER.with(|flag| flag.set(false));
     let error = result.unwrap_or_else(|_| Some("the lexer stopped at the end of the file".into()));
     (out, error)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// lang-util's own grouping of an expected-token list, through its conversion.
+    fn lang_util_grouping(expected: &[String]) -> Vec<String> {
+        let raw: lalrpop_util::ParseError<
+            lang_util::position::LexerPosition,
+            glsl_lang::lexer::Token,
+            LexError,
+        > = lalrpop_util::ParseError::UnrecognizedEof {
+            location: Default::default(),
+            expected: expected.to_vec(),
+        };
+        match ParseErrorKind::from(raw) {
+            ParseErrorKind::UnrecognizedEof { expected } => expected,
+            other => panic!("unexpected conversion {other:?}"),
+        }
+    }
+
+    #[test]
+    fn grouping_the_expected_tokens_matches_lang_util() {
+        let names: Vec<String> = <glsl_lang::lexer::Token as lang_util::token::Token>::all_tokens()
+            .iter()
+            .map(|d| d.parser_token.to_owned())
+            .collect();
+        let mut lists: Vec<Vec<String>> = vec![Vec::new(), names.clone()];
+        // Every kind whole, every kind but one member, and pseudo-random subsets.
+        let kinds = token_kinds();
+        for (_, members) in &kinds.kinds {
+            let whole: Vec<String> = names
+                .iter()
+                .filter(|n| {
+                    let bit = kinds.bit[n.as_str()];
+                    members[bit / 64] & (1 << (bit % 64)) != 0
+                })
+                .cloned()
+                .collect();
+            lists.push(whole.clone());
+            lists.push(whole[1..].to_vec());
+        }
+        let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
+        for round in 0..60 {
+            let keep = [2, 4, 8, 16][round % 4];
+            let list = names
+                .iter()
+                .filter(|_| {
+                    state = state
+                        .wrapping_mul(6364136223846793005)
+                        .wrapping_add(1442695040888963407);
+                    !(state >> 33).is_multiple_of(keep)
+                })
+                .cloned()
+                .chain(["\"not a token\"".to_owned()])
+                .collect();
+            lists.push(list);
+        }
+        for list in lists {
+            assert_eq!(
+                group_expected(&list),
+                lang_util_grouping(&list),
+                "for {list:?}"
+            );
+        }
+    }
 }
