@@ -28,7 +28,7 @@ pub fn blank_string_literals(text: &mut String, function: &str) {
         while j < bytes.len() && bytes[j] != b'"' && bytes[j] != b'\n' {
             j += if bytes[j] == b'\\' { 2 } else { 1 };
         }
-        if j < bytes.len() && bytes[j] == b'"' {
+        if j < bytes.len() && bytes[j] == b'"' && valid_escapes(&bytes[i + 1..j]) {
             ranges.push(i..j + 1);
             j + 1
         } else {
@@ -49,6 +49,31 @@ pub fn blank_string_literals(text: &mut String, function: &str) {
     // Only whole strings (from `"` to `"`, multi-byte characters included)
     // were replaced by ASCII, so the text is still UTF-8.
     *text = String::from_utf8(bytes).unwrap_or_default();
+}
+
+/// Whether every backslash of a string's contents starts one of the escape
+/// sequences of GL_EXT_debug_printf §3.1: `\'`, `\"`, `\?`, `\\`, `\a`,
+/// `\b`, `\f`, `\n`, `\r`, `\t`, `\v`, `\x` with at least one hex digit,
+/// or one to three octal digits.
+fn valid_escapes(contents: &[u8]) -> bool {
+    let mut k = 0;
+    while k < contents.len() {
+        if contents[k] != b'\\' {
+            k += 1;
+            continue;
+        }
+        let Some(&next) = contents.get(k + 1) else {
+            return false;
+        };
+        match next {
+            b'\'' | b'"' | b'?' | b'\\' | b'a' | b'b' | b'f' | b'n' | b'r' | b't' | b'v' => {}
+            b'x' if contents.get(k + 2).is_some_and(u8::is_ascii_hexdigit) => {}
+            b'0'..=b'7' => {}
+            _ => return false,
+        }
+        k += 2;
+    }
+    true
 }
 
 /// Whether `before` ends with `function (`, spaces allowed.
@@ -129,6 +154,18 @@ mod tests {
         assert!(text.starts_with("#include \"a.h\"\n// \"no\"\n"));
         // `"x=%d é\""` is 11 bytes: `0` and ten spaces.
         assert!(text.contains(&format!("debugPrintfEXT(0{}, 1)", " ".repeat(10))));
+    }
+
+    #[test]
+    fn invalid_escapes_stay() {
+        for source in ["debugPrintfEXT(\"\\xZ\");", "debugPrintfEXT(\"\\8\");"] {
+            let mut text = source.to_owned();
+            blank_string_literals(&mut text, "debugPrintfEXT");
+            assert_eq!(text, source);
+        }
+        let mut text = "debugPrintfEXT(\"\\x41\\101\\t\");".to_owned();
+        blank_string_literals(&mut text, "debugPrintfEXT");
+        assert!(text.starts_with("debugPrintfEXT(0"));
     }
 
     #[test]

@@ -82,7 +82,11 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             ),
             SymbolKind::Variable if symbol.depth == 0 => {
                 let rows: Vec<_> = builtins().variable_rows(name).collect();
-                if rows.is_empty() {
+                // An enabled extension whose builtins glint does not catalogue
+                // may declare the name (`gl_FragStencilRefARB`).
+                let catalogued =
+                    crate::lint::names::uncatalogued_extension(&context.enabled_extensions).is_none();
+                if rows.is_empty() && catalogued {
                     out.push(
                         Diagnostic::new(
                             &RESERVED_NAME,
@@ -92,6 +96,9 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                         .note("names that begin with `gl_` are reserved for the implementation")
                         .help("rename the variable"),
                     );
+                    continue;
+                }
+                if rows.is_empty() {
                     continue;
                 }
                 // The rows of this stage: a builtin redeclared where it does not
