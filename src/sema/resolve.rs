@@ -772,6 +772,13 @@ impl Resolver<'_> {
                                         span: span_of(name),
                                         kind: UseKind::Function,
                                     });
+                                } else if let Some((SymbolKind::Variable, index)) =
+                                    self.lookup_index(&original)
+                                {
+                                    // The variable the call names (a subroutine
+                                    // uniform, or a variable hiding a function).
+                                    self.out.uses.insert(NodeId::of(name), index);
+                                    self.out.use_sites.push((span_of(name), index));
                                 }
                                 return;
                             }

@@ -1126,6 +1126,33 @@ impl Checker<'_> {
                 }
                 if let ast::FunIdentifierData::Expr(callee) = &function.content {
                     if let ast::ExprData::Variable(name) = &callee.content {
+                        // A variable hides every function of its name in its
+                        // scope (GLSL 4.60 §4.2.1; GLSL 1.20 §4.1.10).
+                        // A subroutine uniform is a variable that is called:
+                        // its type is the subroutine type, not a value type.
+                        let hidden_by = self.resolution.symbol_used(name).filter(|&index| {
+                            let symbol = &self.resolution.symbols[index];
+                            matches!(
+                                symbol.kind,
+                                super::resolve::SymbolKind::Variable | super::resolve::SymbolKind::Parameter
+                            ) && matches!(
+                                symbol.ty,
+                                Ty::Scalar(_) | Ty::Vector(..) | Ty::Matrix(..) | Ty::Array(..) | Ty::Opaque(_)
+                            )
+                        });
+                        if let Some(index) = hidden_by {
+                            let shown = self.renames.original(&name.0).to_owned();
+                            let symbol = &self.resolution.symbols[index];
+                            let declared = symbol.span;
+                            self.problems.push(TypeProblem {
+                                kind: ProblemKind::Overload,
+                                span: node_span(name),
+                                message: format!("`{shown}` is a variable here, not a function"),
+                                note: Some("a variable hides every function of the same name in its scope".into()),
+                                label: Some((declared, format!("`{shown}` is declared here"))),
+                            });
+                            return Ty::Unknown;
+                        }
                         if let Some(ty) = self.user_call(name, &argument_types) {
                             return ty;
                         }
