@@ -64,6 +64,7 @@ use super::semantic::{
     redefinition::REDEFINITION, unsized_array::UNSIZED_ARRAY,
     used_before_layout::USED_BEFORE_LAYOUT, void_parameter::VOID_PARAMETER,
     precision_statement_type::PRECISION_STATEMENT_TYPE, return_type_qualifier::RETURN_TYPE_QUALIFIER,
+    storage_initializer::STORAGE_INITIALIZER,
 };
 use super::stages::{
     barrier_placement::BARRIER_PLACEMENT, beyond_minimum_limit::BEYOND_MINIMUM_LIMIT,
@@ -185,6 +186,7 @@ pub static RULES: &[&Rule] = &[
     &PRECISION_STATEMENT_TYPE,
     &RESERVED_NAME,
     &INVALID_QUALIFIER_USE,
+    &STORAGE_INITIALIZER,
     &UNINITIALIZED_VARIABLE,
     &MISSING_RETURN,
     &UNUSED_VARIABLE,

@@ -57,6 +57,11 @@ pub struct Placement {
     /// `void` parameters that are not the whole list `(void)`: beside other
     /// parameters, named, or arrays.
     pub void_parameters: Vec<Span>,
+    /// Variables declared `void` (the type).
+    pub void_variables: Vec<Span>,
+    /// Global declarations with an initializer and a storage qualifier: the
+    /// initializer and the storage.
+    pub initialized_storage: Vec<(Span, InvariantStorage)>,
     /// `precision` statements whose type is not `int`, `float` or opaque:
     /// the type.
     pub precision_types: Vec<Span>,
@@ -384,8 +389,24 @@ impl Visitor for Finder {
                 return Visit::Parent;
             }
             ast::DeclarationData::InitDeclaratorList(list) => {
+                if matches!(list.head.ty.ty.ty.content, ast::TypeSpecifierNonArrayData::Void)
+                    && list.head.name.is_some()
+                {
+                    self.placement.void_variables.push(node_span(&list.head.ty.ty));
+                }
                 if let Some(qualifier) = &list.head.ty.qualifier {
                     self.qualified(qualifier, &list.head.ty.ty);
+                    let storage = storage_of(qualifier).map(|(_, s)| s);
+                    if let (Some(storage), 0) = (storage, self.depth) {
+                        let initializers = list
+                            .head
+                            .initializer
+                            .iter()
+                            .chain(list.tail.iter().filter_map(|t| t.initializer.as_ref()));
+                        for initializer in initializers {
+                            self.placement.initialized_storage.push((node_span(initializer), storage));
+                        }
+                    }
                 }
                 list.head.ty.qualifier.as_ref()
             }

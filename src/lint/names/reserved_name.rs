@@ -8,7 +8,7 @@ use crate::syntax::Stage;
 declare_rule! {
     /// ## What it does
     /// Reports a declaration that uses the reserved `gl_` prefix: a function,
-    /// a variable that is no builtin, or a redeclaration of a builtin variable
+    /// a structure, a variable that is no builtin, or a redeclaration of a builtin variable
     /// with another storage or base type (`vec4 gl_TexCoord[2];` without
     /// `varying`, `uniform float gl_ClipDistance[2];`). Redeclaring a builtin
     /// with its own storage and type (to size it, to qualify it) is allowed.
@@ -71,6 +71,15 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         }
         let name = &symbol.name;
         match symbol.kind {
+            SymbolKind::Struct => out.push(
+                Diagnostic::new(
+                    &RESERVED_NAME,
+                    symbol.span,
+                    format!("the structure name `{name}` uses the reserved prefix `gl_`"),
+                )
+                .note("names that begin with `gl_` are reserved for the implementation")
+                .help("rename the structure"),
+            ),
             SymbolKind::Function => out.push(
                 Diagnostic::new(
                     &RESERVED_NAME,

@@ -25,6 +25,7 @@ pub mod precision_statement_type;
 pub mod qualifier_not_available;
 pub mod recursion;
 pub mod redefinition;
+pub mod storage_initializer;
 pub mod return_type_qualifier;
 pub mod unsized_array;
 pub mod used_before_layout;

@@ -6,7 +6,7 @@ declare_rule! {
     /// ## What it does
     /// Reports a `void` parameter that is not the whole parameter list: `void`
     /// beside other parameters, a named `void` parameter, or an array of
-    /// `void`.
+    /// `void`; and a variable declared `void`.
     ///
     /// ## Why is this bad?
     /// `(void)` is only a way to write an empty list; `void` is not a type a
@@ -47,6 +47,13 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let Some(placement) = context.placement() else {
         return;
     };
+    for &span in &placement.void_variables {
+        out.push(
+            Diagnostic::new(&VOID_PARAMETER, span, "a variable of type `void`")
+                .note("`void` is the return type of functions that return nothing; no value has it")
+                .help("give the variable a type, or remove it"),
+        );
+    }
     for &span in &placement.void_parameters {
         out.push(
             Diagnostic::new(&VOID_PARAMETER, span, "`void` as a parameter")

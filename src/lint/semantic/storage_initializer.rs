@@ -1,0 +1,95 @@
+use crate::declare_rule;
+use crate::lint::context::LintContext;
+use crate::lint::diagnostic::Diagnostic;
+use crate::sema::builtins::builtins;
+use crate::sema::placement::InvariantStorage;
+
+declare_rule! {
+    /// ## What it does
+    /// Reports an initializer on a variable whose value comes from outside
+    /// the shader: an input (`in`, `attribute`, a fragment shader's
+    /// `varying`), an output, a `buffer` or `shared` variable, and a
+    /// `uniform` where the version has no uniform initializers (GLSL 1.10 and
+    /// every GLSL ES; the `uniform-initializers` row of `rules/language.toml`).
+    ///
+    /// ## Why is this bad?
+    /// Inputs are set by the previous stage, outputs are written by the
+    /// shader, uniforms by the API: the specification rejects an initializer
+    /// on them (uniform initializers arrive with GLSL 1.20 and set the value
+    /// at link time).
+    ///
+    /// ## Example
+    /// ```glsl
+    /// #version 300 es
+    /// precision mediump float;
+    /// uniform vec4 tint = vec4(1.0);
+    /// out vec4 color;
+    /// void main() { color = tint; }
+    /// ```
+    ///
+    /// ## Use instead
+    /// ```glsl
+    /// #version 300 es
+    /// precision mediump float;
+    /// uniform vec4 tint;
+    /// out vec4 color;
+    /// void main() { color = tint; }
+    /// ```
+    ///
+    /// ## References
+    /// GLSL 1.20 §4.3.5 "Uniform" (initializers, set at link time); GLSL 4.60 §4.3
+    /// and §4.3.4-4.3.6; ESSL 1.00 §4.3 ("Uniforms, attributes and varyings may not
+    /// have initializers"); ESSL 3.00 §4.3 and errors S0050-S0052.
+    pub static STORAGE_INITIALIZER = {
+        code: "GL0242",
+        name: "storage-initializer",
+        category: Semantic,
+        stages: None,
+        fix: None,
+        check: check,
+    }
+}
+
+fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
+    let Some(placement) = context.placement() else {
+        return;
+    };
+    let target = crate::lint::names::target(context, &context.enabled_extensions);
+    let uniforms = builtins().feature("uniform-initializers", &target);
+    for &(span, storage) in &placement.initialized_storage {
+        let forbidden = match storage {
+            InvariantStorage::Uniform => !uniforms,
+            InvariantStorage::In
+            | InvariantStorage::Out
+            | InvariantStorage::Varying
+            | InvariantStorage::Attribute
+            | InvariantStorage::Buffer
+            | InvariantStorage::Shared => true,
+            InvariantStorage::Const | InvariantStorage::None => false,
+        };
+        if !forbidden {
+            continue;
+        }
+        let keyword = storage.keyword().unwrap_or("");
+        let note = if storage == InvariantStorage::Uniform {
+            format!(
+                "{} has no uniform initializers; the API sets a uniform's value",
+                crate::lint::names::spelled(context)
+            )
+        } else {
+            format!("a `{keyword}` variable gets its value from outside the declaration")
+        };
+        out.push(
+            Diagnostic::new(
+                &STORAGE_INITIALIZER,
+                span,
+                format!(
+                    "an initializer on {} `{keyword}` variable",
+                    if matches!(keyword, "attribute" | "in" | "out") { "an" } else { "a" }
+                ),
+            )
+            .note(note)
+            .help("remove the initializer and set the value where it comes from"),
+        );
+    }
+}
