@@ -60,8 +60,8 @@ pub struct Placement {
     /// Variables declared `void` (the type).
     pub void_variables: Vec<Span>,
     /// Global declarations with an initializer and a storage qualifier: the
-    /// initializer and the storage.
-    pub initialized_storage: Vec<(Span, InvariantStorage)>,
+    /// initializer, the storage, and whether it is the null initializer `{}`.
+    pub initialized_storage: Vec<(Span, InvariantStorage, bool)>,
     /// `precision` statements whose type is not `int`, `float` or opaque:
     /// the type.
     pub precision_types: Vec<Span>,
@@ -404,7 +404,10 @@ impl Visitor for Finder {
                             .iter()
                             .chain(list.tail.iter().filter_map(|t| t.initializer.as_ref()));
                         for initializer in initializers {
-                            self.placement.initialized_storage.push((node_span(initializer), storage));
+                            let null = matches!(&initializer.content, ast::InitializerData::List(items) if items.is_empty());
+                            self.placement
+                                .initialized_storage
+                                .push((node_span(initializer), storage, null));
                         }
                     }
                 }

@@ -56,8 +56,11 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     };
     let target = crate::lint::names::target(context, &context.enabled_extensions);
     let uniforms = builtins().feature("uniform-initializers", &target);
-    for &(span, storage) in &placement.initialized_storage {
+    // GL_EXT_null_initializer: `{}` zero-fills `shared` variables too.
+    let null_initializers = builtins().feature("null-initializer", &target);
+    for &(span, storage, null) in &placement.initialized_storage {
         let forbidden = match storage {
+            InvariantStorage::Shared if null && null_initializers => false,
             InvariantStorage::Uniform => !uniforms,
             InvariantStorage::In
             | InvariantStorage::Out
