@@ -23,6 +23,7 @@ const TABLES: &[&str] = &[
     "builtins/varying_pairs.toml",
     "cost.toml",
     "uniformity.toml",
+    "numeric.toml",
 ];
 
 fn main() {

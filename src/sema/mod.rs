@@ -8,6 +8,7 @@ pub mod dead;
 pub mod definite;
 pub mod effects;
 pub mod emits;
+pub mod numeric;
 pub mod ids;
 pub mod overloads;
 pub mod registry;
