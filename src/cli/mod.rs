@@ -205,6 +205,8 @@ enum DebugView {
         #[arg(long)]
         dot: bool,
     },
+    /// The value ranges of the operands of every operation the numeric rules judge.
+    Ranges { file: PathBuf },
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
@@ -1563,7 +1565,8 @@ fn debug(view: DebugView) -> Result<ExitCode, ToolError> {
         DebugView::Tokens { file }
         | DebugView::Ast { file }
         | DebugView::Symbols { file }
-        | DebugView::Uniformity { file, .. } => file,
+        | DebugView::Uniformity { file, .. }
+        | DebugView::Ranges { file } => file,
     };
     let input = read_input(file, None)?;
     let (settings, _) = settings(&CommonArgs::default())?;
@@ -1575,6 +1578,7 @@ fn debug(view: DebugView) -> Result<ExitCode, ToolError> {
         DebugView::Uniformity { dot, .. } => {
             crate::lint::engine::debug_uniformity(&input, &settings, dot)
         }
+        DebugView::Ranges { .. } => crate::lint::engine::debug_ranges(&input, &settings),
     })
     .map_err(|what| ToolError::Io(format!("glint failed on `{}`: {what}", file.display())))?;
     print!("{text}");

@@ -4,6 +4,7 @@
 //! diagnostics, and `glint cost` renders the cost model.
 
 pub mod cost;
+pub mod ranges;
 pub mod tables;
 pub mod uniformity;
 

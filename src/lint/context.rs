@@ -50,6 +50,8 @@ pub struct LintContext<'a> {
     pub cost: std::cell::OnceCell<Option<Costing>>,
     /// Dead values, computed on first use (`dead-value` and the cost model).
     pub dead: std::cell::OnceCell<Option<crate::sema::dead::DeadValues>>,
+    /// The value-range analysis, computed on first use (only the numeric rules ask).
+    pub ranges: std::cell::OnceCell<Option<crate::flow::ranges::Analysis>>,
 }
 
 impl LintContext<'_> {
@@ -152,6 +154,30 @@ impl LintContext<'_> {
                     },
                 );
                 Some(Costing { cost, uniformity })
+            })
+            .as_ref()
+    }
+
+    /// The value ranges of the shader's functions (`flow::ranges`), computed
+    /// once, on the first call; `None` when the file did not parse cleanly.
+    /// Ranges come from the tables, literals and constants, `glint: range`
+    /// comments and `ranges` in `glint.toml` (the comments win).
+    pub fn ranges(&self) -> Option<&crate::flow::ranges::Analysis> {
+        self.ranges
+            .get_or_init(|| {
+                if !self.parse.errors.is_empty() {
+                    return None;
+                }
+                let unit = self.parse.unit.as_ref()?;
+                let mut given = self.settings.ranges.clone();
+                given.extend(crate::flow::ranges::annotations(self.text()));
+                Some(crate::flow::ranges::analyse(
+                    unit,
+                    self.resolution?,
+                    &self.parse.renames,
+                    self.expression_types,
+                    &given,
+                ))
             })
             .as_ref()
     }

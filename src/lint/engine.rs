@@ -380,6 +380,7 @@ fn check_one(
         expression_types: &expression_types,
         cost: std::cell::OnceCell::new(),
         dead: std::cell::OnceCell::new(),
+        ranges: std::cell::OnceCell::new(),
         resolution: resolution.as_ref(),
         path: &input.path,
         stage: stage.map(|s| s.0),
@@ -670,6 +671,27 @@ pub fn debug_uniformity(input: &Input, settings: &Settings, dot: bool) -> String
     } else {
         crate::flow::uniformity::render_text(&result, &line_col)
     }
+}
+
+/// `glint debug ranges`: the operands' ranges at every site the numeric
+/// rules judge (expressions typed as GLSL 4.60 would).
+pub fn debug_ranges(input: &Input, settings: &Settings) -> String {
+    let Some((parsed, resolution)) = analysis(input, settings) else {
+        return "no analysis: the file did not parse without errors\n".to_owned();
+    };
+    let Some(unit) = &parsed.unit else {
+        return "no analysis: the file did not parse without errors\n".to_owned();
+    };
+    let types =
+        crate::sema::typecheck::expression_types(unit, &resolution, &parsed.renames, 460, false);
+    let mut given = settings.ranges.clone();
+    given.extend(crate::flow::ranges::annotations(&parsed.sources.main().text));
+    let result = crate::flow::ranges::analyse(unit, &resolution, &parsed.renames, &types, &given);
+    let line_col = |span: crate::syntax::Span| {
+        let at = parsed.sources.get(span.file).line_col(span.start as usize);
+        (at.line, at.column)
+    };
+    crate::flow::ranges::render_sites(&result, &line_col)
 }
 
 /// `glint debug ast`: the syntax tree, as glsl-lang builds it.

@@ -18,6 +18,7 @@ mod extensions;
 mod flow;
 mod meta;
 pub(crate) mod names;
+mod numeric;
 mod semantic;
 mod stages;
 mod types;

@@ -27,6 +27,13 @@ use super::meta::{
 use super::names::{
     undeclared_function::UNDECLARED_FUNCTION, undeclared_identifier::UNDECLARED_IDENTIFIER,
 };
+use super::numeric::{
+    atan_zero_zero::ATAN_ZERO_ZERO, clamp_bounds_reversed::CLAMP_BOUNDS_REVERSED,
+    division_by_zero::DIVISION_BY_ZERO, inverse_trig_domain::INVERSE_TRIG_DOMAIN,
+    log_sqrt_domain::LOG_SQRT_DOMAIN, mod_by_zero::MOD_BY_ZERO,
+    normalize_zero_vector::NORMALIZE_ZERO_VECTOR, pow_domain::POW_DOMAIN,
+    smoothstep_edges_reversed::SMOOTHSTEP_EDGES_REVERSED,
+};
 use super::program::{
     builtin_varying_not_written::BUILTIN_VARYING_NOT_WRITTEN,
     conflicting_global::CONFLICTING_GLOBAL,
@@ -201,6 +208,15 @@ pub static RULES: &[&Rule] = &[
     &INTERPOLATION_MISMATCH,
     &BUILTIN_VARYING_NOT_WRITTEN,
     &LOOP_BEYOND_SCENE_LIGHTS,
+    &NORMALIZE_ZERO_VECTOR,
+    &DIVISION_BY_ZERO,
+    &POW_DOMAIN,
+    &LOG_SQRT_DOMAIN,
+    &INVERSE_TRIG_DOMAIN,
+    &ATAN_ZERO_ZERO,
+    &SMOOTHSTEP_EDGES_REVERSED,
+    &CLAMP_BOUNDS_REVERSED,
+    &MOD_BY_ZERO,
     &ORACLE_DISAGREEMENT,
     &UNUSED_SUPPRESSION,
     &UNKNOWN_STAGE,

@@ -123,6 +123,9 @@ pub struct Settings {
     pub max_expansion: u64,
     /// `exclude`: files a folder walk skips (a file named on the command line is checked).
     pub exclude: Vec<globset::GlobMatcher>,
+    /// `ranges`: the values globals (uniforms, inputs) take, by name, for the
+    /// range analysis (`flow::ranges`).
+    pub ranges: Vec<crate::flow::ranges::GivenRange>,
 }
 
 impl Default for Settings {
@@ -145,6 +148,7 @@ impl Default for Settings {
             cost_threshold: 0.25,
             max_expansion: crate::lint::limits::DEFAULT_EXPANSION_FACTOR,
             exclude: Vec::new(),
+            ranges: Vec::new(),
         }
     }
 }
