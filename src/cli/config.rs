@@ -64,6 +64,10 @@ pub struct ConfigFile {
     pub program: Vec<ProgramConfig>,
     /// The programs the application uses: `[[scene.program]]`.
     pub scene: Option<SceneConfig>,
+    /// Global name → `[low, high]`: the values a uniform or input takes, for
+    /// the range analysis of the numeric rules (`ranges = { shininess = [1, 128] }`).
+    #[serde(default)]
+    pub ranges: BTreeMap<String, Vec<toml::Value>>,
 }
 
 /// A program: its shaders (paths or globs, relative to the config's folder),
@@ -399,6 +403,26 @@ pub fn apply(
             ));
         }
         settings.cost_threshold = threshold;
+    }
+    for (name, bounds) in &config.ranges {
+        let number = |v: &toml::Value| v.as_float().or_else(|| v.as_integer().map(|n| n as f64));
+        match bounds.iter().map(number).collect::<Option<Vec<f64>>>().as_deref() {
+            Some(&[lo, hi]) if lo <= hi && lo.is_finite() && hi.is_finite() => {
+                settings.ranges.push(crate::flow::ranges::GivenRange {
+                    name: name.clone(),
+                    lo,
+                    hi,
+                    origin: format!("`ranges` in `{}`", FILE_NAME),
+                });
+            }
+            _ => {
+                return Err(error(
+                    format!("`ranges.{name}` must be `[low, high]`, two numbers with low <= high"),
+                    &[Step::Key("ranges"), Step::Key(name)],
+                    name,
+                ))
+            }
+        }
     }
     if let Some(factor) = config.max_expansion {
         if factor == 0 {

@@ -1013,30 +1013,36 @@ impl Walker<'_> {
                     _ => false,
                 };
             if excludes_zero && (name == "abs" || name == "length" || squared) {
-                if let Some(argument) = arguments.first() {
-                    if let ast::ExprData::Variable(variable) = &argument.content {
-                        let mut value = self.read_variable(variable, argument, state);
-                        if name == "abs" {
-                            for component in &mut value.components {
-                                component.nonzero = true;
-                            }
-                        } else {
-                            value.nonzero = true;
+                if let Some((variable, base, component)) = arguments.first().and_then(place) {
+                    let mut value = self.read_variable(variable, base, state);
+                    match (name.as_str(), component) {
+                        ("abs", Some(i)) if i < value.components.len() => {
+                            value.components[i].nonzero = true;
                         }
-                        self.store(variable, value, state);
+                        ("abs", None) => {
+                            for c in &mut value.components {
+                                c.nonzero = true;
+                            }
+                        }
+                        (_, None) => value.nonzero = true,
+                        _ => return,
                     }
+                    self.store(variable, value, state);
                 }
             }
             return;
         }
-        let ast::ExprData::Variable(variable) = &target.content else {
+        let Some((variable, base, component)) = place(target) else {
             return;
         };
         let integer = self.is_integer(target);
-        let mut value = self.read_variable(variable, target, state);
-        let [mut num] = value.components[..] else {
-            return;
+        let mut value = self.read_variable(variable, base, state);
+        let index = match (component, value.components.len()) {
+            (None, 1) => 0,
+            (Some(i), n) if i < n => i,
+            _ => return,
         };
+        let mut num = value.components[index];
         // For floats a strict bound excludes the point only: keep it closed,
         // but a strict bound at 0 excludes zero.
         let step = if integer { 1.0 } else { 0.0 };
@@ -1082,7 +1088,8 @@ impl Walker<'_> {
             state.dead = true;
             return;
         }
-        value.components[0] = num;
+        value.components[index] = num;
+        value.unit = false;
         self.store(variable, value, state);
     }
 
@@ -2138,6 +2145,20 @@ fn computed(expr: &ast::Expr) -> bool {
         ast::ExprData::Dot(base, _) | ast::ExprData::Bracket(base, _) => computed(base),
         ast::ExprData::Unary(_, operand) => computed(operand),
         _ => true,
+    }
+}
+
+/// The variable a condition's operand reads, and the component for `v.x`.
+fn place(expr: &ast::Expr) -> Option<(&ast::Identifier, &ast::Expr, Option<usize>)> {
+    match &expr.content {
+        ast::ExprData::Variable(variable) => Some((variable, expr, None)),
+        ast::ExprData::Dot(base, field) => match (&base.content, swizzle_indices(&field.0)) {
+            (ast::ExprData::Variable(variable), Some(indices)) if indices.len() == 1 => {
+                Some((variable, base, Some(indices[0])))
+            }
+            _ => None,
+        },
+        _ => None,
     }
 }
 
