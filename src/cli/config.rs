@@ -406,7 +406,12 @@ pub fn apply(
     }
     for (name, bounds) in &config.ranges {
         let number = |v: &toml::Value| v.as_float().or_else(|| v.as_integer().map(|n| n as f64));
-        match bounds.iter().map(number).collect::<Option<Vec<f64>>>().as_deref() {
+        match bounds
+            .iter()
+            .map(number)
+            .collect::<Option<Vec<f64>>>()
+            .as_deref()
+        {
             Some(&[lo, hi]) if lo <= hi && lo.is_finite() && hi.is_finite() => {
                 settings.ranges.push(crate::flow::ranges::GivenRange {
                     name: name.clone(),

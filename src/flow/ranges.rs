@@ -1,11 +1,12 @@
 //! Value ranges: for every float or integer value (per vector component) of
-//! each function, an interval that contains every value it may take, and
-//! flags: whether the interval is *evidence* (every point of it may occur,
-//! because it comes from the specification's bounds of a built-in input, a
-//! literal, a `const`, a `glint: range` annotation or the config), whether
-//! it rests on an assumption (texture lookups return unorm values), whether
-//! it may be NaN, whether it is known not to be zero, and whether a vector
-//! is normalised or a scalar is the dot product of two normalised vectors.
+//! each function, bounds that contain every value it may take, and flags:
+//! whether each bound is *evidence* (values there occur, because the bound
+//! comes from the specification's bounds of a built-in input, a literal, a
+//! `const`, a constant bound of `max`/`min`/`clamp`, a `glint: range`
+//! annotation or the config), whether the range rests on an assumption
+//! (texture lookups return unorm values), whether it may be NaN, whether it
+//! is known not to be zero, and whether a vector is normalised or a scalar
+//! is the dot product of two normalised vectors.
 //!
 //! The analysis walks the structured tree like `flow::uniformity`: the two
 //! sides of an `if` (refined by simple conditions such as `x > 0.0`) meet at
@@ -13,12 +14,13 @@
 //! does not, and a loop is walked again, with widening, until its entry state
 //! stops changing. Functions are analysed one by one; a parameter, a call to
 //! a user function and everything it may write become unknown. An unknown
-//! value has unbounded bounds and is not evidence: the rules never report it.
+//! value has unbounded bounds and no evidence: the rules never report it.
 //!
 //! What the rules read is [`Analysis::sites`]: each call of a built-in whose
-//! result the specification leaves undefined somewhere, each division and
-//! each float comparison, keyed by node, with the values of its operands in
-//! the state the walk reached there, and [`Analysis::chain`] for why.
+//! result the specification leaves undefined for some arguments, and each
+//! division, keyed by node, with the values of its operands in the state the
+//! walk reached there, and [`Analysis::chain`] for why. `docs/numeric.md`
+//! says what is sound and what is heuristic.
 
 use std::collections::HashMap;
 
@@ -281,8 +283,6 @@ pub enum SiteKind {
     Call(String),
     /// `a / b` or `a /= b` (operands: dividend, divisor).
     Divide,
-    /// `a == b` or `a != b` on floats (operands: left, right).
-    Compare { equal: bool },
 }
 
 /// An operation the hazard rules judge, with its operands' values.
@@ -294,9 +294,6 @@ pub struct Site {
     pub operands: Vec<Value>,
     /// The operands' spans.
     pub operand_spans: Vec<Span>,
-    /// For comparisons: whether each operand is computed (not a literal,
-    /// constant or variable read as is).
-    pub computed: Vec<bool>,
 }
 
 #[derive(Debug, Clone, Default)]
@@ -316,7 +313,10 @@ impl Analysis {
                 break;
             }
             let cause = &self.causes[id];
-            if !steps.iter().any(|(span, text)| *span == cause.span && *text == cause.text) {
+            if !steps
+                .iter()
+                .any(|(span, text)| *span == cause.span && *text == cause.text)
+            {
                 steps.push((cause.span, cause.text.clone()));
             }
             current = cause.from.filter(|&from| from < id);
@@ -441,16 +441,12 @@ pub fn analyse(
                         cause: Some(cause),
                         ..Num::range(range.lo, range.hi, true)
                     };
-                    walker
-                        .globals
-                        .insert(index, Value::of(vec![num; width]));
+                    walker.globals.insert(index, Value::of(vec![num; width]));
                 }
                 continue;
             }
             if is_const {
-                if let Some(ast::InitializerData::Simple(expr)) =
-                    initializer.map(|i| &i.content)
-                {
+                if let Some(ast::InitializerData::Simple(expr)) = initializer.map(|i| &i.content) {
                     let mut state = empty.clone();
                     let value = walker.expr(expr, &mut state);
                     let value = walker.assigned(original, node_span(name), value);
@@ -620,7 +616,10 @@ impl Walker<'_> {
                 let text = if width == 1 {
                     format!("`{name}` is assigned here")
                 } else {
-                    format!("`{name}.{}` is assigned here", ["x", "y", "z", "w"][i.min(3)])
+                    format!(
+                        "`{name}.{}` is assigned here",
+                        ["x", "y", "z", "w"][i.min(3)]
+                    )
                 };
                 value.components[i].cause = Some(self.cause(span, text, c.cause));
             }
@@ -760,7 +759,7 @@ impl Walker<'_> {
                 };
                 if let Some(condition) = declared {
                     if let ast::ConditionData::Assignment(_, name, _) = &condition.content {
-                        if let Some(index) = self.resolution.symbol_declared(&name) {
+                        if let Some(index) = self.resolution.symbol_declared(name) {
                             current.vars.insert(index, Value::opaque());
                         }
                         exit = exit.join(&current);
@@ -961,9 +960,7 @@ impl Walker<'_> {
                 self.narrow(left, relation, &right_value, state);
                 self.narrow(right, relation.flipped(), &left_value, state);
             }
-            ast::ExprData::Unary(op, operand)
-                if matches!(op.content, ast::UnaryOpData::Not) =>
-            {
+            ast::ExprData::Unary(op, operand) if matches!(op.content, ast::UnaryOpData::Not) => {
                 self.refine(operand, !truth, state);
             }
             _ => {}
@@ -1007,7 +1004,10 @@ impl Walker<'_> {
                 && arguments.len() == 2
                 && match (&arguments[0].content, &arguments[1].content) {
                     (ast::ExprData::Variable(a), ast::ExprData::Variable(b)) => {
-                        let (a, b) = (self.resolution.symbol_used(a), self.resolution.symbol_used(b));
+                        let (a, b) = (
+                            self.resolution.symbol_used(a),
+                            self.resolution.symbol_used(b),
+                        );
                         a.is_some() && a == b
                     }
                     _ => false,
@@ -1153,12 +1153,7 @@ impl Walker<'_> {
                     } else {
                         format!("{name}.{}", row.components)
                     };
-                    let section = row
-                        .spec
-                        .split(" (")
-                        .next()
-                        .unwrap_or(&row.spec)
-                        .to_owned();
+                    let section = row.spec.split(" (").next().unwrap_or(&row.spec).to_owned();
                     let id = self.cause(
                         span,
                         format!("`{shown}` is in {} ({section})", format_range(lo, hi)),
@@ -1395,25 +1390,7 @@ impl Walker<'_> {
                 self.divide_site(node, left, right, left_expr, right_expr);
                 Arith::Div
             }
-            B::Equal | B::NonEqual => {
-                let floats = matches!(self.ty(left_expr).base(), Some(Base::Float | Base::Double))
-                    && matches!(self.ty(right_expr).base(), Some(Base::Float | Base::Double));
-                if floats {
-                    let site = Site {
-                        node: NodeId::of(node),
-                        span: node_span(node),
-                        kind: SiteKind::Compare {
-                            equal: matches!(op, B::Equal),
-                        },
-                        operands: vec![left.clone(), right.clone()],
-                        operand_spans: vec![node_span(left_expr), node_span(right_expr)],
-                        computed: vec![computed(left_expr), computed(right_expr)],
-                    };
-                    self.record(node, site);
-                }
-                return Value::scalar(Num::range(0.0, 1.0, false));
-            }
-            B::Lt | B::Gt | B::Lte | B::Gte | B::And | B::Or | B::Xor => {
+            B::Equal | B::NonEqual | B::Lt | B::Gt | B::Lte | B::Gte | B::And | B::Or | B::Xor => {
                 return Value::scalar(Num::range(0.0, 1.0, false));
             }
             _ => return Value::unknown(self.width(node)),
@@ -1438,7 +1415,6 @@ impl Walker<'_> {
             kind: SiteKind::Divide,
             operands: vec![left.clone(), right.clone()],
             operand_spans: vec![node_span(left_expr), node_span(right_expr)],
-            computed: Vec::new(),
         };
         self.record(node, site);
     }
@@ -1575,9 +1551,9 @@ impl Walker<'_> {
         };
         if self.user_functions.contains(&name) {
             // A user function may write every global and its `out` arguments.
-            state.vars.retain(|index, _| {
-                self.resolution.symbols[*index].depth > 0
-            });
+            state
+                .vars
+                .retain(|index, _| self.resolution.symbols[*index].depth > 0);
             state.builtins.clear();
             for argument in arguments {
                 if let Some(root) = root_variable(argument) {
@@ -1615,7 +1591,6 @@ impl Walker<'_> {
                     kind: SiteKind::Call(name.clone()),
                     operands: values.clone(),
                     operand_spans: arguments.iter().map(node_span).collect(),
-                    computed: Vec::new(),
                 };
                 self.record(expr, site);
             }
@@ -1643,7 +1618,10 @@ impl Walker<'_> {
         for i in 0..result.components.len() {
             let c = result.components[i];
             if c.lo_known || c.hi_known {
-                let text = format!("`{name}(...)` returns a value in {}", format_range(c.lo, c.hi));
+                let text = format!(
+                    "`{name}(...)` returns a value in {}",
+                    format_range(c.lo, c.hi)
+                );
                 result.components[i].cause = Some(self.cause(span, text, c.cause));
             }
         }
@@ -1662,7 +1640,9 @@ impl Walker<'_> {
         let width = usize::from(width);
         let mut flat: Vec<Num> = Vec::new();
         for (argument, value) in arguments.iter().zip(values) {
-            if value.components.is_empty() || !matches!(self.ty(argument), Ty::Scalar(_) | Ty::Vector(..)) {
+            if value.components.is_empty()
+                || !matches!(self.ty(argument), Ty::Scalar(_) | Ty::Vector(..))
+            {
                 return Value::unknown(width);
             }
             flat.extend(value.components.iter().copied());
@@ -1687,7 +1667,9 @@ impl Walker<'_> {
             return Value::unknown(width);
         }
         let components: Vec<Num> = flat.into_iter().take(width).map(convert).collect();
-        let nonzero = components.iter().any(|c| c.lo > 0.0 || c.hi < 0.0 || c.nonzero);
+        let nonzero = components
+            .iter()
+            .any(|c| c.lo > 0.0 || c.hi < 0.0 || c.nonzero);
         Value {
             components,
             unit: false,
@@ -1758,7 +1740,11 @@ impl Walker<'_> {
                 if name == "max" && (a.lo > 0.0 || b.lo > 0.0) {
                     num.nonzero = true;
                 }
-                num.cause = if is_point(&b) { a.cause.or(b.cause) } else { pick_cause(&a, &b) };
+                num.cause = if is_point(&b) {
+                    a.cause.or(b.cause)
+                } else {
+                    pick_cause(&a, &b)
+                };
                 num
             }),
             "clamp" if values.len() == 3 => per(&|n| {
@@ -1828,8 +1814,20 @@ impl Walker<'_> {
             }),
             "sign" => per(&|n| {
                 let a = n[0];
-                let lo = if a.lo > 0.0 { 1.0 } else if a.lo == 0.0 { 0.0 } else { -1.0 };
-                let hi = if a.hi < 0.0 { -1.0 } else if a.hi == 0.0 { 0.0 } else { 1.0 };
+                let lo = if a.lo > 0.0 {
+                    1.0
+                } else if a.lo == 0.0 {
+                    0.0
+                } else {
+                    -1.0
+                };
+                let hi = if a.hi < 0.0 {
+                    -1.0
+                } else if a.hi == 0.0 {
+                    0.0
+                } else {
+                    1.0
+                };
                 Num::range(lo, hi, true).from1(&a)
             }),
             "exp" | "exp2" | "sqrt" | "log" | "log2" | "inversesqrt" | "asin" | "acos" | "tanh"
@@ -1857,9 +1855,9 @@ impl Walker<'_> {
                         ..Num::UNKNOWN
                     };
                 }
-                let decreasing = numeric_tables()
-                    .function(name)
-                    .is_some_and(|row| row.monotonic == crate::sema::numeric::Monotonic::Decreasing);
+                let decreasing = numeric_tables().function(name).is_some_and(|row| {
+                    row.monotonic == crate::sema::numeric::Monotonic::Decreasing
+                });
                 let (x, y) = (f(a.lo), f(a.hi));
                 let (lo, hi, lo_known, hi_known) = if decreasing {
                     (y, x, a.hi_known, a.lo_known)
@@ -1883,7 +1881,12 @@ impl Walker<'_> {
                         ..Num::UNKNOWN
                     };
                 }
-                let corners = [x.lo.powf(y.lo), x.lo.powf(y.hi), x.hi.powf(y.lo), x.hi.powf(y.hi)];
+                let corners = [
+                    x.lo.powf(y.lo),
+                    x.lo.powf(y.hi),
+                    x.hi.powf(y.lo),
+                    x.hi.powf(y.hi),
+                ];
                 if corners.iter().any(|c| c.is_nan()) {
                     return Num::UNKNOWN;
                 }
@@ -1956,12 +1959,7 @@ impl Walker<'_> {
                 }
                 // An unknown vector is not judged: its normalisation is taken as a unit vector.
                 let zero = v.may_be_zero_vector() && v.components.iter().all(Num::known);
-                let length = v
-                    .components
-                    .iter()
-                    .map(|c| c.lo * c.lo)
-                    .sum::<f64>()
-                    .sqrt();
+                let length = v.components.iter().map(|c| c.lo * c.lo).sum::<f64>().sqrt();
                 let exact = v.components.iter().all(is_point) && length > 0.0;
                 let components = v
                     .components
@@ -2026,7 +2024,11 @@ impl Walker<'_> {
             }
             "atan" => per(&|n| {
                 let mut num = if n.len() == 1 {
-                    Num::range(-std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2, true)
+                    Num::range(
+                        -std::f64::consts::FRAC_PI_2,
+                        std::f64::consts::FRAC_PI_2,
+                        true,
+                    )
                 } else {
                     Num::range(-std::f64::consts::PI, std::f64::consts::PI, true)
                 };
@@ -2133,21 +2135,6 @@ fn mul(a: f64, b: f64) -> f64 {
     }
 }
 
-/// Whether an operand is computed here (not a literal, a variable or a swizzle of one).
-fn computed(expr: &ast::Expr) -> bool {
-    match &expr.content {
-        ast::ExprData::Variable(_)
-        | ast::ExprData::IntConst(_)
-        | ast::ExprData::UIntConst(_)
-        | ast::ExprData::FloatConst(_)
-        | ast::ExprData::DoubleConst(_)
-        | ast::ExprData::BoolConst(_) => false,
-        ast::ExprData::Dot(base, _) | ast::ExprData::Bracket(base, _) => computed(base),
-        ast::ExprData::Unary(_, operand) => computed(operand),
-        _ => true,
-    }
-}
-
 /// The variable a condition's operand reads, and the component for `v.x`.
 fn place(expr: &ast::Expr) -> Option<(&ast::Identifier, &ast::Expr, Option<usize>)> {
     match &expr.content {
@@ -2206,9 +2193,6 @@ pub fn render_sites(analysis: &Analysis, line_col: &dyn Fn(Span) -> (u32, u32)) 
         let kind = match &site.kind {
             SiteKind::Call(name) => format!("call `{name}`"),
             SiteKind::Divide => "division".to_owned(),
-            SiteKind::Compare { equal } => {
-                if *equal { "`==`".to_owned() } else { "`!=`".to_owned() }
-            }
         };
         let operands: Vec<String> = site
             .operands
@@ -2247,7 +2231,10 @@ pub fn render_sites(analysis: &Analysis, line_col: &dyn Fn(Span) -> (u32, u32)) 
                 text
             })
             .collect();
-        out.push_str(&format!("{line}:{column} {kind}: {}\n", operands.join("; ")));
+        out.push_str(&format!(
+            "{line}:{column} {kind}: {}\n",
+            operands.join("; ")
+        ));
     }
     out
 }

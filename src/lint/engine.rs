@@ -685,7 +685,9 @@ pub fn debug_ranges(input: &Input, settings: &Settings) -> String {
     let types =
         crate::sema::typecheck::expression_types(unit, &resolution, &parsed.renames, 460, false);
     let mut given = settings.ranges.clone();
-    given.extend(crate::flow::ranges::annotations(&parsed.sources.main().text));
+    given.extend(crate::flow::ranges::annotations(
+        &parsed.sources.main().text,
+    ));
     let result = crate::flow::ranges::analyse(unit, &resolution, &parsed.renames, &types, &given);
     let line_col = |span: crate::syntax::Span| {
         let at = parsed.sources.get(span.file).line_col(span.start as usize);

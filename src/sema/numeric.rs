@@ -191,9 +191,30 @@ mod tests {
     fn the_issue_list_has_rows() {
         let tables = numeric_tables();
         for name in [
-            "normalize", "length", "dot", "clamp", "mix", "smoothstep", "pow", "exp", "exp2",
-            "log", "log2", "sqrt", "inversesqrt", "asin", "acos", "atan", "mod", "fract",
-            "floor", "min", "max", "abs", "sin", "cos",
+            "normalize",
+            "length",
+            "dot",
+            "clamp",
+            "mix",
+            "smoothstep",
+            "pow",
+            "exp",
+            "exp2",
+            "log",
+            "log2",
+            "sqrt",
+            "inversesqrt",
+            "asin",
+            "acos",
+            "atan",
+            "mod",
+            "fract",
+            "floor",
+            "min",
+            "max",
+            "abs",
+            "sin",
+            "cos",
         ] {
             assert!(tables.function(name).is_some(), "{name}");
         }

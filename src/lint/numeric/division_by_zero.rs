@@ -83,8 +83,10 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             diagnostic = diagnostic.label(*span, "the divisor");
         }
         let diagnostic = with_chain(context, analysis, diagnostic, &what, num);
-        out.push(diagnostic.help(
-            "bound the divisor away from zero (`max(x, 1e-4)`), or test it before dividing",
-        ));
+        out.push(
+            diagnostic.help(
+                "bound the divisor away from zero (`max(x, 1e-4)`), or test it before dividing",
+            ),
+        );
     }
 }

@@ -73,7 +73,10 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         } else {
             format!("`{name}` of a value that may be {bad}")
         };
-        let what = format!("the argument may be {bad} ({})", describe(x, finding.component, &num));
+        let what = format!(
+            "the argument may be {bad} ({})",
+            describe(x, finding.component, &num)
+        );
         let diagnostic = Diagnostic::new(&LOG_SQRT_DOMAIN, site.span, message).note(format!(
             "the specification leaves `{name}(x)` undefined for {domain} (GLSL 4.60 §8.2); GPUs return NaN or infinity"
         ));

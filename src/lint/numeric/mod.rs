@@ -6,6 +6,7 @@
 //! occur, or where every value the operand may take is bad. An unknown
 //! range is never reported.
 
+pub mod atan_zero_zero;
 pub mod clamp_bounds_reversed;
 pub mod division_by_zero;
 pub mod inverse_trig_domain;
@@ -14,7 +15,6 @@ pub mod mod_by_zero;
 pub mod normalize_zero_vector;
 pub mod pow_domain;
 pub mod smoothstep_edges_reversed;
-pub mod atan_zero_zero;
 
 use crate::flow::ranges::{format_range, Analysis, Num, Site, SiteKind, Value};
 use crate::lint::context::LintContext;
@@ -31,18 +31,27 @@ fn ranges<'c>(context: &'c LintContext<'_>, rule: &Rule) -> Option<&'c Analysis>
 }
 
 /// The calls of a built-in (by name) the analysis judged.
-fn calls<'a>(analysis: &'a Analysis, names: &'a [&str]) -> impl Iterator<Item = (&'a str, &'a Site)> {
-    analysis.sites.iter().filter_map(move |site| match &site.kind {
-        SiteKind::Call(name) if names.contains(&name.as_str()) => Some((name.as_str(), site)),
-        _ => None,
-    })
+fn calls<'a>(
+    analysis: &'a Analysis,
+    names: &'a [&str],
+) -> impl Iterator<Item = (&'a str, &'a Site)> {
+    analysis
+        .sites
+        .iter()
+        .filter_map(move |site| match &site.kind {
+            SiteKind::Call(name) if names.contains(&name.as_str()) => Some((name.as_str(), site)),
+            _ => None,
+        })
 }
 
 /// "`x` is in [0, 1]", with the component named for a vector.
 fn describe(value: &Value, index: usize, num: &Num) -> String {
     let range = format_range(num.lo, num.hi);
     if value.components.len() > 1 {
-        format!("its `{}` component is in {range}", ["x", "y", "z", "w"][index.min(3)])
+        format!(
+            "its `{}` component is in {range}",
+            ["x", "y", "z", "w"][index.min(3)]
+        )
     } else {
         format!("it is in {range}")
     }
@@ -109,7 +118,8 @@ fn judge(site: &Site, case: &crate::sema::numeric::Undefined) -> Option<Finding>
                 let x = num(argument)?;
                 let positive = bound == 0.0 && x.nonzero && x.lo >= 0.0;
                 (
-                    x.may_go_below(bound) || (x.lo == bound && x.lo_known && !x.assumed && !positive),
+                    x.may_go_below(bound)
+                        || (x.lo == bound && x.lo_known && !x.assumed && !positive),
                     x.hi <= bound,
                     argument,
                 )

@@ -64,7 +64,10 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         } else {
             "`mod` by a value that may be zero".to_owned()
         };
-        let what = format!("the divisor may be 0 ({})", describe(y, finding.component, &num));
+        let what = format!(
+            "the divisor may be 0 ({})",
+            describe(y, finding.component, &num)
+        );
         let diagnostic = Diagnostic::new(&MOD_BY_ZERO, site.span, message).note(
             "`mod(x, y)` is `x - y * floor(x / y)`: undefined when y is 0 (GLSL 4.60 §8.1, §8.3)",
         );
