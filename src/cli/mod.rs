@@ -8,6 +8,7 @@ pub mod cost;
 mod files;
 mod oracle;
 pub(crate) mod programs;
+pub mod stress;
 
 use std::io::{IsTerminal, Read, Write};
 use std::path::{Path, PathBuf};
@@ -95,6 +96,8 @@ enum Command {
     },
     /// The branch cost model: best, worst and divergent path per shader.
     Cost(cost::CostArgs),
+    /// Run `main` in f64, f32 and f16 on sampled inputs: bits of error per output.
+    Stress(stress::StressArgs),
     /// Debug views of glint's layers.
     Debug {
         #[command(subcommand)]
@@ -425,6 +428,7 @@ fn run(cli: Cli) -> Result<ExitCode, ToolError> {
             Ok(ExitCode::from(crate::oracle::gl::child_main(&request) as u8))
         }
         Some(Command::Cost(args)) => cost::run(args),
+        Some(Command::Stress(args)) => stress::run(args),
         Some(Command::Lsp) => match crate::lsp::run_stdio() {
             Ok(()) => Ok(ExitCode::SUCCESS),
             Err(error) => Err(ToolError::Io(format!(

@@ -5,6 +5,7 @@
 
 pub mod cost;
 pub mod ranges;
+pub mod stress;
 pub mod tables;
 pub mod uniformity;
 

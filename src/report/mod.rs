@@ -16,6 +16,7 @@ pub use json::{
 pub use sarif::render_sarif;
 pub mod cache;
 pub mod cost;
+pub mod stress;
 
 /// The path of the file a span points into, as the user would open it.
 pub fn span_path(report: &FileReport, span: Span) -> String {

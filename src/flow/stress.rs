@@ -1,0 +1,1314 @@
+//! `glint stress`: runs a shader's `main` on sampled inputs three times, in
+//! f64 (the reference), in f32 (rounded after every operation) and in f16
+//! (rounded to 11 significant bits and clamped to the format after every
+//! operation, as WEBGL_debug_shader_precision emulates mediump), and
+//! measures per output component how many bits of the f32 and f16 results
+//! are wrong.
+//!
+//! The interpreter covers the subset listed in `docs/numeric.md`: float,
+//! int and bool scalars and vectors, swizzles, arithmetic, control flow
+//! (loops stop at a trip limit), user functions and the built-ins of the
+//! numeric table. Anything else (matrices, arrays, structs, textures) makes
+//! the shader unsupported, said so by name: never a guess.
+
+use std::collections::HashMap;
+
+use crate::flow::ranges::GivenRange;
+use crate::sema::numeric::numeric_tables;
+use crate::sema::resolve::{root_variable, Resolution};
+use crate::sema::types::{Base, Ty};
+use crate::syntax::ast;
+use crate::syntax::keywords::Renames;
+
+/// A precision the shader is run in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Precision {
+    F64,
+    F32,
+    F16,
+}
+
+impl Precision {
+    pub fn round(self, x: f64) -> f64 {
+        match self {
+            Precision::F64 => x,
+            Precision::F32 => x as f32 as f64,
+            Precision::F16 => round_f16(x),
+        }
+    }
+
+    /// The gap between `x` and the next representable value of this format.
+    fn ulp(self, x: f64) -> f64 {
+        let (mantissa, min_exponent) = match self {
+            Precision::F64 => (52, -1022),
+            Precision::F32 => (23, -126),
+            Precision::F16 => (10, -14),
+        };
+        let exponent = if x == 0.0 {
+            min_exponent
+        } else {
+            (x.abs().log2().floor() as i32).max(min_exponent)
+        };
+        2f64.powi(exponent - mantissa)
+    }
+}
+
+/// Rounds to the nearest binary16 value (ties to even), with overflow to infinity.
+pub fn round_f16(x: f64) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    let exponent = (x.abs().log2().floor() as i32).max(-14);
+    let quantum = 2f64.powi(exponent - 10);
+    let rounded = (x / quantum).round_ties_even() * quantum;
+    if rounded.abs() > 65504.0 {
+        f64::INFINITY.copysign(x)
+    } else {
+        rounded
+    }
+}
+
+/// Why a shader cannot be run.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Unsupported(pub String);
+
+/// One input the sampler sets, with the range it is drawn from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InputRange {
+    pub name: String,
+    pub components: usize,
+    pub lo: f64,
+    pub hi: f64,
+    /// Whether the range is given (table, annotation, config) or a default.
+    pub given: bool,
+}
+
+/// The statistics of one output component.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OutputStats {
+    /// `color.x`.
+    pub name: String,
+    pub f32_max_bits: f64,
+    pub f32_mean_bits: f64,
+    pub f16_max_bits: f64,
+    pub f16_mean_bits: f64,
+    /// Shares of samples whose result is NaN or infinite, per precision.
+    pub f64_non_finite: f64,
+    pub f32_non_finite: f64,
+    pub f16_non_finite: f64,
+    /// The input values of the sample with the worst f16 error, by input.
+    pub witness: Vec<(String, Vec<f64>)>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct StressReport {
+    pub samples: usize,
+    pub seed: u64,
+    pub inputs: Vec<InputRange>,
+    pub outputs: Vec<OutputStats>,
+    /// Samples whose run hit the trip limit of a loop, per precision (f64, f32, f16).
+    pub trip_limited: [usize; 3],
+    /// Samples `discard`ed in the reference run.
+    pub discarded: usize,
+}
+
+/// Loop iterations per run before the loop is stopped.
+const TRIP_LIMIT: usize = 4096;
+/// Nested calls of user functions before the run is stopped.
+const CALL_DEPTH: usize = 32;
+
+/// Runs `main` on `samples` sampled inputs.
+pub fn stress(
+    unit: &ast::TranslationUnit,
+    resolution: &Resolution,
+    renames: &Renames,
+    types: &HashMap<crate::sema::ids::NodeId, Ty>,
+    given: &[GivenRange],
+    samples: usize,
+    seed: u64,
+) -> Result<StressReport, Unsupported> {
+    let program = Program::new(unit, resolution, renames, types)?;
+    let inputs = program.inputs(given)?;
+    let outputs = program.outputs()?;
+    if outputs.is_empty() {
+        return Err(Unsupported(
+            "the shader writes no output glint can read".into(),
+        ));
+    }
+    let mut rng = Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
+    let mut stats: Vec<Accumulator> = outputs
+        .iter()
+        .flat_map(|(name, width, _)| {
+            (0..*width).map(move |i| Accumulator::new(component_name(name, *width, i)))
+        })
+        .collect();
+    let mut trip_limited = [0; 3];
+    let mut discarded = 0;
+    for sample in 0..samples {
+        let values: Vec<Vec<f64>> = inputs
+            .iter()
+            .map(|input| {
+                (0..input.components)
+                    .map(|_| draw(&mut rng, input, sample))
+                    .collect()
+            })
+            .collect();
+        // Each format's run is compared with an f64 run on the same inputs,
+        // rounded to that format: the error is the computation's, not the inputs'.
+        let mut results: Vec<Vec<f64>> = Vec::new();
+        for (k, (precision, inputs_in)) in [
+            (Precision::F64, Precision::F32),
+            (Precision::F32, Precision::F32),
+            (Precision::F64, Precision::F16),
+            (Precision::F16, Precision::F16),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let rounded: Vec<Vec<f64>> = values
+                .iter()
+                .map(|v| v.iter().map(|x| inputs_in.round(*x)).collect())
+                .collect();
+            let run = program.run(precision, &inputs, &rounded, &outputs)?;
+            let slot = [0, 1, 0, 2][k];
+            if run.trip_limited && k != 2 {
+                trip_limited[slot] += 1;
+            }
+            if k == 0 && run.discarded {
+                discarded += 1;
+            }
+            results.push(run.outputs);
+        }
+        if results[0].is_empty() || results[2].is_empty() {
+            continue;
+        }
+        for (i, accumulator) in stats.iter_mut().enumerate() {
+            let at = |run: &Vec<f64>| run.get(i).copied().unwrap_or(f64::NAN);
+            accumulator.add(
+                [
+                    at(&results[0]),
+                    at(&results[1]),
+                    at(&results[2]),
+                    at(&results[3]),
+                ],
+                &inputs,
+                &values,
+            );
+        }
+    }
+    Ok(StressReport {
+        samples,
+        seed,
+        inputs,
+        outputs: stats.into_iter().map(Accumulator::finish).collect(),
+        trip_limited,
+        discarded,
+    })
+}
+
+fn component_name(name: &str, width: usize, i: usize) -> String {
+    if width == 1 {
+        name.to_owned()
+    } else {
+        format!("{name}.{}", ["x", "y", "z", "w"][i.min(3)])
+    }
+}
+
+/// Bits of error of `value` against `reference` in a format: log2 of one
+/// plus the error in units in the last place of the reference.
+pub fn error_bits(precision: Precision, reference: f64, value: f64) -> f64 {
+    let total = match precision {
+        Precision::F64 => 64.0,
+        Precision::F32 => 32.0,
+        Precision::F16 => 16.0,
+    };
+    match (reference.is_finite(), value.is_finite()) {
+        (true, true) => {
+            let ulps = (value - reference).abs() / precision.ulp(reference);
+            (1.0 + ulps).log2().min(total)
+        }
+        (false, false)
+            if reference.is_nan() == value.is_nan()
+                && (reference.is_nan() || reference == value) =>
+        {
+            0.0
+        }
+        _ => total,
+    }
+}
+
+struct Accumulator {
+    name: String,
+    count: usize,
+    f32_max: f64,
+    f32_sum: f64,
+    f16_max: f64,
+    f16_sum: f64,
+    non_finite: [usize; 3],
+    witness: Vec<(String, Vec<f64>)>,
+}
+
+impl Accumulator {
+    fn new(name: String) -> Accumulator {
+        Accumulator {
+            name,
+            count: 0,
+            f32_max: 0.0,
+            f32_sum: 0.0,
+            f16_max: 0.0,
+            f16_sum: 0.0,
+            non_finite: [0; 3],
+            witness: Vec::new(),
+        }
+    }
+
+    /// `[reference for f32, f32, reference for f16, f16]`.
+    fn add(&mut self, runs: [f64; 4], inputs: &[InputRange], values: &[Vec<f64>]) {
+        self.count += 1;
+        for (k, v) in [runs[0], runs[1], runs[3]].into_iter().enumerate() {
+            if !v.is_finite() {
+                self.non_finite[k] += 1;
+            }
+        }
+        let e32 = error_bits(Precision::F32, runs[0], runs[1]);
+        let e16 = error_bits(Precision::F16, runs[2], runs[3]);
+        self.f32_max = self.f32_max.max(e32);
+        self.f32_sum += e32;
+        if e16 > self.f16_max || self.witness.is_empty() {
+            self.witness = inputs
+                .iter()
+                .zip(values)
+                .map(|(input, v)| (input.name.clone(), v.clone()))
+                .collect();
+        }
+        self.f16_max = self.f16_max.max(e16);
+        self.f16_sum += e16;
+    }
+
+    fn finish(self) -> OutputStats {
+        let n = self.count.max(1) as f64;
+        OutputStats {
+            name: self.name,
+            f32_max_bits: self.f32_max,
+            f32_mean_bits: self.f32_sum / n,
+            f16_max_bits: self.f16_max,
+            f16_mean_bits: self.f16_sum / n,
+            f64_non_finite: self.non_finite[0] as f64 / n,
+            f32_non_finite: self.non_finite[1] as f64 / n,
+            f16_non_finite: self.non_finite[2] as f64 / n,
+            witness: self.witness,
+        }
+    }
+}
+
+/// xorshift64*: deterministic for a seed, no dependency.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        let bits = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D);
+        (bits >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// One value of an input: the first samples are the edges (the ends of the
+/// range, 0 and ±1 inside it), then log-uniform magnitudes inside the range.
+fn draw(rng: &mut Rng, input: &InputRange, sample: usize) -> f64 {
+    let (lo, hi) = (input.lo, input.hi);
+    let mut edges = vec![lo, hi];
+    for x in [0.0, 1.0, -1.0] {
+        if lo <= x && x <= hi {
+            edges.push(x);
+        }
+    }
+    if sample < edges.len() {
+        return edges[sample];
+    }
+    let u = rng.next();
+    if rng.next() < 0.5 || lo == hi {
+        return lo + (hi - lo) * u;
+    }
+    // Log-uniform over the magnitudes the range allows.
+    let top = lo.abs().max(hi.abs()).max(f64::MIN_POSITIVE);
+    let bottom = if lo <= 0.0 && hi >= 0.0 {
+        (top * 1e-6).max(f64::MIN_POSITIVE)
+    } else {
+        lo.abs().min(hi.abs()).max(f64::MIN_POSITIVE)
+    };
+    let magnitude = (bottom.ln() + (top.ln() - bottom.ln()) * u).exp();
+    let negative = if lo >= 0.0 {
+        false
+    } else if hi <= 0.0 {
+        true
+    } else {
+        rng.next() < 0.5
+    };
+    let x = if negative { -magnitude } else { magnitude };
+    x.clamp(lo, hi)
+}
+
+/// The shader's functions and globals, ready to run.
+struct Program<'a> {
+    resolution: &'a Resolution,
+    renames: &'a Renames,
+    types: &'a HashMap<crate::sema::ids::NodeId, Ty>,
+    functions: HashMap<String, &'a ast::FunctionDefinition>,
+    main: &'a ast::FunctionDefinition,
+    /// Global initializers, in order.
+    globals: Vec<(usize, &'a ast::Expr)>,
+}
+
+/// What one run produced.
+struct Run {
+    outputs: Vec<f64>,
+    trip_limited: bool,
+    discarded: bool,
+}
+
+/// How a statement ended.
+enum Flow {
+    Next,
+    Break,
+    Continue,
+    Return(Option<Vec<f64>>),
+    Discard,
+}
+
+struct Machine<'p, 'a> {
+    program: &'p Program<'a>,
+    precision: Precision,
+    vars: HashMap<usize, Vec<f64>>,
+    builtins: HashMap<String, Vec<f64>>,
+    trip_limited: bool,
+    depth: usize,
+}
+
+impl<'a> Program<'a> {
+    fn new(
+        unit: &'a ast::TranslationUnit,
+        resolution: &'a Resolution,
+        renames: &'a Renames,
+        types: &'a HashMap<crate::sema::ids::NodeId, Ty>,
+    ) -> Result<Program<'a>, Unsupported> {
+        let mut functions = HashMap::new();
+        let mut globals = Vec::new();
+        for external in &unit.0 {
+            match &external.content {
+                ast::ExternalDeclarationData::FunctionDefinition(definition) => {
+                    let name = renames.original(&definition.prototype.name.0).to_owned();
+                    if functions.insert(name.clone(), definition).is_some() {
+                        return Err(Unsupported(format!("`{name}` is overloaded")));
+                    }
+                }
+                ast::ExternalDeclarationData::Declaration(declaration) => {
+                    if let ast::DeclarationData::InitDeclaratorList(list) = &declaration.content {
+                        let mut declared = Vec::new();
+                        if let Some(name) = &list.head.name {
+                            declared.push((name, list.head.initializer.as_ref()));
+                        }
+                        for rest in &list.tail {
+                            declared.push((&rest.ident.ident, rest.initializer.as_ref()));
+                        }
+                        for (name, initializer) in declared {
+                            if let (Some(index), Some(init)) =
+                                (resolution.symbol_declared(name), initializer)
+                            {
+                                match &init.content {
+                                    ast::InitializerData::Simple(expr) => {
+                                        globals.push((index, &**expr))
+                                    }
+                                    ast::InitializerData::List(_) => {
+                                        return Err(Unsupported("initializer lists".into()))
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+                _ => {}
+            }
+        }
+        let main = *functions
+            .get("main")
+            .ok_or_else(|| Unsupported("the shader has no `main`".into()))?;
+        Ok(Program {
+            resolution,
+            renames,
+            types,
+            functions,
+            main,
+            globals,
+        })
+    }
+
+    /// The inputs and uniforms to sample, with their ranges.
+    fn inputs(&self, given: &[GivenRange]) -> Result<Vec<InputRange>, Unsupported> {
+        let mut inputs = Vec::new();
+        for (index, symbol) in self.resolution.symbols.iter().enumerate() {
+            if symbol.depth > 0 {
+                continue;
+            }
+            let storage = self.resolution.storage.get(&index).copied();
+            if !matches!(storage, Some("in" | "uniform" | "varying" | "attribute")) {
+                continue;
+            }
+            let Some(width) = numeric_width(&symbol.ty) else {
+                if matches!(symbol.ty, Ty::Opaque(_)) {
+                    continue; // samplers: lookups are unsupported where used
+                }
+                return Err(Unsupported(format!(
+                    "the input `{}` of type `{}`",
+                    symbol.name, symbol.ty
+                )));
+            };
+            let range = given.iter().rev().find(|g| g.name == symbol.name);
+            inputs.push(InputRange {
+                name: symbol.name.clone(),
+                components: width,
+                lo: range.map_or(-1.0, |r| r.lo),
+                hi: range.map_or(1.0, |r| r.hi),
+                given: range.is_some(),
+            });
+        }
+        // Built-in inputs the shader reads, with the table's bounds.
+        let mut builtins: Vec<&str> = self
+            .resolution
+            .unresolved
+            .iter()
+            .map(|u| u.name.as_str())
+            .filter(|name| numeric_tables().input(name).next().is_some())
+            .collect();
+        builtins.sort_unstable();
+        builtins.dedup();
+        for name in builtins {
+            let rows: Vec<_> = numeric_tables().input(name).collect();
+            let width = rows
+                .iter()
+                .flat_map(|r| r.components.chars())
+                .filter_map(|c| "xyzw".find(c))
+                .max()
+                .map_or(1, |i| i + 1);
+            let lo = rows
+                .iter()
+                .filter_map(|r| r.min)
+                .fold(f64::INFINITY, f64::min);
+            let hi = rows
+                .iter()
+                .filter_map(|r| r.max)
+                .fold(f64::NEG_INFINITY, f64::max);
+            let lo = if lo.is_finite() { lo } else { 0.0 };
+            // Unbounded coordinates: a 1024-pixel window.
+            let hi = if hi.is_finite() && rows.iter().all(|r| r.max.is_some()) {
+                hi
+            } else {
+                1024.0
+            };
+            inputs.push(InputRange {
+                name: name.to_owned(),
+                components: width,
+                lo,
+                hi,
+                given: true,
+            });
+        }
+        Ok(inputs)
+    }
+
+    /// The outputs to read after `main`: `out` globals and written built-in outputs.
+    fn outputs(&self) -> Result<Vec<(String, usize, Option<usize>)>, Unsupported> {
+        let mut outputs = Vec::new();
+        for (index, symbol) in self.resolution.symbols.iter().enumerate() {
+            if symbol.depth == 0 && self.resolution.storage.get(&index).copied() == Some("out") {
+                let width = numeric_width(&symbol.ty).ok_or_else(|| {
+                    Unsupported(format!(
+                        "the output `{}` of type `{}`",
+                        symbol.name, symbol.ty
+                    ))
+                })?;
+                outputs.push((symbol.name.clone(), width, Some(index)));
+            }
+        }
+        for name in ["gl_FragColor", "gl_Position", "gl_FragDepth"] {
+            if self.resolution.unresolved.iter().any(|u| u.name == name) {
+                let width = if name == "gl_FragDepth" { 1 } else { 4 };
+                outputs.push((name.to_owned(), width, None));
+            }
+        }
+        Ok(outputs)
+    }
+
+    fn run(
+        &self,
+        precision: Precision,
+        inputs: &[InputRange],
+        values: &[Vec<f64>],
+        outputs: &[(String, usize, Option<usize>)],
+    ) -> Result<Run, Unsupported> {
+        let mut machine = Machine {
+            program: self,
+            precision,
+            vars: HashMap::new(),
+            builtins: HashMap::new(),
+            trip_limited: false,
+            depth: 0,
+        };
+        for (input, value) in inputs.iter().zip(values) {
+            let value: Vec<f64> = value.iter().map(|x| precision.round(*x)).collect();
+            match self
+                .resolution
+                .symbols
+                .iter()
+                .position(|s| s.depth == 0 && s.name == input.name)
+            {
+                Some(index) => {
+                    machine.vars.insert(index, value);
+                }
+                None => {
+                    let mut full = value.clone();
+                    if input.name == "gl_FragCoord" {
+                        // z in [0, 1], w = 1 / w_clip: a plain 1 for a flat quad.
+                        full.resize(4, 1.0);
+                    }
+                    machine.builtins.insert(input.name.clone(), full);
+                }
+            }
+        }
+        for (index, expr) in &self.globals {
+            let value = machine.expr(expr)?;
+            machine.vars.insert(*index, value);
+        }
+        let mut discarded = false;
+        match machine.block(&self.main.statement.statement_list)? {
+            Flow::Discard => discarded = true,
+            Flow::Next | Flow::Return(_) => {}
+            Flow::Break | Flow::Continue => {}
+        }
+        if discarded {
+            return Ok(Run {
+                outputs: Vec::new(),
+                trip_limited: machine.trip_limited,
+                discarded,
+            });
+        }
+        let mut out = Vec::new();
+        for (name, width, index) in outputs {
+            let value = match index {
+                Some(index) => machine.vars.get(index).cloned(),
+                None => machine.builtins.get(name).cloned(),
+            }
+            .unwrap_or_else(|| vec![f64::NAN; *width]);
+            for i in 0..*width {
+                out.push(value.get(i).copied().unwrap_or(f64::NAN));
+            }
+        }
+        Ok(Run {
+            outputs: out,
+            trip_limited: machine.trip_limited,
+            discarded,
+        })
+    }
+}
+
+fn numeric_width(ty: &Ty) -> Option<usize> {
+    match ty {
+        Ty::Scalar(_) => Some(1),
+        Ty::Vector(_, n) => Some(usize::from(*n)),
+        _ => None,
+    }
+}
+
+impl Machine<'_, '_> {
+    fn r(&self, x: f64) -> f64 {
+        self.precision.round(x)
+    }
+
+    fn ty(&self, expr: &ast::Expr) -> Ty {
+        self.program
+            .types
+            .get(&crate::sema::ids::NodeId::of(expr))
+            .cloned()
+            .unwrap_or(Ty::Unknown)
+    }
+
+    fn block(&mut self, statements: &[ast::Statement]) -> Result<Flow, Unsupported> {
+        for statement in statements {
+            match self.statement(statement)? {
+                Flow::Next => {}
+                other => return Ok(other),
+            }
+        }
+        Ok(Flow::Next)
+    }
+
+    fn statement(&mut self, statement: &ast::Statement) -> Result<Flow, Unsupported> {
+        match &statement.content {
+            ast::StatementData::Compound(compound) => self.block(&compound.statement_list),
+            ast::StatementData::Expression(expression) => {
+                if let Some(expr) = &expression.0 {
+                    self.expr(expr)?;
+                }
+                Ok(Flow::Next)
+            }
+            ast::StatementData::Declaration(declaration) => {
+                self.declaration(declaration)?;
+                Ok(Flow::Next)
+            }
+            ast::StatementData::Selection(selection) => {
+                let condition = self.truth(&selection.cond)?;
+                match &selection.rest.content {
+                    ast::SelectionRestStatementData::Statement(then) => {
+                        if condition {
+                            self.statement(then)
+                        } else {
+                            Ok(Flow::Next)
+                        }
+                    }
+                    ast::SelectionRestStatementData::Else(then, otherwise) => {
+                        if condition {
+                            self.statement(then)
+                        } else {
+                            self.statement(otherwise)
+                        }
+                    }
+                }
+            }
+            ast::StatementData::Iteration(iteration) => self.iteration(iteration),
+            ast::StatementData::Jump(jump) => Ok(match &jump.content {
+                ast::JumpStatementData::Break => Flow::Break,
+                ast::JumpStatementData::Continue => Flow::Continue,
+                ast::JumpStatementData::Discard => Flow::Discard,
+                ast::JumpStatementData::Return(value) => match value {
+                    Some(value) => Flow::Return(Some(self.expr(value)?)),
+                    None => Flow::Return(None),
+                },
+            }),
+            ast::StatementData::Switch(_) | ast::StatementData::CaseLabel(_) => {
+                Err(Unsupported("`switch`".into()))
+            }
+        }
+    }
+
+    fn iteration(&mut self, iteration: &ast::IterationStatement) -> Result<Flow, Unsupported> {
+        if let ast::IterationStatementData::For(init, _, _) = &iteration.content {
+            match &init.content {
+                ast::ForInitStatementData::Expression(Some(expr)) => {
+                    self.expr(expr)?;
+                }
+                ast::ForInitStatementData::Expression(None) => {}
+                ast::ForInitStatementData::Declaration(declaration) => {
+                    self.declaration(declaration)?;
+                }
+            }
+        }
+        let condition = |this: &mut Self| -> Result<bool, Unsupported> {
+            let c = match &iteration.content {
+                ast::IterationStatementData::While(c, _) => Some(c),
+                ast::IterationStatementData::For(_, rest, _) => rest.condition.as_ref(),
+                ast::IterationStatementData::DoWhile(..) => None,
+            };
+            match c.map(|c| &c.content) {
+                None => Ok(true),
+                Some(ast::ConditionData::Expr(expr)) => this.truth(expr),
+                Some(ast::ConditionData::Assignment(..)) => {
+                    Err(Unsupported("a declaration in a loop condition".into()))
+                }
+            }
+        };
+        let body = match &iteration.content {
+            ast::IterationStatementData::While(_, body)
+            | ast::IterationStatementData::For(_, _, body)
+            | ast::IterationStatementData::DoWhile(body, _) => body,
+        };
+        let do_while = matches!(iteration.content, ast::IterationStatementData::DoWhile(..));
+        for trip in 0.. {
+            if trip >= TRIP_LIMIT {
+                self.trip_limited = true;
+                break;
+            }
+            if !do_while && !condition(self)? {
+                break;
+            }
+            match self.statement(body)? {
+                Flow::Break => break,
+                Flow::Next | Flow::Continue => {}
+                other => return Ok(other),
+            }
+            match &iteration.content {
+                ast::IterationStatementData::For(_, rest, _) => {
+                    if let Some(post) = &rest.post_expr {
+                        self.expr(post)?;
+                    }
+                }
+                ast::IterationStatementData::DoWhile(_, c) => {
+                    if !self.truth(c)? {
+                        break;
+                    }
+                }
+                ast::IterationStatementData::While(..) => {}
+            }
+        }
+        Ok(Flow::Next)
+    }
+
+    fn declaration(&mut self, declaration: &ast::Declaration) -> Result<(), Unsupported> {
+        let ast::DeclarationData::InitDeclaratorList(list) = &declaration.content else {
+            return Ok(());
+        };
+        let mut declared = Vec::new();
+        if let Some(name) = &list.head.name {
+            declared.push((name, list.head.initializer.as_ref()));
+        }
+        for rest in &list.tail {
+            declared.push((&rest.ident.ident, rest.initializer.as_ref()));
+        }
+        for (name, initializer) in declared {
+            let Some(index) = self.program.resolution.symbol_declared(name) else {
+                continue;
+            };
+            let ty = &self.program.resolution.symbols[index].ty;
+            let width = numeric_width(ty)
+                .ok_or_else(|| Unsupported(format!("the local `{}` of type `{ty}`", name.0)))?;
+            let value = match initializer.map(|i| &i.content) {
+                Some(ast::InitializerData::Simple(expr)) => self.expr(expr)?,
+                Some(ast::InitializerData::List(_)) => {
+                    return Err(Unsupported("initializer lists".into()))
+                }
+                None => vec![0.0; width],
+            };
+            if value.len() != width {
+                return Err(Unsupported(format!("the initializer of `{}`", name.0)));
+            }
+            self.vars.insert(index, value);
+        }
+        Ok(())
+    }
+
+    fn truth(&mut self, expr: &ast::Expr) -> Result<bool, Unsupported> {
+        let value = self.expr(expr)?;
+        Ok(value.first().copied().unwrap_or(0.0) != 0.0)
+    }
+
+    fn read(&mut self, name: &ast::Identifier) -> Result<Vec<f64>, Unsupported> {
+        match self.program.resolution.symbol_used(name) {
+            Some(index) => self.vars.get(&index).cloned().ok_or_else(|| {
+                match &self.program.resolution.symbols[index].ty {
+                    Ty::Opaque(ty) => Unsupported(format!("`{}` (a `{ty}`)", name.0)),
+                    ty if numeric_width(ty).is_none() => {
+                        Unsupported(format!("`{}` of type `{ty}`", name.0))
+                    }
+                    _ => Unsupported(format!("`{}` is read before it has a value", name.0)),
+                }
+            }),
+            None => {
+                let original = self.program.renames.original(&name.0);
+                self.builtins
+                    .get(original)
+                    .cloned()
+                    .ok_or_else(|| Unsupported(format!("the built-in `{original}`")))
+            }
+        }
+    }
+
+    fn store(&mut self, name: &ast::Identifier, value: Vec<f64>) {
+        match self.program.resolution.symbol_used(name) {
+            Some(index) => {
+                self.vars.insert(index, value);
+            }
+            None => {
+                let original = self.program.renames.original(&name.0).to_owned();
+                self.builtins.insert(original, value);
+            }
+        }
+    }
+
+    fn write(&mut self, target: &ast::Expr, value: Vec<f64>) -> Result<(), Unsupported> {
+        match &target.content {
+            ast::ExprData::Variable(name) => {
+                self.store(name, value);
+                Ok(())
+            }
+            ast::ExprData::Dot(base, field) => {
+                let ast::ExprData::Variable(name) = &base.content else {
+                    return Err(Unsupported("a write through a nested member".into()));
+                };
+                let indices = swizzle(&field.0)
+                    .ok_or_else(|| Unsupported(format!("the member `{}`", field.0)))?;
+                let mut old = match self.read(name) {
+                    Ok(old) => old,
+                    Err(_) => vec![f64::NAN; 4],
+                };
+                for (k, &i) in indices.iter().enumerate() {
+                    if i >= old.len() {
+                        old.resize(i + 1, f64::NAN);
+                    }
+                    old[i] = value.get(k).or(value.first()).copied().unwrap_or(f64::NAN);
+                }
+                self.store(name, old);
+                Ok(())
+            }
+            ast::ExprData::Bracket(base, index) => {
+                let ast::ExprData::Variable(name) = &base.content else {
+                    return Err(Unsupported("a write through a nested index".into()));
+                };
+                let i = self.expr(index)?.first().copied().unwrap_or(0.0) as usize;
+                let mut old = self.read(name)?;
+                if i < old.len() {
+                    old[i] = value.first().copied().unwrap_or(f64::NAN);
+                }
+                self.store(name, old);
+                Ok(())
+            }
+            _ => Err(Unsupported("an assignment to this expression".into())),
+        }
+    }
+
+    fn expr(&mut self, expr: &ast::Expr) -> Result<Vec<f64>, Unsupported> {
+        let integer = matches!(self.ty(expr).base(), Some(Base::Int | Base::UInt));
+        match &expr.content {
+            ast::ExprData::Variable(name) => self.read(name),
+            ast::ExprData::IntConst(n) => Ok(vec![f64::from(*n)]),
+            ast::ExprData::UIntConst(n) => Ok(vec![f64::from(*n)]),
+            ast::ExprData::BoolConst(b) => Ok(vec![f64::from(u8::from(*b))]),
+            ast::ExprData::FloatConst(x) => Ok(vec![self.r(f64::from(*x))]),
+            ast::ExprData::DoubleConst(x) => Ok(vec![*x]),
+            ast::ExprData::Unary(op, operand) => {
+                let value = self.expr(operand)?;
+                match op.content {
+                    ast::UnaryOpData::Minus => Ok(value.iter().map(|x| -x).collect()),
+                    ast::UnaryOpData::Add => Ok(value),
+                    ast::UnaryOpData::Not => Ok(value
+                        .iter()
+                        .map(|x| f64::from(u8::from(*x == 0.0)))
+                        .collect()),
+                    ast::UnaryOpData::Inc | ast::UnaryOpData::Dec => {
+                        let step = if matches!(op.content, ast::UnaryOpData::Inc) {
+                            1.0
+                        } else {
+                            -1.0
+                        };
+                        let new: Vec<f64> = value.iter().map(|x| self.r(x + step)).collect();
+                        self.write(operand, new.clone())?;
+                        Ok(new)
+                    }
+                    ast::UnaryOpData::Complement => Err(Unsupported("`~`".into())),
+                }
+            }
+            ast::ExprData::PostInc(operand) | ast::ExprData::PostDec(operand) => {
+                let value = self.expr(operand)?;
+                let step = if matches!(expr.content, ast::ExprData::PostInc(_)) {
+                    1.0
+                } else {
+                    -1.0
+                };
+                let new: Vec<f64> = value.iter().map(|x| self.r(x + step)).collect();
+                self.write(operand, new)?;
+                Ok(value)
+            }
+            ast::ExprData::Binary(op, left, right) => {
+                use ast::BinaryOpData as B;
+                match op.content {
+                    B::And => {
+                        let l = self.truth(left)?;
+                        Ok(vec![f64::from(u8::from(l && self.truth(right)?))])
+                    }
+                    B::Or => {
+                        let l = self.truth(left)?;
+                        Ok(vec![f64::from(u8::from(l || self.truth(right)?))])
+                    }
+                    _ => {
+                        if !plain(&self.ty(left)) || !plain(&self.ty(right)) {
+                            return Err(Unsupported(
+                                "an operator on matrices, arrays or structs".into(),
+                            ));
+                        }
+                        let a = self.expr(left)?;
+                        let b = self.expr(right)?;
+                        self.binary(&op.content, &a, &b, integer)
+                    }
+                }
+            }
+            ast::ExprData::Ternary(condition, then, otherwise) => {
+                if self.truth(condition)? {
+                    self.expr(then)
+                } else {
+                    self.expr(otherwise)
+                }
+            }
+            ast::ExprData::Assignment(target, op, value) => {
+                let right = self.expr(value)?;
+                let new = match op.content {
+                    ast::AssignmentOpData::Equal => right,
+                    ref other => {
+                        let left = self.expr(target)?;
+                        let binary = match other {
+                            ast::AssignmentOpData::Add => ast::BinaryOpData::Add,
+                            ast::AssignmentOpData::Sub => ast::BinaryOpData::Sub,
+                            ast::AssignmentOpData::Mult => ast::BinaryOpData::Mult,
+                            ast::AssignmentOpData::Div => ast::BinaryOpData::Div,
+                            _ => return Err(Unsupported("this compound assignment".into())),
+                        };
+                        if !plain(&self.ty(value)) || !plain(&self.ty(target)) {
+                            return Err(Unsupported(
+                                "an operator on matrices, arrays or structs".into(),
+                            ));
+                        }
+                        let integer =
+                            matches!(self.ty(target).base(), Some(Base::Int | Base::UInt));
+                        self.binary(&binary, &left, &right, integer)?
+                    }
+                };
+                self.write(target, new.clone())?;
+                Ok(new)
+            }
+            ast::ExprData::Bracket(base, index) => {
+                let b = self.expr(base)?;
+                if !matches!(self.ty(base), Ty::Vector(..)) {
+                    return Err(Unsupported("indexing an array or matrix".into()));
+                }
+                let i = self.expr(index)?.first().copied().unwrap_or(0.0);
+                Ok(vec![b.get(i as usize).copied().unwrap_or(f64::NAN)])
+            }
+            ast::ExprData::Dot(base, field) => {
+                let b = self.expr(base)?;
+                let indices = swizzle(&field.0)
+                    .filter(|_| plain(&self.ty(base)) || base_is_builtin(base))
+                    .ok_or_else(|| Unsupported(format!("the member `{}`", field.0)))?;
+                indices
+                    .iter()
+                    .map(|&i| {
+                        b.get(i)
+                            .copied()
+                            .ok_or_else(|| Unsupported(format!("the swizzle `{}`", field.0)))
+                    })
+                    .collect()
+            }
+            ast::ExprData::Comma(first, second) => {
+                self.expr(first)?;
+                self.expr(second)
+            }
+            ast::ExprData::FunCall(function, arguments) => self.call(expr, function, arguments),
+        }
+    }
+
+    fn binary(
+        &mut self,
+        op: &ast::BinaryOpData,
+        a: &[f64],
+        b: &[f64],
+        integer: bool,
+    ) -> Result<Vec<f64>, Unsupported> {
+        use ast::BinaryOpData as B;
+        let width = a.len().max(b.len());
+        let at = |v: &[f64], i: usize| {
+            if v.len() == 1 {
+                v[0]
+            } else {
+                v.get(i).copied().unwrap_or(f64::NAN)
+            }
+        };
+        let compare = |f: fn(f64, f64) -> bool| -> Vec<f64> {
+            vec![f64::from(u8::from(f(at(a, 0), at(b, 0))))]
+        };
+        let result = match op {
+            B::Equal => vec![f64::from(u8::from(
+                (0..width).all(|i| at(a, i) == at(b, i)),
+            ))],
+            B::NonEqual => vec![f64::from(u8::from(
+                (0..width).any(|i| at(a, i) != at(b, i)),
+            ))],
+            B::Lt => compare(|x, y| x < y),
+            B::Gt => compare(|x, y| x > y),
+            B::Lte => compare(|x, y| x <= y),
+            B::Gte => compare(|x, y| x >= y),
+            B::Xor => compare(|x, y| (x != 0.0) != (y != 0.0)),
+            B::Add | B::Sub | B::Mult | B::Div | B::Mod => (0..width)
+                .map(|i| {
+                    let (x, y) = (at(a, i), at(b, i));
+                    let v = match op {
+                        B::Add => x + y,
+                        B::Sub => x - y,
+                        B::Mult => x * y,
+                        B::Div if integer => {
+                            if y == 0.0 {
+                                0.0
+                            } else {
+                                (x / y).trunc()
+                            }
+                        }
+                        B::Div => x / y,
+                        _ => {
+                            if y == 0.0 {
+                                0.0
+                            } else {
+                                x % y
+                            }
+                        }
+                    };
+                    if integer {
+                        v
+                    } else {
+                        self.r(v)
+                    }
+                })
+                .collect(),
+            _ => return Err(Unsupported("bitwise operators".into())),
+        };
+        Ok(result)
+    }
+
+    fn call(
+        &mut self,
+        expr: &ast::Expr,
+        function: &ast::FunIdentifier,
+        arguments: &[ast::Expr],
+    ) -> Result<Vec<f64>, Unsupported> {
+        let name = match &function.content {
+            ast::FunIdentifierData::TypeSpecifier(_) => {
+                let ty = self.ty(expr);
+                let width = numeric_width(&ty)
+                    .ok_or_else(|| Unsupported(format!("the constructor of `{ty}`")))?;
+                let mut flat = Vec::new();
+                for argument in arguments {
+                    if !plain(&self.ty(argument)) {
+                        return Err(Unsupported("a constructor from a matrix or struct".into()));
+                    }
+                    flat.extend(self.expr(argument)?);
+                }
+                let convert = |x: f64| match ty.base() {
+                    Some(Base::Int | Base::UInt) => x.trunc(),
+                    Some(Base::Bool) => f64::from(u8::from(x != 0.0)),
+                    _ => self.r(x),
+                };
+                return Ok(match flat.len() {
+                    1 => vec![convert(flat[0]); width],
+                    n if n >= width => flat.into_iter().take(width).map(convert).collect(),
+                    _ => return Err(Unsupported(format!("the constructor of `{ty}`"))),
+                });
+            }
+            ast::FunIdentifierData::Expr(callee) => match &callee.content {
+                ast::ExprData::Variable(name) => self.program.renames.original(&name.0).to_owned(),
+                _ => return Err(Unsupported("a method call".into())),
+            },
+        };
+        if let Some(definition) = self.program.functions.get(&name).copied() {
+            return self.user_call(definition, arguments);
+        }
+        let values: Vec<Vec<f64>> = arguments
+            .iter()
+            .map(|a| self.expr(a))
+            .collect::<Result<_, _>>()?;
+        self.builtin(&name, &values)
+            .ok_or_else(|| Unsupported(format!("the built-in `{name}`")))
+    }
+
+    fn user_call(
+        &mut self,
+        definition: &ast::FunctionDefinition,
+        arguments: &[ast::Expr],
+    ) -> Result<Vec<f64>, Unsupported> {
+        if self.depth >= CALL_DEPTH {
+            return Err(Unsupported("calls nested too deep (recursion)".into()));
+        }
+        let mut bound = Vec::new();
+        for (parameter, argument) in definition.prototype.parameters.iter().zip(arguments) {
+            let ast::FunctionParameterDeclarationData::Named(qualifier, declarator) =
+                &parameter.content
+            else {
+                continue;
+            };
+            let Some(index) = self
+                .program
+                .resolution
+                .symbol_declared(&declarator.ident.ident)
+            else {
+                continue;
+            };
+            let (reads, writes) = crate::sema::definite::parameter_direction(qualifier.as_ref());
+            let value = if reads {
+                self.expr(argument)?
+            } else {
+                let width = numeric_width(&self.program.resolution.symbols[index].ty)
+                    .ok_or_else(|| Unsupported("a parameter of this type".into()))?;
+                vec![0.0; width]
+            };
+            bound.push((index, value, writes.then_some(argument)));
+        }
+        let saved: Vec<(usize, Option<Vec<f64>>)> = bound
+            .iter()
+            .map(|(index, _, _)| (*index, self.vars.get(index).cloned()))
+            .collect();
+        for (index, value, _) in &bound {
+            self.vars.insert(*index, value.clone());
+        }
+        self.depth += 1;
+        let flow = self.block(&definition.statement.statement_list);
+        self.depth -= 1;
+        let flow = flow?;
+        let outs: Vec<(Vec<f64>, &ast::Expr)> = bound
+            .iter()
+            .filter_map(|(index, _, out)| {
+                out.map(|arg| (self.vars.get(index).cloned().unwrap_or_default(), arg))
+            })
+            .collect();
+        for (index, old) in saved {
+            match old {
+                Some(old) => self.vars.insert(index, old),
+                None => self.vars.remove(&index),
+            };
+        }
+        for (value, argument) in outs {
+            if root_variable(argument).is_some() {
+                self.write(argument, value)?;
+            }
+        }
+        match flow {
+            Flow::Return(Some(value)) => Ok(value),
+            Flow::Discard => Err(Unsupported("`discard` in a function".into())),
+            _ => Ok(Vec::new()),
+        }
+    }
+
+    /// A built-in of the numeric table, component-wise where it is.
+    fn builtin(&mut self, name: &str, values: &[Vec<f64>]) -> Option<Vec<f64>> {
+        let width = values.iter().map(Vec::len).max().unwrap_or(1);
+        let at = |v: &Vec<f64>, i: usize| {
+            if v.len() == 1 {
+                v[0]
+            } else {
+                v.get(i).copied().unwrap_or(f64::NAN)
+            }
+        };
+        let per = |this: &Self, f: &dyn Fn(&[f64]) -> f64| -> Vec<f64> {
+            (0..width)
+                .map(|i| {
+                    let args: Vec<f64> = values.iter().map(|v| at(v, i)).collect();
+                    this.r(f(&args))
+                })
+                .collect()
+        };
+        let r = |x: f64| self.r(x);
+        let dot = |a: &[f64], b: &[f64]| -> f64 {
+            a.iter().zip(b).fold(0.0, |acc, (x, y)| r(acc + r(x * y)))
+        };
+        Some(match (name, values.len()) {
+            ("sin", 1) => per(self, &|a| a[0].sin()),
+            ("cos", 1) => per(self, &|a| a[0].cos()),
+            ("tan", 1) => per(self, &|a| a[0].tan()),
+            ("asin", 1) => per(self, &|a| a[0].asin()),
+            ("acos", 1) => per(self, &|a| a[0].acos()),
+            ("atan", 1) => per(self, &|a| a[0].atan()),
+            ("atan", 2) => per(self, &|a| a[0].atan2(a[1])),
+            ("exp", 1) => per(self, &|a| a[0].exp()),
+            ("exp2", 1) => per(self, &|a| a[0].exp2()),
+            ("log", 1) => per(self, &|a| a[0].ln()),
+            ("log2", 1) => per(self, &|a| a[0].log2()),
+            ("sqrt", 1) => per(self, &|a| a[0].sqrt()),
+            ("inversesqrt", 1) => per(self, &|a| 1.0 / a[0].sqrt()),
+            ("pow", 2) => per(self, &|a| a[0].powf(a[1])),
+            ("abs", 1) => per(self, &|a| a[0].abs()),
+            ("sign", 1) => per(self, &|a| {
+                if a[0] > 0.0 {
+                    1.0
+                } else if a[0] < 0.0 {
+                    -1.0
+                } else {
+                    0.0
+                }
+            }),
+            ("floor", 1) => per(self, &|a| a[0].floor()),
+            ("ceil", 1) => per(self, &|a| a[0].ceil()),
+            ("fract", 1) => per(self, &|a| a[0] - a[0].floor()),
+            ("mod", 2) => per(self, &|a| a[0] - a[1] * (a[0] / a[1]).floor()),
+            ("min", 2) => per(self, &|a| if a[1] < a[0] { a[1] } else { a[0] }),
+            ("max", 2) => per(self, &|a| if a[0] < a[1] { a[1] } else { a[0] }),
+            ("clamp", 3) => per(self, &|a| {
+                let m = if a[0] < a[1] { a[1] } else { a[0] };
+                if a[2] < m {
+                    a[2]
+                } else {
+                    m
+                }
+            }),
+            ("mix", 3) => per(self, &|a| a[0] * (1.0 - a[2]) + a[1] * a[2]),
+            ("step", 2) => per(self, &|a| if a[1] < a[0] { 0.0 } else { 1.0 }),
+            ("smoothstep", 3) => per(self, &|a| {
+                let t = ((a[2] - a[0]) / (a[1] - a[0])).clamp(0.0, 1.0);
+                t * t * (3.0 - 2.0 * t)
+            }),
+            ("radians", 1) => per(self, &|a| a[0].to_radians()),
+            ("degrees", 1) => per(self, &|a| a[0].to_degrees()),
+            ("dot", 2) => vec![dot(&values[0], &values[1])],
+            ("length", 1) => vec![r(dot(&values[0], &values[0]).sqrt())],
+            ("distance", 2) => {
+                let d: Vec<f64> = values[0]
+                    .iter()
+                    .zip(&values[1])
+                    .map(|(a, b)| r(a - b))
+                    .collect();
+                vec![r(dot(&d, &d).sqrt())]
+            }
+            ("normalize", 1) => {
+                let length = r(dot(&values[0], &values[0]).sqrt());
+                values[0].iter().map(|x| r(x / length)).collect()
+            }
+            ("cross", 2) if values[0].len() == 3 && values[1].len() == 3 => {
+                let (a, b) = (&values[0], &values[1]);
+                vec![
+                    r(r(a[1] * b[2]) - r(b[1] * a[2])),
+                    r(r(a[2] * b[0]) - r(b[2] * a[0])),
+                    r(r(a[0] * b[1]) - r(b[0] * a[1])),
+                ]
+            }
+            _ => return None,
+        })
+    }
+}
+
+/// A scalar or vector, or a type the typer left unknown (a built-in's result):
+/// the values' widths decide.
+fn plain(ty: &Ty) -> bool {
+    matches!(ty, Ty::Scalar(_) | Ty::Vector(..) | Ty::Unknown)
+}
+
+fn base_is_builtin(base: &ast::Expr) -> bool {
+    matches!(&base.content, ast::ExprData::Variable(name) if name.0.starts_with("gl_"))
+}
+
+fn swizzle(field: &str) -> Option<Vec<usize>> {
+    if field.is_empty() || field.len() > 4 {
+        return None;
+    }
+    ["xyzw", "rgba", "stpq"]
+        .iter()
+        .find_map(|set| field.chars().map(|c| set.find(c)).collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn half_rounding_follows_binary16() {
+        assert_eq!(round_f16(1.0), 1.0);
+        assert_eq!(round_f16(1.0 + 1.0 / 4096.0), 1.0);
+        assert_eq!(round_f16(1.0 + 1.0 / 1024.0), 1.0 + 1.0 / 1024.0);
+        assert_eq!(round_f16(65504.0), 65504.0);
+        assert_eq!(round_f16(70000.0), f64::INFINITY);
+        assert_eq!(round_f16(-70000.0), f64::NEG_INFINITY);
+        // Subnormals keep the quantum of 2^-24.
+        assert_eq!(round_f16(2f64.powi(-24)), 2f64.powi(-24));
+        assert_eq!(round_f16(2f64.powi(-26)), 0.0);
+    }
+
+    #[test]
+    fn error_bits_count_ulps() {
+        assert_eq!(error_bits(Precision::F32, 1.0, 1.0), 0.0);
+        let one_ulp = 1.0 + 2f64.powi(-23);
+        assert!((error_bits(Precision::F32, 1.0, one_ulp) - 1.0).abs() < 1e-9);
+        assert_eq!(error_bits(Precision::F16, 1.0, f64::NAN), 16.0);
+        assert_eq!(error_bits(Precision::F16, f64::NAN, f64::NAN), 0.0);
+    }
+}

@@ -1,0 +1,130 @@
+//! `glint stress`: known cases of floating-point error, each checked through
+//! the CLI's `glint/stress/v1` JSON.
+
+use std::process::Command;
+
+fn stress(file: &str, extra: &[&str]) -> (i32, serde_json::Value, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_glint"))
+        .args([
+            "stress",
+            "--no-config",
+            "--format",
+            "json",
+            "--samples",
+            "2000",
+        ])
+        .args(extra)
+        .arg(format!("tests/data/stress/{file}"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("glint runs");
+    let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    let json = serde_json::from_str(&stdout).unwrap_or(serde_json::Value::Null);
+    (out.status.code().unwrap_or(-1), json, stderr)
+}
+
+fn output<'a>(report: &'a serde_json::Value, name: &str) -> &'a serde_json::Value {
+    report["outputs"]
+        .as_array()
+        .expect("outputs")
+        .iter()
+        .find(|o| o["name"] == name)
+        .unwrap_or_else(|| panic!("no output `{name}` in {report}"))
+}
+
+fn number(value: &serde_json::Value) -> f64 {
+    value
+        .as_f64()
+        .unwrap_or_else(|| panic!("not a number: {value}"))
+}
+
+#[test]
+fn cancellation_loses_every_bit_in_f32() {
+    let (code, report, stderr) = stress("cancellation.frag", &[]);
+    assert_eq!(code, 0, "{stderr}");
+    assert_eq!(report["schema"], "glint/stress/v1");
+    // (x + 1.0) - x for x in [1e7, 1e9]: x + 1.0 rounds back to x in f32.
+    let difference = output(&report, "result.x");
+    assert!(
+        number(&difference["f32"]["max_bits"]) >= 20.0,
+        "{difference}"
+    );
+    // sqrt(x + 1.0) - sqrt(x): the same cancellation after a square root.
+    let roots = output(&report, "result.y");
+    assert!(number(&roots["f32"]["max_bits"]) >= 20.0, "{roots}");
+    // In f16 the input itself overflows: every result is NaN.
+    assert_eq!(number(&difference["f16"]["non_finite"]), 1.0);
+}
+
+#[test]
+fn exact_and_singly_rounded_results_stay_within_half_an_ulp() {
+    let (code, report, stderr) = stress("exact.frag", &[]);
+    assert_eq!(code, 0, "{stderr}");
+    let exact = output(&report, "result.x");
+    assert_eq!(number(&exact["f32"]["max_bits"]), 0.0, "{exact}");
+    assert_eq!(number(&exact["f16"]["max_bits"]), 0.0, "{exact}");
+    // One correctly rounded addition: at most half an ulp, log2(1.5) bits.
+    let sum = output(&report, "result.y");
+    for format in ["f32", "f16"] {
+        let bits = number(&sum[format]["max_bits"]);
+        assert!(
+            bits > 0.0 && bits <= 1.5f64.log2() + 1e-9,
+            "{format}: {sum}"
+        );
+    }
+}
+
+#[test]
+fn normalize_of_an_interpolated_zero_is_nan_everywhere() {
+    let (code, report, stderr) = stress("interpolated_zero.frag", &[]);
+    assert_eq!(code, 0, "{stderr}");
+    for component in ["normal.x", "normal.y", "normal.z"] {
+        let o = output(&report, component);
+        assert_eq!(number(&o["f64"]["non_finite"]), 1.0, "{o}");
+        assert_eq!(number(&o["f16"]["non_finite"]), 1.0, "{o}");
+    }
+}
+
+#[test]
+fn mediump_length_of_pixel_coordinates_overflows() {
+    let (code, report, stderr) = stress("mediump_length.frag", &[]);
+    assert_eq!(code, 0, "{stderr}");
+    let len = output(&report, "len");
+    assert_eq!(number(&len["f32"]["non_finite"]), 0.0, "{len}");
+    assert!(number(&len["f16"]["non_finite"]) > 0.5, "{len}");
+    assert!(number(&len["f32"]["max_bits"]) < 3.0, "{len}");
+}
+
+#[test]
+fn an_escape_count_diverges_in_f16_only() {
+    let (code, report, stderr) = stress("loop.frag", &[]);
+    assert_eq!(code, 0, "{stderr}");
+    let escape = output(&report, "escape");
+    assert_eq!(number(&escape["f32"]["max_bits"]), 0.0, "{escape}");
+    assert!(number(&escape["f16"]["max_bits"]) > 1.0, "{escape}");
+    // The witness is the input of the worst sample.
+    let witness = &escape["witness"][0];
+    assert_eq!(witness["name"], "c");
+    let c = number(&witness["values"][0]);
+    assert!((-2.0..=0.5).contains(&c), "{witness}");
+}
+
+#[test]
+fn the_same_seed_gives_the_same_report() {
+    let (_, first, _) = stress("loop.frag", &["--seed", "7"]);
+    let (_, again, _) = stress("loop.frag", &["--seed", "7"]);
+    assert_eq!(first, again);
+    assert_eq!(first["seed"], 7);
+}
+
+#[test]
+fn what_the_evaluator_does_not_model_is_named() {
+    let (code, _, stderr) = stress("matrix.frag", &[]);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(
+        stderr.contains("not supported by the evaluator"),
+        "{stderr}"
+    );
+    assert!(stderr.contains("`mat3`"), "{stderr}");
+}
