@@ -367,8 +367,13 @@ pub fn annotations(text: &str) -> Vec<GivenRange> {
     out
 }
 
-/// Statement visits per shader before the analysis gives up (no sites).
-const STATEMENT_BUDGET: usize = 1_000_000;
+/// Nested `&&`, `||` and `!` a condition is refined through.
+const REFINE_DEPTH: usize = 8;
+
+/// Statement visits (and loop walks, by the size of their state) per shader
+/// before the analysis gives up (no sites): far more than the largest
+/// shaders of the corpora need.
+const STATEMENT_BUDGET: usize = 200_000;
 
 /// Runs the analysis over every function of a parsed shader.
 pub fn analyse(
@@ -717,6 +722,14 @@ impl Walker<'_> {
             ..State::default()
         };
         for walk in 0..12 {
+            // A walk costs in proportion to the state it copies and joins:
+            // loops nested deep re-walk their bodies many times.
+            if self.budget == 0 {
+                break;
+            }
+            self.budget = self
+                .budget
+                .saturating_sub(entry.vars.len() + entry.builtins.len() + 1);
             let mut current = entry.clone();
             // The state where the condition is false leaves the loop.
             let condition: Option<&ast::Expr> = match &iteration.content {
@@ -931,13 +944,28 @@ impl Walker<'_> {
 
     /// Narrows `state` by what holds where `condition` is `truth`.
     fn refine(&mut self, condition: &ast::Expr, truth: bool, state: &mut State) {
+        self.refine_within(condition, truth, state, 0);
+    }
+
+    /// `refine`, through at most `REFINE_DEPTH` nested `&&`, `||` and `!`:
+    /// a long chain is refined by its last terms only, and stays linear.
+    fn refine_within(
+        &mut self,
+        condition: &ast::Expr,
+        truth: bool,
+        state: &mut State,
+        depth: usize,
+    ) {
+        if depth > REFINE_DEPTH {
+            return;
+        }
         match &condition.content {
             ast::ExprData::Binary(op, left, right) => {
                 use ast::BinaryOpData as B;
                 match (&op.content, truth) {
                     (B::And, true) | (B::Or, false) => {
-                        self.refine(left, truth, state);
-                        self.refine(right, truth, state);
+                        self.refine_within(left, truth, state, depth + 1);
+                        self.refine_within(right, truth, state, depth + 1);
                         return;
                     }
                     (B::And | B::Or, _) => return,
@@ -961,7 +989,7 @@ impl Walker<'_> {
                 self.narrow(right, relation.flipped(), &left_value, state);
             }
             ast::ExprData::Unary(op, operand) if matches!(op.content, ast::UnaryOpData::Not) => {
-                self.refine(operand, !truth, state);
+                self.refine_within(operand, !truth, state, depth + 1);
             }
             _ => {}
         }
