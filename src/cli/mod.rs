@@ -8,6 +8,7 @@ pub mod cost;
 mod files;
 mod oracle;
 pub(crate) mod programs;
+pub mod stress;
 
 use std::io::{IsTerminal, Read, Write};
 use std::path::{Path, PathBuf};
@@ -95,6 +96,8 @@ enum Command {
     },
     /// The branch cost model: best, worst and divergent path per shader.
     Cost(cost::CostArgs),
+    /// Run `main` in f64, f32 and f16 on sampled inputs: bits of error per output.
+    Stress(stress::StressArgs),
     /// Debug views of glint's layers.
     Debug {
         #[command(subcommand)]
@@ -218,6 +221,8 @@ enum DebugView {
         #[arg(long)]
         dot: bool,
     },
+    /// The value ranges of the operands of every operation the numeric rules judge.
+    Ranges { file: PathBuf },
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
@@ -437,6 +442,7 @@ fn run(cli: Cli) -> Result<ExitCode, ToolError> {
         }
         Some(Command::Cost(args)) => cost::run(args),
         Some(Command::Cache { action }) => cache::run(action),
+        Some(Command::Stress(args)) => stress::run(args),
         Some(Command::Lsp) => match crate::lsp::run_stdio() {
             Ok(()) => Ok(ExitCode::SUCCESS),
             Err(error) => Err(ToolError::Io(format!(
@@ -1679,7 +1685,8 @@ fn debug(view: DebugView) -> Result<ExitCode, ToolError> {
         | DebugView::Ast { file }
         | DebugView::Parse { file }
         | DebugView::Symbols { file }
-        | DebugView::Uniformity { file, .. } => file,
+        | DebugView::Uniformity { file, .. }
+        | DebugView::Ranges { file } => file,
     };
     let input = read_input(file, None)?;
     let (settings, _) = settings(&CommonArgs::default())?;
@@ -1692,6 +1699,7 @@ fn debug(view: DebugView) -> Result<ExitCode, ToolError> {
         DebugView::Uniformity { dot, .. } => {
             crate::lint::engine::debug_uniformity(&input, &settings, dot)
         }
+        DebugView::Ranges { .. } => crate::lint::engine::debug_ranges(&input, &settings),
     })
     .map_err(|what| ToolError::Io(format!("glint failed on `{}`: {what}", file.display())))?;
     print!("{text}");

@@ -4,6 +4,8 @@
 //! diagnostics, and `glint cost` renders the cost model.
 
 pub mod cost;
+pub mod ranges;
+pub mod stress;
 pub mod tables;
 pub mod uniformity;
 

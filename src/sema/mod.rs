@@ -10,6 +10,7 @@ pub mod definite;
 pub mod effects;
 pub mod emits;
 pub mod ids;
+pub mod numeric;
 pub mod overloads;
 pub mod placement;
 pub mod registry;
