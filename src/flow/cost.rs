@@ -587,7 +587,11 @@ impl<'a> Walker<'a> {
                             .map(|t| components(&t))
                             .sum();
                         if count > 0.0 {
-                            cost.plus(self.operator("constructor", span, count.min(components(&result))))
+                            cost.plus(self.operator(
+                                "constructor",
+                                span,
+                                count.min(components(&result)),
+                            ))
                         } else {
                             cost
                         }

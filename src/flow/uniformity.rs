@@ -705,6 +705,13 @@ struct FunctionAnalyser<'s, 'a> {
     globals_written: HashMap<usize, Value>,
     /// Conditions that depend on parameters only, with those parameters.
     param_conditions: Vec<(Span, u64)>,
+    /// While a loop's step runs: its control without the body's `return`s
+    /// and `discard`s, for the locals it writes.
+    local_control: Option<Value>,
+    /// The control where each local was declared: a write under that same
+    /// control is seen only by the invocations that run the region, so the
+    /// region's own condition does not make the value non-uniform.
+    declared_under: HashMap<usize, Value>,
 }
 
 impl<'s, 'a> FunctionAnalyser<'s, 'a> {
@@ -750,6 +757,8 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
             discards: None,
             globals_written: HashMap::new(),
             param_conditions: Vec::new(),
+            local_control: None,
+            declared_under: HashMap::new(),
         };
         for statement in &definition.statement.statement_list {
             analyser.statement(statement, &mut state);
@@ -808,7 +817,10 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
                     span,
                     function,
                     control: control.cause,
-                    params: (control.params, values.iter().map(|(_, v)| v.params).collect()),
+                    params: (
+                        control.params,
+                        values.iter().map(|(_, v)| v.params).collect(),
+                    ),
                     values: values.into_iter().map(|(n, v)| (n, v.cause)).collect(),
                 },
             );
@@ -1003,6 +1015,9 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
             // `continue` jumps to the step and the condition: they run in its control.
             let after_body = self.effective(&current);
             let saved = self.control;
+            // Locals written in the step do not count the invocations that
+            // returned or discarded in the body: they have left.
+            self.local_control = Some(saved.join(current.broken).join(current.continued));
             self.control = after_body;
             match &iteration.content {
                 ast::IterationStatementData::For(_, rest, _) => {
@@ -1021,6 +1036,7 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
                 }
                 ast::IterationStatementData::While(..) => {}
             }
+            self.local_control = None;
             self.control = saved;
             let next = entry.join(&current);
             let done = next.same_shape(&entry);
@@ -1043,7 +1059,10 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
                 let value = self.initializer(initializer, state);
                 if let Some(index) = self.shared.resolution.symbol_declared(name) {
                     let name = self.shared.renames.original(&name.0).to_owned();
-                    let value = self.assigned(&name, node_span(condition), value, state);
+                    self.declared_under
+                        .insert(index, self.local_control.unwrap_or(self.control));
+                    let value =
+                        self.assigned(&name, node_span(condition), value, state, Some(index));
                     state.vars.insert(index, value);
                     value
                 } else {
@@ -1074,7 +1093,12 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
                 None => Value::UNIFORM,
             };
             let original = this.shared.renames.original(&name.0).to_owned();
-            let value = this.assigned(&original, node_span(name), value, state);
+            let local = (this.shared.resolution.symbols[index].depth > 0).then_some(index);
+            if local.is_some() {
+                this.declared_under
+                    .insert(index, this.local_control.unwrap_or(this.control));
+            }
+            let value = this.assigned(&original, node_span(name), value, state, local);
             state.vars.insert(index, value);
             written.push((original, value));
         };
@@ -1096,9 +1120,32 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
         }
     }
 
-    /// The value stored by an assignment of `value` at `span`, in the current control.
-    fn assigned(&mut self, name: &str, span: Span, value: Value, state: &State) -> Value {
-        let control = self.effective(state);
+    /// The value a variable holds after an assignment of `value` here. For a
+    /// local (`local`: its symbol), an earlier `return` or `discard` that only
+    /// some invocations took does not count: those invocations have left and
+    /// never read it (their results, out parameters and globals still count
+    /// it); nor does the control of the region it was declared in, when it is
+    /// written under that same control.
+    fn assigned(
+        &mut self,
+        name: &str,
+        span: Span,
+        value: Value,
+        state: &State,
+        local: Option<usize>,
+    ) -> Value {
+        let control = match local {
+            Some(index) => {
+                let here = self.local_control.unwrap_or(self.control);
+                let region = if self.declared_under.get(&index) == Some(&here) {
+                    Value::UNIFORM
+                } else {
+                    here
+                };
+                region.join(state.broken).join(state.continued)
+            }
+            None => self.effective(state),
+        };
         let joined = value.join(control);
         if joined.is_uniform() {
             return joined;
@@ -1126,7 +1173,11 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
         let whole = matches!(target.content, ast::ExprData::Variable(_));
         let name = self.shared.renames.original(&root.0).to_owned();
         let symbol = self.shared.resolution.symbol_used(root);
-        let value = self.assigned(&name, span, value, state);
+        let local = symbol.filter(|&index| {
+            let symbol = &self.shared.resolution.symbols[index];
+            symbol.depth > 0 && symbol.kind == SymbolKind::Variable
+        });
+        let value = self.assigned(&name, span, value, state, local);
         match symbol {
             Some(index) => {
                 let old = if whole {

@@ -25,8 +25,8 @@ use super::meta::{
     unused_suppression::UNUSED_SUPPRESSION,
 };
 use super::names::{
-    reserved_name::RESERVED_NAME,
-    undeclared_function::UNDECLARED_FUNCTION, undeclared_identifier::UNDECLARED_IDENTIFIER,
+    reserved_name::RESERVED_NAME, undeclared_function::UNDECLARED_FUNCTION,
+    undeclared_identifier::UNDECLARED_IDENTIFIER,
 };
 use super::numeric::{
     atan_zero_zero::ATAN_ZERO_ZERO, clamp_bounds_reversed::CLAMP_BOUNDS_REVERSED,
@@ -58,20 +58,21 @@ use super::program::{
 };
 use super::rule::Rule;
 use super::semantic::{
-    array_of_arrays::ARRAY_OF_ARRAYS, block_not_available::BLOCK_NOT_AVAILABLE, bool_interface::BOOL_INTERFACE,
-    discard_outside_fragment::DISCARD_OUTSIDE_FRAGMENT, fragment_output_mix::FRAGMENT_OUTPUT_MIX,
-    function_redeclaration::FUNCTION_REDECLARATION,
-    invalid_invariant::INVALID_INVARIANT, invalid_qualifier_use::INVALID_QUALIFIER_USE, invalid_layout_qualifier::INVALID_LAYOUT_QUALIFIER, invalid_vertex_input::INVALID_VERTEX_INPUT,
+    array_of_arrays::ARRAY_OF_ARRAYS, block_not_available::BLOCK_NOT_AVAILABLE,
+    bool_interface::BOOL_INTERFACE, discard_outside_fragment::DISCARD_OUTSIDE_FRAGMENT,
+    fragment_output_mix::FRAGMENT_OUTPUT_MIX, function_redeclaration::FUNCTION_REDECLARATION,
+    invalid_invariant::INVALID_INVARIANT, invalid_layout_qualifier::INVALID_LAYOUT_QUALIFIER,
+    invalid_qualifier_use::INVALID_QUALIFIER_USE, invalid_vertex_input::INVALID_VERTEX_INPUT,
     jump_outside_loop::JUMP_OUTSIDE_LOOP, late_redeclaration::LATE_REDECLARATION,
     local_function_declaration::LOCAL_FUNCTION_DECLARATION,
     local_storage_qualifier::LOCAL_STORAGE_QUALIFIER, location_aliasing::LOCATION_ALIASING,
     main_signature::MAIN_SIGNATURE, missing_default_precision::MISSING_DEFAULT_PRECISION,
     missing_sampler_precision::MISSING_SAMPLER_PRECISION, opaque_storage::OPAQUE_STORAGE,
+    precision_statement_type::PRECISION_STATEMENT_TYPE,
     qualifier_not_available::QUALIFIER_NOT_AVAILABLE, recursion::RECURSION,
-    redefinition::REDEFINITION, unsized_array::UNSIZED_ARRAY,
+    redefinition::REDEFINITION, return_type_qualifier::RETURN_TYPE_QUALIFIER,
+    storage_initializer::STORAGE_INITIALIZER, unsized_array::UNSIZED_ARRAY,
     used_before_layout::USED_BEFORE_LAYOUT, void_parameter::VOID_PARAMETER,
-    precision_statement_type::PRECISION_STATEMENT_TYPE, return_type_qualifier::RETURN_TYPE_QUALIFIER,
-    storage_initializer::STORAGE_INITIALIZER,
 };
 use super::stages::{
     barrier_placement::BARRIER_PLACEMENT, beyond_minimum_limit::BEYOND_MINIMUM_LIMIT,
@@ -85,8 +86,8 @@ use super::stages::{
 use super::syntax_rules::{
     byte_order_mark::BYTE_ORDER_MARK, include_cycle::INCLUDE_CYCLE,
     include_not_found::INCLUDE_NOT_FOUND, include_outside_roots::INCLUDE_OUTSIDE_ROOTS,
-    invalid_encoding::INVALID_ENCODING, misplaced_pragma::MISPLACED_PRAGMA, preprocessor_error::PREPROCESSOR_ERROR,
-    syntax_error::SYNTAX_ERROR,
+    invalid_encoding::INVALID_ENCODING, misplaced_pragma::MISPLACED_PRAGMA,
+    preprocessor_error::PREPROCESSOR_ERROR, syntax_error::SYNTAX_ERROR,
 };
 use super::types::{
     argument_storage::ARGUMENT_STORAGE, constant_argument::CONSTANT_ARGUMENT,

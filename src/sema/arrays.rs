@@ -30,7 +30,12 @@ fn dimensions(array: Option<&ast::ArraySpecifier>) -> usize {
 
 impl Finder {
     /// A declarator of a type with `type_dimensions` dimensions.
-    fn declarator(&mut self, type_dimensions: usize, identifier: &ast::Identifier, array: Option<&ast::ArraySpecifier>) {
+    fn declarator(
+        &mut self,
+        type_dimensions: usize,
+        identifier: &ast::Identifier,
+        array: Option<&ast::ArraySpecifier>,
+    ) {
         // A type with several dimensions is reported once, as a type.
         if type_dimensions <= 1 && type_dimensions + dimensions(array) > 1 {
             self.found.push(node_span(identifier));
@@ -52,7 +57,11 @@ impl Visitor for Finder {
             self.declarator(type_dimensions, name, list.head.array_specifier.as_ref());
         }
         for rest in &list.tail {
-            self.declarator(type_dimensions, &rest.ident.ident, rest.ident.array_spec.as_ref());
+            self.declarator(
+                type_dimensions,
+                &rest.ident.ident,
+                rest.ident.array_spec.as_ref(),
+            );
         }
         Visit::Children
     }
@@ -60,7 +69,11 @@ impl Visitor for Finder {
     fn visit_struct_field_specifier(&mut self, field: &ast::StructFieldSpecifier) -> Visit {
         let type_dimensions = dimensions(field.ty.array_specifier.as_ref());
         for identifier in &field.identifiers {
-            self.declarator(type_dimensions, &identifier.ident, identifier.array_spec.as_ref());
+            self.declarator(
+                type_dimensions,
+                &identifier.ident,
+                identifier.array_spec.as_ref(),
+            );
         }
         Visit::Children
     }

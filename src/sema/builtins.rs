@@ -208,9 +208,6 @@ pub struct FeatureRow {
     pub name: String,
     #[serde(flatten)]
     pub presence: Presence,
-    /// The sections that say where the feature is.
-    #[serde(default)]
-    pub spec: String,
 }
 
 #[derive(Deserialize)]

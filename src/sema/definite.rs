@@ -300,7 +300,10 @@ impl Analyser<'_> {
                 })
                 .collect();
             self.findings = Findings::default();
-            let name = self.renames.original(&definition.prototype.name.0).to_owned();
+            let name = self
+                .renames
+                .original(&definition.prototype.name.0)
+                .to_owned();
             for &i in inout.values() {
                 if !read.contains(&i) {
                     unread.push((name.clone(), parameters.len(), i));
@@ -381,7 +384,9 @@ impl Analyser<'_> {
                 self.note_partial(&refs, node_span(statement));
                 ends.into_iter().fold(None, meet)
             }
-            ast::StatementData::Iteration(iteration) => self.iteration(node_span(statement), iteration, state),
+            ast::StatementData::Iteration(iteration) => {
+                self.iteration(node_span(statement), iteration, state)
+            }
             ast::StatementData::Jump(jump) => match &jump.content {
                 ast::JumpStatementData::Return(Some(value)) => {
                     self.expr(value, state);
@@ -415,12 +420,7 @@ impl Analyser<'_> {
         state
     }
 
-    fn iteration(
-        &mut self,
-        at: Span,
-        iteration: &ast::IterationStatement,
-        state: State,
-    ) -> State {
+    fn iteration(&mut self, at: Span, iteration: &ast::IterationStatement, state: State) -> State {
         let start = self.written.len();
         self.loops.push(self.depth + 1);
         let state = self.loop_statement(at, iteration, state);

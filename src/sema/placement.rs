@@ -147,7 +147,9 @@ fn kind_of(spec: &ast::TypeQualifierSpec) -> Option<QualifierKind> {
 /// The second qualifier of a kind already seen in `specs`.
 /// `varying in` and `varying out` (EXT_gpu_shader4, EXT_geometry_shader4)
 /// count as one storage qualifier.
-fn repeated_kind<'s>(specs: impl Iterator<Item = &'s ast::TypeQualifierSpec>) -> Option<(Span, QualifierKind)> {
+fn repeated_kind<'s>(
+    specs: impl Iterator<Item = &'s ast::TypeQualifierSpec>,
+) -> Option<(Span, QualifierKind)> {
     use ast::StorageQualifierData as S;
     let mut seen = Vec::new();
     let mut varying = false;
@@ -212,11 +214,10 @@ fn invariant_of(qualifier: &ast::TypeQualifier) -> Option<(Span, InvariantStorag
 
 /// The storage qualifier of a declaration, with its span.
 fn storage_of(qualifier: &ast::TypeQualifier) -> Option<(Span, InvariantStorage)> {
-    qualifier
-        .qualifiers
-        .iter()
-        .find_map(|q| match &q.content {
-            ast::TypeQualifierSpecData::Storage(storage) => Some((node_span(q), match storage.content {
+    qualifier.qualifiers.iter().find_map(|q| match &q.content {
+        ast::TypeQualifierSpecData::Storage(storage) => Some((
+            node_span(q),
+            match storage.content {
                 ast::StorageQualifierData::Out => InvariantStorage::Out,
                 ast::StorageQualifierData::In => InvariantStorage::In,
                 ast::StorageQualifierData::Varying => InvariantStorage::Varying,
@@ -227,9 +228,10 @@ fn storage_of(qualifier: &ast::TypeQualifier) -> Option<(Span, InvariantStorage)
                 ast::StorageQualifierData::Const => InvariantStorage::Const,
                 // `centroid`, `patch`, `sample`, memory qualifiers: not storage.
                 _ => return None,
-            })),
-            _ => None,
-        })
+            },
+        )),
+        _ => None,
+    })
 }
 
 impl Finder {
@@ -244,7 +246,9 @@ impl Finder {
             ty: node_span(ty),
             kind: match &ty.ty.content {
                 T::Bool | T::BVec2 | T::BVec3 | T::BVec4 => TypeKind::Bool,
-                T::Struct(s) => TypeKind::Named(s.name.as_ref().map(|n| n.0.to_string()).unwrap_or_default()),
+                T::Struct(s) => {
+                    TypeKind::Named(s.name.as_ref().map(|n| n.0.to_string()).unwrap_or_default())
+                }
                 T::TypeName(name) => TypeKind::Named(name.0.to_string()),
                 _ => TypeKind::Other,
             },
@@ -298,7 +302,8 @@ impl Finder {
                 // Precision, and the qualifiers that name a function rather than
                 // qualify its value: `subroutine(...)`, and `precise` (gpu_shader5).
                 let allowed = match &spec.content {
-                    ast::TypeQualifierSpecData::Precision(_) | ast::TypeQualifierSpecData::Precise => true,
+                    ast::TypeQualifierSpecData::Precision(_)
+                    | ast::TypeQualifierSpecData::Precise => true,
                     ast::TypeQualifierSpecData::Layout(_) => subroutine,
                     ast::TypeQualifierSpecData::Storage(storage) => {
                         matches!(storage.content, ast::StorageQualifierData::Subroutine(_))
@@ -325,7 +330,9 @@ impl Finder {
                         if matches!(s.content, ast::StorageQualifierData::Out | ast::StorageQualifierData::InOut))
                 });
                 if let (Some(constant), true) = (constant, written) {
-                    self.placement.const_written_parameters.push(node_span(constant));
+                    self.placement
+                        .const_written_parameters
+                        .push(node_span(constant));
                 }
                 // `const in` is a parameter's pair: `const` is read-only-ness,
                 // `in` the direction; anything else repeats a kind.
@@ -359,6 +366,12 @@ impl Finder {
 }
 
 impl Visitor for Finder {
+    /// Declarations never stand inside expressions: no need to walk them
+    /// (deep expressions would only cost stack).
+    fn visit_expr(&mut self, _: &ast::Expr) -> Visit {
+        Visit::Parent
+    }
+
     fn visit_function_prototype(&mut self, prototype: &ast::FunctionPrototype) -> Visit {
         self.prototype(prototype);
         Visit::Children
@@ -377,7 +390,9 @@ impl Visitor for Finder {
         let qualifier = match &declaration.content {
             ast::DeclarationData::FunctionPrototype(prototype) => {
                 if self.depth > 0 {
-                    self.placement.local_prototypes.push(node_span(&prototype.name));
+                    self.placement
+                        .local_prototypes
+                        .push(node_span(&prototype.name));
                 }
                 return Visit::Children;
             }
@@ -389,10 +404,14 @@ impl Visitor for Finder {
                 return Visit::Parent;
             }
             ast::DeclarationData::InitDeclaratorList(list) => {
-                if matches!(list.head.ty.ty.ty.content, ast::TypeSpecifierNonArrayData::Void)
-                    && list.head.name.is_some()
+                if matches!(
+                    list.head.ty.ty.ty.content,
+                    ast::TypeSpecifierNonArrayData::Void
+                ) && list.head.name.is_some()
                 {
-                    self.placement.void_variables.push(node_span(&list.head.ty.ty));
+                    self.placement
+                        .void_variables
+                        .push(node_span(&list.head.ty.ty));
                 }
                 if let Some(qualifier) = &list.head.ty.qualifier {
                     self.qualified(qualifier, &list.head.ty.ty);
@@ -405,9 +424,11 @@ impl Visitor for Finder {
                             .chain(list.tail.iter().filter_map(|t| t.initializer.as_ref()));
                         for initializer in initializers {
                             let null = matches!(&initializer.content, ast::InitializerData::List(items) if items.is_empty());
-                            self.placement
-                                .initialized_storage
-                                .push((node_span(initializer), storage, null));
+                            self.placement.initialized_storage.push((
+                                node_span(initializer),
+                                storage,
+                                null,
+                            ));
                         }
                     }
                 }

@@ -215,7 +215,10 @@ impl Tables {
 
     /// The extensions that are on without `#extension` for a target
     /// (`vulkan`, `opengl`).
-    pub fn target_extensions<'s>(&'s self, target: &'s str) -> impl Iterator<Item = &'s ExtensionRow> {
+    pub fn target_extensions<'s>(
+        &'s self,
+        target: &'s str,
+    ) -> impl Iterator<Item = &'s ExtensionRow> {
         self.extensions
             .iter()
             .filter(move |row| row.target_env.as_deref() == Some(target))

@@ -446,6 +446,7 @@ impl Checker<'_> {
 
     /// "`what` in GLSL x.yz" (`what`: "… is not available") when the version lacks `feature`
     /// (a row of `rules/language.toml`); whether it was reported.
+    #[inline(never)]
     fn lacks(&mut self, feature: &str, kind: ProblemKind, span: Span, what: &str) -> bool {
         if self.feature(feature) {
             return false;
@@ -460,7 +461,7 @@ impl Checker<'_> {
             .features
             .iter()
             .find(|row| row.name == feature)
-            .map(|row| format!("see {}", row.spec));
+            .map(|row| format!("see {}", row.presence.spec));
         self.problem(kind, span, format!("{what} in {version}"), note);
         true
     }
@@ -975,25 +976,7 @@ impl Checker<'_> {
             ast::ExprData::Ternary(condition, then, otherwise) => {
                 self.condition(condition, "?:");
                 let (a, b) = (self.expr(then), self.expr(otherwise));
-                if a == b {
-                    a
-                } else if !a.is_known() || !b.is_known() {
-                    Ty::Unknown
-                } else if assignable(&a, &b, self.number, self.es) {
-                    b
-                } else if assignable(&b, &a, self.number, self.es) {
-                    a
-                } else {
-                    // GLSL 4.60 §5.7, ESSL 3.00 §5.7: the second and third
-                    // expressions must have one type, or convert to one.
-                    self.problem(
-                        ProblemKind::Operands,
-                        node_span(expr),
-                        format!("the sides of `?:` are a `{a}` and a `{b}`"),
-                        Some("the second and third expressions of `?:` must have the same type, or one must convert implicitly to the other's".into()),
-                    );
-                    Ty::Unknown
-                }
+                self.ternary(expr, a, b)
             }
             ast::ExprData::Assignment(target, op, value) => {
                 self.check_lvalue(target);
@@ -1126,31 +1109,7 @@ impl Checker<'_> {
                 }
                 if let ast::FunIdentifierData::Expr(callee) = &function.content {
                     if let ast::ExprData::Variable(name) = &callee.content {
-                        // A variable hides every function of its name in its
-                        // scope (GLSL 4.60 §4.2.1; GLSL 1.20 §4.1.10).
-                        // A subroutine uniform is a variable that is called:
-                        // its type is the subroutine type, not a value type.
-                        let hidden_by = self.resolution.symbol_used(name).filter(|&index| {
-                            let symbol = &self.resolution.symbols[index];
-                            matches!(
-                                symbol.kind,
-                                super::resolve::SymbolKind::Variable | super::resolve::SymbolKind::Parameter
-                            ) && matches!(
-                                symbol.ty,
-                                Ty::Scalar(_) | Ty::Vector(..) | Ty::Matrix(..) | Ty::Array(..) | Ty::Opaque(_)
-                            )
-                        });
-                        if let Some(index) = hidden_by {
-                            let shown = self.renames.original(&name.0).to_owned();
-                            let symbol = &self.resolution.symbols[index];
-                            let declared = symbol.span;
-                            self.problems.push(TypeProblem {
-                                kind: ProblemKind::Overload,
-                                span: node_span(name),
-                                message: format!("`{shown}` is a variable here, not a function"),
-                                note: Some("a variable hides every function of the same name in its scope".into()),
-                                label: Some((declared, format!("`{shown}` is declared here"))),
-                            });
+                        if self.hidden_callee(name) {
                             return Ty::Unknown;
                         }
                         if let Some(ty) = self.user_call(name, &argument_types) {
@@ -1221,7 +1180,12 @@ impl Checker<'_> {
         let span = node_span(expr);
         match ty {
             Ty::Array(element, size) => {
-                self.lacks("array-constructors", ProblemKind::Constructor, span, "array constructors are not available");
+                self.lacks(
+                    "array-constructors",
+                    ProblemKind::Constructor,
+                    span,
+                    "array constructors are not available",
+                );
                 if let Some(size) = size {
                     if *size as usize != arguments.len() {
                         self.problem(
@@ -1590,8 +1554,70 @@ impl Checker<'_> {
         }
     }
 
+    /// The type of `c ? a : b` (GLSL 4.60 §5.7, ESSL 3.00 §5.7): the second
+    /// and third expressions must have one type, or convert to one. Out of
+    /// line: `expr` recurses once per nested expression, and its frame is
+    /// what deep expressions cost.
+    #[inline(never)]
+    fn ternary(&mut self, expr: &ast::Expr, a: Ty, b: Ty) -> Ty {
+        if a == b {
+            a
+        } else if !a.is_known() || !b.is_known() {
+            Ty::Unknown
+        } else if assignable(&a, &b, self.number, self.es) {
+            b
+        } else if assignable(&b, &a, self.number, self.es) {
+            a
+        } else {
+            // GLSL 4.60 §5.7, ESSL 3.00 §5.7: the second and third
+            // expressions must have one type, or convert to one.
+            self.problem(
+                ProblemKind::Operands,
+                node_span(expr),
+                format!("the sides of `?:` are a `{a}` and a `{b}`"),
+                Some("the second and third expressions of `?:` must have the same type, or one must convert implicitly to the other's".into()),
+            );
+            Ty::Unknown
+        }
+    }
+
+    /// Reports a call of a name that a variable hides (GLSL 4.60 §4.2.1; GLSL
+    /// 1.20 §4.1.10): whether it did.
+    #[inline(never)]
+    fn hidden_callee(&mut self, name: &ast::Identifier) -> bool {
+        // A variable hides every function of its name in its
+        // scope (GLSL 4.60 §4.2.1; GLSL 1.20 §4.1.10).
+        // A subroutine uniform is a variable that is called:
+        // its type is the subroutine type, not a value type.
+        let hidden_by = self.resolution.symbol_used(name).filter(|&index| {
+            let symbol = &self.resolution.symbols[index];
+            matches!(
+                symbol.kind,
+                super::resolve::SymbolKind::Variable | super::resolve::SymbolKind::Parameter
+            ) && matches!(
+                symbol.ty,
+                Ty::Scalar(_) | Ty::Vector(..) | Ty::Matrix(..) | Ty::Array(..) | Ty::Opaque(_)
+            )
+        });
+        if let Some(index) = hidden_by {
+            let shown = self.renames.original(&name.0).to_owned();
+            let symbol = &self.resolution.symbols[index];
+            let declared = symbol.span;
+            self.problems.push(TypeProblem {
+                kind: ProblemKind::Overload,
+                span: node_span(name),
+                message: format!("`{shown}` is a variable here, not a function"),
+                note: Some("a variable hides every function of the same name in its scope".into()),
+                label: Some((declared, format!("`{shown}` is declared here"))),
+            });
+            return true;
+        }
+        false
+    }
+
     /// The arguments a call writes (`out` and `inout` parameters of every
     /// overload with that many parameters) must be writable l-values.
+    #[inline(never)]
     fn written_arguments(&mut self, function: &ast::FunIdentifier, arguments: &[ast::Expr]) {
         let ast::FunIdentifierData::Expr(callee) = &function.content else {
             return;
@@ -1603,8 +1629,10 @@ impl Checker<'_> {
         let count = arguments.len();
         let written: Vec<bool> = match self.signatures.get(&original) {
             Some(candidates) => {
-                let matching: Vec<&Signature> =
-                    candidates.iter().filter(|c| c.parameters.len() == count).collect();
+                let matching: Vec<&Signature> = candidates
+                    .iter()
+                    .filter(|c| c.parameters.len() == count)
+                    .collect();
                 (0..count)
                     .map(|i| !matching.is_empty() && matching.iter().all(|c| c.directions[i].1))
                     .collect()
@@ -1618,7 +1646,8 @@ impl Checker<'_> {
                     .map(|i| {
                         !rows.is_empty()
                             && rows.iter().all(|row| {
-                                row.params[i].starts_with("out ") || row.params[i].starts_with("inout ")
+                                row.params[i].starts_with("out ")
+                                    || row.params[i].starts_with("inout ")
                             })
                     })
                     .collect()
@@ -1674,7 +1703,8 @@ impl Checker<'_> {
                                 let fragment = self.target.and_then(|t| t.stage)
                                     == Some(crate::syntax::Stage::Fragment);
                                 (fragment
-                                    && self.resolution.storage.get(index).copied() == Some("varying"))
+                                    && self.resolution.storage.get(index).copied()
+                                        == Some("varying"))
                                 .then(|| "a stage input (a fragment shader's `varying`)".to_owned())
                             }),
                         None => {

@@ -170,7 +170,8 @@ mod tests {
 
     #[test]
     fn other_strings_stay() {
-        let source = "void f() { x = \"a\" + \"b\"; myDebugPrintfEXT(\"c\"); debugPrintfEXT(1, \"d\"); }";
+        let source =
+            "void f() { x = \"a\" + \"b\"; myDebugPrintfEXT(\"c\"); debugPrintfEXT(1, \"d\"); }";
         let mut text = source.to_owned();
         blank_string_literals(&mut text, "debugPrintfEXT");
         assert_eq!(text, source);

@@ -126,7 +126,9 @@ pub fn not_available(
     extensions.sort();
     extensions.dedup();
     let wrong_stage = !reasons.is_empty()
-        && reasons.iter().all(|r| matches!(r, Missing::WrongStage { .. }));
+        && reasons
+            .iter()
+            .all(|r| matches!(r, Missing::WrongStage { .. }));
     let place = match context.stage {
         Some(stage) if wrong_stage => format!("{} shaders", stage.name()),
         _ => spelled(context),
@@ -180,12 +182,16 @@ pub fn explain_missing(
         };
         stages.sort_by_key(order);
         stages.dedup();
-        let here = context.stage.map_or("shader of unknown stage", |s| s.name());
+        let here = context
+            .stage
+            .map_or("shader of unknown stage", |s| s.name());
         if stages.len() >= 3 {
             // Everywhere but here: the stage is not what is wrong.
             return diagnostic
                 .note(format!("`{name}` is not allowed in {here} shaders"))
-                .help(format!("remove `{name}` here; it belongs to the other stages"));
+                .help(format!(
+                    "remove `{name}` here; it belongs to the other stages"
+                ));
         }
         let first = stages[0];
         let extension = crate::syntax::stage::Stage::parse(first).map_or(first, |s| s.extension());

@@ -94,7 +94,8 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 // An enabled extension whose builtins glint does not catalogue
                 // may declare the name (`gl_FragStencilRefARB`).
                 let catalogued =
-                    crate::lint::names::uncatalogued_extension(&context.enabled_extensions).is_none();
+                    crate::lint::names::uncatalogued_extension(&context.enabled_extensions)
+                        .is_none();
                 if rows.is_empty() && catalogued {
                     out.push(
                         Diagnostic::new(
@@ -132,9 +133,9 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 let storage = resolution.storage.get(&index).copied().unwrap_or("");
                 let storage = normalised(storage, context.stage);
                 let declared = symbol.ty.to_string();
-                let matches = here.iter().any(|row| {
-                    row.storage == storage && element(&row.ty) == element(&declared)
-                });
+                let matches = here
+                    .iter()
+                    .any(|row| row.storage == storage && element(&row.ty) == element(&declared));
                 if matches {
                     continue;
                 }

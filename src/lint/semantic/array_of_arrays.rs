@@ -70,7 +70,13 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             .filter(|e| {
                 let row = crate::sema::tables::tables().extension(e);
                 // An extension of the other family does not help.
-                row.is_some_and(|r| if es { r.es_only || r.es_core_in.is_some() } else { !r.es_only })
+                row.is_some_and(|r| {
+                    if es {
+                        r.es_only || r.es_core_in.is_some()
+                    } else {
+                        !r.es_only
+                    }
+                })
             })
             .map(|e| format!("add `#extension {e} : enable`")),
     );

@@ -64,7 +64,8 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         );
     }
     for &(span, storage) in &placement.invariant_globals {
-        let input_of_vertex = storage == InvariantStorage::In && context.stage == Some(Stage::Vertex);
+        let input_of_vertex =
+            storage == InvariantStorage::In && context.stage == Some(Stage::Vertex);
         let never = matches!(
             storage,
             InvariantStorage::Uniform

@@ -71,16 +71,24 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let varying_interpolation = context.enabled_extensions.iter().any(|name| {
         crate::sema::tables::tables()
             .extension(name)
-            .is_some_and(|row| row.keywords.iter().any(|k| k == "flat" || k == "noperspective"))
+            .is_some_and(|row| {
+                row.keywords
+                    .iter()
+                    .any(|k| k == "flat" || k == "noperspective")
+            })
     });
     let is_struct = |kind: &TypeKind| match kind {
-        TypeKind::Named(name) => {
-            context.resolution.is_some_and(|r| r.members.contains_key(name.as_str()))
-        }
+        TypeKind::Named(name) => context
+            .resolution
+            .is_some_and(|r| r.members.contains_key(name.as_str())),
         _ => false,
     };
     let text = |span: crate::syntax::Span| {
-        context.text().get(span.start as usize..span.end as usize).unwrap_or("").to_owned()
+        context
+            .text()
+            .get(span.start as usize..span.end as usize)
+            .unwrap_or("")
+            .to_owned()
     };
     for facts in &placement.qualified {
         if let Some((span, kind)) = facts.repeated {
@@ -149,16 +157,21 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         }
         if facts.inout && !facts.local {
             out.push(
-                Diagnostic::new(&INVALID_QUALIFIER_USE, facts.ty, "`inout` on a global variable")
-                    .note("`inout` qualifies function parameters only")
-                    .help("use `in` or `out`, or make it a parameter"),
+                Diagnostic::new(
+                    &INVALID_QUALIFIER_USE,
+                    facts.ty,
+                    "`inout` on a global variable",
+                )
+                .note("`inout` qualifies function parameters only")
+                .help("use `in` or `out`, or make it a parameter"),
             );
         }
         if !facts.local && is_struct(&facts.kind) {
-            let fragment_output = facts.storage == InvariantStorage::Out
-                && context.stage == Some(Stage::Fragment);
+            let fragment_output =
+                facts.storage == InvariantStorage::Out && context.stage == Some(Stage::Fragment);
             let interface = matches!(facts.storage, InvariantStorage::Varying)
-                || (facts.storage == InvariantStorage::Out && context.stage != Some(Stage::Fragment))
+                || (facts.storage == InvariantStorage::Out
+                    && context.stage != Some(Stage::Fragment))
                 || (facts.storage == InvariantStorage::In
                     && !matches!(context.stage, Some(Stage::Vertex) | None));
             if fragment_output {
@@ -188,9 +201,13 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     }
     for &span in &placement.const_written_parameters {
         out.push(
-            Diagnostic::new(&INVALID_QUALIFIER_USE, span, "`const` on an `out` or `inout` parameter")
-                .note("`const` parameters are read-only, and `out` or `inout` parameters are written")
-                .help("remove `const`"),
+            Diagnostic::new(
+                &INVALID_QUALIFIER_USE,
+                span,
+                "`const` on an `out` or `inout` parameter",
+            )
+            .note("`const` parameters are read-only, and `out` or `inout` parameters are written")
+            .help("remove `const`"),
         );
     }
 }
@@ -205,5 +222,8 @@ fn repeated(span: crate::syntax::Span, kind: QualifierKind, word: String) -> Dia
         "a declaration carries at most one {} qualifier (layout and memory qualifiers may repeat)",
         kind.name()
     ))
-    .help(format!("remove `{word}` or the other {} qualifier", kind.name()))
+    .help(format!(
+        "remove `{word}` or the other {} qualifier",
+        kind.name()
+    ))
 }

@@ -56,7 +56,10 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         return;
     };
     for &span in &placement.local_prototypes {
-        let name = context.text().get(span.start as usize..span.end as usize).unwrap_or("");
+        let name = context
+            .text()
+            .get(span.start as usize..span.end as usize)
+            .unwrap_or("");
         out.push(
             Diagnostic::new(
                 &LOCAL_FUNCTION_DECLARATION,
@@ -64,7 +67,9 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 format!("the function `{name}` is declared inside a function body"),
             )
             .note("function prototypes must be at global scope")
-            .help(format!("move the prototype of `{name}` before the function that calls it")),
+            .help(format!(
+                "move the prototype of `{name}` before the function that calls it"
+            )),
         );
     }
 }

@@ -88,7 +88,11 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 span,
                 format!(
                     "an initializer on {} `{keyword}` variable",
-                    if matches!(keyword, "attribute" | "in" | "out") { "an" } else { "a" }
+                    if matches!(keyword, "attribute" | "in" | "out") {
+                        "an"
+                    } else {
+                        "a"
+                    }
                 ),
             )
             .note(note)

@@ -55,7 +55,9 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             continue;
         }
         let inside = placement.bodies.iter().any(|body| {
-            body.file == pragma.span.file && body.start <= pragma.span.start && pragma.span.end <= body.end
+            body.file == pragma.span.file
+                && body.start <= pragma.span.start
+                && pragma.span.end <= body.end
         });
         if inside {
             out.push(
@@ -64,7 +66,10 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                     pragma.span,
                     format!("`#pragma {}` inside a function body", pragma.text),
                 )
-                .note(format!("`#pragma {}` can only be used outside function definitions", pragma.text))
+                .note(format!(
+                    "`#pragma {}` can only be used outside function definitions",
+                    pragma.text
+                ))
                 .help("move the pragma before the function"),
             );
         }
