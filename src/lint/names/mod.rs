@@ -207,9 +207,18 @@ pub fn explain_missing(
     let mut help: Option<String> = None;
     // "Only in GLSL ES" says nothing when a row of this family exists.
     let in_family = reasons.iter().any(|r| !matches!(r, Missing::NotInFamily));
+    // Of several rows that arrive later, the earliest says it.
+    let earliest = reasons
+        .iter()
+        .filter_map(|r| match r {
+            Missing::TooOld { from } => Some(*from),
+            _ => None,
+        })
+        .min();
     let reasons: Vec<&Missing> = reasons
         .iter()
         .filter(|r| !(in_family && matches!(r, Missing::NotInFamily)))
+        .filter(|r| !matches!(r, Missing::TooOld { from } if Some(*from) != earliest))
         .collect();
     // An extension helps only where the version lacks the builtin, and only an
     // extension written for this family (no ES-only extension on desktop).
@@ -220,6 +229,16 @@ pub fn explain_missing(
         .iter()
         .filter(|_| version_lacks)
         .filter(|name| es || !tables().extension(name).is_some_and(|row| row.es_only))
+        // Nor one for other stages (GL_ARB_tessellation_shader in a vertex shader).
+        .filter(|name| {
+            let stages = tables().extension(name).map(|row| &row.stages);
+            match (stages, context.stage) {
+                (Some(stages), Some(stage)) if !stages.is_empty() => {
+                    stages.iter().any(|s| s == stage.name())
+                }
+                _ => true,
+            }
+        })
         .collect();
     for reason in reasons {
         let note = match reason {

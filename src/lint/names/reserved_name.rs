@@ -111,6 +111,31 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 if rows.is_empty() {
                     continue;
                 }
+                // A builtin this version, profile or stage does not have: a
+                // declaration of it declares a reserved name.
+                let target = crate::lint::names::target(context, &context.enabled_extensions);
+                if let (crate::sema::builtins::Lookup::Unavailable(reasons), true) =
+                    (builtins().variable(name, &target), catalogued)
+                {
+                    let diagnostic = Diagnostic::new(
+                        &RESERVED_NAME,
+                        symbol.span,
+                        format!(
+                            "`{name}` is redeclared, but {} has no such builtin",
+                            crate::lint::names::spelled(context)
+                        ),
+                    );
+                    let extensions: Vec<String> = rows
+                        .iter()
+                        .flat_map(|row| row.presence.extensions.iter().cloned())
+                        .collect::<std::collections::BTreeSet<_>>()
+                        .into_iter()
+                        .collect();
+                    out.push(crate::lint::names::explain_missing(
+                        diagnostic, name, &reasons, context, &extensions,
+                    ));
+                    continue;
+                }
                 // The rows of this stage: a builtin redeclared where it does not
                 // exist is the availability rules' business.
                 let here: Vec<_> = rows
