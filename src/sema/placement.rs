@@ -185,6 +185,8 @@ pub enum TypeKind {
     Bool,
     /// A struct declared in place or named (the name may also be another type).
     Named(String),
+    /// A sampler, image or `atomic_uint`.
+    Opaque,
     Other,
 }
 
@@ -250,6 +252,9 @@ impl Finder {
                     TypeKind::Named(s.name.as_ref().map(|n| n.0.to_string()).unwrap_or_default())
                 }
                 T::TypeName(name) => TypeKind::Named(name.0.to_string()),
+                _ if matches!(super::types::from_specifier(ty), super::types::Ty::Opaque(_)) => {
+                    TypeKind::Opaque
+                }
                 _ => TypeKind::Other,
             },
             declares_struct: matches!(ty.ty.content, T::Struct(_)),

@@ -15,6 +15,8 @@ declare_rule! {
     /// - a precision qualifier on a `bool` type or on a structure;
     /// - `inout` on a global variable, and `const` on an `out` or `inout`
     ///   parameter;
+    /// - a `buffer` variable outside a block, and (when compiling for Vulkan)
+    ///   a `uniform` of a non-opaque type outside a block;
     /// - two qualifiers of a kind a declaration carries once (`in out`,
     ///   `smooth flat`, `centroid centroid`, `const in` on a global; a
     ///   parameter's `const in` is its pair), and `centroid` or `sample` on a
@@ -49,7 +51,8 @@ declare_rule! {
     /// GLSL 1.30 §4.3 ("interpolation qualifiers ... may only precede the qualifiers
     /// in, centroid in, out, or centroid out") and §4.3.4-4.3.6; GLSL 4.60 §4.5
     /// "Interpolation Qualifiers", §4.7.2 (precision on int, float and opaque types
-    /// only), §4.10 "Order and Repetition of Qualification", §6.1.1 (parameter
+    /// only), §4.3.5 and §4.3.7 (uniforms outside a block under Vulkan, buffer
+    /// variables outside a block), §4.10 "Order and Repetition of Qualification", §6.1.1 (parameter
     /// qualifiers); ESSL 1.00 §4.5.2; ESSL 3.00 §4.3 and §4.5.
     pub static INVALID_QUALIFIER_USE = {
         code: "GL0241",
@@ -154,6 +157,24 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                         .help(format!("remove `{word}`; qualify the structure's members instead")),
                 );
             }
+        }
+        if facts.storage == InvariantStorage::Buffer && !facts.local {
+            out.push(
+                Diagnostic::new(&INVALID_QUALIFIER_USE, facts.ty, "a `buffer` variable outside a block")
+                    .note("`buffer` declares shader storage blocks; buffer variables are their members")
+                    .help("declare it inside a `buffer` block: `buffer Data { … };`"),
+            );
+        }
+        if context.settings.vulkan
+            && facts.storage == InvariantStorage::Uniform
+            && !facts.local
+            && facts.kind != TypeKind::Opaque
+        {
+            out.push(
+                Diagnostic::new(&INVALID_QUALIFIER_USE, facts.ty, "a `uniform` variable outside a block, when compiling for Vulkan")
+                    .note("Vulkan has no default uniform block: only opaque types (samplers, images) may be uniforms outside a block")
+                    .help("put it in a uniform block (`layout(set = 0, binding = 0) uniform Params { … };`) or a push constant block"),
+            );
         }
         if facts.inout && !facts.local {
             out.push(
