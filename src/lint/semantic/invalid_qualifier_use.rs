@@ -165,10 +165,17 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                     .help("declare it inside a `buffer` block: `buffer Data { … };`"),
             );
         }
+        // A type name that is no structure of the shader (`texture2D`,
+        // `subpassInput`, an extension's type) is not judged.
+        let value_type = match &facts.kind {
+            TypeKind::Bool | TypeKind::Other => true,
+            TypeKind::Named(_) => is_struct(&facts.kind),
+            TypeKind::Opaque => false,
+        };
         if context.settings.vulkan
             && facts.storage == InvariantStorage::Uniform
             && !facts.local
-            && facts.kind != TypeKind::Opaque
+            && value_type
         {
             out.push(
                 Diagnostic::new(&INVALID_QUALIFIER_USE, facts.ty, "a `uniform` variable outside a block, when compiling for Vulkan")
