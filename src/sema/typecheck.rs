@@ -962,12 +962,18 @@ impl Checker<'_> {
                         }
                         Ty::Scalar(Base::Bool)
                     }
-                    _ => ty,
+                    _ => self.arithmetic_unary(expr, &op.content, ty),
                 }
             }
             ast::ExprData::PostInc(operand) | ast::ExprData::PostDec(operand) => {
                 self.check_lvalue(operand);
-                self.expr(operand)
+                let ty = self.expr(operand);
+                let op = if matches!(expr.content, ast::ExprData::PostInc(_)) {
+                    ast::UnaryOpData::Inc
+                } else {
+                    ast::UnaryOpData::Dec
+                };
+                self.arithmetic_unary(expr, &op, ty)
             }
             ast::ExprData::Binary(op, left, right) => {
                 let (l, r) = (self.expr(left), self.expr(right));
@@ -1138,6 +1144,14 @@ impl Checker<'_> {
                             if self.renames.original(&method.0) == "length" =>
                         {
                             let object_ty = self.expr(object);
+                            if !arguments.is_empty() {
+                                self.problem(
+                                    ProblemKind::Member,
+                                    node_span(method),
+                                    "`length()` takes no arguments".into(),
+                                    Some("the length method of arrays, vectors and matrices has no parameters (GLSL 4.60 §5.9)".into()),
+                                );
+                            }
                             if matches!(object_ty, Ty::Array(..)) {
                                 self.lacks(
                                     "array-length-method",
@@ -1613,6 +1627,35 @@ impl Checker<'_> {
             return true;
         }
         false
+    }
+
+    /// `-`, `+`, `++` and `--` take integer and floating-point scalars,
+    /// vectors and matrices (GLSL 4.60 §5.9): not arrays, structures, booleans
+    /// or opaque values.
+    #[inline(never)]
+    fn arithmetic_unary(&mut self, expr: &ast::Expr, op: &ast::UnaryOpData, ty: Ty) -> Ty {
+        let arithmetic = match &ty {
+            Ty::Scalar(base) | Ty::Vector(base, _) => *base != Base::Bool,
+            Ty::Matrix(..) | Ty::Unknown => true,
+            Ty::Named(name) => !self.resolution.members.contains_key(name.as_str()),
+            Ty::Array(..) | Ty::Opaque(_) | Ty::Void => false,
+        };
+        if arithmetic {
+            return ty;
+        }
+        let symbol = match op {
+            ast::UnaryOpData::Inc => "++",
+            ast::UnaryOpData::Dec => "--",
+            ast::UnaryOpData::Add => "+",
+            _ => "-",
+        };
+        self.problem(
+            ProblemKind::Operands,
+            node_span(expr),
+            format!("no unary `{symbol}` for a `{ty}`"),
+            Some("the arithmetic unary operators take integer and floating-point scalars, vectors and matrices (GLSL 4.60 §5.9)".into()),
+        );
+        Ty::Unknown
     }
 
     /// The arguments a call writes (`out` and `inout` parameters of every
