@@ -253,6 +253,20 @@ impl Visitor for Finder<'_> {
         Visit::Children
     }
 
+    fn visit_function_prototype(&mut self, prototype: &ast::FunctionPrototype) -> Visit {
+        for (_, span) in unsized_dimensions(prototype.ty.ty.array_specifier.as_ref()) {
+            self.found.push((
+                span,
+                format!(
+                    "the array that `{}` returns must have a size",
+                    self.renames.original(&prototype.name.0)
+                ),
+                "a function's array return type must specify a size (GLSL 4.60 §6.1)".into(),
+            ));
+        }
+        Visit::Children
+    }
+
     fn visit_function_parameter_declaration(
         &mut self,
         parameter: &ast::FunctionParameterDeclaration,
