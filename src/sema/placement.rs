@@ -99,6 +99,10 @@ pub struct Qualified {
     pub repeated: Option<(Span, QualifierKind)>,
     /// An auxiliary storage qualifier (`centroid`, `sample`, `patch`).
     pub auxiliary: Option<Span>,
+    /// The first qualifier that comes after one the strict order of GLSL
+    /// before 4.20 puts after it (`out layout(…)`, `in centroid`), and the
+    /// one it follows.
+    pub misordered: Option<(Span, Span)>,
 }
 
 /// The kinds of qualifiers a declaration has at most one of.
@@ -123,6 +127,39 @@ impl QualifierKind {
             QualifierKind::Precise => "precise",
         }
     }
+}
+
+/// A qualifier's place in the strict order (GLSL 1.30 §4.7): `precise`,
+/// `invariant`, interpolation or layout, auxiliary storage, storage,
+/// precision. Memory qualifiers and `subroutine` have none.
+fn order_rank(spec: &ast::TypeQualifierSpec) -> Option<u8> {
+    use ast::StorageQualifierData as S;
+    Some(match &spec.content {
+        ast::TypeQualifierSpecData::Precise => 0,
+        ast::TypeQualifierSpecData::Invariant => 1,
+        ast::TypeQualifierSpecData::Interpolation(_) | ast::TypeQualifierSpecData::Layout(_) => 2,
+        ast::TypeQualifierSpecData::Storage(storage) => match storage.content {
+            S::Centroid | S::Patch | S::Sample => 3,
+            S::Coherent | S::Volatile | S::Restrict | S::ReadOnly | S::WriteOnly | S::Subroutine(_) => {
+                return None
+            }
+            _ => 4,
+        },
+        ast::TypeQualifierSpecData::Precision(_) => 5,
+    })
+}
+
+fn misordered(qualifier: &ast::TypeQualifier) -> Option<(Span, Span)> {
+    let mut highest: Option<(u8, Span)> = None;
+    for spec in &qualifier.qualifiers {
+        let Some(rank) = order_rank(spec) else { continue };
+        match highest {
+            Some((top, at)) if rank < top => return Some((node_span(spec), at)),
+            Some((top, _)) if rank == top => {}
+            _ => highest = Some((rank, node_span(spec))),
+        }
+    }
+    None
 }
 
 /// The kind of a qualifier that a declaration may carry once; `None` for
@@ -259,6 +296,7 @@ impl Finder {
             },
             declares_struct: matches!(ty.ty.content, T::Struct(_)),
             repeated: repeated_kind(qualifier.qualifiers.iter()),
+            misordered: misordered(qualifier),
             auxiliary: qualifier.qualifiers.iter().find_map(|q| match &q.content {
                 ast::TypeQualifierSpecData::Storage(storage)
                     if matches!(

@@ -15,6 +15,9 @@ declare_rule! {
     /// - a precision qualifier on a `bool` type or on a structure;
     /// - `inout` on a global variable, and `const` on an `out` or `inout`
     ///   parameter;
+    /// - before GLSL 4.20 and ESSL 3.10 (the `any-qualifier-order` row),
+    ///   qualifiers out of the strict order (`out layout(location = 0)`,
+    ///   `in centroid`, `highp in`);
     /// - a `buffer` variable outside a block, and (when compiling for Vulkan)
     ///   a `uniform` of a non-opaque type outside a block;
     /// - two qualifiers of a kind a declaration carries once (`in out`,
@@ -70,6 +73,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     };
     let target = crate::lint::names::target(context, &context.enabled_extensions);
     let interface_structs = builtins().feature("interface-structs", &target);
+    let any_order = builtins().feature("any-qualifier-order", &target);
     // Extensions that add interpolation qualifiers to `varying` (EXT_gpu_shader4).
     let varying_interpolation = context.enabled_extensions.iter().any(|name| {
         crate::sema::tables::tables()
@@ -96,6 +100,23 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     for facts in &placement.qualified {
         if let Some((span, kind)) = facts.repeated {
             out.push(repeated(span, kind, text(span)));
+        }
+        // EXT_gpu_shader4's grammar puts `centroid` and the interpolation
+        // qualifiers of a `varying` in either order.
+        if let (Some((span, after)), false) = (facts.misordered, any_order || varying_interpolation) {
+            let (word, before) = (text(span), text(after));
+            out.push(
+                Diagnostic::new(
+                    &INVALID_QUALIFIER_USE,
+                    span,
+                    format!("`{word}` after `{before}`"),
+                )
+                .note(format!(
+                    "before GLSL 4.20 and GLSL ES 3.10 qualifiers follow a strict order: invariant, interpolation or layout, auxiliary storage, storage, precision ({})",
+                    crate::lint::names::spelled(context)
+                ))
+                .help(format!("write `{word}` before `{before}`, or enable `GL_ARB_shading_language_420pack`")),
+            );
         }
         if let Some(span) = facts.auxiliary {
             let word = text(span);
