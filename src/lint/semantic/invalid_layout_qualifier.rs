@@ -145,6 +145,9 @@ struct Judge<'c, 'a> {
     out: &'c mut Vec<Diagnostic>,
     /// The variable the qualifier declares, when it declares one.
     declared: Option<String>,
+    /// Whether layout values may be constant expressions
+    /// (`layout-constant-expressions` in `rules/language.toml`).
+    expressions: bool,
 }
 
 impl Judge<'_, '_> {
@@ -368,6 +371,41 @@ impl Judge<'_, '_> {
                 .help(format!("write `{name}` alone")),
             ),
             ("int", Some(expr)) => {
+                let literal = match &expr.content {
+                    ast::ExprData::IntConst(_) | ast::ExprData::UIntConst(_) => true,
+                    ast::ExprData::Unary(op, operand) => {
+                        matches!(op.content, ast::UnaryOpData::Minus)
+                            && matches!(operand.content, ast::ExprData::IntConst(_) | ast::ExprData::UIntConst(_))
+                    }
+                    _ => false,
+                };
+                if matches!(
+                    expr.content,
+                    ast::ExprData::FloatConst(_) | ast::ExprData::DoubleConst(_) | ast::ExprData::BoolConst(_)
+                ) {
+                    self.out.push(
+                        Diagnostic::new(
+                            &INVALID_LAYOUT_QUALIFIER,
+                            node_span(expr),
+                            format!("`{name}` needs an integer value"),
+                        )
+                        .note(format!("layout values are integers ({})", row.presence.spec))
+                        .help(format!("write `{name} = N` with an integer `N`")),
+                    );
+                    return;
+                }
+                if !literal && !self.expressions {
+                    self.out.push(
+                        Diagnostic::new(
+                            &INVALID_LAYOUT_QUALIFIER,
+                            node_span(expr),
+                            format!("`{name}` is given an expression, not an integer literal"),
+                        )
+                        .note("layout values are integer literals before GLSL 4.40 (and in GLSL ES); constant expressions arrive with GLSL 4.40 and GL_ARB_enhanced_layouts")
+                        .help("write the value as an integer literal, or enable `GL_ARB_enhanced_layouts`"),
+                    );
+                    return;
+                }
                 let Some(n) = consteval::literal_integer(expr) else {
                     return;
                 };
@@ -400,10 +438,14 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         return;
     };
     let stage = context.stage;
+    let target = names::target(context, &context.enabled_extensions);
+    let expressions =
+        crate::sema::builtins::builtins().feature("layout-constant-expressions", &target);
     let mut judge = Judge {
         context,
         out,
         declared: None,
+        expressions,
     };
     for external in &unit.0 {
         let ast::ExternalDeclarationData::Declaration(declaration) = &external.content else {
