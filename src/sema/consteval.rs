@@ -116,6 +116,11 @@ pub trait Env {
     fn sequence_is_constant(&self) -> bool {
         false
     }
+    /// Whether a builtin call with constant arguments is a constant
+    /// expression (from GLSL 1.20; not in GLSL 1.10).
+    fn builtin_calls_constant(&self) -> bool {
+        true
+    }
 }
 
 /// An environment without names: every variable is `Unknown`. For values that
@@ -274,6 +279,15 @@ fn call(
                         node_span(expr),
                         format!(
                             "`{}` is not a constant expression even with constant arguments",
+                            name.0
+                        ),
+                    );
+                }
+                if !env.builtin_calls_constant() {
+                    return Const::not(
+                        node_span(expr),
+                        format!(
+                            "`{}` is a function call, which is never a constant expression in this version",
                             name.0
                         ),
                     );

@@ -388,6 +388,10 @@ impl consteval::Env for Checker<'_> {
     fn sequence_is_constant(&self) -> bool {
         self.feature("sequence-constant-expressions")
     }
+
+    fn builtin_calls_constant(&self) -> bool {
+        self.feature("constant-builtin-calls")
+    }
 }
 
 impl Checker<'_> {
