@@ -80,6 +80,8 @@ pub struct Resolution {
     pub use_sites: Vec<(Span, usize)>,
     /// Members of user structs and interface blocks, by type name.
     pub members: HashMap<String, Vec<(String, Ty)>>,
+    /// (block, member) for the members a block declares `readonly`.
+    pub readonly_members: HashSet<(String, String)>,
     pub symbols: Vec<Symbol>,
     pub unresolved: Vec<Unresolved>,
     /// Every function the shader declares or defines, wherever (for "declared later" notes).
@@ -203,6 +205,7 @@ fn read_only_reason(qualifier: Option<&ast::TypeQualifier>) -> Option<&'static s
                 ast::StorageQualifierData::Uniform => Some("uniform"),
                 ast::StorageQualifierData::In => Some("in"),
                 ast::StorageQualifierData::Attribute => Some("attribute"),
+                ast::StorageQualifierData::ReadOnly => Some("readonly"),
                 _ => None,
             },
             _ => None,
@@ -502,6 +505,16 @@ impl Resolver<'_> {
                         self.arrayed(identifier);
                     }
                 }
+                for field in &block.fields {
+                    if read_only_reason(field.qualifier.as_ref()) == Some("readonly") {
+                        for identifier in &field.identifiers {
+                            self.out.readonly_members.insert((
+                                block_name.clone(),
+                                self.original(&identifier.ident.0),
+                            ));
+                        }
+                    }
+                }
                 match &block.identifier {
                     Some(instance) => {
                         self.arrayed(instance);
@@ -522,17 +535,23 @@ impl Resolver<'_> {
                     }
                     None => {
                         // An anonymous block's members are names of the enclosing scope.
-                        let fields = block.fields.iter().flat_map(|f| f.identifiers.iter());
-                        for (field, (_, ty)) in fields.zip(members.iter()) {
-                            self.declare_typed(
-                                &field.ident.0,
-                                SymbolKind::Variable,
-                                &field.ident,
-                                ty.clone(),
-                            );
-                            self.mark_storage(Some(&block.qualifier));
-                            if let Some(reason) = read_only_reason(Some(&block.qualifier)) {
-                                self.mark_read_only(reason);
+                        let mut types = members.iter();
+                        for field in &block.fields {
+                            let member_reason = read_only_reason(field.qualifier.as_ref());
+                            for identifier in &field.identifiers {
+                                let Some((_, ty)) = types.next() else { break };
+                                self.declare_typed(
+                                    &identifier.ident.0,
+                                    SymbolKind::Variable,
+                                    &identifier.ident,
+                                    ty.clone(),
+                                );
+                                self.mark_storage(Some(&block.qualifier));
+                                if let Some(reason) =
+                                    read_only_reason(Some(&block.qualifier)).or(member_reason)
+                                {
+                                    self.mark_read_only(reason);
+                                }
                             }
                         }
                     }

@@ -1716,6 +1716,21 @@ impl Checker<'_> {
                 ast::ExprData::Dot(base, field) => {
                     let field_name = self.renames.original(&field.0).to_owned();
                     let base_ty = self.expr(base);
+                    if let Ty::Named(block) = &base_ty {
+                        if self
+                            .resolution
+                            .readonly_members
+                            .contains(&(block.clone(), field_name.clone()))
+                        {
+                            self.problem(
+                                ProblemKind::ReadOnly,
+                                node_span(field),
+                                format!("cannot assign to `.{field_name}`: it is `readonly`"),
+                                Some("uniforms, constants, inputs and `readonly` buffer variables are read-only".into()),
+                            );
+                            return;
+                        }
+                    }
                     if matches!(base_ty, Ty::Vector(..)) {
                         let mut seen = std::collections::HashSet::new();
                         if field_name.chars().any(|c| !seen.insert(c)) {
