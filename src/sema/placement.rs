@@ -140,9 +140,12 @@ fn order_rank(spec: &ast::TypeQualifierSpec) -> Option<u8> {
         ast::TypeQualifierSpecData::Interpolation(_) | ast::TypeQualifierSpecData::Layout(_) => 2,
         ast::TypeQualifierSpecData::Storage(storage) => match storage.content {
             S::Centroid | S::Patch | S::Sample => 3,
-            S::Coherent | S::Volatile | S::Restrict | S::ReadOnly | S::WriteOnly | S::Subroutine(_) => {
-                return None
-            }
+            S::Coherent
+            | S::Volatile
+            | S::Restrict
+            | S::ReadOnly
+            | S::WriteOnly
+            | S::Subroutine(_) => return None,
             _ => 4,
         },
         ast::TypeQualifierSpecData::Precision(_) => 5,
@@ -152,7 +155,9 @@ fn order_rank(spec: &ast::TypeQualifierSpec) -> Option<u8> {
 fn misordered(qualifier: &ast::TypeQualifier) -> Option<(Span, Span)> {
     let mut highest: Option<(u8, Span)> = None;
     for spec in &qualifier.qualifiers {
-        let Some(rank) = order_rank(spec) else { continue };
+        let Some(rank) = order_rank(spec) else {
+            continue;
+        };
         match highest {
             Some((top, at)) if rank < top => return Some((node_span(spec), at)),
             Some((top, _)) if rank == top => {}
@@ -289,7 +294,11 @@ impl Finder {
                     TypeKind::Named(s.name.as_ref().map(|n| n.0.to_string()).unwrap_or_default())
                 }
                 T::TypeName(name) => TypeKind::Named(name.0.to_string()),
-                _ if matches!(super::types::from_specifier(ty), super::types::Ty::Opaque(_)) => {
+                _ if matches!(
+                    super::types::from_specifier(ty),
+                    super::types::Ty::Opaque(_)
+                ) =>
+                {
                     TypeKind::Opaque
                 }
                 _ => TypeKind::Other,

@@ -508,10 +508,9 @@ impl Resolver<'_> {
                 for field in &block.fields {
                     if read_only_reason(field.qualifier.as_ref()) == Some("readonly") {
                         for identifier in &field.identifiers {
-                            self.out.readonly_members.insert((
-                                block_name.clone(),
-                                self.original(&identifier.ident.0),
-                            ));
+                            self.out
+                                .readonly_members
+                                .insert((block_name.clone(), self.original(&identifier.ident.0)));
                         }
                     }
                 }

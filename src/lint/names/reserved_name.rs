@@ -132,7 +132,11 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                         .into_iter()
                         .collect();
                     out.push(crate::lint::names::explain_missing(
-                        diagnostic, name, &reasons, context, &extensions,
+                        diagnostic,
+                        name,
+                        &reasons,
+                        context,
+                        &extensions,
                     ));
                     continue;
                 }

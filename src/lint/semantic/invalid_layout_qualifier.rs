@@ -375,13 +375,18 @@ impl Judge<'_, '_> {
                     ast::ExprData::IntConst(_) | ast::ExprData::UIntConst(_) => true,
                     ast::ExprData::Unary(op, operand) => {
                         matches!(op.content, ast::UnaryOpData::Minus)
-                            && matches!(operand.content, ast::ExprData::IntConst(_) | ast::ExprData::UIntConst(_))
+                            && matches!(
+                                operand.content,
+                                ast::ExprData::IntConst(_) | ast::ExprData::UIntConst(_)
+                            )
                     }
                     _ => false,
                 };
                 if matches!(
                     expr.content,
-                    ast::ExprData::FloatConst(_) | ast::ExprData::DoubleConst(_) | ast::ExprData::BoolConst(_)
+                    ast::ExprData::FloatConst(_)
+                        | ast::ExprData::DoubleConst(_)
+                        | ast::ExprData::BoolConst(_)
                 ) {
                     self.out.push(
                         Diagnostic::new(
@@ -389,7 +394,10 @@ impl Judge<'_, '_> {
                             node_span(expr),
                             format!("`{name}` needs an integer value"),
                         )
-                        .note(format!("layout values are integers ({})", row.presence.spec))
+                        .note(format!(
+                            "layout values are integers ({})",
+                            row.presence.spec
+                        ))
                         .help(format!("write `{name} = N` with an integer `N`")),
                     );
                     return;

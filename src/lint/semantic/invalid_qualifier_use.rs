@@ -103,7 +103,8 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         }
         // EXT_gpu_shader4's grammar puts `centroid` and the interpolation
         // qualifiers of a `varying` in either order.
-        if let (Some((span, after)), false) = (facts.misordered, any_order || varying_interpolation) {
+        if let (Some((span, after)), false) = (facts.misordered, any_order || varying_interpolation)
+        {
             let (word, before) = (text(span), text(after));
             out.push(
                 Diagnostic::new(
@@ -181,9 +182,13 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         }
         if facts.storage == InvariantStorage::Buffer && !facts.local {
             out.push(
-                Diagnostic::new(&INVALID_QUALIFIER_USE, facts.ty, "a `buffer` variable outside a block")
-                    .note("`buffer` declares shader storage blocks; buffer variables are their members")
-                    .help("declare it inside a `buffer` block: `buffer Data { … };`"),
+                Diagnostic::new(
+                    &INVALID_QUALIFIER_USE,
+                    facts.ty,
+                    "a `buffer` variable outside a block",
+                )
+                .note("`buffer` declares shader storage blocks; buffer variables are their members")
+                .help("declare it inside a `buffer` block: `buffer Data { … };`"),
             );
         }
         // A type name that is no structure of the shader (`texture2D`,
