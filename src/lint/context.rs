@@ -225,4 +225,15 @@ impl LintContext<'_> {
     pub fn text(&self) -> &str {
         &self.sources.main().text
     }
+
+    /// The main file's text at `span` (a keyword, a name); empty for a span
+    /// in another file or off the text.
+    pub fn text_at(&self, span: crate::syntax::Span) -> &str {
+        if span.file != 0 {
+            return "";
+        }
+        self.text()
+            .get(span.start as usize..span.end as usize)
+            .unwrap_or("")
+    }
 }

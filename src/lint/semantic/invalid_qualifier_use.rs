@@ -90,13 +90,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             .is_some_and(|r| r.members.contains_key(name.as_str())),
         _ => false,
     };
-    let text = |span: crate::syntax::Span| {
-        context
-            .text()
-            .get(span.start as usize..span.end as usize)
-            .unwrap_or("")
-            .to_owned()
-    };
+    let text = |span: crate::syntax::Span| context.text_at(span).to_owned();
     for facts in &placement.qualified {
         if let Some((span, kind)) = facts.repeated {
             out.push(repeated(span, kind, text(span)));

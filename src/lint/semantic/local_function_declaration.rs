@@ -56,10 +56,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         return;
     };
     for &span in &placement.local_prototypes {
-        let name = context
-            .text()
-            .get(span.start as usize..span.end as usize)
-            .unwrap_or("");
+        let name = context.text_at(span);
         out.push(
             Diagnostic::new(
                 &LOCAL_FUNCTION_DECLARATION,

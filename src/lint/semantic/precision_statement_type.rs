@@ -48,10 +48,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         return;
     };
     for &span in &placement.precision_types {
-        let ty = context
-            .text()
-            .get(span.start as usize..span.end as usize)
-            .unwrap_or("");
+        let ty = context.text_at(span);
         out.push(
             Diagnostic::new(
                 &PRECISION_STATEMENT_TYPE,

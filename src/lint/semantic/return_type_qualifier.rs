@@ -48,10 +48,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         return;
     };
     for &span in &placement.return_qualifiers {
-        let word = context
-            .text()
-            .get(span.start as usize..span.end as usize)
-            .unwrap_or("");
+        let word = context.text_at(span);
         out.push(
             Diagnostic::new(
                 &RETURN_TYPE_QUALIFIER,
