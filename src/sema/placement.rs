@@ -2,17 +2,19 @@
 //! does not: function prototypes and `invariant` inside function bodies,
 //! `invariant` on variables that are not outputs, qualifiers on return types,
 //! `void` parameters beside others, `precision` statements for types that take
-//! none. Also where the function bodies are, for directives that may appear
-//! only outside them.
+//! none, initializers on storage; and the qualifiers of every variable
+//! declaration as typed facts (storage, interpolation, precision, repeats and
+//! order) for the rules that judge their combinations. Also where the
+//! function bodies are, for directives that may appear only outside them.
 
 use glsl_lang::visitor::{Host, Visit, Visitor};
 
 use super::resolve::node_span;
 use crate::syntax::{ast, Span};
 
-/// The storage of a declaration qualified `invariant`.
+/// The storage qualifier of a declaration.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum InvariantStorage {
+pub enum StorageKind {
     Out,
     In,
     Varying,
@@ -25,18 +27,18 @@ pub enum InvariantStorage {
     None,
 }
 
-impl InvariantStorage {
+impl StorageKind {
     pub fn keyword(self) -> Option<&'static str> {
         Some(match self {
-            InvariantStorage::Out => "out",
-            InvariantStorage::In => "in",
-            InvariantStorage::Varying => "varying",
-            InvariantStorage::Attribute => "attribute",
-            InvariantStorage::Uniform => "uniform",
-            InvariantStorage::Buffer => "buffer",
-            InvariantStorage::Shared => "shared",
-            InvariantStorage::Const => "const",
-            InvariantStorage::None => return None,
+            StorageKind::Out => "out",
+            StorageKind::In => "in",
+            StorageKind::Varying => "varying",
+            StorageKind::Attribute => "attribute",
+            StorageKind::Uniform => "uniform",
+            StorageKind::Buffer => "buffer",
+            StorageKind::Shared => "shared",
+            StorageKind::Const => "const",
+            StorageKind::None => return None,
         })
     }
 }
@@ -49,7 +51,7 @@ pub struct Placement {
     pub local_invariants: Vec<Span>,
     /// Global declarations with the `invariant` qualifier: the qualifier, and
     /// the declaration's storage.
-    pub invariant_globals: Vec<(Span, InvariantStorage)>,
+    pub invariant_globals: Vec<(Span, StorageKind)>,
     /// The body of every function definition.
     pub bodies: Vec<Span>,
     /// Qualifiers other than precision on a function's return type.
@@ -61,7 +63,7 @@ pub struct Placement {
     pub void_variables: Vec<Span>,
     /// Global declarations with an initializer and a storage qualifier: the
     /// initializer, the storage, and whether it is the null initializer `{}`.
-    pub initialized_storage: Vec<(Span, InvariantStorage, bool)>,
+    pub initialized_storage: Vec<(Span, StorageKind, bool)>,
     /// `precision` statements whose type is not `int`, `float` or opaque:
     /// the type.
     pub precision_types: Vec<Span>,
@@ -80,7 +82,7 @@ pub struct Placement {
 pub struct Qualified {
     /// Inside a function body.
     pub local: bool,
-    pub storage: InvariantStorage,
+    pub storage: StorageKind,
     /// Whether the storage is `inout` (a global `inout` is not a storage the
     /// grammar gives globals).
     pub inout: bool,
@@ -247,29 +249,29 @@ struct Finder {
     depth: usize,
 }
 
-fn invariant_of(qualifier: &ast::TypeQualifier) -> Option<(Span, InvariantStorage)> {
+fn invariant_of(qualifier: &ast::TypeQualifier) -> Option<(Span, StorageKind)> {
     let invariant = qualifier
         .qualifiers
         .iter()
         .find(|q| matches!(q.content, ast::TypeQualifierSpecData::Invariant))?;
-    let storage = storage_of(qualifier).map_or(InvariantStorage::None, |(_, s)| s);
+    let storage = storage_of(qualifier).map_or(StorageKind::None, |(_, s)| s);
     Some((node_span(invariant), storage))
 }
 
 /// The storage qualifier of a declaration, with its span.
-fn storage_of(qualifier: &ast::TypeQualifier) -> Option<(Span, InvariantStorage)> {
+fn storage_of(qualifier: &ast::TypeQualifier) -> Option<(Span, StorageKind)> {
     qualifier.qualifiers.iter().find_map(|q| match &q.content {
         ast::TypeQualifierSpecData::Storage(storage) => Some((
             node_span(q),
             match storage.content {
-                ast::StorageQualifierData::Out => InvariantStorage::Out,
-                ast::StorageQualifierData::In => InvariantStorage::In,
-                ast::StorageQualifierData::Varying => InvariantStorage::Varying,
-                ast::StorageQualifierData::Attribute => InvariantStorage::Attribute,
-                ast::StorageQualifierData::Uniform => InvariantStorage::Uniform,
-                ast::StorageQualifierData::Buffer => InvariantStorage::Buffer,
-                ast::StorageQualifierData::Shared => InvariantStorage::Shared,
-                ast::StorageQualifierData::Const => InvariantStorage::Const,
+                ast::StorageQualifierData::Out => StorageKind::Out,
+                ast::StorageQualifierData::In => StorageKind::In,
+                ast::StorageQualifierData::Varying => StorageKind::Varying,
+                ast::StorageQualifierData::Attribute => StorageKind::Attribute,
+                ast::StorageQualifierData::Uniform => StorageKind::Uniform,
+                ast::StorageQualifierData::Buffer => StorageKind::Buffer,
+                ast::StorageQualifierData::Shared => StorageKind::Shared,
+                ast::StorageQualifierData::Const => StorageKind::Const,
                 // `centroid`, `patch`, `sample`, memory qualifiers: not storage.
                 _ => return None,
             },
@@ -283,7 +285,7 @@ impl Finder {
         use ast::TypeSpecifierNonArrayData as T;
         let mut facts = Qualified {
             local: self.depth > 0,
-            storage: InvariantStorage::None,
+            storage: StorageKind::None,
             inout: false,
             interpolation: None,
             precision: None,

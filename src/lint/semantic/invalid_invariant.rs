@@ -1,7 +1,7 @@
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
-use crate::sema::placement::InvariantStorage;
+use crate::sema::placement::StorageKind;
 use crate::syntax::Stage;
 
 declare_rule! {
@@ -64,16 +64,15 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         );
     }
     for &(span, storage) in &placement.invariant_globals {
-        let input_of_vertex =
-            storage == InvariantStorage::In && context.stage == Some(Stage::Vertex);
+        let input_of_vertex = storage == StorageKind::In && context.stage == Some(Stage::Vertex);
         let never = matches!(
             storage,
-            InvariantStorage::Uniform
-                | InvariantStorage::Attribute
-                | InvariantStorage::Buffer
-                | InvariantStorage::Shared
-                | InvariantStorage::Const
-                | InvariantStorage::None
+            StorageKind::Uniform
+                | StorageKind::Attribute
+                | StorageKind::Buffer
+                | StorageKind::Shared
+                | StorageKind::Const
+                | StorageKind::None
         );
         if !(never || input_of_vertex) {
             continue;

@@ -2,7 +2,7 @@ use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
 use crate::sema::builtins::builtins;
-use crate::sema::placement::{InvariantStorage, QualifierKind, TypeKind};
+use crate::sema::placement::{QualifierKind, StorageKind, TypeKind};
 use crate::syntax::Stage;
 
 declare_rule! {
@@ -116,8 +116,8 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         if let Some(span) = facts.auxiliary {
             let word = text(span);
             let place = match (facts.storage, context.stage) {
-                (InvariantStorage::In, Some(Stage::Vertex)) => Some("a vertex shader input"),
-                (InvariantStorage::Out, Some(Stage::Fragment)) => Some("a fragment shader output"),
+                (StorageKind::In, Some(Stage::Vertex)) => Some("a vertex shader input"),
+                (StorageKind::Out, Some(Stage::Fragment)) => Some("a fragment shader output"),
                 _ => None,
             };
             if let (Some(place), false) = (place, word == "patch") {
@@ -132,14 +132,14 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             let word = text(span);
             let problem = match facts.storage {
                 _ if facts.local => Some("a local variable".to_owned()),
-                InvariantStorage::In if context.stage == Some(Stage::Vertex) => {
+                StorageKind::In if context.stage == Some(Stage::Vertex) => {
                     Some("a vertex shader input".to_owned())
                 }
-                InvariantStorage::Out if context.stage == Some(Stage::Fragment) => {
+                StorageKind::Out if context.stage == Some(Stage::Fragment) => {
                     Some("a fragment shader output".to_owned())
                 }
-                InvariantStorage::In | InvariantStorage::Out => None,
-                InvariantStorage::Varying if varying_interpolation => None,
+                StorageKind::In | StorageKind::Out => None,
+                StorageKind::Varying if varying_interpolation => None,
                 storage => Some(match storage.keyword() {
                     Some(keyword) => format!("a `{keyword}` declaration"),
                     None => "a declaration without `in` or `out`".to_owned(),
@@ -174,7 +174,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 );
             }
         }
-        if facts.storage == InvariantStorage::Buffer && !facts.local {
+        if facts.storage == StorageKind::Buffer && !facts.local {
             out.push(
                 Diagnostic::new(
                     &INVALID_QUALIFIER_USE,
@@ -193,7 +193,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             TypeKind::Opaque => false,
         };
         if context.settings.vulkan
-            && facts.storage == InvariantStorage::Uniform
+            && facts.storage == StorageKind::Uniform
             && !facts.local
             && value_type
         {
@@ -216,11 +216,10 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         }
         if !facts.local && is_struct(&facts.kind) {
             let fragment_output =
-                facts.storage == InvariantStorage::Out && context.stage == Some(Stage::Fragment);
-            let interface = matches!(facts.storage, InvariantStorage::Varying)
-                || (facts.storage == InvariantStorage::Out
-                    && context.stage != Some(Stage::Fragment))
-                || (facts.storage == InvariantStorage::In
+                facts.storage == StorageKind::Out && context.stage == Some(Stage::Fragment);
+            let interface = matches!(facts.storage, StorageKind::Varying)
+                || (facts.storage == StorageKind::Out && context.stage != Some(Stage::Fragment))
+                || (facts.storage == StorageKind::In
                     && !matches!(context.stage, Some(Stage::Vertex) | None));
             if fragment_output {
                 out.push(

@@ -2,7 +2,7 @@ use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
 use crate::sema::builtins::builtins;
-use crate::sema::placement::InvariantStorage;
+use crate::sema::placement::StorageKind;
 
 declare_rule! {
     /// ## What it does
@@ -60,21 +60,21 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let null_initializers = builtins().feature("null-initializer", &target);
     for &(span, storage, null) in &placement.initialized_storage {
         let forbidden = match storage {
-            InvariantStorage::Shared if null && null_initializers => false,
-            InvariantStorage::Uniform => !uniforms,
-            InvariantStorage::In
-            | InvariantStorage::Out
-            | InvariantStorage::Varying
-            | InvariantStorage::Attribute
-            | InvariantStorage::Buffer
-            | InvariantStorage::Shared => true,
-            InvariantStorage::Const | InvariantStorage::None => false,
+            StorageKind::Shared if null && null_initializers => false,
+            StorageKind::Uniform => !uniforms,
+            StorageKind::In
+            | StorageKind::Out
+            | StorageKind::Varying
+            | StorageKind::Attribute
+            | StorageKind::Buffer
+            | StorageKind::Shared => true,
+            StorageKind::Const | StorageKind::None => false,
         };
         if !forbidden {
             continue;
         }
         let keyword = storage.keyword().unwrap_or("");
-        let note = if storage == InvariantStorage::Uniform {
+        let note = if storage == StorageKind::Uniform {
             format!(
                 "{} has no uniform initializers; the API sets a uniform's value",
                 crate::lint::names::spelled(context)
