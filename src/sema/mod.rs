@@ -1,7 +1,6 @@
 //! The semantic layer: the version and extension tables (loaded from `rules/`),
 //! the shader's resolved version, and the preprocessor registry built from them.
 
-pub mod arrays;
 pub mod builtins;
 pub mod calls;
 pub mod consteval;

@@ -4,8 +4,9 @@
 //! `void` parameters beside others, `precision` statements for types that take
 //! none, initializers on storage; and the qualifiers of every variable
 //! declaration as typed facts (storage, interpolation, precision, repeats and
-//! order) for the rules that judge their combinations. Also where the
-//! function bodies are, for directives that may appear only outside them.
+//! order) for the rules that judge their combinations; the arrays of arrays.
+//! Also where the function bodies are, for directives that may appear only
+//! outside them. One walk of the tree, on first use.
 
 use glsl_lang::visitor::{Host, Visit, Visitor};
 
@@ -67,6 +68,10 @@ pub struct Placement {
     /// `precision` statements whose type is not `int`, `float` or opaque:
     /// the type.
     pub precision_types: Vec<Span>,
+    /// Each place (the declarator, or the type) that declares an array of
+    /// arrays: a type or declaration with more than one dimension, counting
+    /// the type's (`vec4[2] x`) and the declarator's (`x[2]`).
+    pub arrays_of_arrays: Vec<Span>,
     /// The qualifiers of every variable declaration (globals and locals), for
     /// the rules that judge their combinations.
     pub qualified: Vec<Qualified>,
@@ -419,11 +424,81 @@ impl Finder {
     }
 }
 
+fn dimensions(array: Option<&ast::ArraySpecifier>) -> usize {
+    array.map_or(0, |a| a.dimensions.len())
+}
+
+impl Finder {
+    /// A declarator of a type with `type_dimensions` array dimensions: an
+    /// array of arrays when the two together have more than one. A type with
+    /// several dimensions is reported once, as a type.
+    fn declarator(
+        &mut self,
+        type_dimensions: usize,
+        identifier: &ast::Identifier,
+        array: Option<&ast::ArraySpecifier>,
+    ) {
+        if type_dimensions <= 1 && type_dimensions + dimensions(array) > 1 {
+            self.placement.arrays_of_arrays.push(node_span(identifier));
+        }
+    }
+}
+
 impl Visitor for Finder {
-    /// Declarations never stand inside expressions: no need to walk them
-    /// (deep expressions would only cost stack).
-    fn visit_expr(&mut self, _: &ast::Expr) -> Visit {
-        Visit::Parent
+    /// A type with several dimensions, wherever it stands (declarations,
+    /// parameters, members, return types, constructors in expressions).
+    fn visit_type_specifier(&mut self, ty: &ast::TypeSpecifier) -> Visit {
+        if dimensions(ty.array_specifier.as_ref()) > 1 {
+            self.placement.arrays_of_arrays.push(node_span(ty));
+        }
+        Visit::Children
+    }
+
+    fn visit_init_declarator_list(&mut self, list: &ast::InitDeclaratorList) -> Visit {
+        let type_dimensions = dimensions(list.head.ty.ty.array_specifier.as_ref());
+        if let Some(name) = &list.head.name {
+            self.declarator(type_dimensions, name, list.head.array_specifier.as_ref());
+        }
+        for rest in &list.tail {
+            self.declarator(
+                type_dimensions,
+                &rest.ident.ident,
+                rest.ident.array_spec.as_ref(),
+            );
+        }
+        Visit::Children
+    }
+
+    fn visit_struct_field_specifier(&mut self, field: &ast::StructFieldSpecifier) -> Visit {
+        let type_dimensions = dimensions(field.ty.array_specifier.as_ref());
+        for identifier in &field.identifiers {
+            self.declarator(
+                type_dimensions,
+                &identifier.ident,
+                identifier.array_spec.as_ref(),
+            );
+        }
+        Visit::Children
+    }
+
+    fn visit_function_parameter_declarator(
+        &mut self,
+        declarator: &ast::FunctionParameterDeclarator,
+    ) -> Visit {
+        let type_dimensions = dimensions(declarator.ty.array_specifier.as_ref());
+        self.declarator(
+            type_dimensions,
+            &declarator.ident.ident,
+            declarator.ident.array_spec.as_ref(),
+        );
+        Visit::Children
+    }
+
+    fn visit_block(&mut self, block: &ast::Block) -> Visit {
+        if let Some(identifier) = &block.identifier {
+            self.declarator(0, &identifier.ident, identifier.array_spec.as_ref());
+        }
+        Visit::Children
     }
 
     fn visit_function_prototype(&mut self, prototype: &ast::FunctionPrototype) -> Visit {
@@ -433,7 +508,7 @@ impl Visitor for Finder {
 
     fn visit_function_definition(&mut self, definition: &ast::FunctionDefinition) -> Visit {
         self.placement.bodies.push(node_span(&definition.statement));
-        self.prototype(&definition.prototype);
+        definition.prototype.visit(self);
         self.depth += 1;
         definition.statement.visit(self);
         self.depth -= 1;
@@ -455,7 +530,7 @@ impl Visitor for Finder {
                     self.placement.local_invariants.push(node_span(declaration));
                 }
                 let _ = name;
-                return Visit::Parent;
+                return Visit::Children;
             }
             ast::DeclarationData::InitDeclaratorList(list) => {
                 if matches!(
@@ -511,6 +586,6 @@ impl Visitor for Finder {
                 self.placement.invariant_globals.push((span, storage));
             }
         }
-        Visit::Parent
+        Visit::Children
     }
 }

@@ -45,9 +45,6 @@ declare_rule! {
 }
 
 fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
-    let Some(unit) = &context.parse.unit else {
-        return;
-    };
     let target = crate::lint::names::target(context, &context.enabled_extensions);
     if builtins().feature("arrays-of-arrays", &target) {
         return;
@@ -80,7 +77,10 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             })
             .map(|e| format!("add `#extension {e} : enable`")),
     );
-    for span in crate::sema::arrays::arrays_of_arrays(unit) {
+    let Some(placement) = context.placement() else {
+        return;
+    };
+    for &span in &placement.arrays_of_arrays {
         let mut diagnostic = Diagnostic::new(
             &ARRAY_OF_ARRAYS,
             span,
