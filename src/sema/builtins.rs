@@ -68,6 +68,21 @@ pub struct FunctionRow {
     pub presence: Presence,
 }
 
+impl FunctionRow {
+    /// (reads the argument, writes it) for parameter `i`, from its `out ` or
+    /// `inout ` prefix; `None` past the last parameter.
+    pub fn parameter_direction(&self, i: usize) -> Option<(bool, bool)> {
+        let param = self.params.get(i)?;
+        Some(if param.starts_with("out ") {
+            (false, true)
+        } else if param.starts_with("inout ") {
+            (true, true)
+        } else {
+            (true, false)
+        })
+    }
+}
+
 /// A `layout(...)` qualifier identifier and where it may appear (`rules/layout.toml`).
 #[derive(Debug, Clone, Deserialize)]
 pub struct LayoutRow {

@@ -665,14 +665,9 @@ impl Analyser<'_> {
             if row.params.len() != count {
                 continue;
             }
-            match row.params.get(i).map(String::as_str) {
-                Some(p) if p.starts_with("out ") => writes = true,
-                Some(p) if p.starts_with("inout ") => {
-                    writes = true;
-                    reads = true;
-                }
-                Some(_) => reads = true,
-                None => {}
+            if let Some((r, w)) = row.parameter_direction(i) {
+                reads |= r;
+                writes |= w;
             }
         }
         (reads || !writes, writes)

@@ -1692,10 +1692,9 @@ impl Checker<'_> {
                 (0..count)
                     .map(|i| {
                         !rows.is_empty()
-                            && rows.iter().all(|row| {
-                                row.params[i].starts_with("out ")
-                                    || row.params[i].starts_with("inout ")
-                            })
+                            && rows
+                                .iter()
+                                .all(|row| row.parameter_direction(i).is_some_and(|(_, w)| w))
                     })
                     .collect()
             }
