@@ -581,7 +581,7 @@ impl<'a> Walker<'a> {
                         };
                         let count: f64 = arguments
                             .iter()
-                            .filter(|a| !is_literal(a))
+                            .filter(|a| !crate::sema::consteval::is_literal(a))
                             .map(|a| self.ty(a))
                             .filter(|t| base(t).is_some_and(|b| b != to))
                             .map(|t| components(&t))
@@ -1130,21 +1130,6 @@ fn flattenable(statement: &ast::Statement) -> bool {
                 flattenable(then) && flattenable(otherwise)
             }
         },
-        _ => false,
-    }
-}
-
-/// A literal, possibly negated: its conversions are folded.
-fn is_literal(expr: &ast::Expr) -> bool {
-    match &expr.content {
-        ast::ExprData::IntConst(_)
-        | ast::ExprData::UIntConst(_)
-        | ast::ExprData::BoolConst(_)
-        | ast::ExprData::FloatConst(_)
-        | ast::ExprData::DoubleConst(_) => true,
-        ast::ExprData::Unary(op, operand) => {
-            matches!(op.content, ast::UnaryOpData::Minus) && is_literal(operand)
-        }
         _ => false,
     }
 }

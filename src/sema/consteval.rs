@@ -140,6 +140,21 @@ impl Env for NoNames {
 }
 
 /// The integer value of `expr` folded without names, if it has one.
+/// Whether an expression is a literal, possibly negated (`2`, `-1.5`, `true`).
+pub fn is_literal(expr: &ast::Expr) -> bool {
+    match &expr.content {
+        ast::ExprData::IntConst(_)
+        | ast::ExprData::UIntConst(_)
+        | ast::ExprData::BoolConst(_)
+        | ast::ExprData::FloatConst(_)
+        | ast::ExprData::DoubleConst(_) => true,
+        ast::ExprData::Unary(op, operand) => {
+            matches!(op.content, ast::UnaryOpData::Minus) && is_literal(operand)
+        }
+        _ => false,
+    }
+}
+
 pub fn literal_integer(expr: &ast::Expr) -> Option<i64> {
     eval(expr, &NoNames).value().and_then(Value::integer)
 }

@@ -371,17 +371,6 @@ impl Judge<'_, '_> {
                 .help(format!("write `{name}` alone")),
             ),
             ("int", Some(expr)) => {
-                let literal = match &expr.content {
-                    ast::ExprData::IntConst(_) | ast::ExprData::UIntConst(_) => true,
-                    ast::ExprData::Unary(op, operand) => {
-                        matches!(op.content, ast::UnaryOpData::Minus)
-                            && matches!(
-                                operand.content,
-                                ast::ExprData::IntConst(_) | ast::ExprData::UIntConst(_)
-                            )
-                    }
-                    _ => false,
-                };
                 if matches!(
                     expr.content,
                     ast::ExprData::FloatConst(_)
@@ -402,7 +391,8 @@ impl Judge<'_, '_> {
                     );
                     return;
                 }
-                if !literal && !self.expressions {
+                // Float and boolean literals were refused above.
+                if !consteval::is_literal(expr) && !self.expressions {
                     self.out.push(
                         Diagnostic::new(
                             &INVALID_LAYOUT_QUALIFIER,
