@@ -42,6 +42,17 @@ impl StorageKind {
             StorageKind::None => return None,
         })
     }
+
+    /// "a `uniform` variable", "an `out` variable"; `None` without a keyword.
+    pub fn variable_phrase(self) -> Option<String> {
+        let keyword = self.keyword()?;
+        let article = if matches!(keyword, "attribute" | "in" | "out") {
+            "an"
+        } else {
+            "a"
+        };
+        Some(format!("{article} `{keyword}` variable"))
+    }
 }
 
 #[derive(Debug, Clone, Default)]

@@ -77,13 +77,11 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         if !(never || input_of_vertex) {
             continue;
         }
-        let what = match storage.keyword() {
-            Some("in") => "a vertex shader input (`in`)".to_owned(),
-            Some(keyword @ ("attribute" | "out")) => {
-                format!("an `{keyword}` variable")
-            }
-            Some(keyword) => format!("a `{keyword}` variable"),
-            None => "a variable that is not a shader output".to_owned(),
+        let what = match storage {
+            StorageKind::In => "a vertex shader input (`in`)".to_owned(),
+            _ => storage
+                .variable_phrase()
+                .unwrap_or_else(|| "a variable that is not a shader output".to_owned()),
         };
         out.push(
             Diagnostic::new(&INVALID_INVARIANT, span, format!("`invariant` on {what}"))

@@ -87,12 +87,8 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 &STORAGE_INITIALIZER,
                 span,
                 format!(
-                    "an initializer on {} `{keyword}` variable",
-                    if matches!(keyword, "attribute" | "in" | "out") {
-                        "an"
-                    } else {
-                        "a"
-                    }
+                    "an initializer on {}",
+                    storage.variable_phrase().unwrap_or_default()
                 ),
             )
             .note(note)
