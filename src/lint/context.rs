@@ -54,6 +54,9 @@ pub struct LintContext<'a> {
     pub dead: std::cell::OnceCell<Option<crate::sema::dead::DeadValues>>,
     /// Declarations out of place (`sema::placement`), computed on first use.
     pub placement: std::cell::OnceCell<Option<crate::sema::placement::Placement>>,
+    /// Component and transform feedback layouts (`sema::interface_layout`),
+    /// computed on first use.
+    pub interface_layout: std::cell::OnceCell<Option<Vec<crate::sema::interface_layout::Finding>>>,
     /// The value-range analysis, computed on first use (only the numeric rules ask).
     pub ranges: std::cell::OnceCell<Option<crate::flow::ranges::Analysis>>,
 }
@@ -162,6 +165,19 @@ impl LintContext<'_> {
                 Some(crate::sema::placement::analyse(unit))
             })
             .as_ref()
+    }
+
+    /// The problems of the interface's `component` and transform feedback
+    /// layouts (`sema::interface_layout`), computed once; empty when the file
+    /// did not parse.
+    pub fn interface_layout(&self) -> &[crate::sema::interface_layout::Finding] {
+        self.interface_layout
+            .get_or_init(|| {
+                let unit = self.parse.unit.as_ref()?;
+                Some(crate::sema::interface_layout::analyse(unit))
+            })
+            .as_deref()
+            .unwrap_or(&[])
     }
 
     /// The cost model for the configured profile, with each branch's

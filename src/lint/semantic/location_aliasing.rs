@@ -19,7 +19,9 @@ declare_rule! {
     /// scalar or vector takes one location (a `dvec3` or `dvec4` two, except
     /// as a vertex input), a matrix one per column, an array one per element;
     /// the outer per-vertex array of tessellation and geometry interfaces is
-    /// not counted. Vertex shader inputs may alias components in OpenGL.
+    /// not counted. In OpenGL, vertex shader inputs may alias one another,
+    /// components and types alike (the exception of §4.4.1, and issue 16 of
+    /// GL_ARB_enhanced_layouts: an "uber-shader" reads one alias per path).
     ///
     /// ## Why is this bad?
     /// The specification makes component aliasing, and aliases of different
@@ -48,7 +50,7 @@ declare_rule! {
     ///
     /// ## References
     /// GLSL 4.60 §4.4.1 "Input Layout Qualifiers" (location counting, "Location
-    /// aliasing") and §4.4.2; ESSL 3.20 §4.4.1.
+    /// aliasing") and §4.4.2; ESSL 3.20 §4.4.1; GL_ARB_enhanced_layouts issue 16.
     pub static LOCATION_ALIASING = {
         code: "GL0222",
         name: "location-aliasing",
@@ -245,6 +247,11 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                     .any(|&(ol, oa, ob)| ol == l && a < ob && oa < b)
             });
             let vertex_input = stage == Stage::Vertex && !this.output;
+            // OpenGL lets vertex inputs alias outright, whatever their types
+            // (§4.4.1's exception; GL_ARB_enhanced_layouts issue 16).
+            if vertex_input && !context.version.is_es() {
+                continue;
+            }
             let why = if let (Some(&(l, a, b)), false) = (overlap, vertex_input) {
                 Some((
                     format!(
