@@ -9,9 +9,9 @@ mod common;
 use glint::lint::{Settings, Verdict};
 use glint::sema::version::Profile;
 
-/// The agreement reached so far (304 of 328). Raise it as glint improves;
+/// The agreement reached so far (305 of 328). Raise it as glint improves;
 /// lower it only for a disagreement where glint follows the spec.
-const FLOOR: f64 = 0.926;
+const FLOOR: f64 = 0.929;
 
 /// Files glint rejects that the labels accept, each justified in `docs/accuracy.md`.
 const KNOWN_FALSE_REJECTS: &[&str] = &[
@@ -117,7 +117,7 @@ fn shipped_shaders_have_no_errors() {
 
 /// The agreement on piglit's shared parser tests reached so far. Raise it as
 /// glint improves; lower it only for a disagreement where glint follows the spec.
-const PIGLIT_FLOOR: f64 = 0.915;
+const PIGLIT_FLOOR: f64 = 0.920;
 
 /// piglit's labelled parser tests (`../shared/corpus-piglit/labels.jsonl`): the
 /// verdict piglit expects from a conforming OpenGL implementation. A file

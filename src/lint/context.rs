@@ -57,6 +57,9 @@ pub struct LintContext<'a> {
     /// Component and transform feedback layouts (`sema::interface_layout`),
     /// computed on first use.
     pub interface_layout: std::cell::OnceCell<Option<Vec<crate::sema::interface_layout::Finding>>>,
+    /// Uses of arrays declared without a size (`sema::implicit_arrays`),
+    /// computed on first use.
+    pub implicit_arrays: std::cell::OnceCell<Vec<crate::sema::implicit_arrays::Finding>>,
     /// The value-range analysis, computed on first use (only the numeric rules ask).
     pub ranges: std::cell::OnceCell<Option<crate::flow::ranges::Analysis>>,
 }
@@ -178,6 +181,19 @@ impl LintContext<'_> {
             })
             .as_deref()
             .unwrap_or(&[])
+    }
+
+    /// The uses of arrays declared without a size that need one, and their
+    /// redeclarations (`sema::implicit_arrays`), computed once; empty when the
+    /// file did not parse.
+    pub fn implicit_arrays(&self) -> &[crate::sema::implicit_arrays::Finding] {
+        self.implicit_arrays
+            .get_or_init(|| match (self.parse.unit.as_ref(), self.resolution) {
+                (Some(unit), Some(resolution)) => {
+                    crate::sema::implicit_arrays::analyse(unit, resolution, self.expression_types)
+                }
+                _ => Vec::new(),
+            })
     }
 
     /// The cost model for the configured profile, with each branch's

@@ -418,6 +418,7 @@ fn check_one(
         dead: std::cell::OnceCell::new(),
         placement: std::cell::OnceCell::new(),
         interface_layout: std::cell::OnceCell::new(),
+        implicit_arrays: std::cell::OnceCell::new(),
         calls: std::cell::OnceCell::new(),
         ranges: std::cell::OnceCell::new(),
         resolution: resolution.as_ref(),

@@ -9,6 +9,7 @@ pub mod definite;
 pub mod effects;
 pub mod emits;
 pub mod ids;
+pub mod implicit_arrays;
 pub mod interface_layout;
 pub mod numeric;
 pub mod overloads;

@@ -78,6 +78,9 @@ pub struct Resolution {
     /// Every resolved use with where it is written, in tree order: for position
     /// queries (an editor's hover and go-to-definition), never for facts.
     pub use_sites: Vec<(Span, usize)>,
+    /// (earlier, later) symbol indices of an array declared without a size and
+    /// declared again in the same scope (GLSL 4.60 §4.1.9).
+    pub redeclared_arrays: Vec<(usize, usize)>,
     /// Members of user structs and interface blocks, by type name.
     pub members: HashMap<String, Vec<(String, Ty)>>,
     /// (block, member) for the members a block declares `readonly`.
@@ -306,6 +309,15 @@ impl Resolver<'_> {
                     .and_then(|s| s.get(&name))
                     .map(|&(_, _, i)| &self.out.symbols[i].ty);
                 let sizing = matches!(previous_ty, Some(Ty::Array(_, None)));
+                if sizing && !both_functions && !block {
+                    if let Some(&(_, _, previous_index)) =
+                        self.scopes.last().and_then(|s| s.get(&name))
+                    {
+                        self.out
+                            .redeclared_arrays
+                            .push((previous_index, self.out.symbols.len()));
+                    }
+                }
                 if !both_functions && !block && !sizing {
                     self.out.redefinitions.push(Redefinition {
                         name: name.clone(),

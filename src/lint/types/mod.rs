@@ -13,6 +13,7 @@ pub mod no_matching_overload;
 pub mod non_constant_initializer;
 pub mod read_only_assignment;
 pub mod type_mismatch;
+pub mod unsized_array_use;
 
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;

@@ -1,0 +1,323 @@
+//! Arrays declared without a size (GLSL 1.20–4.60 §4.1.9): an array whose
+//! size is implied by the constant indices it is used with, until a later
+//! declaration in the same scope gives it one. Until then the specification
+//! allows it only to be indexed with constant expressions; this module finds
+//! every other use, and redeclarations that give a size too small for the
+//! indices already used or another element type. Typed facts; the rule words
+//! them.
+//!
+//! Arrays sized elsewhere are left out: members of `buffer` blocks (sized at
+//! run time), stage inputs and outputs (sized by the stage's layout or by the
+//! program), and builtins.
+
+use std::collections::{HashMap, HashSet};
+
+use glsl_lang::visitor::{Host, Visit, Visitor};
+
+use super::consteval;
+use super::ids::NodeId;
+use super::resolve::{node_span, Resolution};
+use super::types::Ty;
+use crate::syntax::{ast, Span};
+
+/// How an array without a size is used where it needs one.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WholeUse {
+    /// Assigned, or assigned from.
+    Assignment,
+    /// An operand of `==` or `!=`.
+    Comparison,
+    /// A function argument.
+    Argument,
+    /// Indexed with an expression that is not constant.
+    VariableIndex,
+    /// `.length()`.
+    Length,
+    /// Any other use of the whole array (an initializer, a `return`).
+    Other,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Problem {
+    /// A use that needs the size before the array has one.
+    Unsized(WholeUse),
+    /// A redeclaration with a size no larger than an index already used.
+    TooSmall {
+        size: i64,
+        index: i64,
+        index_span: Span,
+        first: Span,
+    },
+    /// A redeclaration with another element type.
+    ElementChanged { from: Ty, to: Ty, first: Span },
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Finding {
+    pub span: Span,
+    /// The array's name as written.
+    pub name: String,
+    pub problem: Problem,
+}
+
+pub fn analyse(
+    unit: &ast::TranslationUnit,
+    resolution: &Resolution,
+    types: &HashMap<NodeId, Ty>,
+) -> Vec<Finding> {
+    let mut walk = Walk {
+        resolution,
+        types,
+        unsized_symbols: HashSet::new(),
+        sizes: HashMap::new(),
+        largest: HashMap::new(),
+        handled: HashSet::new(),
+        findings: Vec::new(),
+    };
+    unit.visit(&mut walk);
+    let mut findings = walk.findings;
+    for &(earlier, later) in &resolution.redeclared_arrays {
+        if !walk.unsized_symbols.contains(&earlier) {
+            continue;
+        }
+        let first = &resolution.symbols[earlier];
+        let second = &resolution.symbols[later];
+        let element = |ty: &Ty| match ty {
+            Ty::Array(element, _) => Some((**element).clone()),
+            _ => None,
+        };
+        let to = walk.sizes.get(&later).map(|(ty, _)| ty.clone());
+        let (Some(from), Some(to_ty)) = (element(&first.ty), to.as_ref().and_then(element)) else {
+            continue;
+        };
+        if from.is_known() && to_ty.is_known() && from != to_ty {
+            findings.push(Finding {
+                span: second.span,
+                name: second.name.clone(),
+                problem: Problem::ElementChanged {
+                    from,
+                    to: to_ty,
+                    first: first.span,
+                },
+            });
+            continue;
+        }
+        let size = walk.sizes.get(&later).and_then(|(_, size)| *size);
+        if let (Some(size), Some(&(index, index_span))) = (size, walk.largest.get(&earlier)) {
+            if index >= size {
+                findings.push(Finding {
+                    span: second.span,
+                    name: second.name.clone(),
+                    problem: Problem::TooSmall {
+                        size,
+                        index,
+                        index_span,
+                        first: first.span,
+                    },
+                });
+            }
+        }
+    }
+    findings.sort_by_key(|f| f.span.start);
+    findings
+}
+
+struct Walk<'a> {
+    resolution: &'a Resolution,
+    types: &'a HashMap<NodeId, Ty>,
+    /// Arrays declared without a size and without an initializer.
+    unsized_symbols: HashSet<usize>,
+    /// Every array declaration's type and size (declared, or from its initializer).
+    sizes: HashMap<usize, (Ty, Option<i64>)>,
+    /// The largest constant index used with each unsized array, and where.
+    largest: HashMap<usize, (i64, Span)>,
+    /// Variable uses already judged in the context of their parent.
+    handled: HashSet<NodeId>,
+    findings: Vec<Finding>,
+}
+
+fn is_unsized(array: Option<&ast::ArraySpecifier>) -> bool {
+    array.is_some_and(|a| {
+        matches!(
+            a.dimensions.first().map(|d| &d.content),
+            Some(ast::ArraySpecifierDimensionData::Unsized)
+        )
+    })
+}
+
+fn literal_size(array: Option<&ast::ArraySpecifier>) -> Option<i64> {
+    match &array?.dimensions.first()?.content {
+        ast::ArraySpecifierDimensionData::ExplicitlySized(e) => {
+            consteval::eval(e, &consteval::NoNames).value()?.integer()
+        }
+        ast::ArraySpecifierDimensionData::Unsized => None,
+    }
+}
+
+impl Walk<'_> {
+    fn declared(
+        &mut self,
+        ty: &ast::FullySpecifiedType,
+        name: &ast::Identifier,
+        array: Option<&ast::ArraySpecifier>,
+        initializer: Option<&ast::Initializer>,
+    ) {
+        let Some(symbol) = self.resolution.symbol_declared(name) else {
+            return;
+        };
+        let array = array.or(ty.ty.array_specifier.as_ref());
+        if array.is_none() {
+            return;
+        }
+        let storage = self.resolution.storage.get(&symbol).copied();
+        let sized_elsewhere = matches!(
+            storage,
+            Some("in" | "out" | "buffer" | "varying" | "attribute" | "shared")
+        );
+        let declared = &self.resolution.symbols[symbol].ty;
+        let size = literal_size(array).or_else(|| {
+            let init = initializer?;
+            let ast::InitializerData::Simple(expr) = &init.content else {
+                return None;
+            };
+            match self.types.get(&NodeId::of(&**expr)) {
+                Some(Ty::Array(_, Some(n))) => Some(i64::from(*n)),
+                _ => None,
+            }
+        });
+        self.sizes.insert(symbol, (declared.clone(), size));
+        if is_unsized(array) && initializer.is_none() && !sized_elsewhere {
+            self.unsized_symbols.insert(symbol);
+        }
+    }
+
+    /// The unsized array `expr` names, when it is one.
+    fn unsized_variable<'e>(&self, expr: &'e ast::Expr) -> Option<(usize, &'e ast::Identifier)> {
+        let ast::ExprData::Variable(name) = &expr.content else {
+            return None;
+        };
+        let symbol = self.resolution.symbol_used(name)?;
+        self.unsized_symbols
+            .contains(&symbol)
+            .then_some((symbol, name))
+    }
+
+    /// Whether `index` reads a variable of the shader's that is not `const`
+    /// (builtins and names glint does not resolve are given the benefit of
+    /// the doubt).
+    fn provably_variable(&self, index: &ast::Expr) -> bool {
+        struct Reads<'r> {
+            resolution: &'r Resolution,
+            found: bool,
+        }
+        impl Visitor for Reads<'_> {
+            fn visit_expr(&mut self, expr: &ast::Expr) -> Visit {
+                if let ast::ExprData::Variable(name) = &expr.content {
+                    if let Some(symbol) = self.resolution.symbol_used(name) {
+                        if self.resolution.read_only.get(&symbol) != Some(&"const") {
+                            self.found = true;
+                        }
+                    }
+                }
+                Visit::Children
+            }
+        }
+        let mut reads = Reads {
+            resolution: self.resolution,
+            found: false,
+        };
+        index.visit(&mut reads);
+        reads.found
+    }
+
+    fn whole(&mut self, expr: &ast::Expr, how: WholeUse) {
+        if let Some((_, name)) = self.unsized_variable(expr) {
+            self.handled.insert(NodeId::of(expr));
+            self.findings.push(Finding {
+                span: node_span(expr),
+                name: name.0.to_string(),
+                problem: Problem::Unsized(how),
+            });
+        }
+    }
+}
+
+impl Visitor for Walk<'_> {
+    fn visit_init_declarator_list(&mut self, list: &ast::InitDeclaratorList) -> Visit {
+        if let Some(name) = &list.head.name {
+            self.declared(
+                &list.head.ty,
+                name,
+                list.head.array_specifier.as_ref(),
+                list.head.initializer.as_ref(),
+            );
+        }
+        for tail in &list.tail {
+            self.declared(
+                &list.head.ty,
+                &tail.ident.ident,
+                tail.ident.array_spec.as_ref(),
+                tail.initializer.as_ref(),
+            );
+        }
+        Visit::Children
+    }
+
+    fn visit_expr(&mut self, expr: &ast::Expr) -> Visit {
+        match &expr.content {
+            ast::ExprData::Bracket(base, index) => {
+                if let Some((symbol, _)) = self.unsized_variable(base) {
+                    self.handled.insert(NodeId::of(&**base));
+                    match consteval::eval(index, &consteval::NoNames)
+                        .value()
+                        .and_then(consteval::Value::integer)
+                    {
+                        Some(value) => {
+                            let entry = self
+                                .largest
+                                .entry(symbol)
+                                .or_insert((value, node_span(index)));
+                            if value > entry.0 {
+                                *entry = (value, node_span(index));
+                            }
+                        }
+                        None if self.provably_variable(index) => {
+                            self.whole(base, WholeUse::VariableIndex)
+                        }
+                        None => {}
+                    }
+                }
+            }
+            ast::ExprData::FunCall(function, arguments) => {
+                if let ast::FunIdentifierData::Expr(callee) = &function.content {
+                    if let ast::ExprData::Dot(object, method) = &callee.content {
+                        if method.0 == "length" {
+                            self.whole(object, WholeUse::Length);
+                        }
+                    }
+                }
+                for argument in arguments {
+                    self.whole(argument, WholeUse::Argument);
+                }
+            }
+            ast::ExprData::Binary(op, left, right)
+                if matches!(
+                    op.content,
+                    ast::BinaryOpData::Equal | ast::BinaryOpData::NonEqual
+                ) =>
+            {
+                self.whole(left, WholeUse::Comparison);
+                self.whole(right, WholeUse::Comparison);
+            }
+            ast::ExprData::Assignment(target, _, value) => {
+                self.whole(target, WholeUse::Assignment);
+                self.whole(value, WholeUse::Assignment);
+            }
+            ast::ExprData::Variable(_) if !self.handled.contains(&NodeId::of(expr)) => {
+                self.whole(expr, WholeUse::Other);
+            }
+            _ => {}
+        }
+        Visit::Children
+    }
+}
