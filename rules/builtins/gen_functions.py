@@ -389,8 +389,9 @@ for _n in ("dFdx", "dFdy", "fwidth"):
 
 GPU5 = ["GL_ARB_gpu_shader5"]
 EXT_BY_NAME = {
-    "floatBitsToInt": ["GL_ARB_shader_bit_encoding"], "floatBitsToUint": ["GL_ARB_shader_bit_encoding"],
-    "intBitsToFloat": ["GL_ARB_shader_bit_encoding"], "uintBitsToFloat": ["GL_ARB_shader_bit_encoding"],
+    # ARB_gpu_shader5.txt, "Modify Section 8.3, Common Functions" adds these too.
+    "floatBitsToInt": ["GL_ARB_shader_bit_encoding"] + GPU5, "floatBitsToUint": ["GL_ARB_shader_bit_encoding"] + GPU5,
+    "intBitsToFloat": ["GL_ARB_shader_bit_encoding"] + GPU5, "uintBitsToFloat": ["GL_ARB_shader_bit_encoding"] + GPU5,
     "fma": GPU5 + ["GL_EXT_gpu_shader5", "GL_OES_gpu_shader5"],
     "frexp": GPU5, "ldexp": GPU5,
     "uaddCarry": GPU5, "usubBorrow": GPU5, "umulExtended": GPU5, "imulExtended": GPU5,

@@ -132,9 +132,17 @@ fn accepts(
     binding: &mut Binding,
     number: u16,
     es: bool,
+    direction: Direction,
 ) -> Option<bool> {
+    // `in` converts the argument to the parameter, `out` the parameter to the
+    // argument, and `inout` both ways (GLSL 4.60 §6.1.1).
+    let converts = |from: &Ty, to: &Ty| match direction {
+        Direction::In => assignable(from, to, number, es),
+        Direction::Out => assignable(to, from, number, es),
+        Direction::InOut => from == to,
+    };
     Some(match spelling {
-        Spelling::Concrete(ty) => assignable(argument, ty, number, es),
+        Spelling::Concrete(ty) => converts(argument, ty),
         Spelling::Generic(base, scalar) => {
             let Some(size) = argument.width() else {
                 return Some(false);
@@ -145,7 +153,7 @@ fn accepts(
             if binding.size.is_some_and(|bound| bound != size) {
                 return Some(false);
             }
-            if !assignable(argument, &shape(*base, size), number, es) {
+            if !converts(argument, &shape(*base, size)) {
                 return Some(false);
             }
             binding.size = Some(size);
@@ -186,6 +194,24 @@ fn accepts(
     })
 }
 
+/// Which way a parameter's value is copied.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Direction {
+    In,
+    Out,
+    InOut,
+}
+
+fn direction(parameter: &str) -> Direction {
+    if parameter.starts_with("inout ") {
+        Direction::InOut
+    } else if parameter.starts_with("out ") {
+        Direction::Out
+    } else {
+        Direction::In
+    }
+}
+
 fn result(spelling: &Spelling, binding: &Binding) -> Ty {
     match spelling {
         Spelling::Concrete(ty) => ty.clone(),
@@ -223,7 +249,14 @@ pub fn resolve_builtin(
         let mut binding = Binding::default();
         let mut fits = true;
         for (parameter, argument) in row.params.iter().zip(arguments) {
-            match accepts(&read(parameter), argument, &mut binding, number, es) {
+            match accepts(
+                &read(parameter),
+                argument,
+                &mut binding,
+                number,
+                es,
+                direction(parameter),
+            ) {
                 Some(true) => {}
                 Some(false) => {
                     fits = false;
@@ -257,7 +290,9 @@ pub fn resolve_builtin(
         row.params
             .iter()
             .zip(arguments)
-            .take_while(|(p, a)| accepts(&read(p), a, &mut binding, number, es) == Some(true))
+            .take_while(|(p, a)| {
+                accepts(&read(p), a, &mut binding, number, es, direction(p)) == Some(true)
+            })
             .count()
     };
     let mut ranked: Vec<(usize, String)> = rows
