@@ -15,6 +15,7 @@ const TABLES: &[&str] = &[
     "layout.toml",
     "deprecations.toml",
     "migrations.toml",
+    "spaces.toml",
     "builtins/types.toml",
     "builtins/variables.toml",
     "builtins/functions.toml",

@@ -573,3 +573,37 @@ fn flat_names_only_colours() {
         .expect("refused");
     assert!(why.starts_with("`--flat gl_TexCoord`"), "{why}");
 }
+
+/// The position keeps fixed-function attribute 0 even when the shader reads
+/// another attribute first, and the host report says in which space the light
+/// position and the matrices are (`rules/spaces.toml`).
+#[test]
+fn the_position_is_attribute_zero_and_uniforms_say_their_space() {
+    let program = program_of(&[
+        (
+            "lit.vert",
+            "#version 120\nvarying float shade;\nvoid main()\n{\n    vec3 n = gl_NormalMatrix * gl_Normal;\n    vec3 l = normalize(gl_LightSource[0].position.xyz);\n    shade = max(dot(n, l), 0.0);\n    gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex;\n}\n",
+        ),
+        (
+            "lit.frag",
+            "#version 120\nvarying float shade;\nvoid main()\n{\n    gl_FragColor = vec4(shade);\n}\n",
+        ),
+    ]);
+    let result = migrate_program(&program, &Settings::default(), &Options::default());
+    assert!(result.refused.is_none(), "{:?}", result.refused);
+    let attributes: Vec<(&str, u32)> = result
+        .host
+        .attributes
+        .iter()
+        .map(|(name, location, _)| (name.as_str(), *location))
+        .collect();
+    assert_eq!(attributes, [("glint_Vertex", 0), ("glint_Normal", 1)]);
+    let vertex = result.files[0].after.as_deref().unwrap();
+    assert!(vertex.contains("layout(location = 0) in vec4 glint_Vertex;"), "{vertex}");
+    let report = glint::migrate::render_host(&result.host);
+    assert!(
+        report.contains("glint_LightSource: ") && report.contains("`position` in eye space"),
+        "{report}"
+    );
+    assert!(report.contains("glint_NormalMatrix: transpose(inverse(mat3(model-view))); maps object-space normals to eye space"), "{report}");
+}

@@ -12,6 +12,7 @@ use std::path::PathBuf;
 
 use glsl_lang::visitor::{Host, Visit, Visitor};
 
+mod spaces;
 mod text;
 
 use crate::lint::diagnostic::Edit;
@@ -462,6 +463,20 @@ pub fn migrate_program(inputs: &[Input], settings: &Settings, options: &Options)
     let mut uniforms_seen = BTreeSet::new();
     let mut next_attribute = 0u32;
     let mut attribute_locations: BTreeMap<String, u32> = BTreeMap::new();
+    // Fixed-function attribute 0 was the position (glVertex, OpenGL 3.1
+    // compatibility §2.7): its new input keeps location 0, whichever
+    // attribute the shader reads first.
+    let position_migrated = options.profile != Profile::Compatibility
+        && analysed.iter().any(|(stage, _, usage)| {
+            *stage == Some(Stage::Vertex)
+                && (!usage.ftransform.is_empty()
+                    || usage.uses.iter().any(|(name, _, _)| name == "gl_Vertex"))
+        });
+    if let Some(row) = migration_row("gl_Vertex", Some(Stage::Vertex)).filter(|_| position_migrated)
+    {
+        attribute_locations.insert(format!("{}{}", options.prefix, row.rename), 0);
+        next_attribute = 1;
+    }
     let mut results = Vec::new();
     // Colour outputs written: (file, builtin, new name, stage).
     let mut colors_written: Vec<(String, String, String, Option<Stage>)> = Vec::new();
@@ -719,8 +734,11 @@ pub fn migrate_program(inputs: &[Input], settings: &Settings, options: &Options)
                     declarations.push(format!("uniform {} {name};", row.ty));
                 }
                 if uniforms_seen.insert(name.clone()) {
-                    host.uniforms
-                        .push((name, row.ty.clone(), row.meaning.clone()));
+                    host.uniforms.push((
+                        name,
+                        row.ty.clone(),
+                        with_space(&row.meaning, &row.name, &[]),
+                    ));
                 }
             }
             if let Some(row) = migration_row("gl_Vertex", *stage) {
@@ -989,7 +1007,7 @@ pub fn migrate_program(inputs: &[Input], settings: &Settings, options: &Options)
                         host.uniforms.push((
                             new_name.clone(),
                             format!("{}{suffix}", row.ty),
-                            row.meaning.clone(),
+                            with_space(&row.meaning, &row.name, &[]),
                         ));
                     }
                 }
@@ -1022,7 +1040,11 @@ pub fn migrate_program(inputs: &[Input], settings: &Settings, options: &Options)
                         host.uniforms.push((
                             new_name.clone(),
                             format!("{struct_name}{suffix}"),
-                            format!("{} ({})", row.meaning, list.join(", ")),
+                            with_space(
+                                &format!("{} ({})", row.meaning, list.join(", ")),
+                                &row.name,
+                                &list,
+                            ),
                         ));
                     }
                 }
@@ -1194,6 +1216,15 @@ pub fn migrate_program(inputs: &[Input], settings: &Settings, options: &Options)
         files,
         host,
         refused: None,
+    }
+}
+
+/// A uniform's meaning for the host report, with the space the application
+/// must supply it in (`rules/spaces.toml`).
+fn with_space(meaning: &str, builtin: &str, fields: &[&str]) -> String {
+    match spaces::describe(builtin, fields) {
+        Some(space) => format!("{meaning}; {space}"),
+        None => meaning.to_owned(),
     }
 }
 
