@@ -443,23 +443,17 @@ impl Cache {
         hasher.part(input.path.as_os_str().as_encoded_bytes());
         hasher.part(format!("{:?}", input.stage).as_bytes());
         hasher.part(&input.bytes);
-        let mut roots = vec![input.directory.clone()];
-        roots.extend(settings.include_roots.iter().cloned());
-        let mut seen = HashSet::new();
-        hash_includes(
-            &String::from_utf8_lossy(&input.bytes),
-            &input.directory,
-            &roots,
-            &mut seen,
-            &mut hasher,
-        );
+        let included = hash_included(input, settings, &mut hasher);
         Keyed {
             key: hasher.finish(),
-            included: seen
-                .iter()
-                .filter_map(|p| std::fs::canonicalize(p).ok())
-                .collect(),
+            included,
         }
+    }
+
+    /// The canonical paths of the files `input` includes, which its key covers
+    /// (`check --watch` re-checks a file when one of them changes).
+    pub fn included(&self, input: &Input, settings: &Settings) -> HashSet<PathBuf> {
+        self.keyed(input, settings).included
     }
 
     fn mac(&self, key: u128, text: &[u8]) -> u128 {
@@ -817,6 +811,29 @@ fn resolve(directory: &Path, name: &str, angle: bool, roots: &[PathBuf]) -> Opti
         .chain(roots.iter().map(|r| r.join(path)))
         .map(|candidate| super::programs::normal(&candidate))
         .find(|candidate| candidate.is_file())
+}
+
+/// Hashes every file `input` includes into `hasher`; their canonical paths.
+fn hash_included(input: &Input, settings: &Settings, hasher: &mut KeyedHash) -> HashSet<PathBuf> {
+    let mut roots = vec![input.directory.clone()];
+    roots.extend(settings.include_roots.iter().cloned());
+    let mut seen = HashSet::new();
+    hash_includes(
+        &String::from_utf8_lossy(&input.bytes),
+        &input.directory,
+        &roots,
+        &mut seen,
+        hasher,
+    );
+    seen.iter()
+        .filter_map(|p| std::fs::canonicalize(p).ok())
+        .collect()
+}
+
+/// The canonical paths of the files `input` includes, found as a cache key
+/// finds them, for runs without a cache.
+pub fn included_files(input: &Input, settings: &Settings) -> HashSet<PathBuf> {
+    hash_included(input, settings, &mut KeyedHash::new(&[0; 16], b"file"))
 }
 
 /// Hashes the bytes of every file `text` includes, recursively, in order.

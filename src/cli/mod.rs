@@ -9,6 +9,7 @@ mod files;
 mod oracle;
 pub(crate) mod programs;
 pub mod stress;
+mod watch;
 
 use std::io::{IsTerminal, Read, Write};
 use std::path::{Path, PathBuf};
@@ -321,6 +322,11 @@ pub struct CheckArgs {
     /// Do not read or write the result cache (`.glint-cache/`).
     #[arg(long)]
     no_cache: bool,
+    /// Check, then check again whenever a shader, a file it includes or the
+    /// config changes, printing only the diagnostics that appeared (`+`) or
+    /// went away (`-`); runs until interrupted.
+    #[arg(long)]
+    watch: bool,
     #[command(flatten)]
     cross_check: oracle::CrossCheckArgs,
     #[command(flatten)]
@@ -1344,6 +1350,9 @@ struct ProgramResults {
 }
 
 fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
+    if args.watch {
+        return watch::run(args);
+    }
     let (mut settings, config_path) = settings(&args.common)?;
     settings.min_version |= args.min_version;
     let stage = parse_stage(args.stage.as_ref())?;
