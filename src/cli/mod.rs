@@ -6,6 +6,7 @@ mod cache;
 pub mod config;
 pub mod cost;
 mod files;
+mod init;
 mod oracle;
 pub(crate) mod programs;
 pub mod stress;
@@ -126,6 +127,8 @@ enum Command {
         #[command(subcommand)]
         action: cache::CacheAction,
     },
+    /// Write a commented `glint.toml` for the shaders of a folder.
+    Init(init::InitArgs),
     /// Show the resolved configuration.
     Config {
         #[arg(long)]
@@ -447,6 +450,7 @@ fn run(cli: Cli) -> Result<ExitCode, ToolError> {
             Ok(ExitCode::from(crate::oracle::gl::child_main(&request) as u8))
         }
         Some(Command::Cost(args)) => cost::run(args),
+        Some(Command::Init(args)) => init::run(args),
         Some(Command::Cache { action }) => cache::run(action),
         Some(Command::Stress(args)) => stress::run(args),
         Some(Command::Lsp) => match crate::lsp::run_stdio() {
