@@ -104,3 +104,70 @@ fn init_guesses_vulkan_from_vulkan_only_layouts() {
     assert!(stdout.contains("\ndefault-version = \"450\"\n"), "{stdout}");
     assert!(!dir.path().join("glint.toml").exists());
 }
+
+#[derive(serde::Deserialize)]
+struct Hook {
+    id: String,
+    entry: String,
+    language: String,
+    #[serde(default)]
+    files: Option<String>,
+    #[serde(default = "yes")]
+    pass_filenames: bool,
+}
+
+fn yes() -> bool {
+    true
+}
+
+/// pre-commit runs `entry` plus the staged files (unless `pass_filenames:
+/// false`): every hook's arguments are ones the CLI accepts, on a clean and
+/// on a broken shader, and `files` takes exactly the names whose extension
+/// gives the stage.
+#[test]
+fn the_pre_commit_hooks_run_as_pre_commit_runs_them() {
+    let text = std::fs::read_to_string(common::root().join(".pre-commit-hooks.yaml")).unwrap();
+    let hooks: Vec<Hook> = serde_yaml::from_str(&text).unwrap();
+    assert_eq!(
+        hooks.iter().map(|h| h.id.as_str()).collect::<Vec<_>>(),
+        ["glint", "glint-all"]
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let root = dir.path();
+    // `glint-all` checks the library through its includer only.
+    std::fs::write(
+        root.join("ok.frag"),
+        "#version 330 core\n#extension GL_GOOGLE_include_directive : require\nuniform vec4 tint;\n#include \"lib.glsl\"\nout vec4 c;\nvoid main() { c = shade(); }\n",
+    )
+    .unwrap();
+    std::fs::write(root.join("lib.glsl"), "vec4 shade() { return tint; }\n").unwrap();
+    for hook in &hooks {
+        assert_eq!(hook.language, "rust");
+        let words: Vec<&str> = hook.entry.split_whitespace().collect();
+        assert_eq!(words[0], "glint", "{}", hook.entry);
+        let mut args: Vec<&str> = words[1..].to_vec();
+        if hook.pass_filenames {
+            args.push("ok.frag");
+        }
+        let (code, stdout, stderr) = glint_in(root, &args);
+        assert_eq!(code, 0, "{}: {stdout}{stderr}", hook.entry);
+        assert!(!root.join(".glint-cache").exists());
+        if hook.pass_filenames {
+            let pattern = regex::Regex::new(hook.files.as_deref().unwrap()).unwrap();
+            for name in ["a.vert", "a.TESC", "a.tese", "a.geom", "a.frag", "a.comp", "a.vs", "a.fsh", "a.frag.glsl"] {
+                assert!(pattern.is_match(name), "{name}");
+                assert!(glint::syntax::Stage::from_path(Path::new(name)).is_some());
+            }
+            for name in ["lib.glsl", "a.txt", "frag", "a.frag.bak", "README.md"] {
+                assert!(!pattern.is_match(name), "{name}");
+            }
+            std::fs::write(root.join("bad.frag"), "void main() { x }\n").unwrap();
+            let mut args: Vec<&str> = words[1..].to_vec();
+            args.push("bad.frag");
+            let (code, stdout, _) = glint_in(root, &args);
+            assert_eq!(code, 1, "{stdout}");
+            assert!(stdout.contains("\nbad.frag:1:16: error[GL0001]: "), "{stdout}");
+            std::fs::remove_file(root.join("bad.frag")).unwrap();
+        }
+    }
+}
