@@ -171,3 +171,206 @@ fn the_pre_commit_hooks_run_as_pre_commit_runs_them() {
         }
     }
 }
+
+/// `docs/cli.md` is generated from the clap definitions; `GLINT_BLESS=1` rewrites it.
+#[test]
+fn the_cli_reference_is_current() {
+    let path = common::root().join("docs/cli.md");
+    let generated = glint::cli::reference::markdown();
+    if std::env::var("GLINT_BLESS").is_ok() {
+        std::fs::write(&path, &generated).unwrap();
+    }
+    let written = std::fs::read_to_string(&path).unwrap_or_default();
+    assert!(
+        written == generated,
+        "docs/cli.md is stale: run `GLINT_BLESS=1 cargo test --test workflow`"
+    );
+}
+
+/// The fenced blocks of the README in `language`.
+fn readme_blocks(language: &str) -> Vec<String> {
+    let text = std::fs::read_to_string(common::root().join("README.md")).unwrap();
+    let mut blocks = Vec::new();
+    let mut current: Option<String> = None;
+    for line in text.lines() {
+        match &mut current {
+            Some(block) if line.trim_start().starts_with("```") => {
+                blocks.push(std::mem::take(block));
+                current = None;
+            }
+            Some(block) => {
+                block.push_str(line);
+                block.push('\n');
+            }
+            None if line.trim_start() == format!("```{language}") => current = Some(String::new()),
+            None => {}
+        }
+    }
+    blocks
+}
+
+/// Runs a recipe's shell line with the glint under test first on the PATH.
+fn shell(dir: &Path, line: &str) -> (i32, String) {
+    let bin = Path::new(env!("CARGO_BIN_EXE_glint")).parent().unwrap();
+    let path = format!("{}:{}", bin.display(), std::env::var("PATH").unwrap_or_default());
+    let out = Command::new("sh")
+        .args(["-c", line])
+        .current_dir(dir)
+        .env("PATH", path)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+    )
+}
+
+#[test]
+fn the_github_actions_recipe_runs_and_exits_as_documented() {
+    let block = readme_blocks("yaml")
+        .into_iter()
+        .find(|b| b.contains("upload-sarif"))
+        .expect("the GitHub Actions recipe");
+    let workflow: serde_yaml::Value = serde_yaml::from_str(&block).unwrap();
+    let steps = workflow["jobs"]["glint"]["steps"].as_sequence().unwrap();
+    let glint_steps: Vec<&str> = steps
+        .iter()
+        .filter_map(|s| s["run"].as_str())
+        .filter(|run| run.starts_with("glint "))
+        .collect();
+    assert_eq!(glint_steps.len(), 2, "{glint_steps:?}");
+    let upload = steps
+        .iter()
+        .find(|s| {
+            s["uses"]
+                .as_str()
+                .is_some_and(|u| u.starts_with("github/codeql-action/upload-sarif@"))
+        })
+        .expect("an upload-sarif step");
+    let sarif_file = upload["with"]["sarif_file"].as_str().unwrap();
+    assert_eq!(upload["if"].as_str(), Some("always()"));
+
+    let dir = tempfile::tempdir().unwrap();
+    let root = dir.path();
+    std::fs::create_dir_all(root.join("shaders")).unwrap();
+    std::fs::write(
+        root.join("shaders/ok.frag"),
+        "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n",
+    )
+    .unwrap();
+    // Clean shaders: both steps pass.
+    for line in &glint_steps {
+        assert_eq!(shell(root, line).0, 0, "{line}");
+    }
+    std::fs::write(root.join("shaders/bad.frag"), "#version 330 core\nvoid main() { x }\n").unwrap();
+    let (code, stdout) = shell(root, glint_steps[0]);
+    assert_eq!(code, 1, "{stdout}");
+    assert!(
+        stdout.contains("::error file=shaders/bad.frag,line=2,"),
+        "{stdout}"
+    );
+    let (code, _) = shell(root, glint_steps[1]);
+    assert_eq!(code, 0);
+    let sarif: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(root.join(sarif_file)).unwrap()).unwrap();
+    assert_eq!(sarif["version"], "2.1.0");
+    let results = sarif["runs"][0]["results"].as_array().unwrap();
+    assert!(
+        results.iter().any(|r| r["ruleId"] == "GL0001"),
+        "{results:#?}"
+    );
+}
+
+#[test]
+fn the_pre_commit_recipe_names_hooks_that_exist() {
+    let block = readme_blocks("yaml")
+        .into_iter()
+        .find(|b| b.contains(".pre-commit-config.yaml"))
+        .expect("the pre-commit recipe");
+    let config: serde_yaml::Value = serde_yaml::from_str(&block).unwrap();
+    let hooks: Vec<Hook> = serde_yaml::from_str(
+        &std::fs::read_to_string(common::root().join(".pre-commit-hooks.yaml")).unwrap(),
+    )
+    .unwrap();
+    let used = config["repos"][0]["hooks"].as_sequence().unwrap();
+    assert!(!used.is_empty());
+    for hook in used {
+        let id = hook["id"].as_str().unwrap();
+        assert!(hooks.iter().any(|h| h.id == id), "no hook `{id}`");
+    }
+    let readme = std::fs::read_to_string(common::root().join("README.md")).unwrap();
+    for hook in &hooks {
+        assert!(readme.contains(&format!("`{}`", hook.id)), "{} undocumented", hook.id);
+    }
+}
+
+/// The editor snippets start `glint lsp`, a command that exists.
+#[test]
+fn the_editor_snippets_start_the_language_server() {
+    let helix: toml::Value = toml::from_str(
+        readme_blocks("toml")
+            .iter()
+            .find(|b| b.contains("[language-server.glint]"))
+            .expect("the Helix snippet"),
+    )
+    .unwrap();
+    assert_eq!(helix["language-server"]["glint"]["command"].as_str(), Some("glint"));
+    assert_eq!(
+        helix["language-server"]["glint"]["args"].as_array().unwrap(),
+        &[toml::Value::String("lsp".into())]
+    );
+    assert_eq!(helix["language"][0]["language-servers"][0].as_str(), Some("glint"));
+    let lua = readme_blocks("lua").concat();
+    assert!(lua.contains("cmd = { \"glint\", \"lsp\" }"), "{lua}");
+    let ts = readme_blocks("ts").concat();
+    assert!(ts.contains("{ command: \"glint\", args: [\"lsp\"] }"), "{ts}");
+    let (code, stdout, _) = glint_in(&common::root(), &["lsp", "--help"]);
+    assert_eq!(code, 0, "{stdout}");
+}
+
+/// Every `--option` the README names is one some command has, every
+/// command appears in its Usage block, and the rule count is the registry's.
+#[test]
+fn the_readme_names_only_options_that_exist_and_the_right_counts() {
+    use clap::CommandFactory;
+    let readme = std::fs::read_to_string(common::root().join("README.md")).unwrap();
+    let mut root = glint::cli::Cli::command();
+    root.build();
+    let mut longs = std::collections::BTreeSet::new();
+    let mut stack = vec![&root];
+    while let Some(command) = stack.pop() {
+        longs.extend(command.get_arguments().filter_map(|a| a.get_long()));
+        stack.extend(command.get_subcommands());
+    }
+    // Options of other tools in the README's commands.
+    let others = ["release", "all-targets", "path", "example", "bench", "locked", "git", "test", "replot"];
+    let pattern = regex::Regex::new(r"(?:^|[^A-Za-z0-9-])--([a-z][a-z0-9-]*)").unwrap();
+    let mut unknown = Vec::new();
+    for captures in pattern.captures_iter(&readme) {
+        let name = &captures[1];
+        if !longs.contains(name) && !others.contains(&name) {
+            unknown.push(name.to_owned());
+        }
+    }
+    assert!(unknown.is_empty(), "the README names options no command has: {unknown:?}");
+    let usage = readme_section(&readme, "## Usage");
+    for command in root.get_subcommands().filter(|c| !c.is_hide_set()) {
+        let name = command.get_name();
+        if name == "help" {
+            continue;
+        }
+        assert!(usage.contains(&format!("glint {name}")) || (name == "check" && usage.contains("glint [check]")), "`glint {name}` is missing from the README's Usage");
+    }
+    let count = glint::lint::registry::RULES.len();
+    assert!(
+        readme.contains(&format!("`glint rules` lists them ({count})")),
+        "the README's rule count is not {count}"
+    );
+}
+
+fn readme_section<'a>(readme: &'a str, heading: &str) -> &'a str {
+    let start = readme.find(heading).unwrap();
+    let rest = &readme[start + heading.len()..];
+    let end = rest.find("\n## ").unwrap_or(rest.len());
+    &rest[..end]
+}

@@ -21,6 +21,7 @@ pub struct CostArgs {
     /// Print the source with a cost column per line (divergent lines marked `!`).
     #[arg(long)]
     annotate: bool,
+    /// `text` or `json` (`markdown` prints the text).
     #[arg(long, value_enum, default_value = "text")]
     format: ListFormat,
     /// Count every loop body once (the static cost, comparable with an

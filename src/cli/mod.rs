@@ -7,6 +7,7 @@ pub mod config;
 pub mod cost;
 mod files;
 mod init;
+pub mod reference;
 mod oracle;
 pub(crate) mod programs;
 pub mod stress;
@@ -47,6 +48,7 @@ enum Command {
     Version {
         /// Files and folders.
         paths: Vec<PathBuf>,
+        /// `text` or `json` (`markdown` prints the text).
         #[arg(long, value_enum, default_value = "text")]
         format: ListFormat,
         /// The stage of every input.
@@ -59,6 +61,7 @@ enum Command {
     Link {
         /// The program's shaders (several per stage allowed).
         paths: Vec<PathBuf>,
+        /// `text` or `json` (`markdown` prints the text).
         #[arg(long, value_enum, default_value = "text")]
         format: ListFormat,
         /// As for `check`: do not read or write the result cache. Linking
@@ -78,6 +81,7 @@ enum Command {
     Disagreements {
         /// Files and folders.
         paths: Vec<PathBuf>,
+        /// `text` or `json` (`markdown` prints the text).
         #[arg(long, value_enum, default_value = "text")]
         format: ListFormat,
         #[command(flatten)]
@@ -90,9 +94,13 @@ enum Command {
     /// Apply the fixes of the diagnostics (safe ones; unsafe too with `--unsafe`).
     Fix(FixArgs),
     /// Show a rule's documentation.
-    Explain { rule: String },
+    Explain {
+        /// A code (`GL0001`) or a name (`syntax-error`).
+        rule: String,
+    },
     /// List every rule.
     Rules {
+        /// `text`, `json`, or `markdown` (the page docs/rules.md is).
         #[arg(long, value_enum, default_value = "text")]
         format: ListFormat,
     },
@@ -107,6 +115,7 @@ enum Command {
     },
     /// Translate a GLSL 4.40-4.60 core shader to WGSL or SPIR-V (through naga).
     Translate {
+        /// The shader.
         file: PathBuf,
         /// `wgsl` or `spirv`.
         #[arg(long)]
@@ -131,6 +140,7 @@ enum Command {
     Init(init::InitArgs),
     /// Show the resolved configuration.
     Config {
+        /// Print the settings (the default and only action; kept for scripts).
         #[arg(long)]
         show: bool,
         #[command(flatten)]
@@ -211,22 +221,38 @@ pub struct FixArgs {
 #[derive(Subcommand, Debug)]
 enum DebugView {
     /// The directive scan and the parser's tokens.
-    Tokens { file: PathBuf },
+    Tokens {
+        /// The shader.
+        file: PathBuf,
+    },
     /// The syntax tree.
-    Ast { file: PathBuf },
+    Ast {
+        /// The shader.
+        file: PathBuf,
+    },
     /// Preprocess and parse only, with recovery: how many declarations and syntax errors.
-    Parse { file: PathBuf },
+    Parse {
+        /// The shader.
+        file: PathBuf,
+    },
     /// Resolved declarations and the uses left to the builtin tables.
-    Symbols { file: PathBuf },
+    Symbols {
+        /// The shader.
+        file: PathBuf,
+    },
     /// The uniformity analysis per statement, with the cause of each non-uniform verdict.
     Uniformity {
+        /// The shader.
         file: PathBuf,
         /// Print the cause graph in Graphviz `dot` syntax instead.
         #[arg(long)]
         dot: bool,
     },
     /// The value ranges of the operands of every operation the numeric rules judge.
-    Ranges { file: PathBuf },
+    Ranges {
+        /// The shader.
+        file: PathBuf,
+    },
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
@@ -298,8 +324,10 @@ pub struct CheckArgs {
     /// Files and folders to check; `-` reads stdin (needs `--stage`). With
     /// `--stage`, no path and a piped stdin, stdin is read.
     paths: Vec<PathBuf>,
+    /// The output format (default: human; `README.md`, Formats).
     #[arg(long, value_enum)]
     format: Option<Format>,
+    /// Colour the human output (default: auto, on a terminal).
     #[arg(long, value_enum)]
     color: Option<Color>,
     /// The stage of every input (beats the config, `#pragma shader_stage` and the extension).

@@ -19,6 +19,7 @@ pub struct StressArgs {
     /// The seed of the sampler (the same seed gives the same samples).
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// `text` or `json` (`markdown` prints the text).
     #[arg(long, value_enum, default_value = "text")]
     format: ListFormat,
     /// The stage of the file.
