@@ -374,3 +374,23 @@ fn readme_section<'a>(readme: &'a str, heading: &str) -> &'a str {
     let end = rest.find("\n## ").unwrap_or(rest.len());
     &rest[..end]
 }
+
+/// More files than the progress bar's threshold, stderr a pipe: nothing on
+/// stderr, in the human format as in the machine ones.
+#[test]
+fn no_progress_bar_when_stderr_is_not_a_terminal() {
+    let dir = tempfile::tempdir().unwrap();
+    for index in 0..=glint::cli::progress::MANY_FILES {
+        std::fs::write(
+            dir.path().join(format!("s{index}.frag")),
+            format!("#version 330 core\nout vec4 c;\nvoid main() {{ c = vec4({index}.0); }}\n"),
+        )
+        .unwrap();
+    }
+    for format in ["human", "json", "short"] {
+        let (code, stdout, stderr) =
+            glint_in(dir.path(), &["check", "--no-cache", "--no-config", "--format", format, "."]);
+        assert_eq!(code, 0, "{stdout}");
+        assert_eq!(stderr, "", "--format {format}");
+    }
+}

@@ -9,6 +9,7 @@ mod files;
 mod init;
 pub mod reference;
 mod oracle;
+pub mod progress;
 pub(crate) mod programs;
 pub mod stress;
 mod watch;
@@ -1390,6 +1391,10 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
     let stage = parse_stage(args.stage.as_ref())?;
     let oracles = oracle::requested(&args.cross_check)?;
     let cache = open_cache(&args, config_path.as_deref());
+    let show_progress = progress::allowed(
+        args.format.unwrap_or(Format::Human),
+        std::io::stderr().is_terminal(),
+    );
     let check_one = |input: &Input, settings: &Settings| match &cache {
         Some(cache) if input.path.as_os_str() != "<stdin>" => cache.check(input, settings),
         _ => check_source(input, settings),
@@ -1423,12 +1428,14 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
                 }
             }
         }
+        let progress = progress::Progress::start(jobs.len(), show_progress);
         let reports: Vec<FileReport> = run_parallel_heaviest_first(
             &jobs,
             args.jobs,
             |(input, _, _)| input.bytes.len(),
             |(input, settings, label)| {
                 let mut reports = check_one(input, settings);
+                progress.advance();
                 if let Some(label) = label {
                     for report in &mut reports {
                         report.stage_macro.get_or_insert_with(|| label.clone());
@@ -1440,6 +1447,7 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
         .into_iter()
         .flatten()
         .collect();
+        progress.finish();
         let links = link_all(&programs, &variants, args.jobs, &link_one);
         // Shaders under the paths that no program of the scene uses.
         let used: std::collections::HashSet<PathBuf> = programs
@@ -1474,15 +1482,21 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
             &args.paths,
             &settings,
         );
+        let progress = progress::Progress::start(inputs.len(), show_progress);
         let reports: Vec<FileReport> = run_parallel_heaviest_first(
             &inputs,
             args.jobs,
             |input| input.bytes.len(),
-            |input| check_one(input, &settings),
+            |input| {
+                let reports = check_one(input, &settings);
+                progress.advance();
+                reports
+            },
         )
         .into_iter()
         .flatten()
         .collect();
+        progress.finish();
         // The config's programs whose shaders are all among the inputs.
         let checked: std::collections::HashMap<PathBuf, &Input> = inputs
             .iter()
