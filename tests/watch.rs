@@ -160,3 +160,62 @@ fn watch_refuses_machine_formats() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("`--watch` prints changes as text"));
 }
+
+#[test]
+fn programs_of_the_config_are_linked_again() {
+    let dir = tempfile::tempdir().unwrap();
+    let root = dir.path();
+    std::fs::write(
+        root.join("glint.toml"),
+        "[[program]]\nname = \"lit\"\nshaders = [\"lit.vert\", \"lit.frag\"]\n",
+    )
+    .unwrap();
+    std::fs::write(
+        root.join("lit.vert"),
+        "#version 330 core\nout vec3 normal;\nvoid main() { normal = vec3(0.0); gl_Position = vec4(0.0); }\n",
+    )
+    .unwrap();
+    std::fs::write(
+        root.join("lit.frag"),
+        "#version 330 core\nin vec3 normal;\nout vec4 c;\nvoid main() { c = vec4(normal, 1.0); }\n",
+    )
+    .unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_glint"))
+        .args(["check", "--watch", "--color", "never", "."])
+        .current_dir(root)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let stdout = child.stdout.take().unwrap();
+    let (sender, lines) = mpsc::channel();
+    std::thread::spawn(move || {
+        for line in BufReader::new(stdout).lines().map_while(Result::ok) {
+            if sender.send(line).is_err() {
+                break;
+            }
+        }
+    });
+    let mut watching = Watching {
+        child,
+        lines,
+        seen: Vec::new(),
+    };
+    let first = watching.until("watching ");
+    assert_eq!(
+        first[0],
+        "checked 2 shaders: 0 errors, 0 warnings, 0 infos; linked 1 program: 0 errors, 0 warnings"
+    );
+    // The vertex shader stops writing what the fragment shader reads.
+    std::fs::write(
+        root.join("lit.vert"),
+        "#version 330 core\nvoid main() { gl_Position = vec4(0.0); }\n",
+    )
+    .unwrap();
+    let round = watching.until("checked ");
+    assert_eq!(round[0], "re-checked 1 shader: 1 file changed", "{round:#?}");
+    assert_eq!(round[1], "program `lit`: 1 new, 0 fixed", "{round:#?}");
+    assert_eq!(round[2], "+ lit.frag:2:9: error[GL0705]: the fragment input `normal` has no matching vertex output");
+    assert!(round.last().unwrap().ends_with("; linked 1 program: 1 error, 0 warnings"), "{round:#?}");
+}

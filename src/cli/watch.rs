@@ -8,7 +8,8 @@
 //! through the result cache, so a file saved unchanged costs a lookup. Events
 //! are debounced: a round starts once no event came for [`QUIET`] (at most
 //! [`LONGEST_WAIT`] after the first), so an editor's save (write, rename,
-//! touch) is one round.
+//! touch) is one round. The config's programs are linked again each round
+//! through the cache, and their diagnostics compared the same way.
 
 use std::collections::{BTreeMap, HashSet};
 use std::io::Write;
@@ -55,6 +56,8 @@ struct Session<'a> {
     config_path: Option<PathBuf>,
     stage: Option<crate::syntax::Stage>,
     files: BTreeMap<PathBuf, FileState>,
+    /// The config's programs whose shaders are all checked, by name.
+    programs: BTreeMap<String, FileState>,
 }
 
 pub(super) fn run(args: CheckArgs) -> Result<ExitCode, ToolError> {
@@ -88,6 +91,7 @@ pub(super) fn run(args: CheckArgs) -> Result<ExitCode, ToolError> {
         config_path,
         stage,
         files: BTreeMap::new(),
+        programs: BTreeMap::new(),
     };
 
     let (sender, events) = mpsc::channel();
@@ -256,13 +260,16 @@ impl Session<'_> {
     }
 
     /// Checks `inputs` through the cache; each with what it includes.
-    fn check(&self, inputs: &[&Input]) -> (Vec<(Vec<FileReport>, HashSet<PathBuf>)>, usize) {
-        let cache = super::open_cache(self.args, self.config_path.as_deref());
-        let results = super::run_parallel_heaviest_first(
+    fn check(
+        &self,
+        cache: Option<&cache::Cache>,
+        inputs: &[&Input],
+    ) -> Vec<(Vec<FileReport>, HashSet<PathBuf>)> {
+        super::run_parallel_heaviest_first(
             inputs,
             self.args.jobs,
             |input| input.bytes.len(),
-            |input| match &cache {
+            |input| match cache {
                 Some(cache) => (
                     cache.check(input, &self.settings),
                     cache.included(input, &self.settings),
@@ -272,24 +279,94 @@ impl Session<'_> {
                     cache::included_files(input, &self.settings),
                 ),
             },
-        );
-        let hits = cache.as_ref().map_or(0, |cache| {
-            cache.finish();
-            cache.hits.load(std::sync::atomic::Ordering::Relaxed)
-        });
-        (results, hits)
+        )
+    }
+
+    /// Links the config's programs whose shaders are all among `inputs`, as
+    /// `check` does, through the cache (a program none of whose files
+    /// changed is a hit). A program that cannot be resolved is reported and
+    /// left out.
+    fn link(
+        &self,
+        cache: Option<&cache::Cache>,
+        inputs: &[(PathBuf, Input)],
+    ) -> Vec<crate::link::LinkReport> {
+        use super::programs;
+        let checked: std::collections::HashMap<PathBuf, &Input> = inputs
+            .iter()
+            .map(|(_, input)| (programs::normal(&input.path), input))
+            .collect();
+        let configured = match super::configured_programs(self.config_path.as_deref(), None) {
+            Ok(configured) => configured,
+            Err(error) => {
+                super::report_tool_error(&error);
+                return Vec::new();
+            }
+        };
+        let chosen: Vec<programs::ResolvedProgram> = configured
+            .into_iter()
+            .filter(|program| {
+                program
+                    .files
+                    .iter()
+                    .all(|file| checked.contains_key(&programs::normal(file)))
+            })
+            .collect();
+        let hash_one = |input: &Input, settings: &Settings| match cache {
+            Some(cache) => cache.token_hash(input, settings),
+            None => crate::lint::engine::token_hash(input, settings),
+        };
+        let variants = match programs::variants(
+            &chosen,
+            &self.settings,
+            self.args.jobs,
+            &checked,
+            hash_one,
+        ) {
+            Ok((variants, _)) => variants,
+            Err(error) => {
+                super::report_tool_error(&error);
+                return Vec::new();
+            }
+        };
+        let link_one = |program: &crate::link::Program, settings: &Settings| match cache {
+            Some(cache) => cache.link(program, settings),
+            None => crate::link::link_program(program, settings),
+        };
+        super::link_all(&chosen, &variants, self.args.jobs, &link_one)
+    }
+
+    fn program_state(link: &crate::link::LinkReport) -> FileState {
+        state(
+            format!("program `{}`", link.name),
+            Vec::new(),
+            HashSet::new(),
+            std::slice::from_ref(&link.report),
+        )
     }
 
     fn first_round(&mut self, inputs: Vec<(PathBuf, Input)>) -> Result<(), ToolError> {
+        let cache = super::open_cache(self.args, self.config_path.as_deref());
         let refs: Vec<&Input> = inputs.iter().map(|(_, input)| input).collect();
-        let (results, _) = self.check(&refs);
+        let results = self.check(cache.as_ref(), &refs);
+        let links = self.link(cache.as_ref(), &inputs);
+        if let Some(cache) = &cache {
+            cache.finish();
+        }
         let mut all = Vec::new();
         for ((path, input), (reports, included)) in inputs.into_iter().zip(results) {
-            self.files
-                .insert(path, state(&input, included, &reports));
+            self.files.insert(
+                path,
+                state(crate::report::display_path(&input.path), input.bytes, included, &reports),
+            );
             all.extend(reports);
         }
         all.sort_by(|a, b| (&a.path, a.stage).cmp(&(&b.path, b.stage)));
+        for link in &links {
+            self.programs
+                .insert(link.name.clone(), Self::program_state(link));
+        }
+        all.extend(links.into_iter().map(|link| link.report));
         let mut stdout = std::io::stdout().lock();
         match self.args.format.unwrap_or(Format::Human) {
             Format::Short => {
@@ -353,7 +430,19 @@ impl Session<'_> {
             return;
         }
         let refs: Vec<&Input> = affected.iter().map(|(_, input)| input).collect();
-        let (results, hits) = self.check(&refs);
+        let cache = super::open_cache(self.args, self.config_path.as_deref());
+        let results = self.check(cache.as_ref(), &refs);
+        let hits = cache.as_ref().map_or(0, |cache| {
+            cache.hits.load(std::sync::atomic::Ordering::Relaxed)
+        });
+        let links = if self.programs.is_empty() && !all && !self.has_configured_programs() {
+            Vec::new()
+        } else {
+            self.link(cache.as_ref(), &inputs)
+        };
+        if let Some(cache) = &cache {
+            cache.finish();
+        }
         let mut out = String::new();
         let mut differing = 0;
         for path in &removed {
@@ -370,7 +459,7 @@ impl Session<'_> {
             }
         }
         for ((path, input), (reports, included)) in affected.into_iter().zip(results) {
-            let new = state(input, included, &reports);
+            let new = state(crate::report::display_path(&input.path), input.bytes.clone(), included, &reports);
             let old_lines = self
                 .files
                 .get(path)
@@ -394,6 +483,42 @@ impl Session<'_> {
             }
             self.files.insert(path.clone(), new);
         }
+        let mut linked = BTreeMap::new();
+        for link in &links {
+            linked.insert(link.name.clone(), Self::program_state(link));
+        }
+        let names: std::collections::BTreeSet<String> = self
+            .programs
+            .keys()
+            .chain(linked.keys())
+            .cloned()
+            .collect();
+        for name in names {
+            let old_lines = self
+                .programs
+                .get(&name)
+                .map(|s| s.lines.clone())
+                .unwrap_or_default();
+            let new_lines = linked.get(&name).map(|s| s.lines.clone()).unwrap_or_default();
+            let (appeared, fixed) = difference(&old_lines, &new_lines);
+            if appeared.is_empty() && fixed.is_empty() {
+                continue;
+            }
+            differing += 1;
+            out.push_str(&format!(
+                "program `{}`: {} new, {} fixed\n",
+                crate::report::escape_controls(&name),
+                appeared.len(),
+                fixed.len()
+            ));
+            for line in fixed {
+                out.push_str(&format!("- {}\n", line.shown));
+            }
+            for line in appeared {
+                out.push_str(&format!("+ {}\n", line.shown));
+            }
+        }
+        self.programs = linked;
         let checked = refs.len();
         let mut stdout = std::io::stdout().lock();
         let _ = write!(
@@ -418,6 +543,13 @@ impl Session<'_> {
         let _ = stdout.flush();
     }
 
+    /// Whether the config declares programs (a round may make one linkable).
+    fn has_configured_programs(&self) -> bool {
+        self.config_path.as_deref().is_some_and(|path| {
+            super::config::load(path).is_ok_and(|(file, _)| !file.program.is_empty())
+        })
+    }
+
     fn totals(&self) -> String {
         let plural = |n: usize| if n == 1 { "" } else { "s" };
         let (mut errors, mut warnings, mut infos) = (0, 0, 0);
@@ -427,17 +559,29 @@ impl Session<'_> {
             infos += state.infos;
         }
         let files = self.files.len();
-        format!(
+        let mut text = format!(
             "checked {files} shader{}: {errors} error{}, {warnings} warning{}, {infos} info{}",
             plural(files),
             plural(errors),
             plural(warnings),
             plural(infos)
-        )
+        );
+        if !self.programs.is_empty() {
+            let count = self.programs.len();
+            let errors: usize = self.programs.values().map(|p| p.errors).sum();
+            let warnings: usize = self.programs.values().map(|p| p.warnings).sum();
+            text.push_str(&format!(
+                "; linked {count} program{}: {errors} error{}, {warnings} warning{}",
+                plural(count),
+                plural(errors),
+                plural(warnings)
+            ));
+        }
+        text
     }
 }
 
-fn state(input: &Input, included: HashSet<PathBuf>, reports: &[FileReport]) -> FileState {
+fn state(name: String, bytes: Vec<u8>, included: HashSet<PathBuf>, reports: &[FileReport]) -> FileState {
     let summary = crate::report::summarize(reports);
     let mut lines = Vec::new();
     for report in reports {
@@ -464,8 +608,8 @@ fn state(input: &Input, included: HashSet<PathBuf>, reports: &[FileReport]) -> F
         }
     }
     FileState {
-        name: crate::report::display_path(&input.path),
-        bytes: input.bytes.clone(),
+        name,
+        bytes,
         included,
         lines,
         errors: summary.errors,
