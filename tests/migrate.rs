@@ -599,7 +599,10 @@ fn the_position_is_attribute_zero_and_uniforms_say_their_space() {
         .collect();
     assert_eq!(attributes, [("glint_Vertex", 0), ("glint_Normal", 1)]);
     let vertex = result.files[0].after.as_deref().unwrap();
-    assert!(vertex.contains("layout(location = 0) in vec4 glint_Vertex;"), "{vertex}");
+    assert!(
+        vertex.contains("layout(location = 0) in vec4 glint_Vertex;"),
+        "{vertex}"
+    );
     let report = glint::migrate::render_host(&result.host);
     assert!(
         report.contains("glint_LightSource: ") && report.contains("`position` in eye space"),

@@ -82,7 +82,11 @@ fn a_change_rechecks_what_depends_on_it_and_prints_only_what_changed() {
     let dir = tempfile::tempdir().unwrap();
     let root = dir.path();
     std::fs::write(root.join("main.frag"), MAIN).unwrap();
-    std::fs::write(root.join("lib.glsl"), "vec4 shade() { return vec4(1.0); }\n").unwrap();
+    std::fs::write(
+        root.join("lib.glsl"),
+        "vec4 shade() { return vec4(1.0); }\n",
+    )
+    .unwrap();
     std::fs::write(root.join("other.frag"), OTHER).unwrap();
     let mut watching = Watching::start(root, &["."]);
     let first = watching.until("watching ");
@@ -95,7 +99,11 @@ fn a_change_rechecks_what_depends_on_it_and_prints_only_what_changed() {
     );
 
     // The include changes: only its includer is checked again.
-    std::fs::write(root.join("lib.glsl"), "vec4 shade() { return vec3(1.0); }\n").unwrap();
+    std::fs::write(
+        root.join("lib.glsl"),
+        "vec4 shade() { return vec3(1.0); }\n",
+    )
+    .unwrap();
     let round = watching.until("checked ");
     assert_eq!(
         round,
@@ -137,18 +145,31 @@ fn a_change_rechecks_what_depends_on_it_and_prints_only_what_changed() {
     );
 
     // A fix is reported as fixed; a removed file takes its diagnostics along.
-    std::fs::write(root.join("lib.glsl"), "vec4 shade() { return vec4(1.0); }\n").unwrap();
+    std::fs::write(
+        root.join("lib.glsl"),
+        "vec4 shade() { return vec4(1.0); }\n",
+    )
+    .unwrap();
     let round = watching.until("checked ");
     assert_eq!(round[1], "./main.frag: 0 new, 3 fixed", "{round:#?}");
-    assert_eq!(round.last().unwrap(), "checked 2 shaders: 0 errors, 0 warnings, 0 infos");
+    assert_eq!(
+        round.last().unwrap(),
+        "checked 2 shaders: 0 errors, 0 warnings, 0 infos"
+    );
     std::fs::write(root.join("bad.vert"), "void main() { x }\n").unwrap();
     let round = watching.until("checked ");
     assert!(round[0].starts_with("re-checked 1 shader"), "{round:#?}");
     assert_eq!(round[1], "./bad.vert: 2 new, 0 fixed", "{round:#?}");
     std::fs::remove_file(root.join("bad.vert")).unwrap();
     let round = watching.until("checked ");
-    assert!(round.iter().any(|l| l == "./bad.vert: removed (2 fixed)"), "{round:#?}");
-    assert_eq!(round.last().unwrap(), "checked 2 shaders: 0 errors, 0 warnings, 0 infos");
+    assert!(
+        round.iter().any(|l| l == "./bad.vert: removed (2 fixed)"),
+        "{round:#?}"
+    );
+    assert_eq!(
+        round.last().unwrap(),
+        "checked 2 shaders: 0 errors, 0 warnings, 0 infos"
+    );
 }
 
 #[test]
@@ -214,8 +235,20 @@ fn programs_of_the_config_are_linked_again() {
     )
     .unwrap();
     let round = watching.until("checked ");
-    assert_eq!(round[0], "re-checked 1 shader: 1 file changed", "{round:#?}");
+    assert_eq!(
+        round[0], "re-checked 1 shader: 1 file changed",
+        "{round:#?}"
+    );
     assert_eq!(round[1], "program `lit`: 1 new, 0 fixed", "{round:#?}");
-    assert_eq!(round[2], "+ lit.frag:2:9: error[GL0705]: the fragment input `normal` has no matching vertex output");
-    assert!(round.last().unwrap().ends_with("; linked 1 program: 1 error, 0 warnings"), "{round:#?}");
+    assert_eq!(
+        round[2],
+        "+ lit.frag:2:9: error[GL0705]: the fragment input `normal` has no matching vertex output"
+    );
+    assert!(
+        round
+            .last()
+            .unwrap()
+            .ends_with("; linked 1 program: 1 error, 0 warnings"),
+        "{round:#?}"
+    );
 }

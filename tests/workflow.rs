@@ -51,7 +51,10 @@ fn init_writes_a_config_the_loader_reads_and_never_overwrites_one() {
     assert!(stdout.contains("4 shaders found"), "{stdout}");
     let text = std::fs::read_to_string(root.join("glint.toml")).unwrap();
     assert!(text.contains("#   fragment: 3\n#   vertex: 1\n"), "{text}");
-    assert!(text.contains("\ndefault-version = \"330 core\"\n"), "{text}");
+    assert!(
+        text.contains("\ndefault-version = \"330 core\"\n"),
+        "{text}"
+    );
     assert!(text.contains("\ntarget-env = \"opengl\"\n"), "{text}");
     assert!(text.contains("# [[program]]\n"), "{text}");
 
@@ -83,7 +86,10 @@ fn init_writes_a_config_the_loader_reads_and_never_overwrites_one() {
     std::fs::write(&path, "# mine\n").unwrap();
     let (code, _, stderr) = glint_in(root, &["init"]);
     assert_eq!(code, 2);
-    assert!(stderr.contains("exists; pass `--force` to replace it"), "{stderr}");
+    assert!(
+        stderr.contains("exists; pass `--force` to replace it"),
+        "{stderr}"
+    );
     assert_eq!(std::fs::read_to_string(&path).unwrap(), "# mine\n");
     let (code, _, _) = glint_in(root, &["init", "--force"]);
     assert_eq!(code, 0);
@@ -154,7 +160,17 @@ fn the_pre_commit_hooks_run_as_pre_commit_runs_them() {
         assert!(!root.join(".glint-cache").exists());
         if hook.pass_filenames {
             let pattern = regex::Regex::new(hook.files.as_deref().unwrap()).unwrap();
-            for name in ["a.vert", "a.TESC", "a.tese", "a.geom", "a.frag", "a.comp", "a.vs", "a.fsh", "a.frag.glsl"] {
+            for name in [
+                "a.vert",
+                "a.TESC",
+                "a.tese",
+                "a.geom",
+                "a.frag",
+                "a.comp",
+                "a.vs",
+                "a.fsh",
+                "a.frag.glsl",
+            ] {
                 assert!(pattern.is_match(name), "{name}");
                 assert!(glint::syntax::Stage::from_path(Path::new(name)).is_some());
             }
@@ -166,7 +182,10 @@ fn the_pre_commit_hooks_run_as_pre_commit_runs_them() {
             args.push("bad.frag");
             let (code, stdout, _) = glint_in(root, &args);
             assert_eq!(code, 1, "{stdout}");
-            assert!(stdout.contains("\nbad.frag:1:16: error[GL0001]: "), "{stdout}");
+            assert!(
+                stdout.contains("\nbad.frag:1:16: error[GL0001]: "),
+                "{stdout}"
+            );
             std::fs::remove_file(root.join("bad.frag")).unwrap();
         }
     }
@@ -212,7 +231,11 @@ fn readme_blocks(language: &str) -> Vec<String> {
 /// Runs a recipe's shell line with the glint under test first on the PATH.
 fn shell(dir: &Path, line: &str) -> (i32, String) {
     let bin = Path::new(env!("CARGO_BIN_EXE_glint")).parent().unwrap();
-    let path = format!("{}:{}", bin.display(), std::env::var("PATH").unwrap_or_default());
+    let path = format!(
+        "{}:{}",
+        bin.display(),
+        std::env::var("PATH").unwrap_or_default()
+    );
     let out = Command::new("sh")
         .args(["-c", line])
         .current_dir(dir)
@@ -262,7 +285,11 @@ fn the_github_actions_recipe_runs_and_exits_as_documented() {
     for line in &glint_steps {
         assert_eq!(shell(root, line).0, 0, "{line}");
     }
-    std::fs::write(root.join("shaders/bad.frag"), "#version 330 core\nvoid main() { x }\n").unwrap();
+    std::fs::write(
+        root.join("shaders/bad.frag"),
+        "#version 330 core\nvoid main() { x }\n",
+    )
+    .unwrap();
     let (code, stdout) = shell(root, glint_steps[0]);
     assert_eq!(code, 1, "{stdout}");
     assert!(
@@ -300,7 +327,11 @@ fn the_pre_commit_recipe_names_hooks_that_exist() {
     }
     let readme = std::fs::read_to_string(common::root().join("README.md")).unwrap();
     for hook in &hooks {
-        assert!(readme.contains(&format!("`{}`", hook.id)), "{} undocumented", hook.id);
+        assert!(
+            readme.contains(&format!("`{}`", hook.id)),
+            "{} undocumented",
+            hook.id
+        );
     }
 }
 
@@ -314,16 +345,27 @@ fn the_editor_snippets_start_the_language_server() {
             .expect("the Helix snippet"),
     )
     .unwrap();
-    assert_eq!(helix["language-server"]["glint"]["command"].as_str(), Some("glint"));
     assert_eq!(
-        helix["language-server"]["glint"]["args"].as_array().unwrap(),
+        helix["language-server"]["glint"]["command"].as_str(),
+        Some("glint")
+    );
+    assert_eq!(
+        helix["language-server"]["glint"]["args"]
+            .as_array()
+            .unwrap(),
         &[toml::Value::String("lsp".into())]
     );
-    assert_eq!(helix["language"][0]["language-servers"][0].as_str(), Some("glint"));
+    assert_eq!(
+        helix["language"][0]["language-servers"][0].as_str(),
+        Some("glint")
+    );
     let lua = readme_blocks("lua").concat();
     assert!(lua.contains("cmd = { \"glint\", \"lsp\" }"), "{lua}");
     let ts = readme_blocks("ts").concat();
-    assert!(ts.contains("{ command: \"glint\", args: [\"lsp\"] }"), "{ts}");
+    assert!(
+        ts.contains("{ command: \"glint\", args: [\"lsp\"] }"),
+        "{ts}"
+    );
     let (code, stdout, _) = glint_in(&common::root(), &["lsp", "--help"]);
     assert_eq!(code, 0, "{stdout}");
 }
@@ -343,7 +385,17 @@ fn the_readme_names_only_options_that_exist_and_the_right_counts() {
         stack.extend(command.get_subcommands());
     }
     // Options of other tools in the README's commands.
-    let others = ["release", "all-targets", "path", "example", "bench", "locked", "git", "test", "replot"];
+    let others = [
+        "release",
+        "all-targets",
+        "path",
+        "example",
+        "bench",
+        "locked",
+        "git",
+        "test",
+        "replot",
+    ];
     let pattern = regex::Regex::new(r"(?:^|[^A-Za-z0-9-])--([a-z][a-z0-9-]*)").unwrap();
     let mut unknown = Vec::new();
     for captures in pattern.captures_iter(&readme) {
@@ -352,14 +404,21 @@ fn the_readme_names_only_options_that_exist_and_the_right_counts() {
             unknown.push(name.to_owned());
         }
     }
-    assert!(unknown.is_empty(), "the README names options no command has: {unknown:?}");
+    assert!(
+        unknown.is_empty(),
+        "the README names options no command has: {unknown:?}"
+    );
     let usage = readme_section(&readme, "## Usage");
     for command in root.get_subcommands().filter(|c| !c.is_hide_set()) {
         let name = command.get_name();
         if name == "help" {
             continue;
         }
-        assert!(usage.contains(&format!("glint {name}")) || (name == "check" && usage.contains("glint [check]")), "`glint {name}` is missing from the README's Usage");
+        assert!(
+            usage.contains(&format!("glint {name}"))
+                || (name == "check" && usage.contains("glint [check]")),
+            "`glint {name}` is missing from the README's Usage"
+        );
     }
     let count = glint::lint::registry::RULES.len();
     assert!(
@@ -388,8 +447,17 @@ fn no_progress_bar_when_stderr_is_not_a_terminal() {
         .unwrap();
     }
     for format in ["human", "json", "short"] {
-        let (code, stdout, stderr) =
-            glint_in(dir.path(), &["check", "--no-cache", "--no-config", "--format", format, "."]);
+        let (code, stdout, stderr) = glint_in(
+            dir.path(),
+            &[
+                "check",
+                "--no-cache",
+                "--no-config",
+                "--format",
+                format,
+                ".",
+            ],
+        );
         assert_eq!(code, 0, "{stdout}");
         assert_eq!(stderr, "", "--format {format}");
     }

@@ -116,11 +116,20 @@ mod tests {
             .output()
             .expect("glint runs");
         // Exit 1: `broken.frag` has errors (2 would be a usage or I/O error).
-        assert_eq!(out.status.code(), Some(1), "{}", String::from_utf8_lossy(&out.stderr));
+        assert_eq!(
+            out.status.code(),
+            Some(1),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
         let mut lines = Vec::new();
         for file in json["files"].as_array().expect("files") {
-            lines.push(format!("{} ({})", file["path"].as_str().unwrap_or("?"), file["verdict"]));
+            lines.push(format!(
+                "{} ({})",
+                file["path"].as_str().unwrap_or("?"),
+                file["verdict"]
+            ));
             for diagnostic in file["diagnostics"].as_array().into_iter().flatten() {
                 lines.push(format!(
                     "  {}:{} {} {} {}",

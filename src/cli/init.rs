@@ -73,7 +73,10 @@ pub fn config_text(shaders: &[(PathBuf, String)]) -> String {
     let mut without_version = 0;
     let mut vulkan = Vec::new();
     for (path, text) in shaders {
-        let stage = Stage::from_path(path).map_or("unknown (.glsl: from `#pragma shader_stage`, `[stages]` or `--stage`)", Stage::name);
+        let stage = Stage::from_path(path).map_or(
+            "unknown (.glsl: from `#pragma shader_stage`, `[stages]` or `--stage`)",
+            Stage::name,
+        );
         *stages.entry(stage).or_default() += 1;
         match directives::scan(0, text).version {
             Some(version) => {
@@ -124,10 +127,15 @@ pub fn config_text(shaders: &[(PathBuf, String)]) -> String {
     match &guessed {
         Some(spelled) => {
             out.push_str("# Guessed: the version most of the project's shaders declare.\n");
-            out.push_str(&format!("default-version = {}\n", super::toml_string(spelled)));
+            out.push_str(&format!(
+                "default-version = {}\n",
+                super::toml_string(spelled)
+            ));
         }
         None => {
-            out.push_str("# No shader declares one: glint compiles such files as GLSL 1.10, as a GL\n");
+            out.push_str(
+                "# No shader declares one: glint compiles such files as GLSL 1.10, as a GL\n",
+            );
             out.push_str("# compiler does. Say what your loader prepends, e.g. \"330 core\" or \"300 es\".\n");
             out.push_str("# default-version = \"330 core\"\n");
         }
@@ -183,7 +191,11 @@ fn uses_vulkan_layouts(text: &str) -> bool {
         let vulkan = inside
             .split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
             .filter(|word| !word.is_empty())
-            .any(|word| layouts.iter().any(|row| row.vulkan_only && row.name == word));
+            .any(|word| {
+                layouts
+                    .iter()
+                    .any(|row| row.vulkan_only && row.name == word)
+            });
         if vulkan {
             return true;
         }

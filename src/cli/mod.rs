@@ -7,10 +7,10 @@ pub mod config;
 pub mod cost;
 mod files;
 mod init;
-pub mod reference;
 mod oracle;
-pub mod progress;
 pub(crate) mod programs;
+pub mod progress;
+pub mod reference;
 pub mod stress;
 mod watch;
 

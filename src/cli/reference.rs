@@ -62,7 +62,10 @@ fn section(out: &mut String, parent: &str, command: &clap::Command) {
     let mut usage = command.clone().bin_name(&path);
     out.push_str(&format!(
         "```\n{}\n```\n\n",
-        usage.render_usage().to_string().trim_start_matches("Usage: ")
+        usage
+            .render_usage()
+            .to_string()
+            .trim_start_matches("Usage: ")
     ));
     let arguments: Vec<&clap::Arg> = command
         .get_arguments()
@@ -76,11 +79,12 @@ fn section(out: &mut String, parent: &str, command: &clap::Command) {
                 spelling(arg),
                 values(arg),
                 defaults(arg),
-                cell(&arg
-                    .get_long_help()
-                    .or(arg.get_help())
-                    .map(|h| h.to_string())
-                    .unwrap_or_default())
+                cell(
+                    &arg.get_long_help()
+                        .or(arg.get_help())
+                        .map(|h| h.to_string())
+                        .unwrap_or_default()
+                )
             ));
         }
     }
@@ -108,7 +112,14 @@ fn spelling(arg: &clap::Arg) -> String {
         forms.push(format!("`--{long}`"));
     }
     if forms.is_empty() {
-        return format!("`{value}`{}", if arg.is_required_set() { "" } else { " (optional)" });
+        return format!(
+            "`{value}`{}",
+            if arg.is_required_set() {
+                ""
+            } else {
+                " (optional)"
+            }
+        );
     }
     let forms = forms.join(", ");
     if takes_value {

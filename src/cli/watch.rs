@@ -214,10 +214,7 @@ fn take(event: notify::Result<notify::Event>, changed: &mut HashSet<PathBuf>) {
         return;
     }
     for path in event.paths {
-        if path
-            .components()
-            .any(|c| c.as_os_str() == cache::DIRECTORY)
-        {
+        if path.components().any(|c| c.as_os_str() == cache::DIRECTORY) {
             continue;
         }
         changed.insert(canonical(&path));
@@ -316,19 +313,14 @@ impl Session<'_> {
             Some(cache) => cache.token_hash(input, settings),
             None => crate::lint::engine::token_hash(input, settings),
         };
-        let variants = match programs::variants(
-            &chosen,
-            &self.settings,
-            self.args.jobs,
-            &checked,
-            hash_one,
-        ) {
-            Ok((variants, _)) => variants,
-            Err(error) => {
-                super::report_tool_error(&error);
-                return Vec::new();
-            }
-        };
+        let variants =
+            match programs::variants(&chosen, &self.settings, self.args.jobs, &checked, hash_one) {
+                Ok((variants, _)) => variants,
+                Err(error) => {
+                    super::report_tool_error(&error);
+                    return Vec::new();
+                }
+            };
         let link_one = |program: &crate::link::Program, settings: &Settings| match cache {
             Some(cache) => cache.link(program, settings),
             None => crate::link::link_program(program, settings),
@@ -357,7 +349,12 @@ impl Session<'_> {
         for ((path, input), (reports, included)) in inputs.into_iter().zip(results) {
             self.files.insert(
                 path,
-                state(crate::report::display_path(&input.path), input.bytes, included, &reports),
+                state(
+                    crate::report::display_path(&input.path),
+                    input.bytes,
+                    included,
+                    &reports,
+                ),
             );
             all.extend(reports);
         }
@@ -373,9 +370,8 @@ impl Session<'_> {
                 let _ = write!(stdout, "{}", crate::report::render_short(&all));
             }
             _ => {
-                let mut writer = codespan_reporting::term::termcolor::StandardStream::stdout(
-                    self.color(),
-                );
+                let mut writer =
+                    codespan_reporting::term::termcolor::StandardStream::stdout(self.color());
                 crate::report::render_human(&all, &mut writer)
                     .map_err(|e| ToolError::Io(e.to_string()))?;
             }
@@ -459,7 +455,12 @@ impl Session<'_> {
             }
         }
         for ((path, input), (reports, included)) in affected.into_iter().zip(results) {
-            let new = state(crate::report::display_path(&input.path), input.bytes.clone(), included, &reports);
+            let new = state(
+                crate::report::display_path(&input.path),
+                input.bytes.clone(),
+                included,
+                &reports,
+            );
             let old_lines = self
                 .files
                 .get(path)
@@ -487,19 +488,18 @@ impl Session<'_> {
         for link in &links {
             linked.insert(link.name.clone(), Self::program_state(link));
         }
-        let names: std::collections::BTreeSet<String> = self
-            .programs
-            .keys()
-            .chain(linked.keys())
-            .cloned()
-            .collect();
+        let names: std::collections::BTreeSet<String> =
+            self.programs.keys().chain(linked.keys()).cloned().collect();
         for name in names {
             let old_lines = self
                 .programs
                 .get(&name)
                 .map(|s| s.lines.clone())
                 .unwrap_or_default();
-            let new_lines = linked.get(&name).map(|s| s.lines.clone()).unwrap_or_default();
+            let new_lines = linked
+                .get(&name)
+                .map(|s| s.lines.clone())
+                .unwrap_or_default();
             let (appeared, fixed) = difference(&old_lines, &new_lines);
             if appeared.is_empty() && fixed.is_empty() {
                 continue;
@@ -581,7 +581,12 @@ impl Session<'_> {
     }
 }
 
-fn state(name: String, bytes: Vec<u8>, included: HashSet<PathBuf>, reports: &[FileReport]) -> FileState {
+fn state(
+    name: String,
+    bytes: Vec<u8>,
+    included: HashSet<PathBuf>,
+    reports: &[FileReport],
+) -> FileState {
     let summary = crate::report::summarize(reports);
     let mut lines = Vec::new();
     for report in reports {

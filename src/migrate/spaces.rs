@@ -81,8 +81,13 @@ mod tests {
     #[test]
     fn the_light_position_is_in_eye_space() {
         let text = describe("gl_LightSource", &["diffuse", "position"]).unwrap();
-        assert_eq!(text, "`position` in eye space (glLight's position times the model-view matrix at the call)");
+        assert_eq!(
+            text,
+            "`position` in eye space (glLight's position times the model-view matrix at the call)"
+        );
         assert_eq!(describe("gl_LightSource", &["diffuse"]), None);
-        assert!(describe("gl_ModelViewMatrix", &[]).unwrap().contains("eye space"));
+        assert!(describe("gl_ModelViewMatrix", &[])
+            .unwrap()
+            .contains("eye space"));
     }
 }
