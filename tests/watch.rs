@@ -252,3 +252,24 @@ fn programs_of_the_config_are_linked_again() {
         "{round:#?}"
     );
 }
+
+/// A file named on the command line, saved as editors often do (a new file
+/// renamed over the old one), is still watched after the save.
+#[test]
+fn a_named_file_saved_by_rename_stays_watched() {
+    let dir = tempfile::tempdir().unwrap();
+    let root = dir.path();
+    std::fs::write(root.join("other.frag"), OTHER).unwrap();
+    let mut watching = Watching::start(root, &["other.frag"]);
+    watching.until("watching ");
+    let save = |text: &str| {
+        std::fs::write(root.join(".other.frag.swp"), text).unwrap();
+        std::fs::rename(root.join(".other.frag.swp"), root.join("other.frag")).unwrap();
+    };
+    save("#version 330 core\nout vec4 c;\nvoid main() { c = vec4(0.0) }\n");
+    let round = watching.until("checked ");
+    assert_eq!(round[1], "other.frag: 1 new, 0 fixed", "{round:#?}");
+    save(OTHER);
+    let round = watching.until("checked ");
+    assert_eq!(round[1], "other.frag: 0 new, 1 fixed", "{round:#?}");
+}

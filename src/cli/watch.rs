@@ -99,7 +99,8 @@ pub(super) fn run(args: CheckArgs) -> Result<ExitCode, ToolError> {
         let _ = sender.send(event);
     })
     .map_err(|e| ToolError::Io(format!("cannot watch files: {e}")))?;
-    let mut watched = HashSet::new();
+    // Watched folders, and whether their subfolders are watched too.
+    let mut watched: std::collections::HashMap<PathBuf, bool> = std::collections::HashMap::new();
     let roots = session.roots();
     for root in &roots {
         watch(&mut watcher, &mut watched, root)?;
@@ -154,7 +155,11 @@ pub(super) fn run(args: CheckArgs) -> Result<ExitCode, ToolError> {
             .values()
             .flat_map(|f| &f.included)
             .filter_map(|p| p.parent().map(Path::to_path_buf))
-            .filter(|dir| !watched.iter().any(|w: &PathBuf| dir.starts_with(w)))
+            .filter(|dir| {
+                !watched.iter().any(|(folder, recursive)| {
+                    dir == folder || (*recursive && dir.starts_with(folder))
+                })
+            })
             .collect();
         for dir in outside {
             let _ = watch(&mut watcher, &mut watched, &dir);
@@ -165,18 +170,28 @@ pub(super) fn run(args: CheckArgs) -> Result<ExitCode, ToolError> {
 
 fn watch(
     watcher: &mut notify::RecommendedWatcher,
-    watched: &mut HashSet<PathBuf>,
+    watched: &mut std::collections::HashMap<PathBuf, bool>,
     path: &Path,
 ) -> Result<(), ToolError> {
-    let canonical = std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf());
-    if !watched.insert(canonical.clone()) {
-        return Ok(());
-    }
+    let mut canonical = std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf());
     let mode = if canonical.is_dir() {
         RecursiveMode::Recursive
     } else {
+        // A file's folder: an editor that saves by renaming a new file over
+        // the old one would end a watch on the file itself.
+        if let Some(parent) = canonical.parent() {
+            canonical = parent.to_path_buf();
+        }
         RecursiveMode::NonRecursive
     };
+    let recursive = mode == RecursiveMode::Recursive;
+    if watched
+        .get(&canonical)
+        .is_some_and(|was| *was || !recursive)
+    {
+        return Ok(());
+    }
+    watched.insert(canonical.clone(), recursive);
     watcher
         .watch(&canonical, mode)
         .map_err(|e| ToolError::Io(format!("cannot watch `{}`: {e}", path.display())))
