@@ -109,6 +109,30 @@ fn init_guesses_vulkan_from_vulkan_only_layouts() {
     assert!(stdout.contains("\ntarget-env = \"vulkan\"\n"), "{stdout}");
     assert!(stdout.contains("\ndefault-version = \"450\"\n"), "{stdout}");
     assert!(!dir.path().join("glint.toml").exists());
+    // `std430` is Vulkan-only on uniform blocks, not on buffers: OpenGL.
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("r.comp"),
+        "#version 430 core\nlayout(local_size_x = 64) in;\nlayout(std430, binding = 0) buffer Data { float v[]; };\nvoid main() { v[gl_GlobalInvocationID.x] = 0.0; }\n",
+    )
+    .unwrap();
+    let (code, stdout, _) = glint_in(dir.path(), &["init", "--stdout"]);
+    assert_eq!(code, 0);
+    assert!(stdout.contains("\ntarget-env = \"opengl\"\n"), "{stdout}");
+}
+
+/// The README's quick start: the corpus has shaders wrong on purpose, so
+/// `check` exits 1 without `--exit-zero` and 0 with it.
+#[test]
+fn the_quick_start_exits_as_documented() {
+    let readme = std::fs::read_to_string(common::root().join("README.md")).unwrap();
+    assert!(readme.contains("cargo run --release -- check --exit-zero corpus/"));
+    let root = common::root();
+    assert_eq!(
+        glint_in(&root, &["check", "--no-cache", "--exit-zero", "corpus/"]).0,
+        0
+    );
+    assert_eq!(glint_in(&root, &["check", "--no-cache", "corpus/"]).0, 1);
 }
 
 #[derive(serde::Deserialize)]

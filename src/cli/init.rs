@@ -177,10 +177,15 @@ pub fn config_text(shaders: &[(PathBuf, String)]) -> String {
     out
 }
 
-/// Whether `text` has a `layout(...)` naming an identifier that only exists
-/// for Vulkan (`rules/layout.toml`, `vulkan_only`).
+/// Whether `text` has a `layout(...)` naming an identifier that exists only
+/// for Vulkan: every row of `rules/layout.toml` with its name is `vulkan_only`
+/// (`std430` is Vulkan-only on uniform blocks, not on buffers).
 fn uses_vulkan_layouts(text: &str) -> bool {
     let layouts = &crate::sema::builtins::builtins().layouts;
+    let vulkan_only = |word: &str| {
+        let mut rows = layouts.iter().filter(|row| row.name == word).peekable();
+        rows.peek().is_some() && rows.all(|row| row.vulkan_only)
+    };
     let mut rest = text;
     while let Some(at) = rest.find("layout") {
         rest = &rest[at + "layout".len()..];
@@ -191,11 +196,7 @@ fn uses_vulkan_layouts(text: &str) -> bool {
         let vulkan = inside
             .split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
             .filter(|word| !word.is_empty())
-            .any(|word| {
-                layouts
-                    .iter()
-                    .any(|row| row.vulkan_only && row.name == word)
-            });
+            .any(vulkan_only);
         if vulkan {
             return true;
         }
