@@ -6,9 +6,13 @@ mod cache;
 pub mod config;
 pub mod cost;
 mod files;
+mod init;
 mod oracle;
 pub(crate) mod programs;
+pub mod progress;
+pub mod reference;
 pub mod stress;
+mod watch;
 
 use std::io::{IsTerminal, Read, Write};
 use std::path::{Path, PathBuf};
@@ -45,6 +49,7 @@ enum Command {
     Version {
         /// Files and folders.
         paths: Vec<PathBuf>,
+        /// `text` or `json` (`markdown` prints the text).
         #[arg(long, value_enum, default_value = "text")]
         format: ListFormat,
         /// The stage of every input.
@@ -57,6 +62,7 @@ enum Command {
     Link {
         /// The program's shaders (several per stage allowed).
         paths: Vec<PathBuf>,
+        /// `text` or `json` (`markdown` prints the text).
         #[arg(long, value_enum, default_value = "text")]
         format: ListFormat,
         /// As for `check`: do not read or write the result cache. Linking
@@ -76,6 +82,7 @@ enum Command {
     Disagreements {
         /// Files and folders.
         paths: Vec<PathBuf>,
+        /// `text` or `json` (`markdown` prints the text).
         #[arg(long, value_enum, default_value = "text")]
         format: ListFormat,
         #[command(flatten)]
@@ -88,9 +95,13 @@ enum Command {
     /// Apply the fixes of the diagnostics (safe ones; unsafe too with `--unsafe`).
     Fix(FixArgs),
     /// Show a rule's documentation.
-    Explain { rule: String },
+    Explain {
+        /// A code (`GL0001`) or a name (`syntax-error`).
+        rule: String,
+    },
     /// List every rule.
     Rules {
+        /// `text`, `json`, or `markdown` (the page docs/rules.md is).
         #[arg(long, value_enum, default_value = "text")]
         format: ListFormat,
     },
@@ -105,6 +116,7 @@ enum Command {
     },
     /// Translate a GLSL 4.40-4.60 core shader to WGSL or SPIR-V (through naga).
     Translate {
+        /// The shader.
         file: PathBuf,
         /// `wgsl` or `spirv`.
         #[arg(long)]
@@ -125,8 +137,11 @@ enum Command {
         #[command(subcommand)]
         action: cache::CacheAction,
     },
+    /// Write a commented `glint.toml` for the shaders of a folder.
+    Init(init::InitArgs),
     /// Show the resolved configuration.
     Config {
+        /// Print the settings (the default and only action; kept for scripts).
         #[arg(long)]
         show: bool,
         #[command(flatten)]
@@ -207,22 +222,38 @@ pub struct FixArgs {
 #[derive(Subcommand, Debug)]
 enum DebugView {
     /// The directive scan and the parser's tokens.
-    Tokens { file: PathBuf },
+    Tokens {
+        /// The shader.
+        file: PathBuf,
+    },
     /// The syntax tree.
-    Ast { file: PathBuf },
+    Ast {
+        /// The shader.
+        file: PathBuf,
+    },
     /// Preprocess and parse only, with recovery: how many declarations and syntax errors.
-    Parse { file: PathBuf },
+    Parse {
+        /// The shader.
+        file: PathBuf,
+    },
     /// Resolved declarations and the uses left to the builtin tables.
-    Symbols { file: PathBuf },
+    Symbols {
+        /// The shader.
+        file: PathBuf,
+    },
     /// The uniformity analysis per statement, with the cause of each non-uniform verdict.
     Uniformity {
+        /// The shader.
         file: PathBuf,
         /// Print the cause graph in Graphviz `dot` syntax instead.
         #[arg(long)]
         dot: bool,
     },
     /// The value ranges of the operands of every operation the numeric rules judge.
-    Ranges { file: PathBuf },
+    Ranges {
+        /// The shader.
+        file: PathBuf,
+    },
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
@@ -294,8 +325,10 @@ pub struct CheckArgs {
     /// Files and folders to check; `-` reads stdin (needs `--stage`). With
     /// `--stage`, no path and a piped stdin, stdin is read.
     paths: Vec<PathBuf>,
+    /// The output format (default: human; `README.md`, Formats).
     #[arg(long, value_enum)]
     format: Option<Format>,
+    /// Colour the human output (default: auto, on a terminal).
     #[arg(long, value_enum)]
     color: Option<Color>,
     /// The stage of every input (beats the config, `#pragma shader_stage` and the extension).
@@ -321,6 +354,11 @@ pub struct CheckArgs {
     /// Do not read or write the result cache (`.glint-cache/`).
     #[arg(long)]
     no_cache: bool,
+    /// Check, then check again whenever a shader, a file it includes or the
+    /// config changes, printing only the diagnostics that appeared (`+`) or
+    /// went away (`-`); runs until interrupted.
+    #[arg(long)]
+    watch: bool,
     #[command(flatten)]
     cross_check: oracle::CrossCheckArgs,
     #[command(flatten)]
@@ -441,6 +479,7 @@ fn run(cli: Cli) -> Result<ExitCode, ToolError> {
             Ok(ExitCode::from(crate::oracle::gl::child_main(&request) as u8))
         }
         Some(Command::Cost(args)) => cost::run(args),
+        Some(Command::Init(args)) => init::run(args),
         Some(Command::Cache { action }) => cache::run(action),
         Some(Command::Stress(args)) => stress::run(args),
         Some(Command::Lsp) => match crate::lsp::run_stdio() {
@@ -1344,11 +1383,18 @@ struct ProgramResults {
 }
 
 fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
+    if args.watch {
+        return watch::run(args);
+    }
     let (mut settings, config_path) = settings(&args.common)?;
     settings.min_version |= args.min_version;
     let stage = parse_stage(args.stage.as_ref())?;
     let oracles = oracle::requested(&args.cross_check)?;
     let cache = open_cache(&args, config_path.as_deref());
+    let show_progress = progress::allowed(
+        args.format.unwrap_or(Format::Human),
+        std::io::stderr().is_terminal(),
+    );
     let check_one = |input: &Input, settings: &Settings| match &cache {
         Some(cache) if input.path.as_os_str() != "<stdin>" => cache.check(input, settings),
         _ => check_source(input, settings),
@@ -1382,12 +1428,14 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
                 }
             }
         }
+        let progress = progress::Progress::start(jobs.len(), show_progress);
         let reports: Vec<FileReport> = run_parallel_heaviest_first(
             &jobs,
             args.jobs,
             |(input, _, _)| input.bytes.len(),
             |(input, settings, label)| {
                 let mut reports = check_one(input, settings);
+                progress.advance();
                 if let Some(label) = label {
                     for report in &mut reports {
                         report.stage_macro.get_or_insert_with(|| label.clone());
@@ -1399,6 +1447,7 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
         .into_iter()
         .flatten()
         .collect();
+        progress.finish();
         let links = link_all(&programs, &variants, args.jobs, &link_one);
         // Shaders under the paths that no program of the scene uses.
         let used: std::collections::HashSet<PathBuf> = programs
@@ -1433,15 +1482,21 @@ fn check(args: CheckArgs) -> Result<ExitCode, ToolError> {
             &args.paths,
             &settings,
         );
+        let progress = progress::Progress::start(inputs.len(), show_progress);
         let reports: Vec<FileReport> = run_parallel_heaviest_first(
             &inputs,
             args.jobs,
             |input| input.bytes.len(),
-            |input| check_one(input, &settings),
+            |input| {
+                let reports = check_one(input, &settings);
+                progress.advance();
+                reports
+            },
         )
         .into_iter()
         .flatten()
         .collect();
+        progress.finish();
         // The config's programs whose shaders are all among the inputs.
         let checked: std::collections::HashMap<PathBuf, &Input> = inputs
             .iter()
