@@ -256,6 +256,18 @@ struct VariableFile {
     variables: Vec<VariableRow>,
     #[serde(rename = "struct", default)]
     structs: Vec<StructRow>,
+    #[serde(rename = "unsized_array", default)]
+    unsized_arrays: Vec<UnsizedArrayRow>,
+}
+
+/// A builtin array predeclared without a size, and the builtin constant that
+/// bounds the size a shader gives it (`[[unsized_array]]` in
+/// `rules/builtins/variables.toml`).
+#[derive(Debug, Clone, Deserialize)]
+pub struct UnsizedArrayRow {
+    pub name: String,
+    pub limit: String,
+    pub spec: String,
 }
 
 /// A builtin struct type (`gl_LightSourceParameters`) and its fields.
@@ -308,6 +320,7 @@ pub struct Builtins {
     pub types: Vec<TypeRow>,
     pub variables: Vec<VariableRow>,
     pub structs: Vec<StructRow>,
+    pub unsized_arrays: Vec<UnsizedArrayRow>,
     pub functions: Vec<FunctionRow>,
     variables_by_name: HashMap<String, Vec<usize>>,
     functions_by_name: HashMap<String, Vec<usize>>,
@@ -376,6 +389,7 @@ pub fn builtins() -> &'static Builtins {
             varying_pairs: varying_pairs.pairs,
             types: types.types,
             structs: variables.structs,
+            unsized_arrays: variables.unsized_arrays,
             variables: variables.variables,
             functions: functions.functions,
             variables_by_name,

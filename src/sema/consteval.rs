@@ -123,6 +123,40 @@ pub trait Env {
     }
 }
 
+/// Builtin integer constants at their minimum values (`rules/builtins`)
+/// times `factor`: folding a value twice, at factor 1 and at a large factor,
+/// tells what holds whatever an implementation's limits are. Other names are
+/// `Unknown`.
+pub struct ImplementationLimits {
+    pub factor: i64,
+}
+
+impl ImplementationLimits {
+    /// The value of builtin constant `name` under this factor.
+    pub fn limit(&self, name: &str) -> Option<i64> {
+        super::builtins::builtins()
+            .variable_rows(name)
+            .find(|row| row.storage == "const" && row.ty == "int")
+            .and_then(|row| row.value.as_ref()?.as_i64())
+            .map(|v| v * self.factor)
+    }
+}
+
+impl Env for ImplementationLimits {
+    fn variable(&self, name: &ast::Identifier) -> Const {
+        match self.limit(&name.0).and_then(|v| i32::try_from(v).ok()) {
+            Some(v) => Const::Value(Value::Int(v)),
+            None => Const::Unknown,
+        }
+    }
+    fn user_function(&self, _: &ast::Identifier) -> bool {
+        false
+    }
+    fn array_length(&self, _: &ast::Expr) -> Option<u32> {
+        None
+    }
+}
+
 /// An environment without names: every variable is `Unknown`. For values that
 /// must be literals or folded without the shader's symbols (layout values).
 pub struct NoNames;

@@ -50,6 +50,12 @@ pub enum Problem {
     },
     /// A redeclaration with another element type.
     ElementChanged { from: Ty, to: Ty, first: Span },
+    /// A builtin array sized (by a redeclaration or a constant index) past
+    /// the implementation limit that bounds it, whatever the limit's value.
+    BeyondLimit { limit: String, index: bool },
+    /// A constant index at or past a size written with implementation limits
+    /// (`gl_ClipDistance[gl_MaxClipDistances]`), whatever their values.
+    IndexBeyondSize,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -71,6 +77,7 @@ pub fn analyse(
         unsized_symbols: HashSet::new(),
         sizes: HashMap::new(),
         largest: HashMap::new(),
+        limit_sizes: HashMap::new(),
         handled: HashSet::new(),
         findings: Vec::new(),
     };
@@ -131,6 +138,9 @@ struct Walk<'a> {
     sizes: HashMap<usize, (Ty, Option<i64>)>,
     /// The largest constant index used with each unsized array, and where.
     largest: HashMap<usize, (i64, Span)>,
+    /// Array sizes written with implementation limits, folded at the limits'
+    /// minimums and far larger.
+    limit_sizes: HashMap<usize, [i64; 2]>,
     /// Variable uses already judged in the context of their parent.
     handled: HashSet<NodeId>,
     findings: Vec<Finding>,
@@ -143,6 +153,41 @@ fn is_unsized(array: Option<&ast::ArraySpecifier>) -> bool {
             Some(ast::ArraySpecifierDimensionData::Unsized)
         )
     })
+}
+
+const FACTORS: [i64; 2] = [1, 64];
+
+/// `expr` folded with the implementation limits at both factors.
+fn limit_folded(expr: &ast::Expr) -> Option<[i64; 2]> {
+    let fold = |factor| {
+        consteval::eval(expr, &consteval::ImplementationLimits { factor })
+            .value()?
+            .integer()
+    };
+    Some([fold(FACTORS[0])?, fold(FACTORS[1])?])
+}
+
+fn limit_folded_size(array: &ast::ArraySpecifier) -> Option<[i64; 2]> {
+    match &array.dimensions.first()?.content {
+        ast::ArraySpecifierDimensionData::ExplicitlySized(e) => limit_folded(e),
+        ast::ArraySpecifierDimensionData::Unsized => None,
+    }
+}
+
+/// Whether `size` passes builtin constant `limit` at both factors.
+fn beyond(size: [i64; 2], limit: &str) -> bool {
+    FACTORS.iter().zip(size).all(|(&factor, size)| {
+        consteval::ImplementationLimits { factor }
+            .limit(limit)
+            .is_some_and(|limit| size > limit)
+    })
+}
+
+fn unsized_builtin(name: &str) -> Option<&'static super::builtins::UnsizedArrayRow> {
+    super::builtins::builtins()
+        .unsized_arrays
+        .iter()
+        .find(|row| row.name == name)
 }
 
 fn literal_size(array: Option<&ast::ArraySpecifier>) -> Option<i64> {
@@ -186,6 +231,34 @@ impl Walk<'_> {
             }
         });
         self.sizes.insert(symbol, (declared.clone(), size));
+        if size.is_none() {
+            if let Some(folded) = array.and_then(limit_folded_size) {
+                self.limit_sizes.insert(symbol, folded);
+                if let Some(row) = unsized_builtin(&name.0) {
+                    if beyond(folded, &row.limit) {
+                        self.findings.push(Finding {
+                            span: node_span(name),
+                            name: name.0.to_string(),
+                            problem: Problem::BeyondLimit {
+                                limit: row.limit.clone(),
+                                index: false,
+                            },
+                        });
+                    }
+                }
+            }
+        } else if let (Some(size), Some(row)) = (size, unsized_builtin(&name.0)) {
+            if beyond([size, size], &row.limit) {
+                self.findings.push(Finding {
+                    span: node_span(name),
+                    name: name.0.to_string(),
+                    problem: Problem::BeyondLimit {
+                        limit: row.limit.clone(),
+                        index: false,
+                    },
+                });
+            }
+        }
         if is_unsized(array) && initializer.is_none() && !sized_elsewhere {
             self.unsized_symbols.insert(symbol);
         }
@@ -200,6 +273,55 @@ impl Walk<'_> {
         self.unsized_symbols
             .contains(&symbol)
             .then_some((symbol, name))
+    }
+
+    /// A builtin array the shader has not redeclared (`gl_ClipDistance`), or
+    /// an array sized with implementation limits, indexed with `index`.
+    fn bounded_index(&mut self, base: &ast::Expr, index: &ast::Expr) {
+        let ast::ExprData::Variable(name) = &base.content else {
+            return;
+        };
+        let (bound, unsized_row) = match self.resolution.symbol_used(name) {
+            Some(symbol) => match self.limit_sizes.get(&symbol) {
+                Some(&size) => (size, None),
+                None => return,
+            },
+            None => {
+                let Some(row) = unsized_builtin(&name.0) else {
+                    return;
+                };
+                let limits = FACTORS
+                    .map(|factor| consteval::ImplementationLimits { factor }.limit(&row.limit));
+                let [Some(low), Some(high)] = limits else {
+                    return;
+                };
+                ([low, high], Some(row))
+            }
+        };
+        match limit_folded(index) {
+            Some(value) if value.iter().zip(bound).all(|(&v, b)| v >= b) => {
+                self.findings.push(Finding {
+                    span: node_span(index),
+                    name: name.0.to_string(),
+                    problem: match unsized_row {
+                        Some(row) => Problem::BeyondLimit {
+                            limit: row.limit.clone(),
+                            index: true,
+                        },
+                        None => Problem::IndexBeyondSize,
+                    },
+                });
+            }
+            None if unsized_row.is_some() && self.provably_variable(index) => {
+                self.handled.insert(NodeId::of(base));
+                self.findings.push(Finding {
+                    span: node_span(base),
+                    name: name.0.to_string(),
+                    problem: Problem::Unsized(WholeUse::VariableIndex),
+                });
+            }
+            _ => {}
+        }
     }
 
     /// Whether `index` reads a variable of the shader's that is not `const`
@@ -228,6 +350,21 @@ impl Walk<'_> {
         };
         index.visit(&mut reads);
         reads.found
+    }
+
+    /// `.length()` of a builtin array the shader has not sized.
+    fn builtin_length(&mut self, object: &ast::Expr) {
+        let ast::ExprData::Variable(name) = &object.content else {
+            return;
+        };
+        if self.resolution.symbol_used(name).is_none() && unsized_builtin(&name.0).is_some() {
+            self.handled.insert(NodeId::of(object));
+            self.findings.push(Finding {
+                span: node_span(object),
+                name: name.0.to_string(),
+                problem: Problem::Unsized(WholeUse::Length),
+            });
+        }
     }
 
     fn whole(&mut self, expr: &ast::Expr, how: WholeUse) {
@@ -266,6 +403,7 @@ impl Visitor for Walk<'_> {
     fn visit_expr(&mut self, expr: &ast::Expr) -> Visit {
         match &expr.content {
             ast::ExprData::Bracket(base, index) => {
+                self.bounded_index(base, index);
                 if let Some((symbol, _)) = self.unsized_variable(base) {
                     self.handled.insert(NodeId::of(&**base));
                     match consteval::eval(index, &consteval::NoNames)
@@ -293,6 +431,7 @@ impl Visitor for Walk<'_> {
                     if let ast::ExprData::Dot(object, method) = &callee.content {
                         if method.0 == "length" {
                             self.whole(object, WholeUse::Length);
+                            self.builtin_length(object);
                         }
                     }
                 }

@@ -16,8 +16,7 @@ use std::collections::HashMap;
 
 use crate::syntax::{ast, Span};
 
-use super::builtins::builtins;
-use super::consteval::{self, Const, Value};
+use super::consteval::{self, Value};
 use super::resolve::node_span;
 
 /// What a problem is about.
@@ -255,29 +254,7 @@ struct Capture {
     name: String,
 }
 
-/// Judges identifiers as builtin constants whose values are the limits.
-struct Limits {
-    factor: i64,
-}
-
-impl consteval::Env for Limits {
-    fn variable(&self, name: &ast::Identifier) -> Const {
-        let value = builtins()
-            .variable_rows(&name.0)
-            .find(|row| row.storage == "const" && row.ty == "int")
-            .and_then(|row| row.value.as_ref()?.as_i64());
-        match value.and_then(|v| i32::try_from(v * self.factor).ok()) {
-            Some(v) => Const::Value(Value::Int(v)),
-            None => Const::Unknown,
-        }
-    }
-    fn user_function(&self, _: &ast::Identifier) -> bool {
-        false
-    }
-    fn array_length(&self, _: &ast::Expr) -> Option<u32> {
-        None
-    }
-}
+type Limits = consteval::ImplementationLimits;
 
 /// The value of layout qualifier `wanted`, and the span of its id.
 fn layout_value(
@@ -349,10 +326,7 @@ impl<'a> Walk<'a> {
     }
 
     fn limit(&self, name: &str) -> Option<i64> {
-        builtins()
-            .variable_rows(name)
-            .find_map(|row| row.value.as_ref()?.as_i64())
-            .map(|v| v * self.factor)
+        self.limits().limit(name)
     }
 
     fn shape(

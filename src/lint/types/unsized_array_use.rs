@@ -13,7 +13,11 @@ declare_rule! {
     /// asked for its `.length()`, or indexed with an expression that is not
     /// constant. Also reports the later declaration when its size does not
     /// cover a constant index already used, or when it changes the element
-    /// type.
+    /// type. Builtin arrays predeclared without a size (`gl_ClipDistance`,
+    /// `gl_CullDistance`, `gl_TexCoord`; `[[unsized_array]]` in
+    /// `rules/builtins/variables.toml`) follow the same rules, and are also
+    /// reported when sized or indexed past the limit that bounds them, as far
+    /// as that holds whatever the implementation's limit is.
     ///
     /// Until it is sized, such an array may only be indexed with constant
     /// expressions; its size is then implied by the largest index. From GLSL
@@ -115,6 +119,28 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             .label(*first, "declared without a size here")
             .note("the size must be larger than every constant index used before")
             .help(format!("declare it with a size of at least {}", index + 1)),
+            Problem::BeyondLimit { limit, index } => Diagnostic::new(
+                &UNSIZED_ARRAY_USE,
+                finding.span,
+                if *index {
+                    format!("this index of `{name}` reaches `{limit}`")
+                } else {
+                    format!("`{name}` is sized past `{limit}`")
+                },
+            )
+            .note(format!(
+                "`{name}` holds at most `{limit}` elements, whatever that limit is on an implementation, so this size or index is more than any allows"
+            ))
+            .help(format!("keep its size, and its constant indices, below `{limit}`")),
+            Problem::IndexBeyondSize => Diagnostic::new(
+                &UNSIZED_ARRAY_USE,
+                finding.span,
+                format!("this index is past the end of `{name}`"),
+            )
+            .note(format!(
+                "the size of `{name}` is written with implementation limits, and this index reaches it whatever their values"
+            ))
+            .help("use an index below the array's size"),
             Problem::ElementChanged { from, to, first } => Diagnostic::new(
                 &UNSIZED_ARRAY_USE,
                 finding.span,
