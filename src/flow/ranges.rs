@@ -25,7 +25,7 @@
 use std::collections::HashMap;
 
 use crate::sema::ids::NodeId;
-use crate::sema::numeric::numeric_tables;
+use crate::sema::numeric::{numeric_tables, Precision};
 use crate::sema::resolve::{node_span, root_variable, Resolution};
 use crate::sema::types::{Base, Ty};
 use crate::syntax::ast;
@@ -62,6 +62,9 @@ pub struct Num {
     /// The dot product of two normalised vectors: in `[-1, 1]` in exact
     /// arithmetic, but rounding may take it past either end.
     pub unit_dot: bool,
+    /// Carries the rounding error of an operation (not an input, a literal
+    /// or a constant folded exactly).
+    pub rounded: bool,
     pub cause: Option<CauseId>,
 }
 
@@ -75,6 +78,7 @@ impl Num {
         nan: false,
         nonzero: false,
         unit_dot: false,
+        rounded: false,
         cause: None,
     };
 
@@ -165,6 +169,7 @@ impl Num {
             nan: self.nan || other.nan,
             nonzero: self.nonzero && other.nonzero,
             unit_dot: self.unit_dot || other.unit_dot,
+            rounded: self.rounded || other.rounded,
             cause: self.cause.or(other.cause),
         }
     }
@@ -215,15 +220,17 @@ pub struct Value {
     pub unit: bool,
     /// A vector known not to be the zero vector (a refinement such as `length(v) > 0.0`).
     pub nonzero: bool,
+    /// The precision the value is computed at (GLSL ES only; `None` for
+    /// literals and constructors of them, and in desktop GLSL).
+    pub precision: Option<Precision>,
+    /// A fragment shader input interpolated across the primitive, read
+    /// unchanged (not normalised since): the cause says where it is declared.
+    pub interpolated: Option<CauseId>,
 }
 
 impl Value {
     fn scalar(num: Num) -> Value {
-        Value {
-            components: vec![num],
-            unit: false,
-            nonzero: false,
-        }
+        Value::of(vec![num])
     }
 
     fn of(components: Vec<Num>) -> Value {
@@ -231,7 +238,14 @@ impl Value {
             components,
             unit: false,
             nonzero: false,
+            precision: None,
+            interpolated: None,
         }
+    }
+
+    fn at_precision(mut self, precision: Option<Precision>) -> Value {
+        self.precision = precision;
+        self
     }
 
     fn unknown(width: usize) -> Value {
@@ -255,6 +269,8 @@ impl Value {
                 .collect(),
             unit: self.unit && other.unit,
             nonzero: self.nonzero && other.nonzero,
+            precision: self.precision.max(other.precision),
+            interpolated: self.interpolated.and(other.interpolated),
         }
     }
 
@@ -283,6 +299,25 @@ pub enum SiteKind {
     Call(String),
     /// `a / b` or `a /= b` (operands: dividend, divisor).
     Divide,
+    /// `a - b` or `a -= b` whose operands' ranges are evidence, of the same
+    /// sign, one of them rounded: where cancellation may lose bits.
+    Subtract,
+    /// An arithmetic operator (`+`, `-`, `*`, `/`) computed at `mediump` or
+    /// `lowp` in GLSL ES (its result is [`Site::result`]).
+    Operation(&'static str),
+}
+
+impl SiteKind {
+    /// Sites of different kinds may share a node (`a / b` is a division and
+    /// a `mediump` operation).
+    fn key(&self) -> u8 {
+        match self {
+            SiteKind::Call(_) => 0,
+            SiteKind::Divide => 1,
+            SiteKind::Subtract => 2,
+            SiteKind::Operation(_) => 3,
+        }
+    }
 }
 
 /// An operation the hazard rules judge, with its operands' values.
@@ -294,6 +329,8 @@ pub struct Site {
     pub operands: Vec<Value>,
     /// The operands' spans.
     pub operand_spans: Vec<Span>,
+    /// The operation's result (for the overflow and cancellation rules).
+    pub result: Value,
 }
 
 #[derive(Debug, Clone, Default)]
@@ -375,7 +412,18 @@ const REFINE_DEPTH: usize = 8;
 /// shaders of the corpora need.
 const STATEMENT_BUDGET: usize = 200_000;
 
-/// Runs the analysis over every function of a parsed shader.
+/// What the analysis needs to know of the shader beyond its tree: the
+/// language (precisions count only in GLSL ES) and the stage (only fragment
+/// inputs are interpolated).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct ShaderFacts {
+    pub es: bool,
+    pub version: u16,
+    pub stage: Option<crate::syntax::stage::Stage>,
+}
+
+/// Runs the analysis over every function of a parsed shader, as desktop
+/// GLSL of an unknown stage.
 pub fn analyse(
     unit: &ast::TranslationUnit,
     resolution: &Resolution,
@@ -383,10 +431,36 @@ pub fn analyse(
     types: &HashMap<NodeId, Ty>,
     given: &[GivenRange],
 ) -> Analysis {
+    analyse_shader(
+        unit,
+        resolution,
+        renames,
+        types,
+        given,
+        ShaderFacts::default(),
+    )
+}
+
+/// Runs the analysis over every function of a parsed shader.
+pub fn analyse_shader(
+    unit: &ast::TranslationUnit,
+    resolution: &Resolution,
+    renames: &Renames,
+    types: &HashMap<NodeId, Ty>,
+    given: &[GivenRange],
+    shader: ShaderFacts,
+) -> Analysis {
+    let stage_name = shader.stage.map(|s| s.name()).unwrap_or("");
     let mut walker = Walker {
         resolution,
         renames,
         types,
+        shader,
+        given: given.to_vec(),
+        declared: HashMap::new(),
+        interpolated_inputs: HashMap::new(),
+        default_float: numeric_tables().default_precision(stage_name, "float"),
+        default_int: numeric_tables().default_precision(stage_name, "int"),
         analysis: Analysis::default(),
         site_index: HashMap::new(),
         globals: HashMap::new(),
@@ -402,15 +476,37 @@ pub fn analyse(
             .map(|p| renames.original(&p.name.0).to_owned())
             .collect(),
     };
-    // Globals: given ranges by name, `const` initializers.
+    // Globals: given ranges by name, `const` initializers, precisions (in
+    // the order of the `precision` statements), interpolated inputs.
     let empty = State::default();
+    let mut defaults_at_function = Vec::new();
     for external in &unit.0 {
+        if let ast::ExternalDeclarationData::FunctionDefinition(definition) = &external.content {
+            defaults_at_function.push((walker.default_float, walker.default_int));
+            walker.parameters(&definition.prototype);
+            continue;
+        }
         let ast::ExternalDeclarationData::Declaration(declaration) = &external.content else {
             continue;
         };
+        if let ast::DeclarationData::Precision(precision, ty) = &declaration.content {
+            walker.precision_statement(precision, ty);
+            continue;
+        }
         let ast::DeclarationData::InitDeclaratorList(list) = &declaration.content else {
             continue;
         };
+        let qualifier = list.head.ty.qualifier.as_ref();
+        let interpolated = walker.shader.stage == Some(crate::syntax::stage::Stage::Fragment)
+            && qualifier.is_some_and(|q| {
+                q.qualifiers.iter().any(|spec| {
+                    matches!(&spec.content, ast::TypeQualifierSpecData::Storage(s)
+                        if matches!(s.content, ast::StorageQualifierData::In | ast::StorageQualifierData::Varying))
+                }) && !q.qualifiers.iter().any(|spec| {
+                    matches!(&spec.content, ast::TypeQualifierSpecData::Interpolation(i)
+                        if matches!(i.content, ast::InterpolationQualifierData::Flat))
+                })
+            });
         let is_const = list.head.ty.qualifier.as_ref().is_some_and(|q| {
             q.qualifiers.iter().any(|spec| {
                 matches!(&spec.content, ast::TypeQualifierSpecData::Storage(s)
@@ -431,6 +527,17 @@ pub fn analyse(
             let original = renames.original(&name.0);
             let symbol = &resolution.symbols[index];
             let width = symbol.ty.width().map_or(0, usize::from);
+            if let Some(precision) = walker.declared_precision(qualifier, &symbol.ty) {
+                walker.declared.insert(index, precision);
+            }
+            if interpolated && matches!(symbol.ty, Ty::Vector(Base::Float, 3)) {
+                let cause = walker.cause(
+                    symbol.span,
+                    format!("`{original}` is interpolated across the primitive, which shortens unit vectors"),
+                    None,
+                );
+                walker.interpolated_inputs.insert(index, cause);
+            }
             if let Some(range) = given.iter().rev().find(|g| g.name == original) {
                 if width > 0 {
                     let cause = walker.cause(
@@ -463,8 +570,13 @@ pub fn analyse(
     // Sites found while evaluating global initializers are not in a function.
     walker.analysis.sites.clear();
     walker.site_index.clear();
+    let mut defaults = defaults_at_function.into_iter();
     for external in &unit.0 {
         if let ast::ExternalDeclarationData::FunctionDefinition(definition) = &external.content {
+            if let Some((float, int)) = defaults.next() {
+                walker.default_float = float;
+                walker.default_int = int;
+            }
             let mut state = State::default();
             for statement in &definition.statement.statement_list {
                 walker.statement(statement, &mut state);
@@ -559,8 +671,19 @@ struct Walker<'a> {
     resolution: &'a Resolution,
     renames: &'a Renames,
     types: &'a HashMap<NodeId, Ty>,
+    shader: ShaderFacts,
+    /// Ranges given by name (annotations, the config): globals are set from
+    /// them once; built-in inputs (`gl_FragCoord.xy`) on each read.
+    given: Vec<GivenRange>,
+    /// The declared precision of each variable (GLSL ES), by symbol index.
+    declared: HashMap<usize, Precision>,
+    /// Interpolated fragment inputs (`vec3`), by symbol index, with their cause.
+    interpolated_inputs: HashMap<usize, CauseId>,
+    /// The default precisions in scope (GLSL ES).
+    default_float: Option<Precision>,
+    default_int: Option<Precision>,
     analysis: Analysis,
-    site_index: HashMap<NodeId, usize>,
+    site_index: HashMap<(NodeId, u8), usize>,
     /// Values of globals at the start of every function (given ranges, constants).
     globals: HashMap<usize, Value>,
     /// One cause per built-in input row.
@@ -576,6 +699,55 @@ struct Walker<'a> {
 }
 
 impl Walker<'_> {
+    /// A declaration's precision: its qualifier, or the default in scope for
+    /// its type (GLSL ES only).
+    fn declared_precision(
+        &self,
+        qualifier: Option<&ast::TypeQualifier>,
+        ty: &Ty,
+    ) -> Option<Precision> {
+        if !self.shader.es {
+            return None;
+        }
+        let explicit = qualifier.and_then(|q| {
+            q.qualifiers.iter().find_map(|spec| match &spec.content {
+                ast::TypeQualifierSpecData::Precision(p) => Some(precision_of(p)),
+                _ => None,
+            })
+        });
+        explicit.or(match ty.base() {
+            Some(Base::Float) => self.default_float,
+            Some(Base::Int | Base::UInt) => self.default_int,
+            _ => None,
+        })
+    }
+
+    /// `precision mediump float;`: the default for later declarations.
+    fn precision_statement(&mut self, precision: &ast::PrecisionQualifier, ty: &ast::TypeSpecifier) {
+        match &ty.ty.content {
+            ast::TypeSpecifierNonArrayData::Float => self.default_float = Some(precision_of(precision)),
+            ast::TypeSpecifierNonArrayData::Int => self.default_int = Some(precision_of(precision)),
+            _ => {}
+        }
+    }
+
+    /// The precisions of a function's parameters.
+    fn parameters(&mut self, prototype: &ast::FunctionPrototype) {
+        for parameter in &prototype.parameters {
+            if let ast::FunctionParameterDeclarationData::Named(qualifier, declarator) =
+                &parameter.content
+            {
+                let Some(index) = self.resolution.symbol_declared(&declarator.ident.ident) else {
+                    continue;
+                };
+                let ty = self.resolution.symbols[index].ty.clone();
+                if let Some(precision) = self.declared_precision(qualifier.as_ref(), &ty) {
+                    self.declared.insert(index, precision);
+                }
+            }
+        }
+    }
+
     fn cause(&mut self, span: Span, text: String, from: Option<CauseId>) -> CauseId {
         self.analysis.causes.push(Cause { span, text, from });
         self.analysis.causes.len() - 1
@@ -600,7 +772,7 @@ impl Walker<'_> {
         if self.quiet > 0 {
             return;
         }
-        let node = NodeId::of(expr);
+        let node = (NodeId::of(expr), site.kind.key());
         match self.site_index.get(&node) {
             // A loop's later walks start from a wider state: they win.
             Some(&i) => self.analysis.sites[i] = site,
@@ -648,7 +820,12 @@ impl Walker<'_> {
                     self.expr(expr, state);
                 }
             }
-            ast::StatementData::Declaration(declaration) => self.declaration(declaration, state),
+            ast::StatementData::Declaration(declaration) => {
+                if let ast::DeclarationData::Precision(precision, ty) = &declaration.content {
+                    self.precision_statement(precision, ty);
+                }
+                self.declaration(declaration, state);
+            }
             ast::StatementData::Selection(selection) => {
                 self.expr(&selection.cond, state);
                 let mut then_state = state.clone();
@@ -920,10 +1097,12 @@ impl Walker<'_> {
             let Some(index) = self.resolution.symbol_declared(name) else {
                 continue;
             };
-            let width = self.resolution.symbols[index]
-                .ty
-                .width()
-                .map_or(0, usize::from);
+            let ty = self.resolution.symbols[index].ty.clone();
+            if let Some(precision) = self.declared_precision(list.head.ty.qualifier.as_ref(), &ty)
+            {
+                self.declared.insert(index, precision);
+            }
+            let width = ty.width().map_or(0, usize::from);
             let value = match initializer.map(|i| &i.content) {
                 Some(ast::InitializerData::Simple(expr)) => {
                     let value = self.expr(expr, state);
@@ -1123,16 +1302,27 @@ impl Walker<'_> {
 
     fn read_variable(&mut self, name: &ast::Identifier, expr: &ast::Expr, state: &State) -> Value {
         match self.resolution.symbol_used(name) {
-            Some(index) => match state.vars.get(&index) {
-                Some(value) => value.clone(),
-                None => self.initial(index, expr),
-            },
+            Some(index) => {
+                let value = match state.vars.get(&index) {
+                    Some(value) => value.clone(),
+                    None => self.initial(index, expr),
+                };
+                // A variable holds its declared precision, whatever was stored.
+                let precision = self.declared.get(&index).copied();
+                value.at_precision(precision)
+            }
             None => {
                 let original = self.renames.original(&name.0).to_owned();
-                match state.builtins.get(&original) {
+                let value = match state.builtins.get(&original) {
                     Some(value) => value.clone(),
                     None => self.builtin_input(&original, node_span(name), expr),
-                }
+                };
+                let precision = if self.shader.es {
+                    numeric_tables().es_input_precision(&original, self.shader.version)
+                } else {
+                    None
+                };
+                value.at_precision(precision)
             }
         }
     }
@@ -1151,18 +1341,70 @@ impl Walker<'_> {
 
     /// A symbol's value before the function writes it.
     fn initial(&mut self, index: usize, expr: &ast::Expr) -> Value {
-        if let Some(value) = self.globals.get(&index) {
-            return value.clone();
-        }
-        let width = self.resolution.symbols[index]
-            .ty
-            .width()
-            .map_or_else(|| self.width(expr), usize::from);
-        Value::unknown(width)
+        let mut value = match self.globals.get(&index) {
+            Some(value) => value.clone(),
+            None => {
+                let width = self.resolution.symbols[index]
+                    .ty
+                    .width()
+                    .map_or_else(|| self.width(expr), usize::from);
+                Value::unknown(width)
+            }
+        };
+        value.interpolated = self.interpolated_inputs.get(&index).copied();
+        value
     }
 
-    /// A built-in input, with the table's bounds.
+    /// A built-in input, with the table's bounds, narrowed by given ranges
+    /// (`glint: range(gl_FragCoord.xy, 0, 1920)`: the viewport).
     fn builtin_input(&mut self, name: &str, span: Span, expr: &ast::Expr) -> Value {
+        let mut value = self.builtin_input_from_table(name, span, expr);
+        let given: Vec<GivenRange> = self
+            .given
+            .iter()
+            .filter(|g| {
+                g.name == name
+                    || g.name
+                        .strip_prefix(name)
+                        .is_some_and(|rest| rest.starts_with('.'))
+            })
+            .cloned()
+            .collect();
+        for range in given {
+            let components = range.name[name.len()..].trim_start_matches('.');
+            let indices: Vec<usize> = if components.is_empty() {
+                (0..value.components.len()).collect()
+            } else {
+                swizzle_indices(components).unwrap_or_default()
+            };
+            let cause = self.cause(
+                span,
+                format!(
+                    "`{}` is in {} by {}",
+                    range.name,
+                    format_range(range.lo, range.hi),
+                    range.origin
+                ),
+                None,
+            );
+            for i in indices {
+                if let Some(c) = value.components.get_mut(i) {
+                    // The specification's bounds still hold.
+                    let lo = range.lo.max(c.lo);
+                    let hi = range.hi.min(c.hi);
+                    if lo <= hi {
+                        *c = Num {
+                            cause: Some(cause),
+                            ..Num::range(lo, hi, true)
+                        };
+                    }
+                }
+            }
+        }
+        value
+    }
+
+    fn builtin_input_from_table(&mut self, name: &str, span: Span, expr: &ast::Expr) -> Value {
         let width = self.width(expr);
         let rows: Vec<_> = numeric_tables().input(name).cloned().collect();
         if rows.is_empty() {
@@ -1222,8 +1464,7 @@ impl Walker<'_> {
                 match op.content {
                     ast::UnaryOpData::Minus => Value {
                         components: value.components.iter().map(negate).collect(),
-                        unit: value.unit,
-                        nonzero: value.nonzero,
+                        ..value
                     },
                     ast::UnaryOpData::Add => value,
                     ast::UnaryOpData::Inc | ast::UnaryOpData::Dec => {
@@ -1296,6 +1537,14 @@ impl Walker<'_> {
                         match arith {
                             Some(arith) if self.elementwise(target, value) => {
                                 let mut sum = self.arith(arith, &left, &right, integer);
+                                self.operation_sites(
+                                    expr,
+                                    arith,
+                                    [&left, &right],
+                                    [target, value],
+                                    &sum,
+                                    integer,
+                                );
                                 // A running sum in a loop is zero only if every term is:
                                 // its bounds are no evidence.
                                 if self.loops > 0 && matches!(arith, Arith::Add | Arith::Sub) {
@@ -1327,6 +1576,7 @@ impl Walker<'_> {
                     match crate::sema::consteval::literal_integer(index) {
                         Some(i) if (i as usize) < base_value.components.len() => {
                             Value::scalar(base_value.components[i as usize])
+                                .at_precision(base_value.precision)
                         }
                         _ => {
                             let joined = base_value
@@ -1335,7 +1585,7 @@ impl Walker<'_> {
                                 .copied()
                                 .reduce(Num::join)
                                 .unwrap_or(Num::UNKNOWN);
-                            Value::scalar(joined)
+                            Value::scalar(joined).at_precision(base_value.precision)
                         }
                     }
                 } else {
@@ -1353,6 +1603,7 @@ impl Walker<'_> {
                             && indices.len() == width =>
                     {
                         Value::of(indices.iter().map(|&i| base_value.components[i]).collect())
+                            .at_precision(base_value.precision)
                     }
                     _ => Value::unknown(width),
                 }
@@ -1426,7 +1677,68 @@ impl Walker<'_> {
         if !self.elementwise(left_expr, right_expr) {
             return Value::unknown(self.width(node));
         }
-        self.arith(arith, left, right, integer)
+        let result = self.arith(arith, left, right, integer);
+        self.operation_sites(
+            node,
+            arith,
+            [left, right],
+            [left_expr, right_expr],
+            &result,
+            integer,
+        );
+        result
+    }
+
+    /// Records the cancellation site of a subtraction, and the `mediump` or
+    /// `lowp` operation site of a float operator (GLSL ES).
+    fn operation_sites(
+        &mut self,
+        node: &ast::Expr,
+        arith: Arith,
+        [left, right]: [&Value; 2],
+        [left_expr, right_expr]: [&ast::Expr; 2],
+        result: &Value,
+        integer: bool,
+    ) {
+        if integer || self.quiet > 0 {
+            return;
+        }
+        let site = |kind: SiteKind| Site {
+            node: NodeId::of(node),
+            span: node_span(node),
+            kind,
+            operands: vec![left.clone(), right.clone()],
+            operand_spans: vec![node_span(left_expr), node_span(right_expr)],
+            result: result.clone(),
+        };
+        if matches!(arith, Arith::Sub) {
+            let width = left.components.len().max(right.components.len());
+            let close = (0..width).any(|i| {
+                let (a, b) = (left.at(i), right.at(i));
+                a.evidence()
+                    && b.evidence()
+                    && a.lo.is_finite()
+                    && a.hi.is_finite()
+                    && b.lo.is_finite()
+                    && b.hi.is_finite()
+                    && (a.rounded || b.rounded)
+                    && !(is_point(&a) && is_point(&b))
+                    && ((a.lo > 0.0 && b.lo > 0.0) || (a.hi < 0.0 && b.hi < 0.0))
+            });
+            if close {
+                self.record(node, site(SiteKind::Subtract));
+            }
+        }
+        if self.shader.es && matches!(result.precision, Some(Precision::Mediump | Precision::Lowp))
+        {
+            let symbol = match arith {
+                Arith::Add => "+",
+                Arith::Sub => "-",
+                Arith::Mul => "*",
+                Arith::Div => "/",
+            };
+            self.record(node, site(SiteKind::Operation(symbol)));
+        }
     }
 
     fn divide_site(
@@ -1443,6 +1755,7 @@ impl Walker<'_> {
             kind: SiteKind::Divide,
             operands: vec![left.clone(), right.clone()],
             operand_spans: vec![node_span(left_expr), node_span(right_expr)],
+            result: Value::opaque(),
         };
         self.record(node, site);
     }
@@ -1500,6 +1813,7 @@ impl Walker<'_> {
                 let result = Num {
                     assumed: a.assumed || b.assumed,
                     nan: result.nan || a.nan || b.nan,
+                    rounded: !integer && !(is_point(&a) && is_point(&b)),
                     cause: pick_cause(&a, &b),
                     ..result
                 };
@@ -1510,7 +1824,7 @@ impl Walker<'_> {
                 }
             })
             .collect();
-        Value::of(components)
+        Value::of(components).at_precision(left.precision.max(right.precision))
     }
 
     /// Writes `value` to the variable an l-value names.
@@ -1611,18 +1925,7 @@ impl Walker<'_> {
             };
             return Value::of(vec![num; width]);
         }
-        if let Some(row) = tables.function(&name) {
-            if !row.undefined.is_empty() || name == "dot" {
-                let site = Site {
-                    node: NodeId::of(expr),
-                    span: node_span(expr),
-                    kind: SiteKind::Call(name.clone()),
-                    operands: values.clone(),
-                    operand_spans: arguments.iter().map(node_span).collect(),
-                };
-                self.record(expr, site);
-            }
-        }
+        let precision = values.iter().map(|v| v.precision).max().flatten();
         let mut result = self.builtin(&name, &values, width);
         // Clamp to the table's bounds.
         if let Some(row) = tables.function(&name) {
@@ -1639,7 +1942,32 @@ impl Walker<'_> {
             }
         }
         if result.components.len() != width {
-            return Value::unknown(width);
+            result = Value::unknown(width);
+        }
+        // Exact built-ins pass their arguments' rounding on; the others round.
+        let exact = matches!(
+            name.as_str(),
+            "abs"
+                | "min"
+                | "max"
+                | "clamp"
+                | "floor"
+                | "ceil"
+                | "trunc"
+                | "round"
+                | "roundEven"
+                | "sign"
+                | "step"
+        );
+        let rounded_argument = values
+            .iter()
+            .any(|v| v.components.iter().any(|c| c.rounded));
+        for c in &mut result.components {
+            c.rounded = if exact {
+                rounded_argument
+            } else {
+                !is_point(c)
+            };
         }
         // A step for the chain when the result is evidence.
         let span = node_span(expr);
@@ -1653,11 +1981,45 @@ impl Walker<'_> {
                 result.components[i].cause = Some(self.cause(span, text, c.cause));
             }
         }
+        let result = result.at_precision(precision);
+        if let Some(row) = tables.function(&name) {
+            let low = self.shader.es
+                && matches!(precision, Some(Precision::Mediump | Precision::Lowp))
+                && matches!(self.ty(expr).base(), Some(Base::Float) | None);
+            if !row.undefined.is_empty()
+                || row.overflows
+                || !row.unit_arguments.is_empty()
+                || matches!(name.as_str(), "dot" | "length" | "distance")
+                || low
+            {
+                let site = Site {
+                    node: NodeId::of(expr),
+                    span,
+                    kind: SiteKind::Call(name.clone()),
+                    operands: values.clone(),
+                    operand_spans: arguments.iter().map(node_span).collect(),
+                    result: result.clone(),
+                };
+                self.record(expr, site);
+            }
+        }
         result
     }
 
-    /// A constructor: `vec3(0.0)`, `vec4(v, 1.0)`, `float(i)`.
+    /// A constructor: `vec3(0.0)`, `vec4(v, 1.0)`, `float(i)`, at its
+    /// arguments' highest precision.
     fn construct(&mut self, expr: &ast::Expr, arguments: &[ast::Expr], values: &[Value]) -> Value {
+        let precision = values.iter().map(|v| v.precision).max().flatten();
+        self.construct_value(expr, arguments, values)
+            .at_precision(precision)
+    }
+
+    fn construct_value(
+        &mut self,
+        expr: &ast::Expr,
+        arguments: &[ast::Expr],
+        values: &[Value],
+    ) -> Value {
         let ty = self.ty(expr);
         let (Some(base), Some(width)) = (ty.base(), ty.width()) else {
             return Value::opaque();
@@ -1699,9 +2061,8 @@ impl Walker<'_> {
             .iter()
             .any(|c| c.lo > 0.0 || c.hi < 0.0 || c.nonzero);
         Value {
-            components,
-            unit: false,
             nonzero,
+            ..Value::of(components)
         }
     }
 
@@ -1832,7 +2193,8 @@ impl Walker<'_> {
                 if name == "tan" {
                     return Num::UNKNOWN;
                 }
-                let mut num = Num::range(-1.0, 1.0, true).from1(&a);
+                let (lo, hi) = periodic_bounds(name == "cos", a.lo, a.hi);
+                let mut num = Num::range(lo, hi, true).from1(&a);
                 num.nan = false;
                 num
             }),
@@ -2023,9 +2385,9 @@ impl Walker<'_> {
                     })
                     .collect();
                 Value {
-                    components,
                     unit: !zero,
                     nonzero: !zero,
+                    ..Value::of(components)
                 }
             }
             "dot" if values.len() == 2 => {
@@ -2110,6 +2472,38 @@ impl Relation {
             Relation::AtLeast => Relation::AtMost,
             other => other,
         }
+    }
+}
+
+/// Bounds of `sin` (or `cos`) over `[lo, hi]`: the values at the ends, and
+/// ±1 where a crest or trough lies inside.
+fn periodic_bounds(cosine: bool, lo: f64, hi: f64) -> (f64, f64) {
+    use std::f64::consts::{FRAC_PI_2, PI, TAU};
+    if !lo.is_finite() || !hi.is_finite() || hi - lo >= TAU {
+        return (-1.0, 1.0);
+    }
+    // cos(x) = sin(x + pi/2).
+    let shift = if cosine { FRAC_PI_2 } else { 0.0 };
+    let (a, b) = ((lo + shift).sin(), (hi + shift).sin());
+    let contains = |phase: f64| {
+        // A point phase + 2 pi k inside [lo + shift, hi + shift].
+        let k = ((lo + shift - phase) / TAU).ceil();
+        phase + k * TAU <= hi + shift
+    };
+    let top = if contains(FRAC_PI_2) { 1.0 } else { a.max(b) };
+    let bottom = if contains(-FRAC_PI_2) || contains(PI + FRAC_PI_2) {
+        -1.0
+    } else {
+        a.min(b)
+    };
+    (bottom, top)
+}
+
+fn precision_of(precision: &ast::PrecisionQualifier) -> Precision {
+    match precision.content {
+        ast::PrecisionQualifierData::High => Precision::Highp,
+        ast::PrecisionQualifierData::Medium => Precision::Mediump,
+        ast::PrecisionQualifierData::Low => Precision::Lowp,
     }
 }
 
@@ -2221,6 +2615,8 @@ pub fn render_sites(analysis: &Analysis, line_col: &dyn Fn(Span) -> (u32, u32)) 
         let kind = match &site.kind {
             SiteKind::Call(name) => format!("call `{name}`"),
             SiteKind::Divide => "division".to_owned(),
+            SiteKind::Subtract => "subtraction".to_owned(),
+            SiteKind::Operation(op) => format!("operation `{op}`"),
         };
         let operands: Vec<String> = site
             .operands

@@ -210,12 +210,17 @@ impl LintContext<'_> {
                 let unit = self.parse.unit.as_ref()?;
                 let mut given = self.settings.ranges.clone();
                 given.extend(crate::flow::ranges::annotations(self.text()));
-                Some(crate::flow::ranges::analyse(
+                Some(crate::flow::ranges::analyse_shader(
                     unit,
                     self.resolution?,
                     &self.parse.renames,
                     self.expression_types,
                     &given,
+                    crate::flow::ranges::ShaderFacts {
+                        es: self.version.is_es(),
+                        version: self.version.number,
+                        stage: self.stage,
+                    },
                 ))
             })
             .as_ref()

@@ -29,9 +29,11 @@ use super::names::{
     undeclared_identifier::UNDECLARED_IDENTIFIER,
 };
 use super::numeric::{
-    atan_zero_zero::ATAN_ZERO_ZERO, clamp_bounds_reversed::CLAMP_BOUNDS_REVERSED,
-    division_by_zero::DIVISION_BY_ZERO, inverse_trig_domain::INVERSE_TRIG_DOMAIN,
-    log_sqrt_domain::LOG_SQRT_DOMAIN, mod_by_zero::MOD_BY_ZERO,
+    atan_zero_zero::ATAN_ZERO_ZERO, catastrophic_cancellation::CATASTROPHIC_CANCELLATION,
+    clamp_bounds_reversed::CLAMP_BOUNDS_REVERSED, division_by_zero::DIVISION_BY_ZERO,
+    exp_overflow::EXP_OVERFLOW, interpolated_normal::INTERPOLATED_NORMAL,
+    inverse_trig_domain::INVERSE_TRIG_DOMAIN, log_sqrt_domain::LOG_SQRT_DOMAIN,
+    low_precision_overflow::LOW_PRECISION_OVERFLOW, mod_by_zero::MOD_BY_ZERO,
     normalize_zero_vector::NORMALIZE_ZERO_VECTOR, pow_domain::POW_DOMAIN,
     smoothstep_edges_reversed::SMOOTHSTEP_EDGES_REVERSED,
 };
@@ -237,6 +239,10 @@ pub static RULES: &[&Rule] = &[
     &SMOOTHSTEP_EDGES_REVERSED,
     &CLAMP_BOUNDS_REVERSED,
     &MOD_BY_ZERO,
+    &EXP_OVERFLOW,
+    &INTERPOLATED_NORMAL,
+    &LOW_PRECISION_OVERFLOW,
+    &CATASTROPHIC_CANCELLATION,
 ];
 
 /// A rule by code, name, or an old code that redirects to it.

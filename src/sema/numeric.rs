@@ -53,6 +53,12 @@ pub struct FunctionRow {
     pub monotonic: Monotonic,
     #[serde(default)]
     pub undefined: Vec<Undefined>,
+    /// The result grows past every bound for large arguments (`exp`, `pow`).
+    #[serde(default)]
+    pub overflows: bool,
+    /// The arguments the specification expects normalised (`reflect`'s `N`).
+    #[serde(default)]
+    pub unit_arguments: Vec<usize>,
     pub spec: String,
 }
 
@@ -74,17 +80,76 @@ pub struct TextureRow {
     pub spec: String,
 }
 
+/// A float precision qualifier (GLSL ES; desktop floats are all `highp`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Precision {
+    Lowp,
+    Mediump,
+    Highp,
+}
+
+impl Precision {
+    pub fn keyword(self) -> &'static str {
+        match self {
+            Precision::Lowp => "lowp",
+            Precision::Mediump => "mediump",
+            Precision::Highp => "highp",
+        }
+    }
+}
+
+/// The largest magnitude a float of a precision is guaranteed to hold.
+#[derive(Debug, Clone, Deserialize)]
+pub struct FormatRow {
+    /// `glsl` (every desktop version) or `essl`.
+    pub language: String,
+    /// The ES versions the row holds for (empty for `glsl`: all).
+    pub versions: Vec<u16>,
+    pub precision: Precision,
+    pub max: f64,
+    /// Relative precision (absolute for `lowp`).
+    pub relative: f64,
+    pub spec: String,
+}
+
+/// A precision GLSL ES predeclares for a stage.
+#[derive(Debug, Clone, Deserialize)]
+pub struct DefaultPrecisionRow {
+    pub stage: String,
+    /// `float` or `int`.
+    #[serde(rename = "type")]
+    pub ty: String,
+    pub precision: Precision,
+    pub spec: String,
+}
+
+/// The precision GLSL ES gives a built-in input.
+#[derive(Debug, Clone, Deserialize)]
+pub struct EsInputRow {
+    pub name: String,
+    pub versions: Vec<u16>,
+    pub precision: Precision,
+    pub spec: String,
+}
+
 #[derive(Deserialize)]
 struct NumericFile {
     function: Vec<FunctionRow>,
     input: Vec<InputRow>,
     texture: TextureRow,
+    format: Vec<FormatRow>,
+    default_precision: Vec<DefaultPrecisionRow>,
+    es_input: Vec<EsInputRow>,
 }
 
 pub struct NumericTables {
     pub functions: Vec<FunctionRow>,
     pub inputs: Vec<InputRow>,
     pub texture: TextureRow,
+    pub formats: Vec<FormatRow>,
+    pub default_precisions: Vec<DefaultPrecisionRow>,
+    pub es_inputs: Vec<EsInputRow>,
     functions_by_name: HashMap<String, usize>,
 }
 
@@ -99,6 +164,36 @@ impl NumericTables {
     pub fn input(&self, name: &str) -> impl Iterator<Item = &InputRow> {
         let name = name.to_owned();
         self.inputs.iter().filter(move |row| row.name == name)
+    }
+
+    /// The format of a float of `precision`: in GLSL ES `version`, or in
+    /// desktop GLSL (`es` false), where every float is `highp`.
+    pub fn format(&self, es: bool, version: u16, precision: Precision) -> Option<&FormatRow> {
+        let precision = if es { precision } else { Precision::Highp };
+        self.formats.iter().find(|row| {
+            row.precision == precision
+                && if es {
+                    row.language == "essl" && row.versions.contains(&version)
+                } else {
+                    row.language == "glsl"
+                }
+        })
+    }
+
+    /// The precision GLSL ES predeclares for `ty` (`float`, `int`) in `stage`.
+    pub fn default_precision(&self, stage: &str, ty: &str) -> Option<Precision> {
+        self.default_precisions
+            .iter()
+            .find(|row| row.stage == stage && row.ty == ty)
+            .map(|row| row.precision)
+    }
+
+    /// The precision GLSL ES `version` gives the built-in input `name`.
+    pub fn es_input_precision(&self, name: &str, version: u16) -> Option<Precision> {
+        self.es_inputs
+            .iter()
+            .find(|row| row.name == name && row.versions.contains(&version))
+            .map(|row| row.precision)
     }
 
     /// Whether a built-in is a texel lookup (its result takes the texture row's range).
@@ -123,6 +218,9 @@ pub fn numeric_tables() -> &'static NumericTables {
             functions: file.function,
             inputs: file.input,
             texture: file.texture,
+            formats: file.format,
+            default_precisions: file.default_precision,
+            es_inputs: file.es_input,
             functions_by_name,
         }
     })
@@ -176,6 +274,44 @@ mod tests {
             assert!(row.components.chars().all(|c| "xyzw".contains(c)));
         }
         assert!(cites_a_section(&tables.texture.spec));
+        // Precision rows cite the language they come from.
+        for row in &tables.formats {
+            let cites = if row.language == "glsl" {
+                cites_a_section(&row.spec) && row.versions.is_empty()
+            } else {
+                row.spec.starts_with("ESSL ") && !row.versions.is_empty()
+            };
+            assert!(cites, "{:?}: {}", row.precision, row.spec);
+            assert!(row.max > 0.0 && row.relative > 0.0 && row.relative < 1.0);
+        }
+        for spec in tables
+            .default_precisions
+            .iter()
+            .map(|r| &r.spec)
+            .chain(tables.es_inputs.iter().map(|r| &r.spec))
+        {
+            assert!(spec.starts_with("ESSL "), "{spec}");
+        }
+        for row in &tables.es_inputs {
+            assert!(
+                crate::sema::builtins::builtins()
+                    .variable_rows(&row.name)
+                    .next()
+                    .is_some(),
+                "{} is not a built-in variable glint knows",
+                row.name
+            );
+        }
+        // Every ES version glint knows has a row per precision.
+        for version in [100, 300, 310, 320] {
+            for precision in [Precision::Lowp, Precision::Mediump, Precision::Highp] {
+                assert!(tables.format(true, version, precision).is_some());
+            }
+        }
+        assert_eq!(
+            tables.format(false, 460, Precision::Mediump).map(|r| r.max),
+            Some(f32::MAX as f64)
+        );
         for name in &tables.texture.names {
             assert!(
                 crate::sema::builtins::builtins()

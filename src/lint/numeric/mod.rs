@@ -7,10 +7,14 @@
 //! range is never reported.
 
 pub mod atan_zero_zero;
+pub mod catastrophic_cancellation;
 pub mod clamp_bounds_reversed;
 pub mod division_by_zero;
+pub mod exp_overflow;
+pub mod interpolated_normal;
 pub mod inverse_trig_domain;
 pub mod log_sqrt_domain;
+pub mod low_precision_overflow;
 pub mod mod_by_zero;
 pub mod normalize_zero_vector;
 pub mod pow_domain;
@@ -20,6 +24,7 @@ use crate::flow::ranges::{format_range, Analysis, Num, Site, SiteKind, Value};
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
 use crate::lint::rule::Rule;
+use crate::sema::numeric::{numeric_tables, FormatRow, Precision};
 
 /// The analysis, when the rule is selected for this file: the analysis runs
 /// only for the rules that will be shown.
@@ -28,6 +33,44 @@ fn ranges<'c>(context: &'c LintContext<'_>, rule: &Rule) -> Option<&'c Analysis>
         return None;
     }
     context.ranges()
+}
+
+/// The float format a value of `precision` is computed in: GLSL ES's
+/// guaranteed minimum for the shader's version, or binary32 for desktop GLSL
+/// (and for an ES value whose precision the analysis does not know: the
+/// widest, so that nothing is reported on a guess).
+fn float_format(
+    context: &LintContext<'_>,
+    precision: Option<Precision>,
+) -> Option<&'static FormatRow> {
+    let es = context.version.is_es();
+    let precision = if es {
+        precision.unwrap_or(Precision::Highp)
+    } else {
+        Precision::Highp
+    };
+    numeric_tables().format(es, context.version.number, precision)
+}
+
+/// `16384`, `3.4028235e38`.
+fn format_magnitude(x: f64) -> String {
+    if x.abs() >= 1e6 {
+        format!("{x:.3e}")
+    } else if x.abs() >= 100.0 {
+        format!("{x:.0}")
+    } else {
+        crate::flow::ranges::format_number(x)
+    }
+}
+
+/// The precision's name as the report gives it: `mediump`, or `float` in
+/// desktop GLSL, where qualifiers change nothing.
+fn format_name(context: &LintContext<'_>, format: &FormatRow) -> String {
+    if context.version.is_es() {
+        format!("`{}` float", format.precision.keyword())
+    } else {
+        "float".to_owned()
+    }
 }
 
 /// The calls of a built-in (by name) the analysis judged.
