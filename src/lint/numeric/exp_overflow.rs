@@ -1,4 +1,4 @@
-use super::{calls, describe, float_format, format_magnitude, format_name, ranges, with_chain};
+use super::{calls, float_format, format_magnitude, format_name, ranges, with_chain};
 use crate::declare_rule;
 use crate::flow::ranges::format_range;
 use crate::lint::context::LintContext;
@@ -120,7 +120,11 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
 fn describe_bare(value: &crate::flow::ranges::Value, index: usize) -> String {
     let num = value.at(index);
     if value.components.len() > 1 {
-        describe(value, index, &num).replacen("its ", "has its ", 1)
+        format!(
+            "has its `{}` component in {}",
+            ["x", "y", "z", "w"][index.min(3)],
+            format_range(num.lo, num.hi)
+        )
     } else {
         format!("is in {}", format_range(num.lo, num.hi))
     }

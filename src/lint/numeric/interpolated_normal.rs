@@ -57,7 +57,7 @@ declare_rule! {
     /// interpolated in a perspective-correct manner); `rules/numeric.toml`.
     pub static INTERPOLATED_NORMAL = {
         code: "GL1011",
-        name: "unnormalized-interpolated-normal",
+        name: "normal-not-renormalized",
         category: Suspicious,
         stages: Some(&[crate::syntax::stage::Stage::Fragment]),
         fix: None,

@@ -159,7 +159,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             .unwrap_or(num);
         let diagnostic = with_chain(context, analysis, diagnostic, &note, &cause_num);
         out.push(diagnostic.help(format!(
-            "declare the values `highp`, or scale them into the `{keyword}` range before the operation (divide pixel coordinates by the resolution first)"
+            "declare the values `highp`, or scale them into the `{keyword}` range before the operation (for pixel coordinates: divide by the resolution first)"
         )));
     }
 }
