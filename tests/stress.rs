@@ -128,3 +128,111 @@ fn what_the_evaluator_does_not_model_is_named() {
     );
     assert!(stderr.contains("`mat3`"), "{stderr}");
 }
+
+fn stress_path(path: &str, extra: &[&str]) -> (i32, serde_json::Value, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_glint"))
+        .args(["stress", "--format", "json"])
+        .args(extra)
+        .arg(path)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("glint runs");
+    let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    let json = serde_json::from_str(&stdout).unwrap_or(serde_json::Value::Null);
+    (out.status.code().unwrap_or(-1), json, stderr)
+}
+
+#[test]
+fn local_error_ranks_the_cancelling_subtraction_first() {
+    let (code, report, stderr) = stress("cancellation.frag", &[]);
+    assert_eq!(code, 0, "{stderr}");
+    let worst = &report["local"][0];
+    assert_eq!(worst["line"], 6, "{}", report["local"]);
+    assert_eq!(worst["operation"], "-", "{worst}");
+    assert!(number(&worst["f32"]["mean_bits"]) >= 15.0, "{worst}");
+}
+
+#[test]
+fn local_error_of_correctly_rounded_operations_is_at_most_half_an_ulp() {
+    // With f32 operands, one f32 operation adds at most half an ulp:
+    // log2(1.5) bits. (The f16 column also rounds the f32 operands to f16.)
+    let (code, report, stderr) = stress("exact.frag", &[]);
+    assert_eq!(code, 0, "{stderr}");
+    let lines = report["local"].as_array().expect("local");
+    assert!(!lines.is_empty());
+    for line in lines {
+        assert!(
+            number(&line["f32"]["max_bits"]) <= 1.5f64.log2() + 1e-9,
+            "{line}"
+        );
+    }
+}
+
+#[test]
+fn the_first_nan_is_traced_to_its_statement() {
+    let (code, report, stderr) = stress("interpolated_zero.frag", &[]);
+    assert_eq!(code, 0, "{stderr}");
+    for format in ["f64", "f32", "f16"] {
+        let first = &report["first_non_finite"][format];
+        assert_eq!(first["line"], 6, "{format}: {first}");
+        assert_eq!(first["operation"], "normalize", "{format}: {first}");
+        assert_eq!(first["samples"], 2000, "{format}: {first}");
+    }
+    // A shader without NaN has none.
+    let (_, clean, _) = stress("exact.frag", &[]);
+    assert!(clean["first_non_finite"]["f32"].is_null(), "{clean}");
+}
+
+#[test]
+fn texture_lookups_return_unorm_values() {
+    let (code, report, stderr) = stress("texture.frag", &[]);
+    assert_eq!(code, 0, "{stderr}");
+    // texel * 2 - 1 on unorm texels: exact, then one rounding.
+    for component in ["color.x", "color.y", "color.z", "color.w"] {
+        let o = output(&report, component);
+        assert!(number(&o["f32"]["max_bits"]) <= 1.5f64.log2() + 1e-9, "{o}");
+        assert_eq!(number(&o["f64"]["non_finite"]), 0.0, "{o}");
+    }
+    // The same seed draws the same texels.
+    let (_, again, _) = stress("texture.frag", &[]);
+    assert_eq!(report, again);
+}
+
+#[test]
+fn the_seed_fractal_diverges_in_f16_and_its_witness_reproduces_it() {
+    let listing = "../shared/seed/listings/listing_4_24_fractal.frag";
+    let config = "tests/data/stress/seed_fractal.toml";
+    let (code, report, stderr) = stress_path(listing, &["--config", config, "--samples", "300"]);
+    assert_eq!(code, 0, "{stderr}");
+    // Somewhere the f16 iteration escapes at another step than the f64 one
+    // (or not at all): the colour is wrong in most of its bits.
+    let worst = report["outputs"]
+        .as_array()
+        .expect("outputs")
+        .iter()
+        .max_by(|a, b| number(&a["f16"]["max_bits"]).total_cmp(&number(&b["f16"]["max_bits"])))
+        .expect("an output");
+    let bits = number(&worst["f16"]["max_bits"]);
+    assert!(bits >= 10.0, "{worst}");
+    // The witness, pasted back with --input, is that sample again.
+    let input = worst["input"].as_str().expect("input");
+    let (code, again, stderr) = stress_path(
+        listing,
+        &["--config", config, "--samples", "1", "--input", input],
+    );
+    assert_eq!(code, 0, "{stderr}");
+    let name = worst["name"].as_str().unwrap();
+    let replay = output(&again, name);
+    assert_eq!(number(&replay["f16"]["max_bits"]), bits, "{replay}");
+}
+
+#[test]
+fn an_input_the_shader_does_not_have_is_refused() {
+    let (code, _, stderr) = stress("exact.frag", &["--input", "nothing=1"]);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(stderr.contains("no input or uniform `nothing`"), "{stderr}");
+    let (code, _, stderr) = stress("exact.frag", &["--input", "a=1,2"]);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(stderr.contains("1 components"), "{stderr}");
+}

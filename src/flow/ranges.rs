@@ -723,9 +723,15 @@ impl Walker<'_> {
     }
 
     /// `precision mediump float;`: the default for later declarations.
-    fn precision_statement(&mut self, precision: &ast::PrecisionQualifier, ty: &ast::TypeSpecifier) {
+    fn precision_statement(
+        &mut self,
+        precision: &ast::PrecisionQualifier,
+        ty: &ast::TypeSpecifier,
+    ) {
         match &ty.ty.content {
-            ast::TypeSpecifierNonArrayData::Float => self.default_float = Some(precision_of(precision)),
+            ast::TypeSpecifierNonArrayData::Float => {
+                self.default_float = Some(precision_of(precision))
+            }
             ast::TypeSpecifierNonArrayData::Int => self.default_int = Some(precision_of(precision)),
             _ => {}
         }
@@ -1098,8 +1104,7 @@ impl Walker<'_> {
                 continue;
             };
             let ty = self.resolution.symbols[index].ty.clone();
-            if let Some(precision) = self.declared_precision(list.head.ty.qualifier.as_ref(), &ty)
-            {
+            if let Some(precision) = self.declared_precision(list.head.ty.qualifier.as_ref(), &ty) {
                 self.declared.insert(index, precision);
             }
             let width = ty.width().map_or(0, usize::from);

@@ -15,10 +15,11 @@ use std::collections::HashMap;
 
 use crate::flow::ranges::GivenRange;
 use crate::sema::numeric::numeric_tables;
-use crate::sema::resolve::{root_variable, Resolution};
+use crate::sema::resolve::{node_span, root_variable, Resolution};
 use crate::sema::types::{Base, Ty};
 use crate::syntax::ast;
 use crate::syntax::keywords::Renames;
+use crate::syntax::Span;
 
 /// A precision the shader is run in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -81,6 +82,10 @@ pub struct InputRange {
     pub hi: f64,
     /// Whether the range is given (table, annotation, config) or a default.
     pub given: bool,
+    /// Values set by `--input` (every sample uses them).
+    pub fixed: Option<Vec<f64>>,
+    /// An `int`, `uint` or `bool` input: drawn values are truncated.
+    pub integer: bool,
 }
 
 /// The statistics of one output component.
@@ -98,6 +103,38 @@ pub struct OutputStats {
     pub f16_non_finite: f64,
     /// The input values of the sample with the worst f16 error, by input.
     pub witness: Vec<(String, Vec<f64>)>,
+    /// The same for the worst f32 error.
+    pub witness_f32: Vec<(String, Vec<f64>)>,
+}
+
+/// The error one source line's operations add when their inputs are exact
+/// (Herbie's local error): each float operation of the f64 run is done
+/// again in f32 and in f16 on its f64 operands rounded to that format, and
+/// compared with its f64 result.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LocalError {
+    pub line: u32,
+    /// The operation on the line with the largest mean error (`+`, `cos`).
+    pub operation: String,
+    /// Where it is.
+    pub span: Span,
+    /// How many operations were evaluated on the line (over all samples).
+    pub evaluations: usize,
+    pub f32_max_bits: f64,
+    pub f32_mean_bits: f64,
+    pub f16_max_bits: f64,
+    pub f16_mean_bits: f64,
+}
+
+/// The operation where a NaN or an infinity first appears from finite
+/// operands, the most frequent over the samples of one precision.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FirstNonFinite {
+    pub line: u32,
+    pub operation: String,
+    pub span: Span,
+    /// Samples whose first non-finite value appears there.
+    pub samples: usize,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -110,6 +147,17 @@ pub struct StressReport {
     pub trip_limited: [usize; 3],
     /// Samples `discard`ed in the reference run.
     pub discarded: usize,
+    /// Local error per source line, worst first (by f32 mean, then f16 mean).
+    pub local: Vec<LocalError>,
+    /// Where a NaN or infinity first appears, per precision (f64, f32, f16).
+    pub first_non_finite: [Option<FirstNonFinite>; 3],
+}
+
+/// What a run is for, beyond its outputs.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct StressOptions {
+    pub samples: usize,
+    pub seed: u64,
 }
 
 /// Loop iterations per run before the loop is stopped.
@@ -117,18 +165,38 @@ const TRIP_LIMIT: usize = 4096;
 /// Nested calls of user functions before the run is stopped.
 const CALL_DEPTH: usize = 32;
 
-/// Runs `main` on `samples` sampled inputs.
+/// Runs `main` on `samples` sampled inputs. `fixed` sets inputs by name for
+/// every sample (`--input`, a witness pasted back); `line_of` maps a span to
+/// its source line, for the local error and the first non-finite value.
+#[allow(clippy::too_many_arguments)]
 pub fn stress(
     unit: &ast::TranslationUnit,
     resolution: &Resolution,
     renames: &Renames,
     types: &HashMap<crate::sema::ids::NodeId, Ty>,
     given: &[GivenRange],
-    samples: usize,
-    seed: u64,
+    fixed: &[(String, Vec<f64>)],
+    options: StressOptions,
+    line_of: &dyn Fn(Span) -> u32,
 ) -> Result<StressReport, Unsupported> {
+    let StressOptions { samples, seed } = options;
     let program = Program::new(unit, resolution, renames, types)?;
-    let inputs = program.inputs(given)?;
+    let mut inputs = program.inputs(given)?;
+    for (name, values) in fixed {
+        let input = inputs.iter_mut().find(|i| &i.name == name).ok_or_else(|| {
+            Unsupported(format!(
+                "`--input {name}=...`: the shader has no input or uniform `{name}` to set"
+            ))
+        })?;
+        if values.len() != input.components {
+            return Err(Unsupported(format!(
+                "`--input {name}=...` gives {} values; `{name}` has {} components",
+                values.len(),
+                input.components
+            )));
+        }
+        input.fixed = Some(values.clone());
+    }
     let outputs = program.outputs()?;
     if outputs.is_empty() {
         return Err(Unsupported(
@@ -144,12 +212,21 @@ pub fn stress(
         .collect();
     let mut trip_limited = [0; 3];
     let mut discarded = 0;
+    let mut local: HashMap<Span, LocalStat> = HashMap::new();
+    let mut first_bad: HashMap<(usize, Span), (usize, String)> = HashMap::new();
     for sample in 0..samples {
         let values: Vec<Vec<f64>> = inputs
             .iter()
             .map(|input| {
                 (0..input.components)
-                    .map(|_| draw(&mut rng, input, sample))
+                    .map(|component| {
+                        let x = draw(&mut rng, input, sample, component);
+                        if input.integer {
+                            x.trunc()
+                        } else {
+                            x
+                        }
+                    })
                     .collect()
             })
             .collect();
@@ -169,8 +246,27 @@ pub fn stress(
                 .iter()
                 .map(|v| v.iter().map(|x| inputs_in.round(*x)).collect())
                 .collect();
-            let run = program.run(precision, &inputs, &rounded, &outputs)?;
+            let texture_seed = seed ^ (sample as u64).wrapping_mul(0xD6E8_FEB8_6659_FD93);
+            let run = program.run(
+                precision,
+                &inputs,
+                &rounded,
+                &outputs,
+                (texture_seed, inputs_in),
+                k == 0,
+            )?;
             let slot = [0, 1, 0, 2][k];
+            if k != 2 {
+                if let Some((span, operation)) = &run.first_bad {
+                    first_bad
+                        .entry((slot, *span))
+                        .or_insert((0, operation.clone()))
+                        .0 += 1;
+                }
+            }
+            for (span, stat) in run.local {
+                local.entry(span).or_default().merge(stat);
+            }
             if run.trip_limited && k != 2 {
                 trip_limited[slot] += 1;
             }
@@ -196,6 +292,66 @@ pub fn stress(
             );
         }
     }
+    // Per line: the worst operation's mean, the worst max.
+    let mut by_line: HashMap<u32, LocalError> = HashMap::new();
+    for (span, stat) in local {
+        let n = stat.count.max(1) as f64;
+        let entry = LocalError {
+            line: line_of(span),
+            operation: stat.operation.clone(),
+            span,
+            evaluations: stat.count,
+            f32_max_bits: stat.f32_max,
+            f32_mean_bits: stat.f32_sum / n,
+            f16_max_bits: stat.f16_max,
+            f16_mean_bits: stat.f16_sum / n,
+        };
+        match by_line.get_mut(&entry.line) {
+            Some(line) => {
+                let evaluations = line.evaluations + entry.evaluations;
+                let (f32_max, f16_max) = (
+                    line.f32_max_bits.max(entry.f32_max_bits),
+                    line.f16_max_bits.max(entry.f16_max_bits),
+                );
+                if (entry.f32_mean_bits, entry.f16_mean_bits)
+                    > (line.f32_mean_bits, line.f16_mean_bits)
+                {
+                    *line = entry;
+                }
+                line.evaluations = evaluations;
+                line.f32_max_bits = f32_max;
+                line.f16_max_bits = f16_max;
+            }
+            None => {
+                by_line.insert(entry.line, entry);
+            }
+        }
+    }
+    let mut local: Vec<LocalError> = by_line.into_values().collect();
+    local.sort_by(|a, b| {
+        (b.f32_mean_bits, b.f16_mean_bits)
+            .partial_cmp(&(a.f32_mean_bits, a.f16_mean_bits))
+            .unwrap_or(std::cmp::Ordering::Equal)
+            .then(a.line.cmp(&b.line))
+    });
+    let mut first_non_finite: [Option<FirstNonFinite>; 3] = [None, None, None];
+    for ((slot, span), (samples, operation)) in first_bad {
+        let better = match &first_non_finite[slot] {
+            Some(current) => {
+                (samples, std::cmp::Reverse(span.start))
+                    > (current.samples, std::cmp::Reverse(current.span.start))
+            }
+            None => true,
+        };
+        if better {
+            first_non_finite[slot] = Some(FirstNonFinite {
+                line: line_of(span),
+                operation,
+                span,
+                samples,
+            });
+        }
+    }
     Ok(StressReport {
         samples,
         seed,
@@ -203,7 +359,44 @@ pub fn stress(
         outputs: stats.into_iter().map(Accumulator::finish).collect(),
         trip_limited,
         discarded,
+        local,
+        first_non_finite,
     })
+}
+
+/// The local error of one operation, over the samples.
+#[derive(Debug, Clone, Default)]
+struct LocalStat {
+    operation: String,
+    count: usize,
+    f32_max: f64,
+    f32_sum: f64,
+    f16_max: f64,
+    f16_sum: f64,
+}
+
+impl LocalStat {
+    fn merge(&mut self, other: LocalStat) {
+        if self.operation.is_empty() {
+            self.operation = other.operation;
+        }
+        self.count += other.count;
+        self.f32_max = self.f32_max.max(other.f32_max);
+        self.f32_sum += other.f32_sum;
+        self.f16_max = self.f16_max.max(other.f16_max);
+        self.f16_sum += other.f16_sum;
+    }
+
+    fn add(&mut self, operation: &str, f32_bits: f64, f16_bits: f64) {
+        if self.operation.is_empty() {
+            self.operation = operation.to_owned();
+        }
+        self.count += 1;
+        self.f32_max = self.f32_max.max(f32_bits);
+        self.f32_sum += f32_bits;
+        self.f16_max = self.f16_max.max(f16_bits);
+        self.f16_sum += f16_bits;
+    }
 }
 
 fn component_name(name: &str, width: usize, i: usize) -> String {
@@ -246,6 +439,7 @@ struct Accumulator {
     f16_sum: f64,
     non_finite: [usize; 3],
     witness: Vec<(String, Vec<f64>)>,
+    witness_f32: Vec<(String, Vec<f64>)>,
 }
 
 impl Accumulator {
@@ -259,6 +453,7 @@ impl Accumulator {
             f16_sum: 0.0,
             non_finite: [0; 3],
             witness: Vec::new(),
+            witness_f32: Vec::new(),
         }
     }
 
@@ -272,6 +467,16 @@ impl Accumulator {
         }
         let e32 = error_bits(Precision::F32, runs[0], runs[1]);
         let e16 = error_bits(Precision::F16, runs[2], runs[3]);
+        let named = || -> Vec<(String, Vec<f64>)> {
+            inputs
+                .iter()
+                .zip(values)
+                .map(|(input, v)| (input.name.clone(), v.clone()))
+                .collect()
+        };
+        if e32 > self.f32_max || self.witness_f32.is_empty() {
+            self.witness_f32 = named();
+        }
         self.f32_max = self.f32_max.max(e32);
         self.f32_sum += e32;
         if e16 > self.f16_max || self.witness.is_empty() {
@@ -297,6 +502,7 @@ impl Accumulator {
             f32_non_finite: self.non_finite[1] as f64 / n,
             f16_non_finite: self.non_finite[2] as f64 / n,
             witness: self.witness,
+            witness_f32: self.witness_f32,
         }
     }
 }
@@ -316,7 +522,10 @@ impl Rng {
 
 /// One value of an input: the first samples are the edges (the ends of the
 /// range, 0 and ±1 inside it), then log-uniform magnitudes inside the range.
-fn draw(rng: &mut Rng, input: &InputRange, sample: usize) -> f64 {
+fn draw(rng: &mut Rng, input: &InputRange, sample: usize, component: usize) -> f64 {
+    if let Some(fixed) = &input.fixed {
+        return fixed.get(component).copied().unwrap_or(f64::NAN);
+    }
     let (lo, hi) = (input.lo, input.hi);
     let mut edges = vec![lo, hi];
     for x in [0.0, 1.0, -1.0] {
@@ -366,6 +575,10 @@ struct Run {
     outputs: Vec<f64>,
     trip_limited: bool,
     discarded: bool,
+    /// The first operation that gave a NaN or infinity from finite operands.
+    first_bad: Option<(Span, String)>,
+    /// Local error per operation (tracked runs only).
+    local: HashMap<Span, LocalStat>,
 }
 
 /// How a statement ended.
@@ -384,6 +597,16 @@ struct Machine<'p, 'a> {
     builtins: HashMap<String, Vec<f64>>,
     trip_limited: bool,
     depth: usize,
+    /// Texture lookups return unorm values drawn from this seed, the call's
+    /// place and the lookup's count: the same in every precision's run.
+    texture_seed: u64,
+    /// Texels are inputs: rounded to the format the run is compared in.
+    texel_format: Precision,
+    lookups: u64,
+    /// Measure the local error of every operation (the reference run).
+    track_local: bool,
+    local: HashMap<Span, LocalStat>,
+    first_bad: Option<(Span, String)>,
 }
 
 impl<'a> Program<'a> {
@@ -471,6 +694,8 @@ impl<'a> Program<'a> {
                 lo: range.map_or(-1.0, |r| r.lo),
                 hi: range.map_or(1.0, |r| r.hi),
                 given: range.is_some(),
+                fixed: None,
+                integer: matches!(symbol.ty.base(), Some(Base::Int | Base::UInt | Base::Bool)),
             });
         }
         // Built-in inputs the shader reads, with the table's bounds.
@@ -512,6 +737,15 @@ impl<'a> Program<'a> {
                 lo,
                 hi,
                 given: true,
+                fixed: None,
+                integer: crate::sema::builtins::builtins()
+                    .variable_rows(name)
+                    .next()
+                    .is_some_and(|row| {
+                        !row.ty.contains("vec") && row.ty != "float"
+                            || row.ty.starts_with("ivec")
+                            || row.ty.starts_with("uvec")
+                    }),
             });
         }
         Ok(inputs)
@@ -546,6 +780,8 @@ impl<'a> Program<'a> {
         inputs: &[InputRange],
         values: &[Vec<f64>],
         outputs: &[(String, usize, Option<usize>)],
+        (texture_seed, texel_format): (u64, Precision),
+        track_local: bool,
     ) -> Result<Run, Unsupported> {
         let mut machine = Machine {
             program: self,
@@ -554,6 +790,12 @@ impl<'a> Program<'a> {
             builtins: HashMap::new(),
             trip_limited: false,
             depth: 0,
+            texture_seed,
+            texel_format,
+            lookups: 0,
+            track_local,
+            local: HashMap::new(),
+            first_bad: None,
         };
         for (input, value) in inputs.iter().zip(values) {
             let value: Vec<f64> = value.iter().map(|x| precision.round(*x)).collect();
@@ -591,6 +833,8 @@ impl<'a> Program<'a> {
                 outputs: Vec::new(),
                 trip_limited: machine.trip_limited,
                 discarded,
+                first_bad: machine.first_bad,
+                local: machine.local,
             });
         }
         let mut out = Vec::new();
@@ -608,6 +852,8 @@ impl<'a> Program<'a> {
             outputs: out,
             trip_limited: machine.trip_limited,
             discarded,
+            first_bad: machine.first_bad,
+            local: machine.local,
         })
     }
 }
@@ -926,7 +1172,11 @@ impl Machine<'_, '_> {
                         }
                         let a = self.expr(left)?;
                         let b = self.expr(right)?;
-                        self.binary(&op.content, &a, &b, integer)
+                        let result = self.binary(&op.content, &a, &b, integer)?;
+                        if !integer {
+                            self.observe(expr, binary_symbol(&op.content), &[&a, &b], &result);
+                        }
+                        Ok(result)
                     }
                 }
             }
@@ -957,7 +1207,11 @@ impl Machine<'_, '_> {
                         }
                         let integer =
                             matches!(self.ty(target).base(), Some(Base::Int | Base::UInt));
-                        self.binary(&binary, &left, &right, integer)?
+                        let result = self.binary(&binary, &left, &right, integer)?;
+                        if !integer {
+                            self.observe(expr, binary_symbol(&binary), &[&left, &right], &result);
+                        }
+                        result
                     }
                 };
                 self.write(target, new.clone())?;
@@ -1096,12 +1350,138 @@ impl Machine<'_, '_> {
         if let Some(definition) = self.program.functions.get(&name).copied() {
             return self.user_call(definition, arguments);
         }
+        if numeric_tables().is_lookup(&name) {
+            return self.lookup(expr, arguments);
+        }
         let values: Vec<Vec<f64>> = arguments
             .iter()
             .map(|a| self.expr(a))
             .collect::<Result<_, _>>()?;
-        self.builtin(&name, &values)
-            .ok_or_else(|| Unsupported(format!("the built-in `{name}`")))
+        let result = self
+            .builtin(&name, &values)
+            .ok_or_else(|| Unsupported(format!("the built-in `{name}`")))?;
+        let floats = !matches!(
+            self.ty(expr).base(),
+            Some(Base::Int | Base::UInt | Base::Bool)
+        );
+        if floats {
+            let operands: Vec<&Vec<f64>> = values.iter().collect();
+            let operands: Vec<&[f64]> = operands.iter().map(|v| v.as_slice()).collect();
+            if self.track_local && self.precision == Precision::F64 {
+                self.local_of_builtin(expr, &name, &values, &result);
+            }
+            self.note_non_finite(expr, &name, &operands, &result);
+        }
+        Ok(result)
+    }
+
+    /// A texel lookup: unorm values (k / 255), drawn per sample, call and
+    /// lookup; the coordinates are evaluated (they may be NaN) but not used.
+    fn lookup(
+        &mut self,
+        expr: &ast::Expr,
+        arguments: &[ast::Expr],
+    ) -> Result<Vec<f64>, Unsupported> {
+        for argument in arguments.iter().skip(1) {
+            if plain(&self.ty(argument)) {
+                self.expr(argument)?;
+            }
+        }
+        let width = numeric_width(&self.ty(expr)).unwrap_or(4);
+        let place = u64::from(node_span(expr).start);
+        self.lookups += 1;
+        let mut state = self.texture_seed
+            ^ place.wrapping_mul(0x9E37_79B9_7F4A_7C15)
+            ^ self.lookups.wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        Ok((0..width)
+            .map(|_| {
+                // splitmix64
+                state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+                let mut z = state;
+                z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+                z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+                z ^= z >> 31;
+                self.texel_format.round((z % 256) as f64 / 255.0)
+            })
+            .collect())
+    }
+
+    /// After a float operator: its local error (reference run) and whether
+    /// it made the first NaN or infinity.
+    fn observe(&mut self, expr: &ast::Expr, symbol: &str, operands: &[&[f64]], result: &[f64]) {
+        if !matches!(symbol, "+" | "-" | "*" | "/") {
+            return;
+        }
+        if self.track_local && self.precision == Precision::F64 {
+            let span = node_span(expr);
+            let at = |v: &[f64], i: usize| {
+                if v.len() == 1 {
+                    v[0]
+                } else {
+                    v.get(i).copied().unwrap_or(f64::NAN)
+                }
+            };
+            let (mut e32, mut e16) = (0.0f64, 0.0f64);
+            for (i, exact) in result.iter().enumerate() {
+                let (x, y) = (at(operands[0], i), at(operands[1], i));
+                for (format, worst) in [(Precision::F32, &mut e32), (Precision::F16, &mut e16)] {
+                    let (a, b) = (format.round(x), format.round(y));
+                    let v = match symbol {
+                        "+" => a + b,
+                        "-" => a - b,
+                        "*" => a * b,
+                        _ => a / b,
+                    };
+                    *worst = worst.max(error_bits(format, *exact, format.round(v)));
+                }
+            }
+            self.local.entry(span).or_default().add(symbol, e32, e16);
+        }
+        self.note_non_finite(expr, symbol, operands, result);
+    }
+
+    fn note_non_finite(
+        &mut self,
+        expr: &ast::Expr,
+        operation: &str,
+        operands: &[&[f64]],
+        result: &[f64],
+    ) {
+        if self.first_bad.is_none()
+            && result.iter().any(|x| !x.is_finite())
+            && operands.iter().all(|v| v.iter().all(|x| x.is_finite()))
+        {
+            self.first_bad = Some((node_span(expr), operation.to_owned()));
+        }
+    }
+
+    /// The local error of a built-in: run again in f32 and f16 on the f64
+    /// arguments rounded to each.
+    fn local_of_builtin(
+        &mut self,
+        expr: &ast::Expr,
+        name: &str,
+        values: &[Vec<f64>],
+        exact: &[f64],
+    ) {
+        let mut worst = [0.0f64; 2];
+        for (k, format) in [Precision::F32, Precision::F16].into_iter().enumerate() {
+            let rounded: Vec<Vec<f64>> = values
+                .iter()
+                .map(|v| v.iter().map(|x| format.round(*x)).collect())
+                .collect();
+            self.precision = format;
+            let approx = self.builtin(name, &rounded);
+            self.precision = Precision::F64;
+            let Some(approx) = approx else { return };
+            for (e, a) in exact.iter().zip(&approx) {
+                worst[k] = worst[k].max(error_bits(format, *e, *a));
+            }
+        }
+        self.local
+            .entry(node_span(expr))
+            .or_default()
+            .add(name, worst[0], worst[1]);
     }
 
     fn user_call(
@@ -1264,6 +1644,18 @@ impl Machine<'_, '_> {
             }
             _ => return None,
         })
+    }
+}
+
+fn binary_symbol(op: &ast::BinaryOpData) -> &'static str {
+    use ast::BinaryOpData as B;
+    match op {
+        B::Add => "+",
+        B::Sub => "-",
+        B::Mult => "*",
+        B::Div => "/",
+        B::Mod => "%",
+        _ => "?",
     }
 }
 

@@ -169,7 +169,9 @@ fn rewrite_hint(left: &str, right: &str) -> String {
     };
     let is_one = matches!(left.trim(), "1.0" | "1." | "1" | "1.0f");
     if let (true, Some(x)) = (is_one, inner(right, "cos")) {
-        let simple = x.chars().all(|c| c.is_alphanumeric() || c == '_' || c == '.');
+        let simple = x
+            .chars()
+            .all(|c| c.is_alphanumeric() || c == '_' || c == '.');
         let half = if simple {
             format!("{x} / 2.0")
         } else {

@@ -72,9 +72,10 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         let Some(format) = float_format(context, site.result.precision) else {
             continue;
         };
-        let found = site.result.components.iter().enumerate().find(|(_, c)| {
-            !c.assumed && ((c.hi > format.max && c.hi_known) || c.lo > format.max)
-        });
+        let found =
+            site.result.components.iter().enumerate().find(|(_, c)| {
+                !c.assumed && ((c.hi > format.max && c.hi_known) || c.lo > format.max)
+            });
         let Some((index, result)) = found else {
             continue;
         };

@@ -84,7 +84,11 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 row.unit_arguments
                     .iter()
                     .copied()
-                    .find(|&i| site.operands.get(i).is_some_and(|v| v.interpolated.is_some()))
+                    .find(|&i| {
+                        site.operands
+                            .get(i)
+                            .is_some_and(|v| v.interpolated.is_some())
+                    })
                     .map(|i| (i, "normal"))
             })
         };
@@ -125,7 +129,8 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             }
         }
         let help = if text.is_empty() || text.len() > 40 {
-            "normalise the input in the fragment shader, after interpolation (`normalize(n)`)".to_owned()
+            "normalise the input in the fragment shader, after interpolation (`normalize(n)`)"
+                .to_owned()
         } else {
             format!("normalise it after interpolation: `normalize({text})`")
         };
