@@ -29,11 +29,223 @@ pub struct StressArgs {
     /// with `;` (the witness line of a report, pasted back).
     #[arg(long)]
     input: Vec<String>,
+    /// Check glint's f32 results against a driver instead (`gl`: render
+    /// the fragment shader with the same inputs, one sample per pixel of an
+    /// RGBA32F framebuffer, through headless EGL). Exit 1 when a component
+    /// differs by more than `--ulps`.
+    #[arg(long, value_name = "ORACLE")]
+    cross_check: Option<String>,
+    /// The ulp bound of `--cross-check`.
+    #[arg(long, default_value_t = DEFAULT_ULPS)]
+    ulps: f64,
     /// The stage of the file.
     #[arg(long)]
     stage: Option<String>,
     #[command(flatten)]
     common: CommonArgs,
+}
+
+/// The bound of `--cross-check gl`, in f32 ulps of the larger value: what
+/// llvmpipe and glint's evaluator were measured to stay within on the
+/// corpus (docs/numeric.md).
+pub const DEFAULT_ULPS: f64 = 512.0;
+
+/// Pixels (samples) the driver cross-check renders, at most.
+const CROSS_CHECK_SAMPLES: usize = 1024;
+const CROSS_CHECK_WIDTH: usize = 32;
+
+/// What the driver cross-check found.
+struct CrossCheck {
+    renderer: String,
+    samples: usize,
+    compared: usize,
+    max_ulps: f64,
+    /// The worst component: its output name, sample, glint's and the driver's value.
+    worst: Option<(String, usize, f64, f64)>,
+    /// Components above the bound.
+    above: usize,
+    /// Components NaN in glint's run where the driver gave a number: the
+    /// specification does not require built-ins to propagate NaN (GLSL 4.60
+    /// §4.7.1), so these are not compared.
+    nan_in_glint_only: usize,
+    /// Samples glint discards and the driver does not.
+    discard_mismatch: usize,
+}
+
+/// Magnitudes below this count as this much (one step of an 8-bit colour
+/// channel): a difference that cancellation makes large relative to a
+/// nearly zero result is not a difference a pixel shows.
+const ULP_FLOOR: f64 = 1.0 / 256.0;
+
+/// The distance in f32 ulps of the larger magnitude, at least `ULP_FLOOR`
+/// (0 for equal values, two NaNs or equal infinities; infinite when only
+/// one is finite).
+fn ulps(glint: f64, driver: f64) -> f64 {
+    if glint == driver || (glint.is_nan() && driver.is_nan()) {
+        return 0.0;
+    }
+    if !glint.is_finite() || !driver.is_finite() {
+        return f64::INFINITY;
+    }
+    let size = glint.abs().max(driver.abs()).max(ULP_FLOOR);
+    let exponent = (size.log2().floor() as i32).max(-126);
+    (glint - driver).abs() / 2f64.powi(exponent - 23)
+}
+
+/// Renders the fragment shader with the evaluator's inputs and compares.
+fn cross_check_gl(
+    evaluator: &crate::flow::stress::Evaluator<'_>,
+    text: &str,
+    version: crate::sema::version::ShaderVersion,
+    samples: usize,
+    seed: u64,
+    bound: f64,
+) -> Result<CrossCheck, String> {
+    use crate::sema::version::Profile;
+    if version.is_es() {
+        return Err("GLSL ES (the driver cross-check uses a desktop GL context)".into());
+    }
+    let outputs = evaluator.outputs();
+    let [(output, width)] = outputs.as_slice() else {
+        return Err(format!(
+            "{} outputs (the driver cross-check reads one colour attachment)",
+            outputs.len()
+        ));
+    };
+    let legacy = version.number < 130;
+    let version_line = text
+        .lines()
+        .map(str::trim)
+        .find(|l| l.starts_with("#version"))
+        .map_or_else(|| "#version 110".to_owned(), str::to_owned);
+    let mut vertex = format!(
+        "{version_line}\n{} vec2 glint_corner;\n",
+        if legacy { "attribute" } else { "in" }
+    );
+    let mut body = String::new();
+    for input in &evaluator.inputs {
+        match input.storage.as_str() {
+            "uniform" => {}
+            "in" | "varying" => {
+                let flat = match input.interpolation {
+                    Some(qualifier) => format!("{qualifier} "),
+                    None if input.integer => "flat ".to_owned(),
+                    None => String::new(),
+                };
+                let out = if legacy { "varying" } else { "out" };
+                vertex.push_str(&format!(
+                    "uniform {ty} glint_in_{name};\n{flat}{out} {ty} {name};\n",
+                    ty = input.ty,
+                    name = input.name
+                ));
+                body.push_str(&format!("    {0} = glint_in_{0};\n", input.name));
+            }
+            "builtin" if matches!(input.name.as_str(), "gl_FragCoord" | "gl_FrontFacing") => {}
+            _ => {
+                return Err(format!(
+                    "the input `{}` (the driver cross-check sets uniforms, inputs, `gl_FragCoord` and `gl_FrontFacing`)",
+                    input.name
+                ))
+            }
+        }
+    }
+    vertex.push_str(&format!(
+        "void main() {{\n{body}    gl_Position = vec4(glint_corner, 0.0, 1.0);\n}}\n"
+    ));
+    let samples = samples.clamp(1, CROSS_CHECK_SAMPLES);
+    let mut drawn = evaluator.draw(samples, seed);
+    // The driver gives these: pixel centres, the depth of z = 0, a
+    // counter-clockwise (front-facing) triangle.
+    for (index, values) in drawn.iter_mut().enumerate() {
+        let (x, y) = (index % CROSS_CHECK_WIDTH, index / CROSS_CHECK_WIDTH);
+        for (input, value) in evaluator.inputs.iter().zip(values.iter_mut()) {
+            match input.name.as_str() {
+                "gl_FragCoord" => {
+                    let centre = [x as f64 + 0.5, y as f64 + 0.5, 0.5, 1.0];
+                    for (k, v) in value.iter_mut().enumerate() {
+                        *v = centre[k.min(3)];
+                    }
+                }
+                "gl_FrontFacing" => value.iter_mut().for_each(|v| *v = 1.0),
+                _ => {}
+            }
+        }
+    }
+    let mut expected = Vec::new();
+    for values in &drawn {
+        expected.push(evaluator.run_f32(values).map_err(|u| u.0)?);
+    }
+    let job = crate::oracle::gl::RenderJob {
+        core: version.number >= 140 && version.profile != Profile::Compatibility,
+        vertex,
+        fragment: text.to_owned(),
+        width: CROSS_CHECK_WIDTH,
+        samples: drawn
+            .iter()
+            .map(|values| {
+                evaluator
+                    .inputs
+                    .iter()
+                    .zip(values)
+                    .filter_map(|(input, value)| {
+                        let name = match input.storage.as_str() {
+                            "uniform" => input.name.clone(),
+                            "in" | "varying" => format!("glint_in_{}", input.name),
+                            _ => return None,
+                        };
+                        Some((name, input.integer, value.clone()))
+                    })
+                    .collect()
+            })
+            .collect(),
+    };
+    let (info, pixels) = crate::oracle::gl::render(&job, &crate::oracle::OracleOptions::default())
+        .map_err(|why| format!("the driver: {why}"))?;
+    let mut check = CrossCheck {
+        renderer: info.renderer,
+        samples,
+        compared: 0,
+        max_ulps: 0.0,
+        worst: None,
+        above: 0,
+        nan_in_glint_only: 0,
+        discard_mismatch: 0,
+    };
+    for (index, (glint, pixel)) in expected.iter().zip(&pixels).enumerate() {
+        let Some(glint) = glint else {
+            // The driver must have discarded it too: the pixel keeps the clear colour.
+            if !pixel.iter().all(|v| v.is_nan()) {
+                check.above += 1;
+                check.discard_mismatch += 1;
+            }
+            continue;
+        };
+        check.compared += 1;
+        for component in 0..*width {
+            let (g, d) = (glint[component], f64::from(pixel[component]));
+            if g.is_nan() && !d.is_nan() {
+                check.nan_in_glint_only += 1;
+                continue;
+            }
+            let distance = ulps(g, d);
+            if distance > bound {
+                check.above += 1;
+            }
+            if check.worst.is_none() || distance > check.max_ulps {
+                check.max_ulps = distance;
+                let name = if *width == 1 {
+                    output.clone()
+                } else {
+                    format!("{output}.{}", ["x", "y", "z", "w"][component])
+                };
+                check.worst = Some((name, index, g, d));
+            }
+        }
+    }
+    if check.compared == 0 && check.discard_mismatch == 0 {
+        return Err("every sample was discarded: nothing to compare".into());
+    }
+    Ok(check)
 }
 
 /// `c=0.25;v=1,2,3` (or several `--input`s) as named values.
@@ -52,6 +264,78 @@ pub fn parse_inputs(texts: &[String]) -> Result<Vec<(String, Vec<f64>)>, String>
         }
     }
     Ok(out)
+}
+
+enum Checked {
+    Stress(crate::flow::stress::StressReport),
+    Driver(CrossCheck),
+}
+
+fn print_cross_check(shown: &str, check: &CrossCheck, args: &StressArgs) -> ExitCode {
+    let finite = |x: f64| {
+        if x.is_finite() {
+            serde_json::json!(x)
+        } else {
+            serde_json::json!(x.to_string())
+        }
+    };
+    match args.format {
+        ListFormat::Json => {
+            let worst = check.worst.as_ref().map(|(name, sample, g, d)| {
+                serde_json::json!({
+                    "output": name, "sample": sample, "glint": finite(*g), "driver": finite(*d),
+                })
+            });
+            let value = serde_json::json!({
+                "schema": "glint/stress-cross-check/v1",
+                "file": shown,
+                "oracle": "gl",
+                "renderer": check.renderer,
+                "samples": check.samples,
+                "compared": check.compared,
+                "bound_ulps": args.ulps,
+                "max_ulps": finite(check.max_ulps),
+                "above_bound": check.above,
+                "nan_in_glint_only": check.nan_in_glint_only,
+                "discard_mismatch": check.discard_mismatch,
+                "worst": worst,
+            });
+            println!(
+                "{}",
+                serde_json::to_string_pretty(&value).expect("JSON values serialize")
+            );
+        }
+        _ => {
+            println!(
+                "{shown}: {} against glint's f32 evaluator: {} samples, {} compared, max {} ulps (bound {})",
+                check.renderer,
+                check.samples,
+                check.compared,
+                crate::flow::ranges::format_number(check.max_ulps),
+                args.ulps
+            );
+            if let Some((name, sample, g, d)) = &check.worst {
+                println!("  worst: `{name}` at sample {sample}: glint {g:?}, driver {d:?}");
+            }
+            if check.discard_mismatch > 0 {
+                println!(
+                    "  {} samples discarded by glint but not by the driver",
+                    check.discard_mismatch
+                );
+            }
+            if check.nan_in_glint_only > 0 {
+                println!(
+                    "  {} components NaN in glint only (not compared: built-ins need not propagate NaN)",
+                    check.nan_in_glint_only
+                );
+            }
+        }
+    }
+    if check.above > 0 {
+        ExitCode::from(1)
+    } else {
+        ExitCode::SUCCESS
+    }
 }
 
 pub fn run(args: StressArgs) -> Result<ExitCode, ToolError> {
@@ -89,6 +373,35 @@ pub fn run(args: StressArgs) -> Result<ExitCode, ToolError> {
         given.extend(crate::flow::ranges::annotations(
             &parsed.sources.main().text,
         ));
+        if let Some(oracle) = &args.cross_check {
+            if oracle != "gl" {
+                return Err(format!("`--cross-check {oracle}`: only `gl` is known"));
+            }
+            if first.stage != Some(crate::syntax::Stage::Fragment) {
+                return Err(
+                    "not supported by the driver cross-check: only fragment shaders are rendered"
+                        .into(),
+                );
+            }
+            let evaluator = crate::flow::stress::Evaluator::new(
+                unit,
+                &resolution,
+                &parsed.renames,
+                &types,
+                &given,
+            )
+            .map_err(|u| format!("not supported by the evaluator: {}", u.0))?;
+            return cross_check_gl(
+                &evaluator,
+                &parsed.sources.main().text,
+                first.version,
+                args.samples,
+                args.seed,
+                args.ulps,
+            )
+            .map(Checked::Driver)
+            .map_err(|why| format!("not supported by the driver cross-check: {why}"));
+        }
         let line_of = |span: crate::syntax::Span| {
             parsed
                 .sources
@@ -109,10 +422,14 @@ pub fn run(args: StressArgs) -> Result<ExitCode, ToolError> {
             },
             &line_of,
         )
+        .map(Checked::Stress)
         .map_err(|unsupported| format!("not supported by the evaluator: {}", unsupported.0))
     })
     .map_err(|what| ToolError::Io(format!("glint failed on `{shown}`: {what}")))?;
-    let report = result.map_err(|why| ToolError::Usage(format!("`{shown}`: {why}")))?;
+    let report = match result.map_err(|why| ToolError::Usage(format!("`{shown}`: {why}")))? {
+        Checked::Stress(report) => report,
+        Checked::Driver(check) => return Ok(print_cross_check(&shown, &check, &args)),
+    };
     match args.format {
         ListFormat::Json => print!("{}", crate::report::stress::render_json(&shown, &report)),
         _ => print!(

@@ -86,6 +86,12 @@ pub struct InputRange {
     pub fixed: Option<Vec<f64>>,
     /// An `int`, `uint` or `bool` input: drawn values are truncated.
     pub integer: bool,
+    /// The GLSL type (`vec3`), and the storage (`uniform`, `in`, `varying`,
+    /// `attribute`; `builtin` for a built-in input).
+    pub ty: String,
+    pub storage: String,
+    /// The interpolation qualifier written on the input (`flat`...).
+    pub interpolation: Option<&'static str>,
 }
 
 /// The statistics of one output component.
@@ -364,6 +370,90 @@ pub fn stress(
     })
 }
 
+/// `main`, ready to run in f32 on inputs the caller chooses: for the
+/// cross-check against a driver (`glint stress --cross-check gl`).
+pub struct Evaluator<'a> {
+    program: Program<'a>,
+    pub inputs: Vec<InputRange>,
+    outputs: Vec<(String, usize, Option<usize>)>,
+}
+
+impl<'a> Evaluator<'a> {
+    pub fn new(
+        unit: &'a ast::TranslationUnit,
+        resolution: &'a Resolution,
+        renames: &'a Renames,
+        types: &'a HashMap<crate::sema::ids::NodeId, Ty>,
+        given: &[GivenRange],
+    ) -> Result<Evaluator<'a>, Unsupported> {
+        let program = Program::new(unit, resolution, renames, types)?;
+        let inputs = program.inputs(given)?;
+        let outputs = program.outputs()?;
+        if outputs.is_empty() {
+            return Err(Unsupported(
+                "the shader writes no output glint can read".into(),
+            ));
+        }
+        Ok(Evaluator {
+            program,
+            inputs,
+            outputs,
+        })
+    }
+
+    /// The outputs, by name and width, in the order `run_f32` gives them.
+    pub fn outputs(&self) -> Vec<(String, usize)> {
+        self.outputs
+            .iter()
+            .map(|(name, width, _)| (name.clone(), *width))
+            .collect()
+    }
+
+    /// `samples` draws of every input, as `glint stress` draws them.
+    pub fn draw(&self, samples: usize, seed: u64) -> Vec<Vec<Vec<f64>>> {
+        let mut rng = Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
+        (0..samples)
+            .map(|sample| {
+                self.inputs
+                    .iter()
+                    .map(|input| {
+                        (0..input.components)
+                            .map(|component| {
+                                let x = draw(&mut rng, input, sample, component);
+                                if input.integer {
+                                    x.trunc()
+                                } else {
+                                    Precision::F32.round(x)
+                                }
+                            })
+                            .collect()
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// The f32 run on `values` (by input): the outputs' components in
+    /// order, or `None` when the sample is discarded. A texture lookup is
+    /// refused: glint's sampled texels are not the driver's.
+    pub fn run_f32(&self, values: &[Vec<f64>]) -> Result<Option<Vec<f64>>, Unsupported> {
+        let run = self.program.run(
+            Precision::F32,
+            &self.inputs,
+            values,
+            &self.outputs,
+            (0, Precision::F32),
+            false,
+        )?;
+        if run.looked_up {
+            return Err(Unsupported(
+                "texture lookups (glint's sampled texels are not the driver's)".into(),
+            ));
+        }
+        Ok((!run.discarded).then_some(run.outputs))
+    }
+}
+
 /// The local error of one operation, over the samples.
 #[derive(Debug, Clone, Default)]
 struct LocalStat {
@@ -568,11 +658,15 @@ struct Program<'a> {
     main: &'a ast::FunctionDefinition,
     /// Global initializers, in order.
     globals: Vec<(usize, &'a ast::Expr)>,
+    /// Interpolation qualifiers of globals, by symbol index.
+    interpolation: HashMap<usize, &'static str>,
 }
 
 /// What one run produced.
 struct Run {
     outputs: Vec<f64>,
+    /// A texture was sampled.
+    looked_up: bool,
     trip_limited: bool,
     discarded: bool,
     /// The first operation that gave a NaN or infinity from finite operands.
@@ -618,6 +712,7 @@ impl<'a> Program<'a> {
     ) -> Result<Program<'a>, Unsupported> {
         let mut functions = HashMap::new();
         let mut globals = Vec::new();
+        let mut interpolation = HashMap::new();
         for external in &unit.0 {
             match &external.content {
                 ast::ExternalDeclarationData::FunctionDefinition(definition) => {
@@ -628,6 +723,32 @@ impl<'a> Program<'a> {
                 }
                 ast::ExternalDeclarationData::Declaration(declaration) => {
                     if let ast::DeclarationData::InitDeclaratorList(list) = &declaration.content {
+                        let qualifier = list.head.ty.qualifier.as_ref().and_then(|q| {
+                            q.qualifiers.iter().find_map(|spec| match &spec.content {
+                                ast::TypeQualifierSpecData::Interpolation(i) => {
+                                    Some(match i.content {
+                                        ast::InterpolationQualifierData::Smooth => "smooth",
+                                        ast::InterpolationQualifierData::Flat => "flat",
+                                        ast::InterpolationQualifierData::NoPerspective => {
+                                            "noperspective"
+                                        }
+                                    })
+                                }
+                                _ => None,
+                            })
+                        });
+                        if let Some(qualifier) = qualifier {
+                            for name in list
+                                .head
+                                .name
+                                .iter()
+                                .chain(list.tail.iter().map(|t| &t.ident.ident))
+                            {
+                                if let Some(index) = resolution.symbol_declared(name) {
+                                    interpolation.insert(index, qualifier);
+                                }
+                            }
+                        }
                         let mut declared = Vec::new();
                         if let Some(name) = &list.head.name {
                             declared.push((name, list.head.initializer.as_ref()));
@@ -664,6 +785,7 @@ impl<'a> Program<'a> {
             functions,
             main,
             globals,
+            interpolation,
         })
     }
 
@@ -696,6 +818,9 @@ impl<'a> Program<'a> {
                 given: range.is_some(),
                 fixed: None,
                 integer: matches!(symbol.ty.base(), Some(Base::Int | Base::UInt | Base::Bool)),
+                ty: symbol.ty.to_string(),
+                storage: storage.unwrap_or("").to_owned(),
+                interpolation: self.interpolation.get(&index).copied(),
             });
         }
         // Built-in inputs the shader reads, with the table's bounds.
@@ -746,6 +871,13 @@ impl<'a> Program<'a> {
                             || row.ty.starts_with("ivec")
                             || row.ty.starts_with("uvec")
                     }),
+                ty: crate::sema::builtins::builtins()
+                    .variable_rows(name)
+                    .next()
+                    .map(|row| row.ty.clone())
+                    .unwrap_or_default(),
+                storage: "builtin".to_owned(),
+                interpolation: None,
             });
         }
         Ok(inputs)
@@ -831,6 +963,7 @@ impl<'a> Program<'a> {
         if discarded {
             return Ok(Run {
                 outputs: Vec::new(),
+                looked_up: machine.lookups > 0,
                 trip_limited: machine.trip_limited,
                 discarded,
                 first_bad: machine.first_bad,
@@ -850,6 +983,7 @@ impl<'a> Program<'a> {
         }
         Ok(Run {
             outputs: out,
+            looked_up: machine.lookups > 0,
             trip_limited: machine.trip_limited,
             discarded,
             first_bad: machine.first_bad,
@@ -1633,6 +1767,39 @@ impl Machine<'_, '_> {
             ("normalize", 1) => {
                 let length = r(dot(&values[0], &values[0]).sqrt());
                 values[0].iter().map(|x| r(x / length)).collect()
+            }
+            ("reflect", 2) => {
+                // I - 2 * dot(N, I) * N
+                let d = dot(&values[1], &values[0]);
+                let n = &values[1];
+                values[0]
+                    .iter()
+                    .enumerate()
+                    .map(|(i, x)| r(x - r(r(2.0 * d) * at(n, i))))
+                    .collect()
+            }
+            ("faceforward", 3) => {
+                // dot(Nref, I) < 0 ? N : -N
+                if dot(&values[2], &values[1]) < 0.0 {
+                    values[0].clone()
+                } else {
+                    values[0].iter().map(|x| -x).collect()
+                }
+            }
+            ("refract", 3) => {
+                let (i, n) = (&values[0], &values[1]);
+                let eta = values[2].first().copied().unwrap_or(f64::NAN);
+                let d = dot(n, i);
+                let k = r(1.0 - r(r(eta * eta) * r(1.0 - r(d * d))));
+                if k < 0.0 {
+                    vec![0.0; i.len()]
+                } else {
+                    let scale = r(r(eta * d) + r(k.sqrt()));
+                    i.iter()
+                        .enumerate()
+                        .map(|(c, x)| r(r(eta * x) - r(scale * at(n, c))))
+                        .collect()
+                }
             }
             ("cross", 2) if values[0].len() == 3 && values[1].len() == 3 => {
                 let (a, b) = (&values[0], &values[1]);

@@ -241,6 +241,167 @@ fn run_child(
     }))
 }
 
+/// A fragment shader rendered sample by sample for `glint stress
+/// --cross-check gl`: sample `i` is drawn (a triangle that covers the
+/// viewport) into pixel `(i % width, i / width)` of an RGBA32F framebuffer,
+/// with its own uniforms; `vertex` passes the fragment shader's inputs on
+/// from uniforms.
+#[derive(Debug, Clone)]
+pub struct RenderJob {
+    pub core: bool,
+    pub vertex: String,
+    pub fragment: String,
+    pub width: usize,
+    /// Per sample: (uniform name, integer, values).
+    pub samples: Vec<Vec<(String, bool, Vec<f64>)>>,
+}
+
+/// The pixels of a render job, in sample order, or why there are none (no
+/// driver, a compile or link error, a crash).
+pub fn render(
+    job: &RenderJob,
+    options: &OracleOptions,
+) -> Result<(DriverInfo, Vec<[f32; 4]>), String> {
+    let scratch = super::process::private_dir()
+        .map_err(|e| format!("cannot make a private folder for the GL child: {e}"))?;
+    let request_path = scratch.path().join("request");
+    std::fs::write(&request_path, encode_render(job))
+        .map_err(|e| format!("cannot write the GL request: {e}"))?;
+    let exe = options
+        .glint_exe
+        .clone()
+        .or_else(|| std::env::current_exe().ok())
+        .ok_or("cannot find glint's own executable")?;
+    let finished = run_with_timeout(
+        Command::new(exe)
+            .arg("__gl-oracle")
+            .arg(&request_path)
+            .env("MESA_SHADER_CACHE_DISABLE", "true"),
+        options.timeout,
+    )
+    .map_err(|e| e.to_string())?;
+    let mut input = finished.stdout.as_bytes();
+    let mut info = DriverInfo::default();
+    let mut pixels = vec![[f32::NAN; 4]; job.samples.len()];
+    let mut seen = 0;
+    while let (Some(key), Some(index), Some(payload)) = (
+        unframe(&mut input),
+        unframe(&mut input),
+        unframe(&mut input),
+    ) {
+        let payload = String::from_utf8_lossy(payload).into_owned();
+        match key {
+            b"renderer" => info.renderer = payload,
+            b"version" => info.version = payload,
+            b"glsl" => info.glsl_version = payload,
+            b"error" => return Err(payload),
+            b"pixel" => {
+                let index: usize = std::str::from_utf8(index)
+                    .ok()
+                    .and_then(|i| i.parse().ok())
+                    .ok_or("the GL child sent a bad pixel index")?;
+                let values: Vec<f32> = payload.split(' ').filter_map(|v| v.parse().ok()).collect();
+                match (pixels.get_mut(index), values.as_slice()) {
+                    (Some(pixel), [a, b, c, d]) => {
+                        *pixel = [*a, *b, *c, *d];
+                        seen += 1;
+                    }
+                    _ => return Err("the GL child sent a bad pixel".into()),
+                }
+            }
+            _ => return Err("the GL child sent an unknown record".into()),
+        }
+    }
+    if finished.code != Some(0) || seen != job.samples.len() {
+        let said = finished
+            .stderr
+            .lines()
+            .rev()
+            .find(|l| !l.trim().is_empty())
+            .unwrap_or("the GL child ended early")
+            .trim()
+            .to_owned();
+        return Err(said);
+    }
+    Ok((info, pixels))
+}
+
+const RENDER: &[u8] = b"render";
+
+fn encode_render(job: &RenderJob) -> Vec<u8> {
+    let mut out = Vec::new();
+    frame(&mut out, RENDER);
+    frame(&mut out, if job.core { b"core" } else { b"compatibility" });
+    frame(&mut out, job.vertex.as_bytes());
+    frame(&mut out, job.fragment.as_bytes());
+    frame(&mut out, job.width.to_string().as_bytes());
+    frame(&mut out, job.samples.len().to_string().as_bytes());
+    for sample in &job.samples {
+        frame(&mut out, sample.len().to_string().as_bytes());
+        for (name, integer, values) in sample {
+            frame(&mut out, name.as_bytes());
+            frame(&mut out, if *integer { b"i" } else { b"f" });
+            let text: Vec<String> = values.iter().map(|v| format!("{:?}", *v as f32)).collect();
+            frame(&mut out, text.join(" ").as_bytes());
+        }
+    }
+    out
+}
+
+/// A decoded render request (the child's side).
+struct RequestedRender {
+    core: bool,
+    vertex: String,
+    fragment: String,
+    width: usize,
+    samples: Vec<Vec<(String, bool, Vec<f32>)>>,
+}
+
+fn decode_render(mut input: &[u8]) -> Result<RequestedRender, String> {
+    let bad = || "the GL render request is malformed".to_owned();
+    let text = |field: &[u8]| String::from_utf8_lossy(field).into_owned();
+    let number = |field: &[u8]| -> Result<usize, String> {
+        std::str::from_utf8(field)
+            .ok()
+            .and_then(|c| c.parse().ok())
+            .ok_or_else(bad)
+    };
+    if unframe(&mut input) != Some(RENDER) {
+        return Err(bad());
+    }
+    let core = unframe(&mut input).ok_or_else(bad)? == b"core";
+    let vertex = text(unframe(&mut input).ok_or_else(bad)?);
+    let fragment = text(unframe(&mut input).ok_or_else(bad)?);
+    let width = number(unframe(&mut input).ok_or_else(bad)?)?;
+    let count = number(unframe(&mut input).ok_or_else(bad)?)?;
+    if width == 0 || count > 1 << 16 {
+        return Err(bad());
+    }
+    let mut samples = Vec::new();
+    for _ in 0..count {
+        let uniforms = number(unframe(&mut input).ok_or_else(bad)?)?;
+        let mut sample = Vec::new();
+        for _ in 0..uniforms {
+            let name = text(unframe(&mut input).ok_or_else(bad)?);
+            let integer = unframe(&mut input).ok_or_else(bad)? == b"i";
+            let values = text(unframe(&mut input).ok_or_else(bad)?)
+                .split(' ')
+                .filter(|v| !v.is_empty())
+                .map(|v| v.parse::<f32>().map_err(|_| bad()))
+                .collect::<Result<Vec<f32>, String>>()?;
+            sample.push((name, integer, values));
+        }
+        samples.push(sample);
+    }
+    Ok(RequestedRender {
+        core,
+        vertex,
+        fragment,
+        width,
+        samples,
+    })
+}
+
 /// Appends one netstring, `LENGTH:BYTES,`.
 fn frame(out: &mut Vec<u8>, field: &[u8]) {
     out.extend_from_slice(field.len().to_string().as_bytes());
@@ -527,11 +688,19 @@ pub fn child_main(request: &Path) -> i32 {
             return 2;
         }
     };
-    let jobs = match decode_request(&bytes) {
-        Ok(jobs) => jobs,
-        Err(why) => {
-            eprintln!("{why}");
-            return 2;
+    let render = {
+        let mut head = bytes.as_slice();
+        unframe(&mut head) == Some(RENDER)
+    };
+    let jobs = if render {
+        Vec::new()
+    } else {
+        match decode_request(&bytes) {
+            Ok(jobs) => jobs,
+            Err(why) => {
+                eprintln!("{why}");
+                return 2;
+            }
         }
     };
     let mut answer = match answer_channel() {
@@ -560,6 +729,26 @@ pub fn child_main(request: &Path) -> i32 {
     record("renderer", 0, &info.renderer);
     record("version", 0, &info.version);
     record("glsl", 0, &info.glsl_version);
+    if render {
+        match decode_render(&bytes).and_then(|job| {
+            driver.render(
+                job.core,
+                &job.vertex,
+                &job.fragment,
+                job.width,
+                &job.samples,
+            )
+        }) {
+            Ok(pixels) => {
+                for (index, pixel) in pixels.iter().enumerate() {
+                    let text: Vec<String> = pixel.iter().map(|v| format!("{v:?}")).collect();
+                    record("pixel", index, &text.join(" "));
+                }
+            }
+            Err(why) => record("error", 0, &why),
+        }
+        return 0;
+    }
     match std::env::var(CHILD_TEST_HOOK)
         .as_deref()
         .ok()
@@ -801,6 +990,163 @@ mod driver {
                 .make_current(self.display, None, None, Some(current.context))
                 .map_err(|e| format!("EGL cannot make the context current: {e}"))?;
             Ok(job(&current.gl))
+        }
+
+        /// Draws each sample into its pixel of an RGBA32F framebuffer and
+        /// reads the pixels back.
+        pub fn render(
+            &self,
+            core: bool,
+            vertex: &str,
+            fragment: &str,
+            width: usize,
+            samples: &[Vec<(String, bool, Vec<f32>)>],
+        ) -> Result<Vec<[f32; 4]>, String> {
+            let width = width.max(1);
+            let height = samples.len().div_ceil(width).max(1);
+            self.with_context(core, |gl| {
+                // SAFETY: every call is on the current context; objects are
+                // deleted before return.
+                unsafe {
+                    let compile = |kind: u32, source: &str| -> Result<glow::Shader, String> {
+                        let shader = gl.create_shader(kind)?;
+                        gl.shader_source(shader, source);
+                        gl.compile_shader(shader);
+                        if gl.get_shader_compile_status(shader) {
+                            Ok(shader)
+                        } else {
+                            let log = gl.get_shader_info_log(shader);
+                            gl.delete_shader(shader);
+                            Err(format!(
+                                "the driver rejects the {} shader: {}",
+                                if kind == glow::VERTEX_SHADER {
+                                    "generated vertex"
+                                } else {
+                                    "fragment"
+                                },
+                                log.trim()
+                            ))
+                        }
+                    };
+                    let vs = compile(glow::VERTEX_SHADER, vertex)?;
+                    let fs = match compile(glow::FRAGMENT_SHADER, fragment) {
+                        Ok(fs) => fs,
+                        Err(e) => {
+                            gl.delete_shader(vs);
+                            return Err(e);
+                        }
+                    };
+                    let program = gl.create_program()?;
+                    gl.attach_shader(program, vs);
+                    gl.attach_shader(program, fs);
+                    gl.bind_attrib_location(program, 0, "glint_corner");
+                    gl.link_program(program);
+                    gl.delete_shader(vs);
+                    gl.delete_shader(fs);
+                    if !gl.get_program_link_status(program) {
+                        let log = gl.get_program_info_log(program);
+                        gl.delete_program(program);
+                        return Err(format!(
+                            "the driver does not link the program: {}",
+                            log.trim()
+                        ));
+                    }
+                    let texture = gl.create_texture()?;
+                    gl.bind_texture(glow::TEXTURE_2D, Some(texture));
+                    gl.tex_image_2d(
+                        glow::TEXTURE_2D,
+                        0,
+                        glow::RGBA32F as i32,
+                        width as i32,
+                        height as i32,
+                        0,
+                        glow::RGBA,
+                        glow::FLOAT,
+                        glow::PixelUnpackData::Slice(None),
+                    );
+                    let framebuffer = gl.create_framebuffer()?;
+                    gl.bind_framebuffer(glow::FRAMEBUFFER, Some(framebuffer));
+                    gl.framebuffer_texture_2d(
+                        glow::FRAMEBUFFER,
+                        glow::COLOR_ATTACHMENT0,
+                        glow::TEXTURE_2D,
+                        Some(texture),
+                        0,
+                    );
+                    let cleanup = |gl: &glow::Context| {
+                        gl.bind_framebuffer(glow::FRAMEBUFFER, None);
+                        gl.delete_framebuffer(framebuffer);
+                        gl.delete_texture(texture);
+                        gl.delete_program(program);
+                    };
+                    if gl.check_framebuffer_status(glow::FRAMEBUFFER) != glow::FRAMEBUFFER_COMPLETE
+                    {
+                        cleanup(gl);
+                        return Err("the driver has no RGBA32F framebuffer".into());
+                    }
+                    gl.clear_color(f32::NAN, f32::NAN, f32::NAN, f32::NAN);
+                    gl.clear(glow::COLOR_BUFFER_BIT);
+                    let array = gl.create_vertex_array()?;
+                    gl.bind_vertex_array(Some(array));
+                    let buffer = gl.create_buffer()?;
+                    gl.bind_buffer(glow::ARRAY_BUFFER, Some(buffer));
+                    let corners: [f32; 6] = [-1.0, -1.0, 3.0, -1.0, -1.0, 3.0];
+                    let bytes: Vec<u8> = corners.iter().flat_map(|c| c.to_ne_bytes()).collect();
+                    gl.buffer_data_u8_slice(glow::ARRAY_BUFFER, &bytes, glow::STATIC_DRAW);
+                    gl.enable_vertex_attrib_array(0);
+                    gl.vertex_attrib_pointer_f32(0, 2, glow::FLOAT, false, 0, 0);
+                    gl.use_program(Some(program));
+                    for (index, sample) in samples.iter().enumerate() {
+                        let (x, y) = ((index % width) as i32, (index / width) as i32);
+                        gl.viewport(x, y, 1, 1);
+                        for (name, integer, values) in sample {
+                            let location = gl.get_uniform_location(program, name);
+                            let Some(location) = location.as_ref() else {
+                                continue;
+                            };
+                            if *integer {
+                                let v: Vec<i32> = values.iter().map(|x| *x as i32).collect();
+                                match v.len() {
+                                    1 => gl.uniform_1_i32_slice(Some(location), &v),
+                                    2 => gl.uniform_2_i32_slice(Some(location), &v),
+                                    3 => gl.uniform_3_i32_slice(Some(location), &v),
+                                    _ => gl.uniform_4_i32_slice(Some(location), &v),
+                                }
+                            } else {
+                                match values.len() {
+                                    1 => gl.uniform_1_f32_slice(Some(location), values),
+                                    2 => gl.uniform_2_f32_slice(Some(location), values),
+                                    3 => gl.uniform_3_f32_slice(Some(location), values),
+                                    _ => gl.uniform_4_f32_slice(Some(location), values),
+                                }
+                            }
+                        }
+                        gl.draw_arrays(glow::TRIANGLES, 0, 3);
+                    }
+                    let mut bytes = vec![0u8; width * height * 16];
+                    gl.read_pixels(
+                        0,
+                        0,
+                        width as i32,
+                        height as i32,
+                        glow::RGBA,
+                        glow::FLOAT,
+                        glow::PixelPackData::Slice(Some(&mut bytes)),
+                    );
+                    gl.delete_buffer(buffer);
+                    gl.delete_vertex_array(array);
+                    cleanup(gl);
+                    let floats: Vec<f32> = bytes
+                        .chunks_exact(4)
+                        .map(|b| f32::from_ne_bytes([b[0], b[1], b[2], b[3]]))
+                        .collect();
+                    Ok(floats
+                        .chunks_exact(4)
+                        .take(samples.len())
+                        .map(|p| [p[0], p[1], p[2], p[3]])
+                        .collect())
+                }
+            })?
         }
 
         /// Compiles the shaders (and links them when `link`): whether the

@@ -1,0 +1,133 @@
+//! `glint stress --cross-check gl`: glint's f32 evaluator against Mesa
+//! (llvmpipe on CI) on every fragment shader of `corpus/`. Each shader is
+//! either compared (within the default ulp bound) or listed with the reason
+//! it is not: the list is a snapshot, so no shader is skipped silently.
+
+mod common;
+
+use std::path::Path;
+use std::process::Command;
+
+fn cross_check(path: &Path, extra: &[&str]) -> (i32, serde_json::Value, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_glint"))
+        .args([
+            "stress",
+            "--no-config",
+            "--cross-check",
+            "gl",
+            "--format",
+            "json",
+            "--samples",
+            "256",
+        ])
+        .args(extra)
+        .arg(path)
+        .current_dir(common::root())
+        .output()
+        .expect("glint runs");
+    let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    let json = serde_json::from_str(&stdout).unwrap_or(serde_json::Value::Null);
+    (out.status.code().unwrap_or(-1), json, stderr)
+}
+
+fn fragment_shaders(dir: &Path, out: &mut Vec<std::path::PathBuf>) {
+    let mut entries: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    entries.sort();
+    for path in entries {
+        if path.is_dir() {
+            fragment_shaders(&path, out);
+        } else if path.extension().is_some_and(|e| e == "frag") {
+            out.push(path);
+        }
+    }
+}
+
+#[test]
+fn every_corpus_fragment_shader_matches_llvmpipe_or_says_why() {
+    if !common::gl_available() {
+        return;
+    }
+    let root = common::root();
+    let mut shaders = Vec::new();
+    fragment_shaders(&root.join("corpus"), &mut shaders);
+    let mut listing = String::new();
+    let mut compared = 0;
+    let mut worst: f64 = 0.0;
+    for path in &shaders {
+        let shown = path.strip_prefix(&root).unwrap().display().to_string();
+        let (code, report, stderr) = cross_check(path, &[]);
+        match code {
+            0 => {
+                compared += 1;
+                let ulps = report["max_ulps"].as_f64().expect("max_ulps");
+                assert!(report["compared"].as_u64().unwrap() > 0, "{report}");
+                assert!(
+                    report["renderer"].as_str().unwrap().contains("llvmpipe")
+                        || std::env::var("CI").is_err(),
+                    "{report}"
+                );
+                worst = worst.max(ulps);
+                eprintln!("{shown}: {ulps} ulps");
+                listing.push_str(&format!("{shown}: within the bound\n"));
+            }
+            2 => {
+                // The reason, without the path (it is on the line already).
+                let reason = stderr
+                    .trim()
+                    .split_once("`: ")
+                    .map_or(stderr.trim(), |(_, why)| why);
+                assert!(
+                    reason.starts_with("not supported by")
+                        || reason.starts_with("the shader does not compile"),
+                    "{shown}: {stderr}"
+                );
+                listing.push_str(&format!("{shown}: {reason}\n"));
+            }
+            _ => panic!("{shown}: exit {code}: {report} {stderr}"),
+        }
+    }
+    eprintln!("worst: {worst} ulps over {compared} shaders");
+    assert!(compared >= 6, "{listing}");
+    insta::assert_snapshot!(listing);
+}
+
+#[test]
+fn exact_arithmetic_agrees_to_the_bit() {
+    if !common::gl_available() {
+        return;
+    }
+    for file in ["exact.frag", "loop.frag"] {
+        let path = common::root().join("tests/data/stress").join(file);
+        let (code, report, stderr) = cross_check(&path, &["--ulps", "0"]);
+        assert_eq!(code, 0, "{file}: {report} {stderr}");
+        assert_eq!(report["max_ulps"], 0.0, "{file}: {report}");
+        assert_eq!(report["compared"], 256, "{file}: {report}");
+    }
+}
+
+#[test]
+fn the_driver_folds_what_the_per_operation_model_rounds() {
+    if !common::gl_available() {
+        return;
+    }
+    // `(x + 1.0) - x`: glint rounds `x + 1.0` to x in f32 for large x and
+    // gets 0; the driver's compiler simplifies the expression to 1.0 (GLSL
+    // 4.60 §4.7.1 lets a compiler reorder operations not marked `precise`).
+    let path = common::root().join("tests/data/stress/cancellation.frag");
+    let (code, report, stderr) = cross_check(&path, &[]);
+    assert_eq!(code, 1, "{report} {stderr}");
+    assert_eq!(report["worst"]["glint"], 0.0, "{report}");
+    assert_eq!(report["worst"]["driver"], 1.0, "{report}");
+}
+
+#[test]
+fn a_vertex_shader_is_refused_with_the_reason() {
+    let path = common::root().join("corpus/gouraud-core/gouraud.vert");
+    let (code, _, stderr) = cross_check(&path, &[]);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(stderr.contains("only fragment shaders"), "{stderr}");
+}
