@@ -1818,7 +1818,7 @@ impl Walker<'_> {
                 let result = Num {
                     assumed: a.assumed || b.assumed,
                     nan: result.nan || a.nan || b.nan,
-                    rounded: !integer && !(is_point(&a) && is_point(&b)),
+                    rounded: !(integer || is_point(&a) && is_point(&b)),
                     cause: pick_cause(&a, &b),
                     ..result
                 };
