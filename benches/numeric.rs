@@ -3,7 +3,8 @@
 //! and the cost of the range analysis as a share of a plain check on
 //! `../shared/corpus-real` (the check with every rule against the same check
 //! with the numeric rules, which alone ask for the analysis, left out).
-//! Exits 1 when the analysis costs more than 25 % of the check.
+//! Exits 1 when the analysis costs more than 25 % of the check. Times are
+//! this thread's CPU time (the check runs on the calling thread).
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -64,14 +65,26 @@ fn stress_rate(input: &Input, settings: &Settings, samples: usize) -> Option<f64
     Some(samples as f64 / start.elapsed().as_secs_f64())
 }
 
+/// This thread's CPU time, in seconds: the machine is shared, and wall
+/// time counts the other processes' work.
+fn thread_cpu() -> f64 {
+    let mut time = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: a valid clock id and a pointer to a timespec we own.
+    unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut time) };
+    time.tv_sec as f64 + time.tv_nsec as f64 * 1e-9
+}
+
 fn check_time(inputs: &[Input], settings: &Settings, rounds: u32) -> f64 {
-    let start = Instant::now();
+    let start = thread_cpu();
     for _ in 0..rounds {
         for input in inputs {
             std::hint::black_box(check_source(input, settings));
         }
     }
-    start.elapsed().as_secs_f64() / f64::from(rounds)
+    (thread_cpu() - start) / f64::from(rounds)
 }
 
 fn main() {
@@ -112,7 +125,7 @@ fn main() {
     }
     let share = (best_with - best_without) / best_with;
     println!(
-        "corpus-real ({} files): check {:.3} s, without the numeric rules {:.3} s: the range analysis is {:.1} % of the check",
+        "corpus-real ({} files): check {:.3} s CPU, without the numeric rules {:.3} s: the range analysis is {:.1} % of the check",
         inputs.len(),
         best_with,
         best_without,

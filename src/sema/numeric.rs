@@ -308,10 +308,10 @@ mod tests {
                 assert!(tables.format(true, version, precision).is_some());
             }
         }
-        assert_eq!(
-            tables.format(false, 460, Precision::Mediump).map(|r| r.max),
-            Some(f32::MAX as f64)
-        );
+        // Desktop GLSL: every float is binary32 (the TOML float may differ
+        // from f32::MAX in its last f64 bit).
+        let desktop = tables.format(false, 460, Precision::Mediump).unwrap();
+        assert!((desktop.max / f64::from(f32::MAX) - 1.0).abs() < 1e-15);
         for name in &tables.texture.names {
             assert!(
                 crate::sema::builtins::builtins()
