@@ -120,13 +120,13 @@ fn the_same_seed_gives_the_same_report() {
 
 #[test]
 fn what_the_evaluator_does_not_model_is_named() {
-    let (code, _, stderr) = stress("matrix.frag", &[]);
+    let (code, _, stderr) = stress("struct.frag", &[]);
     assert_eq!(code, 2, "{stderr}");
     assert!(
         stderr.contains("not supported by the evaluator"),
         "{stderr}"
     );
-    assert!(stderr.contains("`mat3`"), "{stderr}");
+    assert!(stderr.contains("`Light`"), "{stderr}");
 }
 
 fn stress_path(path: &str, extra: &[&str]) -> (i32, serde_json::Value, String) {
@@ -235,4 +235,24 @@ fn an_input_the_shader_does_not_have_is_refused() {
     let (code, _, stderr) = stress("exact.frag", &["--input", "a=1,2"]);
     assert_eq!(code, 2, "{stderr}");
     assert!(stderr.contains("1 components"), "{stderr}");
+}
+
+#[test]
+fn matrices_multiply_column_by_column() {
+    let (code, report, stderr) = stress("matrix.frag", &[]);
+    assert_eq!(code, 0, "{stderr}");
+    // mat2(1.0) * v is v: exact in every precision.
+    for component in ["result.x", "result.y"] {
+        let o = output(&report, component);
+        assert_eq!(number(&o["f32"]["max_bits"]), 0.0, "{o}");
+        assert_eq!(number(&o["f16"]["max_bits"]), 0.0, "{o}");
+    }
+    // (m * 2) * p and 2 * (m * p) agree exactly: scaling by 2 is exact.
+    let scaled = output(&report, "result.w");
+    assert_eq!(number(&scaled["f32"]["max_bits"]), 0.0, "{scaled}");
+    // transpose(R) * (R * v) - v is rounding noise only: f32 keeps none of
+    // the f64 result's bits.
+    let back = output(&report, "result.z");
+    assert!(number(&back["f32"]["max_bits"]) >= 20.0, "{back}");
+    assert_eq!(number(&back["f64"]["non_finite"]), 0.0, "{back}");
 }

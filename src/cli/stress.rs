@@ -124,6 +124,12 @@ fn cross_check_gl(
     );
     let mut body = String::new();
     for input in &evaluator.inputs {
+        if input.ty.starts_with("mat") {
+            return Err(format!(
+                "the matrix input `{}` (the driver cross-check sets vectors and scalars)",
+                input.name
+            ));
+        }
         match input.storage.as_str() {
             "uniform" => {}
             "in" | "varying" => {

@@ -168,6 +168,8 @@ pub struct StressOptions {
 
 /// Loop iterations per run before the loop is stopped.
 const TRIP_LIMIT: usize = 4096;
+/// Loop iterations of all loops of one run (nested loops multiply).
+const TRIP_BUDGET: usize = 1 << 16;
 /// Nested calls of user functions before the run is stopped.
 const CALL_DEPTH: usize = 32;
 
@@ -690,6 +692,8 @@ struct Machine<'p, 'a> {
     vars: HashMap<usize, Vec<f64>>,
     builtins: HashMap<String, Vec<f64>>,
     trip_limited: bool,
+    /// Loop trips so far in this run.
+    trips: usize,
     depth: usize,
     /// Texture lookups return unorm values drawn from this seed, the call's
     /// place and the lookup's count: the same in every precision's run.
@@ -921,6 +925,7 @@ impl<'a> Program<'a> {
             vars: HashMap::new(),
             builtins: HashMap::new(),
             trip_limited: false,
+            trips: 0,
             depth: 0,
             texture_seed,
             texel_format,
@@ -992,10 +997,20 @@ impl<'a> Program<'a> {
     }
 }
 
+/// Components of a value: matrices are stored column by column.
 fn numeric_width(ty: &Ty) -> Option<usize> {
     match ty {
         Ty::Scalar(_) => Some(1),
         Ty::Vector(_, n) => Some(usize::from(*n)),
+        Ty::Matrix(columns, rows) => Some(usize::from(*columns) * usize::from(*rows)),
+        _ => None,
+    }
+}
+
+/// A matrix's columns and rows.
+fn matrix_shape(ty: &Ty) -> Option<(usize, usize)> {
+    match ty {
+        Ty::Matrix(columns, rows) => Some((usize::from(*columns), usize::from(*rows))),
         _ => None,
     }
 }
@@ -1104,10 +1119,11 @@ impl Machine<'_, '_> {
         };
         let do_while = matches!(iteration.content, ast::IterationStatementData::DoWhile(..));
         for trip in 0.. {
-            if trip >= TRIP_LIMIT {
+            if trip >= TRIP_LIMIT || self.trips >= TRIP_BUDGET {
                 self.trip_limited = true;
                 break;
             }
+            self.trips += 1;
             if !do_while && !condition(self)? {
                 break;
             }
@@ -1235,7 +1251,14 @@ impl Machine<'_, '_> {
                 };
                 let i = self.expr(index)?.first().copied().unwrap_or(0.0) as usize;
                 let mut old = self.read(name)?;
-                if i < old.len() {
+                if let Some((_, rows)) = matrix_shape(&self.ty(base)) {
+                    // A column.
+                    for (k, v) in value.iter().take(rows).enumerate() {
+                        if let Some(slot) = old.get_mut(i * rows + k) {
+                            *slot = *v;
+                        }
+                    }
+                } else if i < old.len() {
                     old[i] = value.first().copied().unwrap_or(f64::NAN);
                 }
                 self.store(name, old);
@@ -1299,13 +1322,17 @@ impl Machine<'_, '_> {
                         Ok(vec![f64::from(u8::from(l || self.truth(right)?))])
                     }
                     _ => {
-                        if !plain(&self.ty(left)) || !plain(&self.ty(right)) {
-                            return Err(Unsupported(
-                                "an operator on matrices, arrays or structs".into(),
-                            ));
+                        let (lt, rt) = (self.ty(left), self.ty(right));
+                        if !algebraic(&lt) || !algebraic(&rt) {
+                            return Err(Unsupported("an operator on arrays or structs".into()));
                         }
                         let a = self.expr(left)?;
                         let b = self.expr(right)?;
+                        if matches!(op.content, ast::BinaryOpData::Mult) {
+                            if let Some(product) = self.linear_product(&lt, &a, &rt, &b) {
+                                return Ok(product);
+                            }
+                        }
                         let result = self.binary(&op.content, &a, &b, integer)?;
                         if !integer {
                             self.observe(expr, binary_symbol(&op.content), &[&a, &b], &result);
@@ -1334,14 +1361,21 @@ impl Machine<'_, '_> {
                             ast::AssignmentOpData::Div => ast::BinaryOpData::Div,
                             _ => return Err(Unsupported("this compound assignment".into())),
                         };
-                        if !plain(&self.ty(value)) || !plain(&self.ty(target)) {
-                            return Err(Unsupported(
-                                "an operator on matrices, arrays or structs".into(),
-                            ));
+                        let (lt, rt) = (self.ty(target), self.ty(value));
+                        if !algebraic(&lt) || !algebraic(&rt) {
+                            return Err(Unsupported("an operator on arrays or structs".into()));
                         }
                         let integer =
                             matches!(self.ty(target).base(), Some(Base::Int | Base::UInt));
-                        let result = self.binary(&binary, &left, &right, integer)?;
+                        let product = if matches!(binary, ast::BinaryOpData::Mult) {
+                            self.linear_product(&lt, &left, &rt, &right)
+                        } else {
+                            None
+                        };
+                        let result = match product {
+                            Some(product) => product,
+                            None => self.binary(&binary, &left, &right, integer)?,
+                        };
                         if !integer {
                             self.observe(expr, binary_symbol(&binary), &[&left, &right], &result);
                         }
@@ -1353,8 +1387,15 @@ impl Machine<'_, '_> {
             }
             ast::ExprData::Bracket(base, index) => {
                 let b = self.expr(base)?;
-                if !matches!(self.ty(base), Ty::Vector(..)) {
-                    return Err(Unsupported("indexing an array or matrix".into()));
+                let base_ty = self.ty(base);
+                if let Some((_, rows)) = matrix_shape(&base_ty) {
+                    let i = self.expr(index)?.first().copied().unwrap_or(0.0) as usize;
+                    return Ok((0..rows)
+                        .map(|k| b.get(i * rows + k).copied().unwrap_or(f64::NAN))
+                        .collect());
+                }
+                if !matches!(base_ty, Ty::Vector(..)) {
+                    return Err(Unsupported("indexing an array".into()));
                 }
                 let i = self.expr(index)?.first().copied().unwrap_or(0.0);
                 Ok(vec![b.get(i as usize).copied().unwrap_or(f64::NAN)])
@@ -1458,6 +1499,9 @@ impl Machine<'_, '_> {
                 let ty = self.ty(expr);
                 let width = numeric_width(&ty)
                     .ok_or_else(|| Unsupported(format!("the constructor of `{ty}`")))?;
+                if let Some((columns, rows)) = matrix_shape(&ty) {
+                    return self.matrix_constructor(columns, rows, arguments);
+                }
                 let mut flat = Vec::new();
                 for argument in arguments {
                     if !plain(&self.ty(argument)) {
@@ -1507,6 +1551,134 @@ impl Machine<'_, '_> {
             self.note_non_finite(expr, &name, &operands, &result);
         }
         Ok(result)
+    }
+
+    /// `matN(...)`: a scalar on the diagonal, a matrix resized (identity
+    /// outside it), or scalars and vectors column by column.
+    fn matrix_constructor(
+        &mut self,
+        columns: usize,
+        rows: usize,
+        arguments: &[ast::Expr],
+    ) -> Result<Vec<f64>, Unsupported> {
+        let shape = |c: usize, r: usize| c * rows + r;
+        if let [only] = arguments {
+            let ty = self.ty(only);
+            let value = self.expr(only)?;
+            if let Some((from_columns, from_rows)) = matrix_shape(&ty) {
+                let mut out = vec![0.0; columns * rows];
+                for c in 0..columns {
+                    for r in 0..rows {
+                        out[shape(c, r)] = if c < from_columns && r < from_rows {
+                            value.get(c * from_rows + r).copied().unwrap_or(f64::NAN)
+                        } else if c == r {
+                            1.0
+                        } else {
+                            0.0
+                        };
+                    }
+                }
+                return Ok(out);
+            }
+            if value.len() == 1 {
+                let mut out = vec![0.0; columns * rows];
+                for i in 0..columns.min(rows) {
+                    out[shape(i, i)] = self.r(value[0]);
+                }
+                return Ok(out);
+            }
+        }
+        let mut flat = Vec::new();
+        for argument in arguments {
+            if !plain(&self.ty(argument)) {
+                return Err(Unsupported(
+                    "a matrix constructor from a matrix among others".into(),
+                ));
+            }
+            flat.extend(self.expr(argument)?);
+        }
+        if flat.len() < columns * rows {
+            return Err(Unsupported(format!(
+                "the constructor of `mat{columns}x{rows}`"
+            )));
+        }
+        Ok(flat
+            .into_iter()
+            .take(columns * rows)
+            .map(|x| self.r(x))
+            .collect())
+    }
+
+    /// `m * v`, `v * m` and `m * n` (linear algebra, each dot product
+    /// rounded like `dot`); `None` for a component-wise product.
+    fn linear_product(&self, lt: &Ty, a: &[f64], rt: &Ty, b: &[f64]) -> Option<Vec<f64>> {
+        // A built-in's matrix result the typer leaves unknown (`transpose`):
+        // square, from its size beside a vector or matrix of the right one.
+        let square = |ty: &Ty, len: usize, other: usize| -> Ty {
+            let n = (len as f64).sqrt() as usize;
+            if matches!(ty, Ty::Unknown) && n * n == len && n >= 2 && (other == n || other == len) {
+                Ty::Matrix(n as u8, n as u8)
+            } else {
+                ty.clone()
+            }
+        };
+        let (lt, rt) = (&square(lt, a.len(), b.len()), &square(rt, b.len(), a.len()));
+        let rt = &if matches!(rt, Ty::Unknown) && b.len() >= 2 && b.len() <= 4 {
+            Ty::Vector(Base::Float, b.len() as u8)
+        } else {
+            rt.clone()
+        };
+        let lt = &if matches!(lt, Ty::Unknown)
+            && a.len() >= 2
+            && a.len() <= 4
+            && matrix_shape(rt).is_some()
+        {
+            Ty::Vector(Base::Float, a.len() as u8)
+        } else {
+            lt.clone()
+        };
+        let r = |x: f64| self.r(x);
+        let sum = |terms: &mut dyn Iterator<Item = (f64, f64)>| {
+            terms.fold(0.0, |acc, (x, y)| r(acc + r(x * y)))
+        };
+        match (matrix_shape(lt), matrix_shape(rt)) {
+            // m (c x r) * v (c): r components.
+            (Some((columns, rows)), None) if matches!(rt, Ty::Vector(..)) => {
+                if b.len() != columns || a.len() != columns * rows {
+                    return None;
+                }
+                Some(
+                    (0..rows)
+                        .map(|i| sum(&mut (0..columns).map(|k| (a[k * rows + i], b[k]))))
+                        .collect(),
+                )
+            }
+            // v (r) * m (c x r): c components.
+            (None, Some((columns, rows))) if matches!(lt, Ty::Vector(..)) => {
+                if a.len() != rows || b.len() != columns * rows {
+                    return None;
+                }
+                Some(
+                    (0..columns)
+                        .map(|j| sum(&mut (0..rows).map(|k| (a[k], b[j * rows + k]))))
+                        .collect(),
+                )
+            }
+            // a (k x r) * b (c x k): c x r.
+            (Some((inner, rows)), Some((columns, inner_b)))
+                if inner == inner_b && a.len() == inner * rows && b.len() == columns * inner =>
+            {
+                let mut out = vec![0.0; columns * rows];
+                for j in 0..columns {
+                    for i in 0..rows {
+                        out[j * rows + i] =
+                            sum(&mut (0..inner).map(|k| (a[k * rows + i], b[j * inner + k])));
+                    }
+                }
+                Some(out)
+            }
+            _ => None,
+        }
     }
 
     /// A texel lookup: unorm values (k / 255), drawn per sample, call and
@@ -1768,6 +1940,15 @@ impl Machine<'_, '_> {
                 let length = r(dot(&values[0], &values[0]).sqrt());
                 values[0].iter().map(|x| r(x / length)).collect()
             }
+            ("matrixCompMult", 2) => per(self, &|a| a[0] * a[1]),
+            ("transpose", 1) => {
+                // Square matrices (the typer gives the shape of others).
+                let n = (values[0].len() as f64).sqrt() as usize;
+                if n * n != values[0].len() {
+                    return None;
+                }
+                (0..n * n).map(|i| values[0][(i % n) * n + i / n]).collect()
+            }
             ("reflect", 2) => {
                 // I - 2 * dot(N, I) * N
                 let d = dot(&values[1], &values[0]);
@@ -1824,6 +2005,11 @@ fn binary_symbol(op: &ast::BinaryOpData) -> &'static str {
         B::Mod => "%",
         _ => "?",
     }
+}
+
+/// A type the arithmetic operators take: scalars, vectors, matrices.
+fn algebraic(ty: &Ty) -> bool {
+    plain(ty) || matches!(ty, Ty::Matrix(..))
 }
 
 /// A scalar or vector, or a type the typer left unknown (a built-in's result):
