@@ -15,10 +15,11 @@ use std::collections::HashMap;
 
 use crate::flow::ranges::GivenRange;
 use crate::sema::numeric::numeric_tables;
-use crate::sema::resolve::{root_variable, Resolution};
+use crate::sema::resolve::{node_span, root_variable, Resolution};
 use crate::sema::types::{Base, Ty};
 use crate::syntax::ast;
 use crate::syntax::keywords::Renames;
+use crate::syntax::Span;
 
 /// A precision the shader is run in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -81,6 +82,16 @@ pub struct InputRange {
     pub hi: f64,
     /// Whether the range is given (table, annotation, config) or a default.
     pub given: bool,
+    /// Values set by `--input` (every sample uses them).
+    pub fixed: Option<Vec<f64>>,
+    /// An `int`, `uint` or `bool` input: drawn values are truncated.
+    pub integer: bool,
+    /// The GLSL type (`vec3`), and the storage (`uniform`, `in`, `varying`,
+    /// `attribute`; `builtin` for a built-in input).
+    pub ty: String,
+    pub storage: String,
+    /// The interpolation qualifier written on the input (`flat`...).
+    pub interpolation: Option<&'static str>,
 }
 
 /// The statistics of one output component.
@@ -98,6 +109,38 @@ pub struct OutputStats {
     pub f16_non_finite: f64,
     /// The input values of the sample with the worst f16 error, by input.
     pub witness: Vec<(String, Vec<f64>)>,
+    /// The same for the worst f32 error.
+    pub witness_f32: Vec<(String, Vec<f64>)>,
+}
+
+/// The error one source line's operations add when their inputs are exact
+/// (Herbie's local error): each float operation of the f64 run is done
+/// again in f32 and in f16 on its f64 operands rounded to that format, and
+/// compared with its f64 result.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LocalError {
+    pub line: u32,
+    /// The operation on the line with the largest mean error (`+`, `cos`).
+    pub operation: String,
+    /// Where it is.
+    pub span: Span,
+    /// How many operations were evaluated on the line (over all samples).
+    pub evaluations: usize,
+    pub f32_max_bits: f64,
+    pub f32_mean_bits: f64,
+    pub f16_max_bits: f64,
+    pub f16_mean_bits: f64,
+}
+
+/// The operation where a NaN or an infinity first appears from finite
+/// operands, the most frequent over the samples of one precision.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FirstNonFinite {
+    pub line: u32,
+    pub operation: String,
+    pub span: Span,
+    /// Samples whose first non-finite value appears there.
+    pub samples: usize,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -110,25 +153,58 @@ pub struct StressReport {
     pub trip_limited: [usize; 3],
     /// Samples `discard`ed in the reference run.
     pub discarded: usize,
+    /// Local error per source line, worst first (by f32 mean, then f16 mean).
+    pub local: Vec<LocalError>,
+    /// Where a NaN or infinity first appears, per precision (f64, f32, f16).
+    pub first_non_finite: [Option<FirstNonFinite>; 3],
+}
+
+/// What a run is for, beyond its outputs.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct StressOptions {
+    pub samples: usize,
+    pub seed: u64,
 }
 
 /// Loop iterations per run before the loop is stopped.
 const TRIP_LIMIT: usize = 4096;
+/// Loop iterations of all loops of one run (nested loops multiply).
+const TRIP_BUDGET: usize = 1 << 16;
 /// Nested calls of user functions before the run is stopped.
 const CALL_DEPTH: usize = 32;
 
-/// Runs `main` on `samples` sampled inputs.
+/// Runs `main` on `samples` sampled inputs. `fixed` sets inputs by name for
+/// every sample (`--input`, a witness pasted back); `line_of` maps a span to
+/// its source line, for the local error and the first non-finite value.
+#[allow(clippy::too_many_arguments)]
 pub fn stress(
     unit: &ast::TranslationUnit,
     resolution: &Resolution,
     renames: &Renames,
     types: &HashMap<crate::sema::ids::NodeId, Ty>,
     given: &[GivenRange],
-    samples: usize,
-    seed: u64,
+    fixed: &[(String, Vec<f64>)],
+    options: StressOptions,
+    line_of: &dyn Fn(Span) -> u32,
 ) -> Result<StressReport, Unsupported> {
+    let StressOptions { samples, seed } = options;
     let program = Program::new(unit, resolution, renames, types)?;
-    let inputs = program.inputs(given)?;
+    let mut inputs = program.inputs(given)?;
+    for (name, values) in fixed {
+        let input = inputs.iter_mut().find(|i| &i.name == name).ok_or_else(|| {
+            Unsupported(format!(
+                "`--input {name}=...`: the shader has no input or uniform `{name}` to set"
+            ))
+        })?;
+        if values.len() != input.components {
+            return Err(Unsupported(format!(
+                "`--input {name}=...` gives {} values; `{name}` has {} components",
+                values.len(),
+                input.components
+            )));
+        }
+        input.fixed = Some(values.clone());
+    }
     let outputs = program.outputs()?;
     if outputs.is_empty() {
         return Err(Unsupported(
@@ -144,12 +220,21 @@ pub fn stress(
         .collect();
     let mut trip_limited = [0; 3];
     let mut discarded = 0;
+    let mut local: HashMap<Span, LocalStat> = HashMap::new();
+    let mut first_bad: HashMap<(usize, Span), (usize, String)> = HashMap::new();
     for sample in 0..samples {
         let values: Vec<Vec<f64>> = inputs
             .iter()
             .map(|input| {
                 (0..input.components)
-                    .map(|_| draw(&mut rng, input, sample))
+                    .map(|component| {
+                        let x = draw(&mut rng, input, sample, component);
+                        if input.integer {
+                            x.trunc()
+                        } else {
+                            x
+                        }
+                    })
                     .collect()
             })
             .collect();
@@ -169,8 +254,27 @@ pub fn stress(
                 .iter()
                 .map(|v| v.iter().map(|x| inputs_in.round(*x)).collect())
                 .collect();
-            let run = program.run(precision, &inputs, &rounded, &outputs)?;
+            let texture_seed = seed ^ (sample as u64).wrapping_mul(0xD6E8_FEB8_6659_FD93);
+            let run = program.run(
+                precision,
+                &inputs,
+                &rounded,
+                &outputs,
+                (texture_seed, inputs_in),
+                k == 0,
+            )?;
             let slot = [0, 1, 0, 2][k];
+            if k != 2 {
+                if let Some((span, operation)) = &run.first_bad {
+                    first_bad
+                        .entry((slot, *span))
+                        .or_insert((0, operation.clone()))
+                        .0 += 1;
+                }
+            }
+            for (span, stat) in run.local {
+                local.entry(span).or_default().merge(stat);
+            }
             if run.trip_limited && k != 2 {
                 trip_limited[slot] += 1;
             }
@@ -196,6 +300,66 @@ pub fn stress(
             );
         }
     }
+    // Per line: the worst operation's mean, the worst max.
+    let mut by_line: HashMap<u32, LocalError> = HashMap::new();
+    for (span, stat) in local {
+        let n = stat.count.max(1) as f64;
+        let entry = LocalError {
+            line: line_of(span),
+            operation: stat.operation.clone(),
+            span,
+            evaluations: stat.count,
+            f32_max_bits: stat.f32_max,
+            f32_mean_bits: stat.f32_sum / n,
+            f16_max_bits: stat.f16_max,
+            f16_mean_bits: stat.f16_sum / n,
+        };
+        match by_line.get_mut(&entry.line) {
+            Some(line) => {
+                let evaluations = line.evaluations + entry.evaluations;
+                let (f32_max, f16_max) = (
+                    line.f32_max_bits.max(entry.f32_max_bits),
+                    line.f16_max_bits.max(entry.f16_max_bits),
+                );
+                if (entry.f32_mean_bits, entry.f16_mean_bits)
+                    > (line.f32_mean_bits, line.f16_mean_bits)
+                {
+                    *line = entry;
+                }
+                line.evaluations = evaluations;
+                line.f32_max_bits = f32_max;
+                line.f16_max_bits = f16_max;
+            }
+            None => {
+                by_line.insert(entry.line, entry);
+            }
+        }
+    }
+    let mut local: Vec<LocalError> = by_line.into_values().collect();
+    local.sort_by(|a, b| {
+        (b.f32_mean_bits, b.f16_mean_bits)
+            .partial_cmp(&(a.f32_mean_bits, a.f16_mean_bits))
+            .unwrap_or(std::cmp::Ordering::Equal)
+            .then(a.line.cmp(&b.line))
+    });
+    let mut first_non_finite: [Option<FirstNonFinite>; 3] = [None, None, None];
+    for ((slot, span), (samples, operation)) in first_bad {
+        let better = match &first_non_finite[slot] {
+            Some(current) => {
+                (samples, std::cmp::Reverse(span.start))
+                    > (current.samples, std::cmp::Reverse(current.span.start))
+            }
+            None => true,
+        };
+        if better {
+            first_non_finite[slot] = Some(FirstNonFinite {
+                line: line_of(span),
+                operation,
+                span,
+                samples,
+            });
+        }
+    }
     Ok(StressReport {
         samples,
         seed,
@@ -203,7 +367,128 @@ pub fn stress(
         outputs: stats.into_iter().map(Accumulator::finish).collect(),
         trip_limited,
         discarded,
+        local,
+        first_non_finite,
     })
+}
+
+/// `main`, ready to run in f32 on inputs the caller chooses: for the
+/// cross-check against a driver (`glint stress --cross-check gl`).
+pub struct Evaluator<'a> {
+    program: Program<'a>,
+    pub inputs: Vec<InputRange>,
+    outputs: Vec<(String, usize, Option<usize>)>,
+}
+
+impl<'a> Evaluator<'a> {
+    pub fn new(
+        unit: &'a ast::TranslationUnit,
+        resolution: &'a Resolution,
+        renames: &'a Renames,
+        types: &'a HashMap<crate::sema::ids::NodeId, Ty>,
+        given: &[GivenRange],
+    ) -> Result<Evaluator<'a>, Unsupported> {
+        let program = Program::new(unit, resolution, renames, types)?;
+        let inputs = program.inputs(given)?;
+        let outputs = program.outputs()?;
+        if outputs.is_empty() {
+            return Err(Unsupported(
+                "the shader writes no output glint can read".into(),
+            ));
+        }
+        Ok(Evaluator {
+            program,
+            inputs,
+            outputs,
+        })
+    }
+
+    /// The outputs, by name and width, in the order `run_f32` gives them.
+    pub fn outputs(&self) -> Vec<(String, usize)> {
+        self.outputs
+            .iter()
+            .map(|(name, width, _)| (name.clone(), *width))
+            .collect()
+    }
+
+    /// `samples` draws of every input, as `glint stress` draws them.
+    pub fn draw(&self, samples: usize, seed: u64) -> Vec<Vec<Vec<f64>>> {
+        let mut rng = Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
+        (0..samples)
+            .map(|sample| {
+                self.inputs
+                    .iter()
+                    .map(|input| {
+                        (0..input.components)
+                            .map(|component| {
+                                let x = draw(&mut rng, input, sample, component);
+                                if input.integer {
+                                    x.trunc()
+                                } else {
+                                    Precision::F32.round(x)
+                                }
+                            })
+                            .collect()
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// The f32 run on `values` (by input): the outputs' components in
+    /// order, or `None` when the sample is discarded. A texture lookup is
+    /// refused: glint's sampled texels are not the driver's.
+    pub fn run_f32(&self, values: &[Vec<f64>]) -> Result<Option<Vec<f64>>, Unsupported> {
+        let run = self.program.run(
+            Precision::F32,
+            &self.inputs,
+            values,
+            &self.outputs,
+            (0, Precision::F32),
+            false,
+        )?;
+        if run.looked_up {
+            return Err(Unsupported(
+                "texture lookups (glint's sampled texels are not the driver's)".into(),
+            ));
+        }
+        Ok((!run.discarded).then_some(run.outputs))
+    }
+}
+
+/// The local error of one operation, over the samples.
+#[derive(Debug, Clone, Default)]
+struct LocalStat {
+    operation: String,
+    count: usize,
+    f32_max: f64,
+    f32_sum: f64,
+    f16_max: f64,
+    f16_sum: f64,
+}
+
+impl LocalStat {
+    fn merge(&mut self, other: LocalStat) {
+        if self.operation.is_empty() {
+            self.operation = other.operation;
+        }
+        self.count += other.count;
+        self.f32_max = self.f32_max.max(other.f32_max);
+        self.f32_sum += other.f32_sum;
+        self.f16_max = self.f16_max.max(other.f16_max);
+        self.f16_sum += other.f16_sum;
+    }
+
+    fn add(&mut self, operation: &str, f32_bits: f64, f16_bits: f64) {
+        if self.operation.is_empty() {
+            self.operation = operation.to_owned();
+        }
+        self.count += 1;
+        self.f32_max = self.f32_max.max(f32_bits);
+        self.f32_sum += f32_bits;
+        self.f16_max = self.f16_max.max(f16_bits);
+        self.f16_sum += f16_bits;
+    }
 }
 
 fn component_name(name: &str, width: usize, i: usize) -> String {
@@ -246,6 +531,7 @@ struct Accumulator {
     f16_sum: f64,
     non_finite: [usize; 3],
     witness: Vec<(String, Vec<f64>)>,
+    witness_f32: Vec<(String, Vec<f64>)>,
 }
 
 impl Accumulator {
@@ -259,6 +545,7 @@ impl Accumulator {
             f16_sum: 0.0,
             non_finite: [0; 3],
             witness: Vec::new(),
+            witness_f32: Vec::new(),
         }
     }
 
@@ -272,6 +559,16 @@ impl Accumulator {
         }
         let e32 = error_bits(Precision::F32, runs[0], runs[1]);
         let e16 = error_bits(Precision::F16, runs[2], runs[3]);
+        let named = || -> Vec<(String, Vec<f64>)> {
+            inputs
+                .iter()
+                .zip(values)
+                .map(|(input, v)| (input.name.clone(), v.clone()))
+                .collect()
+        };
+        if e32 > self.f32_max || self.witness_f32.is_empty() {
+            self.witness_f32 = named();
+        }
         self.f32_max = self.f32_max.max(e32);
         self.f32_sum += e32;
         if e16 > self.f16_max || self.witness.is_empty() {
@@ -297,6 +594,7 @@ impl Accumulator {
             f32_non_finite: self.non_finite[1] as f64 / n,
             f16_non_finite: self.non_finite[2] as f64 / n,
             witness: self.witness,
+            witness_f32: self.witness_f32,
         }
     }
 }
@@ -316,7 +614,10 @@ impl Rng {
 
 /// One value of an input: the first samples are the edges (the ends of the
 /// range, 0 and ±1 inside it), then log-uniform magnitudes inside the range.
-fn draw(rng: &mut Rng, input: &InputRange, sample: usize) -> f64 {
+fn draw(rng: &mut Rng, input: &InputRange, sample: usize, component: usize) -> f64 {
+    if let Some(fixed) = &input.fixed {
+        return fixed.get(component).copied().unwrap_or(f64::NAN);
+    }
     let (lo, hi) = (input.lo, input.hi);
     let mut edges = vec![lo, hi];
     for x in [0.0, 1.0, -1.0] {
@@ -359,13 +660,21 @@ struct Program<'a> {
     main: &'a ast::FunctionDefinition,
     /// Global initializers, in order.
     globals: Vec<(usize, &'a ast::Expr)>,
+    /// Interpolation qualifiers of globals, by symbol index.
+    interpolation: HashMap<usize, &'static str>,
 }
 
 /// What one run produced.
 struct Run {
     outputs: Vec<f64>,
+    /// A texture was sampled.
+    looked_up: bool,
     trip_limited: bool,
     discarded: bool,
+    /// The first operation that gave a NaN or infinity from finite operands.
+    first_bad: Option<(Span, String)>,
+    /// Local error per operation (tracked runs only).
+    local: HashMap<Span, LocalStat>,
 }
 
 /// How a statement ended.
@@ -383,7 +692,19 @@ struct Machine<'p, 'a> {
     vars: HashMap<usize, Vec<f64>>,
     builtins: HashMap<String, Vec<f64>>,
     trip_limited: bool,
+    /// Loop trips so far in this run.
+    trips: usize,
     depth: usize,
+    /// Texture lookups return unorm values drawn from this seed, the call's
+    /// place and the lookup's count: the same in every precision's run.
+    texture_seed: u64,
+    /// Texels are inputs: rounded to the format the run is compared in.
+    texel_format: Precision,
+    lookups: u64,
+    /// Measure the local error of every operation (the reference run).
+    track_local: bool,
+    local: HashMap<Span, LocalStat>,
+    first_bad: Option<(Span, String)>,
 }
 
 impl<'a> Program<'a> {
@@ -395,6 +716,7 @@ impl<'a> Program<'a> {
     ) -> Result<Program<'a>, Unsupported> {
         let mut functions = HashMap::new();
         let mut globals = Vec::new();
+        let mut interpolation = HashMap::new();
         for external in &unit.0 {
             match &external.content {
                 ast::ExternalDeclarationData::FunctionDefinition(definition) => {
@@ -405,6 +727,32 @@ impl<'a> Program<'a> {
                 }
                 ast::ExternalDeclarationData::Declaration(declaration) => {
                     if let ast::DeclarationData::InitDeclaratorList(list) = &declaration.content {
+                        let qualifier = list.head.ty.qualifier.as_ref().and_then(|q| {
+                            q.qualifiers.iter().find_map(|spec| match &spec.content {
+                                ast::TypeQualifierSpecData::Interpolation(i) => {
+                                    Some(match i.content {
+                                        ast::InterpolationQualifierData::Smooth => "smooth",
+                                        ast::InterpolationQualifierData::Flat => "flat",
+                                        ast::InterpolationQualifierData::NoPerspective => {
+                                            "noperspective"
+                                        }
+                                    })
+                                }
+                                _ => None,
+                            })
+                        });
+                        if let Some(qualifier) = qualifier {
+                            for name in list
+                                .head
+                                .name
+                                .iter()
+                                .chain(list.tail.iter().map(|t| &t.ident.ident))
+                            {
+                                if let Some(index) = resolution.symbol_declared(name) {
+                                    interpolation.insert(index, qualifier);
+                                }
+                            }
+                        }
                         let mut declared = Vec::new();
                         if let Some(name) = &list.head.name {
                             declared.push((name, list.head.initializer.as_ref()));
@@ -441,6 +789,7 @@ impl<'a> Program<'a> {
             functions,
             main,
             globals,
+            interpolation,
         })
     }
 
@@ -471,6 +820,11 @@ impl<'a> Program<'a> {
                 lo: range.map_or(-1.0, |r| r.lo),
                 hi: range.map_or(1.0, |r| r.hi),
                 given: range.is_some(),
+                fixed: None,
+                integer: matches!(symbol.ty.base(), Some(Base::Int | Base::UInt | Base::Bool)),
+                ty: symbol.ty.to_string(),
+                storage: storage.unwrap_or("").to_owned(),
+                interpolation: self.interpolation.get(&index).copied(),
             });
         }
         // Built-in inputs the shader reads, with the table's bounds.
@@ -512,6 +866,22 @@ impl<'a> Program<'a> {
                 lo,
                 hi,
                 given: true,
+                fixed: None,
+                integer: crate::sema::builtins::builtins()
+                    .variable_rows(name)
+                    .next()
+                    .is_some_and(|row| {
+                        !row.ty.contains("vec") && row.ty != "float"
+                            || row.ty.starts_with("ivec")
+                            || row.ty.starts_with("uvec")
+                    }),
+                ty: crate::sema::builtins::builtins()
+                    .variable_rows(name)
+                    .next()
+                    .map(|row| row.ty.clone())
+                    .unwrap_or_default(),
+                storage: "builtin".to_owned(),
+                interpolation: None,
             });
         }
         Ok(inputs)
@@ -546,6 +916,8 @@ impl<'a> Program<'a> {
         inputs: &[InputRange],
         values: &[Vec<f64>],
         outputs: &[(String, usize, Option<usize>)],
+        (texture_seed, texel_format): (u64, Precision),
+        track_local: bool,
     ) -> Result<Run, Unsupported> {
         let mut machine = Machine {
             program: self,
@@ -553,7 +925,14 @@ impl<'a> Program<'a> {
             vars: HashMap::new(),
             builtins: HashMap::new(),
             trip_limited: false,
+            trips: 0,
             depth: 0,
+            texture_seed,
+            texel_format,
+            lookups: 0,
+            track_local,
+            local: HashMap::new(),
+            first_bad: None,
         };
         for (input, value) in inputs.iter().zip(values) {
             let value: Vec<f64> = value.iter().map(|x| precision.round(*x)).collect();
@@ -589,8 +968,11 @@ impl<'a> Program<'a> {
         if discarded {
             return Ok(Run {
                 outputs: Vec::new(),
+                looked_up: machine.lookups > 0,
                 trip_limited: machine.trip_limited,
                 discarded,
+                first_bad: machine.first_bad,
+                local: machine.local,
             });
         }
         let mut out = Vec::new();
@@ -606,16 +988,29 @@ impl<'a> Program<'a> {
         }
         Ok(Run {
             outputs: out,
+            looked_up: machine.lookups > 0,
             trip_limited: machine.trip_limited,
             discarded,
+            first_bad: machine.first_bad,
+            local: machine.local,
         })
     }
 }
 
+/// Components of a value: matrices are stored column by column.
 fn numeric_width(ty: &Ty) -> Option<usize> {
     match ty {
         Ty::Scalar(_) => Some(1),
         Ty::Vector(_, n) => Some(usize::from(*n)),
+        Ty::Matrix(columns, rows) => Some(usize::from(*columns) * usize::from(*rows)),
+        _ => None,
+    }
+}
+
+/// A matrix's columns and rows.
+fn matrix_shape(ty: &Ty) -> Option<(usize, usize)> {
+    match ty {
+        Ty::Matrix(columns, rows) => Some((usize::from(*columns), usize::from(*rows))),
         _ => None,
     }
 }
@@ -724,10 +1119,11 @@ impl Machine<'_, '_> {
         };
         let do_while = matches!(iteration.content, ast::IterationStatementData::DoWhile(..));
         for trip in 0.. {
-            if trip >= TRIP_LIMIT {
+            if trip >= TRIP_LIMIT || self.trips >= TRIP_BUDGET {
                 self.trip_limited = true;
                 break;
             }
+            self.trips += 1;
             if !do_while && !condition(self)? {
                 break;
             }
@@ -855,7 +1251,14 @@ impl Machine<'_, '_> {
                 };
                 let i = self.expr(index)?.first().copied().unwrap_or(0.0) as usize;
                 let mut old = self.read(name)?;
-                if i < old.len() {
+                if let Some((_, rows)) = matrix_shape(&self.ty(base)) {
+                    // A column.
+                    for (k, v) in value.iter().take(rows).enumerate() {
+                        if let Some(slot) = old.get_mut(i * rows + k) {
+                            *slot = *v;
+                        }
+                    }
+                } else if i < old.len() {
                     old[i] = value.first().copied().unwrap_or(f64::NAN);
                 }
                 self.store(name, old);
@@ -919,14 +1322,22 @@ impl Machine<'_, '_> {
                         Ok(vec![f64::from(u8::from(l || self.truth(right)?))])
                     }
                     _ => {
-                        if !plain(&self.ty(left)) || !plain(&self.ty(right)) {
-                            return Err(Unsupported(
-                                "an operator on matrices, arrays or structs".into(),
-                            ));
+                        let (lt, rt) = (self.ty(left), self.ty(right));
+                        if !algebraic(&lt) || !algebraic(&rt) {
+                            return Err(Unsupported("an operator on arrays or structs".into()));
                         }
                         let a = self.expr(left)?;
                         let b = self.expr(right)?;
-                        self.binary(&op.content, &a, &b, integer)
+                        if matches!(op.content, ast::BinaryOpData::Mult) {
+                            if let Some(product) = self.linear_product(&lt, &a, &rt, &b) {
+                                return Ok(product);
+                            }
+                        }
+                        let result = self.binary(&op.content, &a, &b, integer)?;
+                        if !integer {
+                            self.observe(expr, binary_symbol(&op.content), &[&a, &b], &result);
+                        }
+                        Ok(result)
                     }
                 }
             }
@@ -950,14 +1361,25 @@ impl Machine<'_, '_> {
                             ast::AssignmentOpData::Div => ast::BinaryOpData::Div,
                             _ => return Err(Unsupported("this compound assignment".into())),
                         };
-                        if !plain(&self.ty(value)) || !plain(&self.ty(target)) {
-                            return Err(Unsupported(
-                                "an operator on matrices, arrays or structs".into(),
-                            ));
+                        let (lt, rt) = (self.ty(target), self.ty(value));
+                        if !algebraic(&lt) || !algebraic(&rt) {
+                            return Err(Unsupported("an operator on arrays or structs".into()));
                         }
                         let integer =
                             matches!(self.ty(target).base(), Some(Base::Int | Base::UInt));
-                        self.binary(&binary, &left, &right, integer)?
+                        let product = if matches!(binary, ast::BinaryOpData::Mult) {
+                            self.linear_product(&lt, &left, &rt, &right)
+                        } else {
+                            None
+                        };
+                        let result = match product {
+                            Some(product) => product,
+                            None => self.binary(&binary, &left, &right, integer)?,
+                        };
+                        if !integer {
+                            self.observe(expr, binary_symbol(&binary), &[&left, &right], &result);
+                        }
+                        result
                     }
                 };
                 self.write(target, new.clone())?;
@@ -965,8 +1387,15 @@ impl Machine<'_, '_> {
             }
             ast::ExprData::Bracket(base, index) => {
                 let b = self.expr(base)?;
-                if !matches!(self.ty(base), Ty::Vector(..)) {
-                    return Err(Unsupported("indexing an array or matrix".into()));
+                let base_ty = self.ty(base);
+                if let Some((_, rows)) = matrix_shape(&base_ty) {
+                    let i = self.expr(index)?.first().copied().unwrap_or(0.0) as usize;
+                    return Ok((0..rows)
+                        .map(|k| b.get(i * rows + k).copied().unwrap_or(f64::NAN))
+                        .collect());
+                }
+                if !matches!(base_ty, Ty::Vector(..)) {
+                    return Err(Unsupported("indexing an array".into()));
                 }
                 let i = self.expr(index)?.first().copied().unwrap_or(0.0);
                 Ok(vec![b.get(i as usize).copied().unwrap_or(f64::NAN)])
@@ -1070,6 +1499,9 @@ impl Machine<'_, '_> {
                 let ty = self.ty(expr);
                 let width = numeric_width(&ty)
                     .ok_or_else(|| Unsupported(format!("the constructor of `{ty}`")))?;
+                if let Some((columns, rows)) = matrix_shape(&ty) {
+                    return self.matrix_constructor(columns, rows, arguments);
+                }
                 let mut flat = Vec::new();
                 for argument in arguments {
                     if !plain(&self.ty(argument)) {
@@ -1096,12 +1528,266 @@ impl Machine<'_, '_> {
         if let Some(definition) = self.program.functions.get(&name).copied() {
             return self.user_call(definition, arguments);
         }
+        if numeric_tables().is_lookup(&name) {
+            return self.lookup(expr, arguments);
+        }
         let values: Vec<Vec<f64>> = arguments
             .iter()
             .map(|a| self.expr(a))
             .collect::<Result<_, _>>()?;
-        self.builtin(&name, &values)
-            .ok_or_else(|| Unsupported(format!("the built-in `{name}`")))
+        let result = self
+            .builtin(&name, &values)
+            .ok_or_else(|| Unsupported(format!("the built-in `{name}`")))?;
+        let floats = !matches!(
+            self.ty(expr).base(),
+            Some(Base::Int | Base::UInt | Base::Bool)
+        );
+        if floats {
+            let operands: Vec<&Vec<f64>> = values.iter().collect();
+            let operands: Vec<&[f64]> = operands.iter().map(|v| v.as_slice()).collect();
+            if self.track_local && self.precision == Precision::F64 {
+                self.local_of_builtin(expr, &name, &values, &result);
+            }
+            self.note_non_finite(expr, &name, &operands, &result);
+        }
+        Ok(result)
+    }
+
+    /// `matN(...)`: a scalar on the diagonal, a matrix resized (identity
+    /// outside it), or scalars and vectors column by column.
+    fn matrix_constructor(
+        &mut self,
+        columns: usize,
+        rows: usize,
+        arguments: &[ast::Expr],
+    ) -> Result<Vec<f64>, Unsupported> {
+        let shape = |c: usize, r: usize| c * rows + r;
+        if let [only] = arguments {
+            let ty = self.ty(only);
+            let value = self.expr(only)?;
+            if let Some((from_columns, from_rows)) = matrix_shape(&ty) {
+                let mut out = vec![0.0; columns * rows];
+                for c in 0..columns {
+                    for r in 0..rows {
+                        out[shape(c, r)] = if c < from_columns && r < from_rows {
+                            value.get(c * from_rows + r).copied().unwrap_or(f64::NAN)
+                        } else if c == r {
+                            1.0
+                        } else {
+                            0.0
+                        };
+                    }
+                }
+                return Ok(out);
+            }
+            if value.len() == 1 {
+                let mut out = vec![0.0; columns * rows];
+                for i in 0..columns.min(rows) {
+                    out[shape(i, i)] = self.r(value[0]);
+                }
+                return Ok(out);
+            }
+        }
+        let mut flat = Vec::new();
+        for argument in arguments {
+            if !plain(&self.ty(argument)) {
+                return Err(Unsupported(
+                    "a matrix constructor from a matrix among others".into(),
+                ));
+            }
+            flat.extend(self.expr(argument)?);
+        }
+        if flat.len() < columns * rows {
+            return Err(Unsupported(format!(
+                "the constructor of `mat{columns}x{rows}`"
+            )));
+        }
+        Ok(flat
+            .into_iter()
+            .take(columns * rows)
+            .map(|x| self.r(x))
+            .collect())
+    }
+
+    /// `m * v`, `v * m` and `m * n` (linear algebra, each dot product
+    /// rounded like `dot`); `None` for a component-wise product.
+    fn linear_product(&self, lt: &Ty, a: &[f64], rt: &Ty, b: &[f64]) -> Option<Vec<f64>> {
+        // A built-in's matrix result the typer leaves unknown (`transpose`):
+        // square, from its size beside a vector or matrix of the right one.
+        let square = |ty: &Ty, len: usize, other: usize| -> Ty {
+            let n = (len as f64).sqrt() as usize;
+            if matches!(ty, Ty::Unknown) && n * n == len && n >= 2 && (other == n || other == len) {
+                Ty::Matrix(n as u8, n as u8)
+            } else {
+                ty.clone()
+            }
+        };
+        let (lt, rt) = (&square(lt, a.len(), b.len()), &square(rt, b.len(), a.len()));
+        let rt = &if matches!(rt, Ty::Unknown) && b.len() >= 2 && b.len() <= 4 {
+            Ty::Vector(Base::Float, b.len() as u8)
+        } else {
+            rt.clone()
+        };
+        let lt = &if matches!(lt, Ty::Unknown)
+            && a.len() >= 2
+            && a.len() <= 4
+            && matrix_shape(rt).is_some()
+        {
+            Ty::Vector(Base::Float, a.len() as u8)
+        } else {
+            lt.clone()
+        };
+        let r = |x: f64| self.r(x);
+        let sum = |terms: &mut dyn Iterator<Item = (f64, f64)>| {
+            terms.fold(0.0, |acc, (x, y)| r(acc + r(x * y)))
+        };
+        match (matrix_shape(lt), matrix_shape(rt)) {
+            // m (c x r) * v (c): r components.
+            (Some((columns, rows)), None) if matches!(rt, Ty::Vector(..)) => {
+                if b.len() != columns || a.len() != columns * rows {
+                    return None;
+                }
+                Some(
+                    (0..rows)
+                        .map(|i| sum(&mut (0..columns).map(|k| (a[k * rows + i], b[k]))))
+                        .collect(),
+                )
+            }
+            // v (r) * m (c x r): c components.
+            (None, Some((columns, rows))) if matches!(lt, Ty::Vector(..)) => {
+                if a.len() != rows || b.len() != columns * rows {
+                    return None;
+                }
+                Some(
+                    (0..columns)
+                        .map(|j| sum(&mut (0..rows).map(|k| (a[k], b[j * rows + k]))))
+                        .collect(),
+                )
+            }
+            // a (k x r) * b (c x k): c x r.
+            (Some((inner, rows)), Some((columns, inner_b)))
+                if inner == inner_b && a.len() == inner * rows && b.len() == columns * inner =>
+            {
+                let mut out = vec![0.0; columns * rows];
+                for j in 0..columns {
+                    for i in 0..rows {
+                        out[j * rows + i] =
+                            sum(&mut (0..inner).map(|k| (a[k * rows + i], b[j * inner + k])));
+                    }
+                }
+                Some(out)
+            }
+            _ => None,
+        }
+    }
+
+    /// A texel lookup: unorm values (k / 255), drawn per sample, call and
+    /// lookup; the coordinates are evaluated (they may be NaN) but not used.
+    fn lookup(
+        &mut self,
+        expr: &ast::Expr,
+        arguments: &[ast::Expr],
+    ) -> Result<Vec<f64>, Unsupported> {
+        for argument in arguments.iter().skip(1) {
+            if plain(&self.ty(argument)) {
+                self.expr(argument)?;
+            }
+        }
+        let width = numeric_width(&self.ty(expr)).unwrap_or(4);
+        let place = u64::from(node_span(expr).start);
+        self.lookups += 1;
+        let mut state = self.texture_seed
+            ^ place.wrapping_mul(0x9E37_79B9_7F4A_7C15)
+            ^ self.lookups.wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        Ok((0..width)
+            .map(|_| {
+                // splitmix64
+                state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+                let mut z = state;
+                z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+                z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+                z ^= z >> 31;
+                self.texel_format.round((z % 256) as f64 / 255.0)
+            })
+            .collect())
+    }
+
+    /// After a float operator: its local error (reference run) and whether
+    /// it made the first NaN or infinity.
+    fn observe(&mut self, expr: &ast::Expr, symbol: &str, operands: &[&[f64]], result: &[f64]) {
+        if !matches!(symbol, "+" | "-" | "*" | "/") {
+            return;
+        }
+        if self.track_local && self.precision == Precision::F64 {
+            let span = node_span(expr);
+            let at = |v: &[f64], i: usize| {
+                if v.len() == 1 {
+                    v[0]
+                } else {
+                    v.get(i).copied().unwrap_or(f64::NAN)
+                }
+            };
+            let (mut e32, mut e16) = (0.0f64, 0.0f64);
+            for (i, exact) in result.iter().enumerate() {
+                let (x, y) = (at(operands[0], i), at(operands[1], i));
+                for (format, worst) in [(Precision::F32, &mut e32), (Precision::F16, &mut e16)] {
+                    let (a, b) = (format.round(x), format.round(y));
+                    let v = match symbol {
+                        "+" => a + b,
+                        "-" => a - b,
+                        "*" => a * b,
+                        _ => a / b,
+                    };
+                    *worst = worst.max(error_bits(format, *exact, format.round(v)));
+                }
+            }
+            self.local.entry(span).or_default().add(symbol, e32, e16);
+        }
+        self.note_non_finite(expr, symbol, operands, result);
+    }
+
+    fn note_non_finite(
+        &mut self,
+        expr: &ast::Expr,
+        operation: &str,
+        operands: &[&[f64]],
+        result: &[f64],
+    ) {
+        if self.first_bad.is_none()
+            && result.iter().any(|x| !x.is_finite())
+            && operands.iter().all(|v| v.iter().all(|x| x.is_finite()))
+        {
+            self.first_bad = Some((node_span(expr), operation.to_owned()));
+        }
+    }
+
+    /// The local error of a built-in: run again in f32 and f16 on the f64
+    /// arguments rounded to each.
+    fn local_of_builtin(
+        &mut self,
+        expr: &ast::Expr,
+        name: &str,
+        values: &[Vec<f64>],
+        exact: &[f64],
+    ) {
+        let mut worst = [0.0f64; 2];
+        for (k, format) in [Precision::F32, Precision::F16].into_iter().enumerate() {
+            let rounded: Vec<Vec<f64>> = values
+                .iter()
+                .map(|v| v.iter().map(|x| format.round(*x)).collect())
+                .collect();
+            self.precision = format;
+            let approx = self.builtin(name, &rounded);
+            self.precision = Precision::F64;
+            let Some(approx) = approx else { return };
+            for (e, a) in exact.iter().zip(&approx) {
+                worst[k] = worst[k].max(error_bits(format, *e, *a));
+            }
+        }
+        self.local
+            .entry(node_span(expr))
+            .or_default()
+            .add(name, worst[0], worst[1]);
     }
 
     fn user_call(
@@ -1254,6 +1940,48 @@ impl Machine<'_, '_> {
                 let length = r(dot(&values[0], &values[0]).sqrt());
                 values[0].iter().map(|x| r(x / length)).collect()
             }
+            ("matrixCompMult", 2) => per(self, &|a| a[0] * a[1]),
+            ("transpose", 1) => {
+                // Square matrices (the typer gives the shape of others).
+                let n = (values[0].len() as f64).sqrt() as usize;
+                if n * n != values[0].len() {
+                    return None;
+                }
+                (0..n * n).map(|i| values[0][(i % n) * n + i / n]).collect()
+            }
+            ("reflect", 2) => {
+                // I - 2 * dot(N, I) * N
+                let d = dot(&values[1], &values[0]);
+                let n = &values[1];
+                values[0]
+                    .iter()
+                    .enumerate()
+                    .map(|(i, x)| r(x - r(r(2.0 * d) * at(n, i))))
+                    .collect()
+            }
+            ("faceforward", 3) => {
+                // dot(Nref, I) < 0 ? N : -N
+                if dot(&values[2], &values[1]) < 0.0 {
+                    values[0].clone()
+                } else {
+                    values[0].iter().map(|x| -x).collect()
+                }
+            }
+            ("refract", 3) => {
+                let (i, n) = (&values[0], &values[1]);
+                let eta = values[2].first().copied().unwrap_or(f64::NAN);
+                let d = dot(n, i);
+                let k = r(1.0 - r(r(eta * eta) * r(1.0 - r(d * d))));
+                if k < 0.0 {
+                    vec![0.0; i.len()]
+                } else {
+                    let scale = r(r(eta * d) + r(k.sqrt()));
+                    i.iter()
+                        .enumerate()
+                        .map(|(c, x)| r(r(eta * x) - r(scale * at(n, c))))
+                        .collect()
+                }
+            }
             ("cross", 2) if values[0].len() == 3 && values[1].len() == 3 => {
                 let (a, b) = (&values[0], &values[1]);
                 vec![
@@ -1265,6 +1993,23 @@ impl Machine<'_, '_> {
             _ => return None,
         })
     }
+}
+
+fn binary_symbol(op: &ast::BinaryOpData) -> &'static str {
+    use ast::BinaryOpData as B;
+    match op {
+        B::Add => "+",
+        B::Sub => "-",
+        B::Mult => "*",
+        B::Div => "/",
+        B::Mod => "%",
+        _ => "?",
+    }
+}
+
+/// A type the arithmetic operators take: scalars, vectors, matrices.
+fn algebraic(ty: &Ty) -> bool {
+    plain(ty) || matches!(ty, Ty::Matrix(..))
 }
 
 /// A scalar or vector, or a type the typer left unknown (a built-in's result):
