@@ -5,6 +5,8 @@
 //! every shader's main file, so that the renderers show diagnostics that point
 //! into several files.
 
+pub mod interface;
+
 use std::path::PathBuf;
 
 use crate::lint::program::{self, HostInterface, ProgramContext, ProgramShader, Unlinkable};

@@ -36,6 +36,35 @@ pub struct VersionRow {
     pub interpolation_must_match: bool,
     #[serde(default)]
     pub interpolation_spec: String,
+    /// The auxiliary storage (`centroid`, `sample`) of matched outputs and
+    /// inputs must be the same.
+    #[serde(default)]
+    pub auxiliary_must_match: bool,
+    #[serde(default)]
+    pub auxiliary_spec: String,
+    /// The `invariant` qualification of matched outputs and inputs must be the same.
+    #[serde(default)]
+    pub invariance_must_match: bool,
+    #[serde(default)]
+    pub invariance_spec: String,
+    /// Builtin inputs that may be declared `invariant` only if the previous
+    /// stage's builtin output is: (input, output).
+    #[serde(default)]
+    pub invariant_builtin_pairs: Vec<(String, String)>,
+    /// Same-named uniforms of the program must have the same precision.
+    #[serde(default)]
+    pub uniform_precision_must_match: bool,
+    /// The members of matched blocks must have the same precisions.
+    #[serde(default)]
+    pub block_member_precision_must_match: bool,
+    #[serde(default)]
+    pub precision_spec: String,
+    /// Uniforms must match when they are declared (GLSL ES), not only when
+    /// statically used in both shaders (desktop GLSL).
+    #[serde(default)]
+    pub uniforms_match_when_declared: bool,
+    #[serde(default)]
+    pub uniforms_match_spec: String,
 }
 
 impl VersionRow {

@@ -1,12 +1,13 @@
 use crate::declare_rule;
 use crate::lint::diagnostic::Diagnostic;
-use crate::lint::program::{per_vertex, producer_of, ProgramContext};
+use crate::lint::program::{per_vertex, producer_of, same_type, ProgramContext};
 
 declare_rule! {
     /// ## What it does
     /// Reports an input whose type differs from the output of the previous
     /// stage it matches, after removing the extra per-vertex array level of
-    /// tessellation and geometry interfaces.
+    /// tessellation and geometry interfaces. Struct types match when they
+    /// have the same name and the same members (names and types, in order).
     ///
     /// ## Why is this bad?
     /// Matched outputs and inputs must have the same type (the arrayed stages
@@ -95,19 +96,23 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
             }
             let a = per_vertex(&output.ty, producer, true, output.patch);
             let b = per_vertex(&input.ty, consumer, false, input.patch);
-            if a.is_known() && b.is_known() && a != b {
-                out.push(
-                    Diagnostic::new(
-                        &INTERFACE_TYPE_MISMATCH,
-                        input.span,
-                        format!("`{}` is a `{a}` output but a `{b}` input", input.name),
-                    )
-                    .label(
-                        output.span,
-                        format!("the {} output is declared here", producer.name()),
-                    )
-                    .help("declare both with the same type"),
+            if same_type(output.shader, &a, input.shader, &b) == Some(false) {
+                let mut diagnostic = Diagnostic::new(
+                    &INTERFACE_TYPE_MISMATCH,
+                    input.span,
+                    format!("`{}` is a `{a}` output but a `{b}` input", input.name),
+                )
+                .label(
+                    output.span,
+                    format!("the {} output is declared here", producer.name()),
                 );
+                if a == b {
+                    diagnostic = diagnostic.note(format!(
+                        "the struct `{a}` is defined with other members in the {} stage",
+                        producer.name()
+                    ));
+                }
+                out.push(diagnostic.help("declare both with the same type"));
             }
         }
     }

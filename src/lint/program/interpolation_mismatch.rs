@@ -1,21 +1,24 @@
 use crate::declare_rule;
 use crate::lint::diagnostic::Diagnostic;
+use crate::link::interface::{BlockStorage, Interpolation, Qualifiers};
 use crate::lint::program::{producer_of, InterfaceVariable, ProgramContext};
 use crate::sema::tables::tables;
 
 declare_rule! {
     /// ## What it does
     /// Reports an output and the input it feeds whose interpolation
-    /// qualifiers (`flat`, `noperspective`, `smooth` or none) differ, in the
-    /// versions whose specification requires them to match
-    /// (`interpolation_must_match` in `rules/versions.toml`: GLSL 4.20 and
-    /// 4.30, GLSL ES 3.00).
+    /// qualifiers (`flat`, `noperspective`, `smooth`, or none, which means
+    /// `smooth`) differ, in the versions whose specification requires them to
+    /// match (`interpolation_must_match` in `rules/versions.toml`: GLSL 1.30
+    /// to 4.30, GLSL ES 3.00 to 3.20); and, where the version also requires
+    /// it (`auxiliary_must_match`: GLSL 1.20 to 4.10), whose auxiliary
+    /// storage qualifiers (`centroid`, `sample`) differ.
     ///
     /// ## Why is this bad?
     /// Those versions make the mismatch a link error. GLSL 4.40 removed the
-    /// requirement (the fragment shader's qualifier wins), so the same program
-    /// links on one driver and not on another depending on the version it
-    /// declares.
+    /// requirement (the fragment shader's qualifier wins), and GLSL 4.20 and
+    /// ESSL 3.10 let `centroid` differ, so the same program links on one
+    /// driver and not on another depending on the version it declares.
     ///
     /// ## Example
     /// ```glsl
@@ -46,7 +49,11 @@ declare_rule! {
     /// ## References
     /// GLSL 4.20 and 4.30 §4.5 "Interpolation Qualifiers" ("the input and
     /// output don't match if their interpolation qualifiers (or lack thereof)
-    /// are not the same"); ESSL 3.00 §4.3.9; GLSL 4.40 changes, bug 10990.
+    /// are not the same"); GLSL 1.30–4.10 §4.3.9 ("the type and presence of
+    /// the interpolation qualifiers and storage qualifiers and invariant
+    /// qualifiers ... must match"); GLSL 1.20 changes ("use of invariant and
+    /// centroid must match"); ESSL 3.00 §4.3.9; ESSL 3.10 §9.2.1; GLSL 4.40
+    /// changes, bug 10990.
     pub static INTERPOLATION_MISMATCH = {
         code: "GL0717",
         name: "interpolation-mismatch",
@@ -56,16 +63,23 @@ declare_rule! {
     }
 }
 
-fn kind(variable: &InterfaceVariable<'_>) -> &'static str {
-    let name = variable.name.trim_start_matches("block ");
-    let symbol = &variable.shader.resolution.symbols[variable.symbol].name;
-    variable
-        .shader
-        .interpolation
-        .get(symbol)
-        .or_else(|| variable.shader.interpolation.get(name))
-        .copied()
-        .unwrap_or("smooth")
+/// The qualifiers of an interface variable: the global's, or the block's.
+fn qualifiers<'a>(variable: &InterfaceVariable<'a>, outputs: bool) -> Option<&'a Qualifiers> {
+    let shader = variable.shader;
+    match variable.name.strip_prefix("block ") {
+        Some(block) => {
+            let storage = if outputs {
+                BlockStorage::Out
+            } else {
+                BlockStorage::In
+            };
+            shader
+                .interface
+                .block(block, storage)
+                .map(|b| &b.qualifiers)
+        }
+        None => shader.global(variable.symbol).map(|g| &g.qualifiers),
+    }
 }
 
 fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
@@ -75,30 +89,71 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
             let Some(output) = producer_of(&outputs, &input) else {
                 continue;
             };
-            let row = [input.shader, output.shader]
+            let rows: Vec<_> = [input.shader, output.shader]
                 .into_iter()
                 .filter_map(|s| tables().version(s.version.number, s.version.is_es()))
-                .find(|row| row.interpolation_must_match);
-            let Some(row) = row else {
+                .collect();
+            let (Some(theirs), Some(ours)) = (qualifiers(output, true), qualifiers(&input, false))
+            else {
                 continue;
             };
-            let (a, b) = (kind(output), kind(&input));
-            if a == b {
-                continue;
+            let interpolation = |q: &Qualifiers| q.interpolation.unwrap_or(Interpolation::Smooth);
+            let (a, b) = (interpolation(theirs), interpolation(ours));
+            if let Some(row) = rows.iter().find(|row| row.interpolation_must_match) {
+                if a != b {
+                    out.push(
+                        Diagnostic::new(
+                            &INTERPOLATION_MISMATCH,
+                            input.span,
+                            format!(
+                                "`{}` is a `{}` input but a `{}` output",
+                                input.name,
+                                b.keyword(),
+                                a.keyword()
+                            ),
+                        )
+                        .label(
+                            output.span,
+                            format!("the {} output is declared here", producer.name()),
+                        )
+                        .note(row.interpolation_spec.clone())
+                        .help(format!(
+                            "qualify both `{}`, or both `{}`",
+                            a.keyword(),
+                            b.keyword()
+                        )),
+                    );
+                    continue;
+                }
             }
-            out.push(
-                Diagnostic::new(
-                    &INTERPOLATION_MISMATCH,
-                    input.span,
-                    format!("`{}` is a `{b}` input but a `{a}` output", input.name),
-                )
-                .label(
-                    output.span,
-                    format!("the {} output is declared here", producer.name()),
-                )
-                .note(row.interpolation_spec.clone())
-                .help(format!("qualify both `{a}`, or both `{b}`")),
-            );
+            if let Some(row) = rows.iter().find(|row| row.auxiliary_must_match) {
+                // `flat` with `centroid` or `sample` means only `flat` (GLSL 4.60 §4.5).
+                if theirs.auxiliary != ours.auxiliary && a != Interpolation::Flat {
+                    let show = |q: &Qualifiers| match q.auxiliary {
+                        Some(aux) => format!("is `{}`", aux.keyword()),
+                        None => "has no auxiliary qualifier".to_owned(),
+                    };
+                    out.push(
+                        Diagnostic::new(
+                            &INTERPOLATION_MISMATCH,
+                            input.span,
+                            format!(
+                                "the input `{}` {} but the {} output {}",
+                                input.name,
+                                show(ours),
+                                producer.name(),
+                                show(theirs)
+                            ),
+                        )
+                        .label(
+                            output.span,
+                            format!("the {} output is declared here", producer.name()),
+                        )
+                        .note(row.auxiliary_spec.clone())
+                        .help("give the output and the input the same `centroid` or `sample` qualifier"),
+                    );
+                }
+            }
         }
     }
 }

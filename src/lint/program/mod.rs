@@ -4,12 +4,14 @@
 //! whose spans point into the program's [`SourceMap`] (one main file per
 //! shader, in the order given).
 
+pub mod block_mismatch;
 pub mod builtin_varying_not_written;
 pub mod conflicting_global;
 pub mod duplicate_function;
 pub mod incompatible_versions;
 pub mod interface_type_mismatch;
 pub mod interpolation_mismatch;
+pub mod invariance_mismatch;
 pub mod loop_beyond_scene_lights;
 pub mod main_per_stage;
 pub mod missing_vertex_stage;
@@ -18,6 +20,7 @@ pub mod tess_control_without_evaluation;
 pub mod undefined_function;
 pub mod unlinkable_shader;
 pub mod unmatched_input;
+pub mod uniform_precision_mismatch;
 pub mod unprovided_by_host;
 pub mod unused_input;
 pub mod unused_library_function;
@@ -68,6 +71,8 @@ pub struct ProgramShader {
     /// The interpolation qualifier of global declarations (`flat`,
     /// `noperspective`; `smooth` when none is written), by variable or block name.
     pub interpolation: BTreeMap<String, &'static str>,
+    /// The declared interface as typed facts (qualifiers, blocks, structs).
+    pub interface: crate::link::interface::Interface,
 }
 
 impl ProgramShader {
@@ -408,6 +413,13 @@ impl ProgramShader {
         let used = resolution.uses.values().copied().collect();
         let locations = locations(&unit, &renames);
         let interpolation = interpolations(&unit, &renames);
+        let interface = crate::link::interface::interface(
+            &unit,
+            &renames,
+            &resolution,
+            stage,
+            version.is_es(),
+        );
         ProgramShader {
             path,
             shown,
@@ -422,7 +434,69 @@ impl ProgramShader {
             used,
             locations,
             interpolation,
+            interface,
         }
+    }
+
+    /// The interface facts of a global outside blocks, by symbol index.
+    pub fn global(&self, symbol: usize) -> Option<&crate::link::interface::Global> {
+        self.interface.globals.get(&symbol)
+    }
+}
+
+/// Whether two types, each read in its own shader, are the same type: struct
+/// types must have the same name and the same members, in order, with the
+/// same names and types, recursively (GLSL 4.60 §4.2 "Scoping": "structures
+/// must have the same name, sequence of type names, and type definitions, and
+/// member names"; ESSL 1.00 §11.4 L0001). `None` when glint cannot tell.
+pub fn same_type(a: &ProgramShader, ta: &Ty, b: &ProgramShader, tb: &Ty) -> Option<bool> {
+    same_type_at(a, ta, b, tb, 0)
+}
+
+fn same_type_at(
+    a: &ProgramShader,
+    ta: &Ty,
+    b: &ProgramShader,
+    tb: &Ty,
+    depth: usize,
+) -> Option<bool> {
+    if !ta.is_known() || !tb.is_known() || depth > 16 {
+        return None;
+    }
+    match (ta, tb) {
+        (Ty::Array(ea, na), Ty::Array(eb, nb)) => {
+            if na.is_some() && nb.is_some() && na != nb {
+                return Some(false);
+            }
+            same_type_at(a, ea, b, eb, depth + 1)
+        }
+        (Ty::Named(na), Ty::Named(nb)) => {
+            if na != nb {
+                return Some(false);
+            }
+            let (Some(ma), Some(mb)) = (
+                a.interface.structs.get(na),
+                b.interface.structs.get(nb),
+            ) else {
+                return Some(true);
+            };
+            if ma.len() != mb.len() {
+                return Some(false);
+            }
+            let mut known = true;
+            for (x, y) in ma.iter().zip(mb) {
+                if x.name != y.name {
+                    return Some(false);
+                }
+                match same_type_at(a, &x.ty, b, &y.ty, depth + 1) {
+                    Some(false) => return Some(false),
+                    None => known = false,
+                    Some(true) => {}
+                }
+            }
+            known.then_some(true)
+        }
+        _ => Some(ta == tb),
     }
 }
 

@@ -4,9 +4,10 @@ use crate::lint::program::{producer_of, ProgramContext};
 
 declare_rule! {
     /// ## What it does
-    /// Reports an input of a stage that no output of the previous stage of
-    /// the program provides: matched by `location` when both sides declare
-    /// one, otherwise by name (blocks by block name).
+    /// Reports an input of a stage that the stage statically reads and that no
+    /// output of the previous stage of the program provides: matched by
+    /// `location` when both sides declare one, otherwise by name (blocks by
+    /// block name). An input declared but never read needs no producer.
     ///
     /// ## Why is this bad?
     /// An input that the consumer reads needs a producer; the specification
@@ -42,7 +43,9 @@ declare_rule! {
     /// ## References
     /// GLSL 4.60 §4.3.4 "Input Variables" and OpenGL 4.6 §7.4.1 "Shader
     /// Interface Matching" (an input statically read with no matching output
-    /// is a link error); GLSL 4.60 §4.4.1 (matching by location).
+    /// is a link error; "declared but no static use" is allowed); ESSL 1.00
+    /// §4.3.5 and §10.12, ESSL 3.00 §4.3.10, ESSL 3.10 §9.1 (the same table);
+    /// GLSL 4.60 §4.4.1 (matching by location).
     pub static UNMATCHED_INPUT = {
         code: "GL0705",
         name: "unmatched-input",
@@ -56,7 +59,9 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
     for (producer, consumer) in context.pairs() {
         let outputs = context.interface(producer, true);
         for input in context.interface(consumer, false) {
-            if producer_of(&outputs, &input).is_some() {
+            // Only a statically read input needs a producer (the table of §4.3.4).
+            if producer_of(&outputs, &input).is_some() || !input.shader.used.contains(&input.symbol)
+            {
                 continue;
             }
             let what = match input.location {
