@@ -14,7 +14,9 @@ declare_rule! {
     /// `column_major` on a member, or, where the version requires it
     /// (`block_member_precision_must_match`: GLSL ES 3.00), different member
     /// precisions. Also reports a uniform outside blocks that has the name of
-    /// a member of a block without instance name in another shader, and a
+    /// a member of a block without instance name in another shader (or an
+    /// input or output named as a member of such a block on the other side of
+    /// a stage boundary), and a
     /// built-in block (`gl_PerVertex`) redeclared with other members on the
     /// two sides of a stage boundary.
     ///
@@ -242,6 +244,45 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
                         .note("shaders that redeclare a built-in block across an interface must redeclare it the same way")
                         .help("redeclare the block with the same members on both sides"),
                     );
+                }
+            }
+        }
+    }
+    // An output or input named as a member of a block without instance name
+    // on the other side of a stage boundary: one name, two objects.
+    for (producer, consumer) in context.pairs() {
+        for (a, b, outputs) in [(producer, consumer, true), (consumer, producer, false)] {
+            let storage = if outputs { BlockStorage::Out } else { BlockStorage::In };
+            let other = if outputs { "in" } else { "out" };
+            for x in context.of_stage(a) {
+                for block in x.interface.blocks.iter().filter(|k| k.storage == storage && k.instance.is_none() && !k.name.starts_with("gl_")) {
+                    for member in &block.members {
+                        for y in context.of_stage(b) {
+                            let clash = y.resolution.symbols.iter().enumerate().find(|(i, s)| {
+                                s.depth == 0
+                                    && s.kind == SymbolKind::Variable
+                                    && s.name == member.name
+                                    && y.resolution.storage.get(i) == Some(&other)
+                                    && y.global(*i).is_some()
+                            });
+                            let Some((_, symbol)) = clash else {
+                                continue;
+                            };
+                            out.push(
+                                Diagnostic::new(
+                                    &BLOCK_MISMATCH,
+                                    y.span(symbol.span),
+                                    format!(
+                                        "`{}` is a variable here but a member of the block `{}` in the {} stage",
+                                        member.name, block.name, a.name()
+                                    ),
+                                )
+                                .label(x.span(member.span), "the block member")
+                                .note("across a stage boundary a variable matches a variable and a block matches the block of its name")
+                                .help(format!("declare `{}` the same way on both sides", member.name)),
+                            );
+                        }
+                    }
                 }
             }
         }

@@ -8,6 +8,8 @@ declare_rule! {
     /// stage it matches, after removing the extra per-vertex array level of
     /// tessellation and geometry interfaces. Struct types match when they
     /// have the same name and the same members (names and types, in order).
+    /// Also reports a `patch` output read as a per-vertex input, or the
+    /// reverse.
     ///
     /// ## Why is this bad?
     /// Matched outputs and inputs must have the same type (the arrayed stages
@@ -91,7 +93,60 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
                         .note(format!("in the {} stage: `{{ {} }}`", producer.name(), show(&theirs)))
                         .help("declare the block with the same members, in the same order, in both stages"),
                     );
+                    continue;
                 }
+                let a = per_vertex(&output.ty, producer, true, output.patch);
+                let b = per_vertex(&input.ty, consumer, false, input.patch);
+                let size = |ty: &crate::sema::types::Ty| match ty {
+                    crate::sema::types::Ty::Array(_, Some(n)) => Some(Some(*n)),
+                    crate::sema::types::Ty::Array(_, None) => Some(None),
+                    _ => None,
+                };
+                let (sa, sb) = (size(&a), size(&b));
+                let known = !matches!((sa, sb), (Some(None), _) | (_, Some(None)));
+                if known && sa != sb {
+                    let show = |s: Option<Option<u32>>| match s {
+                        Some(Some(n)) => format!("an array of {n}"),
+                        _ => "not an array".to_owned(),
+                    };
+                    out.push(
+                        Diagnostic::new(
+                            &INTERFACE_TYPE_MISMATCH,
+                            input.span,
+                            format!(
+                                "the block `{block}` is {} here but {} in the {} stage",
+                                show(sb),
+                                show(sa),
+                                producer.name()
+                            ),
+                        )
+                        .label(output.span, format!("the {} output is declared here", producer.name()))
+                        .note("a matched block declared as an array must have the same size on both sides (beyond the per-vertex level)")
+                        .help("declare the block with the same array size in both stages"),
+                    );
+                }
+                continue;
+            }
+            if output.patch != input.patch {
+                let kind = |patch: bool| if patch { "a `patch`" } else { "a per-vertex" };
+                out.push(
+                    Diagnostic::new(
+                        &INTERFACE_TYPE_MISMATCH,
+                        input.span,
+                        format!(
+                            "`{}` is {} output but {} input",
+                            input.name,
+                            kind(output.patch),
+                            kind(input.patch)
+                        ),
+                    )
+                    .label(
+                        output.span,
+                        format!("the {} output is declared here", producer.name()),
+                    )
+                    .note("matched outputs and inputs must have the same qualification, `patch` included")
+                    .help("qualify both `patch`, or neither"),
+                );
                 continue;
             }
             let a = per_vertex(&output.ty, producer, true, output.patch);

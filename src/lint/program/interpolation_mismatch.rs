@@ -82,6 +82,31 @@ fn qualifiers<'a>(variable: &InterfaceVariable<'a>, outputs: bool) -> Option<&'a
     }
 }
 
+/// The first member of a matched pair of blocks whose interpolation differs:
+/// (member, the output's, the input's).
+fn member_interpolation(
+    output: &InterfaceVariable<'_>,
+    input: &InterfaceVariable<'_>,
+) -> Option<(String, Interpolation, Interpolation)> {
+    let name = input.name.strip_prefix("block ")?;
+    let theirs = output.shader.interface.block(name, BlockStorage::Out)?;
+    let ours = input.shader.interface.block(name, BlockStorage::In)?;
+    let smooth = |i: Option<Interpolation>| i.unwrap_or(Interpolation::Smooth);
+    theirs
+        .members
+        .iter()
+        .zip(&ours.members)
+        .filter(|(m, n)| m.name == n.name)
+        .find(|(m, n)| smooth(m.qualifiers.interpolation) != smooth(n.qualifiers.interpolation))
+        .map(|(m, n)| {
+            (
+                m.name.clone(),
+                smooth(m.qualifiers.interpolation),
+                smooth(n.qualifiers.interpolation),
+            )
+        })
+}
+
 fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
     for (producer, consumer) in context.pairs() {
         let outputs = context.interface(producer, true);
@@ -100,6 +125,31 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
             let interpolation = |q: &Qualifiers| q.interpolation.unwrap_or(Interpolation::Smooth);
             let (a, b) = (interpolation(theirs), interpolation(ours));
             if let Some(row) = rows.iter().find(|row| row.interpolation_must_match) {
+                if let Some((member, x, y)) = member_interpolation(output, &input) {
+                    out.push(
+                        Diagnostic::new(
+                            &INTERPOLATION_MISMATCH,
+                            input.span,
+                            format!(
+                                "the member `{member}` of `{}` is `{}` here but `{}` in the {} output",
+                                input.name,
+                                y.keyword(),
+                                x.keyword(),
+                                producer.name()
+                            ),
+                        )
+                        .label(
+                            output.span,
+                            format!("the {} output is declared here", producer.name()),
+                        )
+                        .note(row.interpolation_spec.clone())
+                        .help(format!(
+                            "qualify the member the same way in both blocks (`{}`)",
+                            x.keyword()
+                        )),
+                    );
+                    continue;
+                }
                 if a != b {
                     out.push(
                         Diagnostic::new(

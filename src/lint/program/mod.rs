@@ -181,6 +181,9 @@ pub struct InterfaceVariable<'a> {
     pub symbol: usize,
     pub location: Option<i64>,
     pub patch: bool,
+    /// Whether the shader statically uses it (any member, for a block without
+    /// instance name).
+    pub used: bool,
 }
 
 impl<'a> ProgramContext<'a> {
@@ -209,10 +212,27 @@ impl<'a> ProgramContext<'a> {
     }
 
     /// The user-declared inputs (`outputs == false`) or outputs of a stage.
+    /// A block is one entry named `block B` (matched by block name, GLSL
+    /// 4.60 §4.3.9), with or without instance name; its type keeps the
+    /// instance's array.
     pub fn interface(&self, stage: Stage, outputs: bool) -> Vec<InterfaceVariable<'a>> {
         let mut found = Vec::new();
         for shader in self.of_stage(stage) {
             let r = &shader.resolution;
+            let storage = if outputs {
+                crate::link::interface::BlockStorage::Out
+            } else {
+                crate::link::interface::BlockStorage::In
+            };
+            // The members of blocks without instance name, by symbol index.
+            let anonymous: BTreeMap<usize, &crate::link::interface::Block> = shader
+                .interface
+                .blocks
+                .iter()
+                .filter(|b| b.storage == storage && b.instance.is_none())
+                .flat_map(|b| b.symbols.iter().map(move |i| (*i, b)))
+                .collect();
+            let mut emitted = BTreeSet::new();
             for (index, storage) in shader.globals() {
                 let symbol = &r.symbols[index];
                 if symbol.name.starts_with("gl_") {
@@ -232,6 +252,22 @@ impl<'a> ProgramContext<'a> {
                 if !is {
                     continue;
                 }
+                if let Some(block) = anonymous.get(&index) {
+                    if block.name.starts_with("gl_") || !emitted.insert(block.name.clone()) {
+                        continue;
+                    }
+                    found.push(InterfaceVariable {
+                        shader,
+                        name: format!("block {}", block.name),
+                        ty: Ty::Named(block.name.clone()),
+                        span: shader.span(block.span),
+                        symbol: index,
+                        location: block.qualifiers.location,
+                        patch: block.symbols.iter().any(|i| r.patch.contains(i)),
+                        used: block.symbols.iter().any(|i| shader.used.contains(i)),
+                    });
+                    continue;
+                }
                 // A block instance matches by its block name (GLSL 4.60 §4.3.9).
                 let block = match &symbol.ty {
                     Ty::Named(name) => Some(name.clone()),
@@ -246,9 +282,9 @@ impl<'a> ProgramContext<'a> {
                         .iter()
                         .any(|s| s.kind == SymbolKind::Block && s.name == *name)
                 });
-                let (name, ty) = match block {
-                    Some(block) => (format!("block {block}"), Ty::Named(block)),
-                    None => (symbol.name.clone(), symbol.ty.clone()),
+                let name = match block {
+                    Some(block) => format!("block {block}"),
+                    None => symbol.name.clone(),
                 };
                 let location = shader
                     .locations
@@ -258,11 +294,12 @@ impl<'a> ProgramContext<'a> {
                 found.push(InterfaceVariable {
                     shader,
                     name,
-                    ty,
+                    ty: symbol.ty.clone(),
                     span: shader.span(symbol.span),
                     symbol: index,
                     location,
                     patch: r.patch.contains(&index),
+                    used: shader.used.contains(&index),
                 });
             }
         }

@@ -1,4 +1,5 @@
 use crate::declare_rule;
+use crate::link::interface::BlockStorage;
 use crate::lint::diagnostic::Diagnostic;
 use crate::lint::program::{producer_of, ProgramContext};
 
@@ -60,8 +61,20 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
         let outputs = context.interface(producer, true);
         for input in context.interface(consumer, false) {
             // Only a statically read input needs a producer (the table of §4.3.4).
-            if producer_of(&outputs, &input).is_some() || !input.shader.used.contains(&input.symbol)
+            if producer_of(&outputs, &input).is_some() || !input.used
             {
+                continue;
+            }
+            // A member of a producer's block without instance name: one name
+            // for two objects, which `block-mismatch` reports.
+            let member_of_block = context.of_stage(producer).any(|p| {
+                p.interface.blocks.iter().any(|b| {
+                    b.storage == BlockStorage::Out
+                        && b.instance.is_none()
+                        && b.members.iter().any(|m| m.name == input.name)
+                })
+            });
+            if member_of_block {
                 continue;
             }
             let what = match input.location {

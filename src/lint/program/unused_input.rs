@@ -55,7 +55,7 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
         for input in &inputs {
             let read = inputs
                 .iter()
-                .any(|other| other.name == input.name && other.shader.used.contains(&other.symbol));
+                .any(|other| other.name == input.name && other.used);
             if read {
                 continue;
             }

@@ -1,0 +1,3 @@
+#version 100
+uniform mediump float u;
+void main() { gl_Position = vec4(u); }

@@ -1,0 +1,3 @@
+#version 100
+uniform vec4 u;
+void main() { gl_Position = u; }

@@ -1,0 +1,3 @@
+#version 300 es
+uniform highp vec4 u;
+void main() { gl_Position = u; }

@@ -1,0 +1,3 @@
+#version 310 es
+flat out vec4 v;
+void main() { v = vec4(1.0); gl_Position = vec4(0.0); }

@@ -1,0 +1,5 @@
+#version 310 es
+precision mediump float;
+out vec4 o;
+in vec4 v;
+void main() { o = v; }

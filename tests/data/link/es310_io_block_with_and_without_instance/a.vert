@@ -1,0 +1,4 @@
+#version 310 es
+#extension GL_EXT_shader_io_blocks : require
+out B { vec4 a; } b;
+void main() { b.a = vec4(1.0); gl_Position = vec4(0.0); }

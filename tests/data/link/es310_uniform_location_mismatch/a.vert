@@ -1,0 +1,3 @@
+#version 310 es
+layout(location = 1) uniform vec4 u;
+void main() { gl_Position = u; }

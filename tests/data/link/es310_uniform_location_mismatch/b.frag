@@ -1,0 +1,5 @@
+#version 310 es
+precision mediump float;
+out vec4 o;
+layout(location = 2) uniform highp vec4 u;
+void main() { o = u; }

@@ -1,0 +1,6 @@
+#version 320 es
+layout(triangles) in;
+layout(triangle_strip, max_vertices = 3) out;
+in vec4 c[];
+out vec4 gc;
+void main() { for (int i = 0; i < 3; i++) { gc = vec4(1.0); gl_Position = gl_in[i].gl_Position; EmitVertex(); } EndPrimitive(); }

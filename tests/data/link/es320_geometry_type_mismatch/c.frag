@@ -1,0 +1,5 @@
+#version 320 es
+precision mediump float;
+out vec4 o;
+in vec4 gc;
+void main() { o = gc; }

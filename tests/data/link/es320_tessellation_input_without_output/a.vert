@@ -1,0 +1,2 @@
+#version 320 es
+void main() { gl_Position = vec4(0.0); }

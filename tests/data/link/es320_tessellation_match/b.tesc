@@ -1,0 +1,6 @@
+#version 320 es
+layout(vertices = 3) out;
+in vec4 v[];
+out vec4 tv[];
+patch out vec4 p;
+void main() { tv[gl_InvocationID] = v[gl_InvocationID]; p = vec4(1.0); gl_TessLevelOuter[0] = 1.0; gl_TessLevelOuter[1] = 1.0; gl_TessLevelOuter[2] = 1.0; gl_TessLevelInner[0] = 1.0; gl_out[gl_InvocationID].gl_Position = gl_in[gl_InvocationID].gl_Position; }

@@ -1,0 +1,4 @@
+#version 320 es
+layout(vertices = 3) out;
+patch out vec4 p;
+void main() { p = vec4(1.0); gl_TessLevelOuter[0] = 1.0; gl_TessLevelOuter[1] = 1.0; gl_TessLevelOuter[2] = 1.0; gl_TessLevelInner[0] = 1.0; gl_out[gl_InvocationID].gl_Position = gl_in[gl_InvocationID].gl_Position; }

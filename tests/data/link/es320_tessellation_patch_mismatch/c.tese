@@ -1,0 +1,5 @@
+#version 320 es
+layout(triangles) in;
+in vec4 p[];
+out vec4 e;
+void main() { e = p[0]; gl_Position = gl_in[0].gl_Position; }

@@ -1,0 +1,2 @@
+#version 110
+void main() { gl_Position = vec4(0.0); }

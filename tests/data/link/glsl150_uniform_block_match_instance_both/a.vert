@@ -1,0 +1,3 @@
+#version 150
+uniform U { vec4 a; } x;
+void main() { gl_Position = x.a; }

@@ -1,0 +1,3 @@
+#version 410
+layout(location = 0) out vec4 p;
+void main() { p = vec4(1.0); gl_Position = vec4(0.0); }

@@ -1,0 +1,3 @@
+#version 410
+out vec4 o;
+void main() { o = vec4(1.0); }

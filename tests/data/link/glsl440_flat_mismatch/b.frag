@@ -1,0 +1,4 @@
+#version 440
+in vec4 v;
+out vec4 o;
+void main() { o = v; }
