@@ -201,7 +201,14 @@ fn labelled_programs_oracles_answer_as_recorded() {
     let mut changed = Vec::new();
     for label in labels() {
         let mut command = std::process::Command::new(env!("CARGO_BIN_EXE_glint"));
-        command.args(["link", "--no-cache", "--no-config", "--exit-zero", "--format", "json"]);
+        command.args([
+            "link",
+            "--no-cache",
+            "--no-config",
+            "--exit-zero",
+            "--format",
+            "json",
+        ]);
         if glslang {
             command.args(["--cross-check", "glslang"]);
         }
@@ -221,10 +228,18 @@ fn labelled_programs_oracles_answer_as_recorded() {
             other => panic!("{}: {oracle} gave {other:?}", label.name),
         };
         if glslang && verdict("glslang") != label.glslang {
-            changed.push(format!("{}: glslang now says {}", label.name, verdict("glslang")));
+            changed.push(format!(
+                "{}: glslang now says {}",
+                label.name,
+                verdict("glslang")
+            ));
         }
         if gl && verdict("gl") != label.mesa {
-            changed.push(format!("{}: the GL driver now says {}", label.name, verdict("gl")));
+            changed.push(format!(
+                "{}: the GL driver now says {}",
+                label.name,
+                verdict("gl")
+            ));
         }
     }
     assert!(changed.is_empty(), "{}", changed.join("\n"));

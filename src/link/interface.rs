@@ -399,16 +399,20 @@ impl Walker<'_> {
     }
 
     fn block(&mut self, block: &ast::Block) {
-        let storage = block.qualifier.qualifiers.iter().find_map(|q| match &q.content {
-            ast::TypeQualifierSpecData::Storage(s) => match s.content {
-                ast::StorageQualifierData::Uniform => Some(BlockStorage::Uniform),
-                ast::StorageQualifierData::Buffer => Some(BlockStorage::Buffer),
-                ast::StorageQualifierData::In => Some(BlockStorage::In),
-                ast::StorageQualifierData::Out => Some(BlockStorage::Out),
+        let storage = block
+            .qualifier
+            .qualifiers
+            .iter()
+            .find_map(|q| match &q.content {
+                ast::TypeQualifierSpecData::Storage(s) => match s.content {
+                    ast::StorageQualifierData::Uniform => Some(BlockStorage::Uniform),
+                    ast::StorageQualifierData::Buffer => Some(BlockStorage::Buffer),
+                    ast::StorageQualifierData::In => Some(BlockStorage::In),
+                    ast::StorageQualifierData::Out => Some(BlockStorage::Out),
+                    _ => None,
+                },
                 _ => None,
-            },
-            _ => None,
-        });
+            });
         let Some(storage) = storage else {
             return;
         };
@@ -417,10 +421,8 @@ impl Walker<'_> {
         // Members take the block's matrix layout and interpolation unless they give their own.
         for member in &mut members {
             member.qualifiers.matrix = member.qualifiers.matrix.or(qualifiers.matrix);
-            member.qualifiers.interpolation = member
-                .qualifiers
-                .interpolation
-                .or(qualifiers.interpolation);
+            member.qualifiers.interpolation =
+                member.qualifiers.interpolation.or(qualifiers.interpolation);
         }
         let (instance, array) = match &block.identifier {
             Some(identifier) => (
@@ -521,12 +523,24 @@ mod tests {
     fn default_precisions_follow_the_stage_and_precision_statements() {
         let text = "#version 100\nuniform float a;\nprecision mediump float;\nuniform float b;\nuniform int n;\n";
         let (r, v) = facts(text, Stage::Vertex, true);
-        assert_eq!(global(&r, &v, "a").qualifiers.precision, Some(Precision::High));
-        assert_eq!(global(&r, &v, "b").qualifiers.precision, Some(Precision::Medium));
-        assert_eq!(global(&r, &v, "n").qualifiers.precision, Some(Precision::High));
+        assert_eq!(
+            global(&r, &v, "a").qualifiers.precision,
+            Some(Precision::High)
+        );
+        assert_eq!(
+            global(&r, &v, "b").qualifiers.precision,
+            Some(Precision::Medium)
+        );
+        assert_eq!(
+            global(&r, &v, "n").qualifiers.precision,
+            Some(Precision::High)
+        );
         let (r, f) = facts(text, Stage::Fragment, true);
         assert_eq!(global(&r, &f, "a").qualifiers.precision, None);
-        assert_eq!(global(&r, &f, "n").qualifiers.precision, Some(Precision::Medium));
+        assert_eq!(
+            global(&r, &f, "n").qualifiers.precision,
+            Some(Precision::Medium)
+        );
         let (r, d) = facts(text, Stage::Fragment, false);
         assert_eq!(global(&r, &d, "n").qualifiers.precision, None);
     }
@@ -557,7 +571,13 @@ mod tests {
         let block = i.block("U", BlockStorage::Uniform).unwrap();
         assert_eq!(block.instance.as_deref(), Some("u"));
         assert_eq!(block.array, Some(Some(2)));
-        assert_eq!(block.members[0].qualifiers.matrix, Some(MatrixLayout::RowMajor));
-        assert_eq!(block.members[1].qualifiers.matrix, Some(MatrixLayout::ColumnMajor));
+        assert_eq!(
+            block.members[0].qualifiers.matrix,
+            Some(MatrixLayout::RowMajor)
+        );
+        assert_eq!(
+            block.members[1].qualifiers.matrix,
+            Some(MatrixLayout::ColumnMajor)
+        );
     }
 }

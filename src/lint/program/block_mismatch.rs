@@ -82,14 +82,23 @@ fn show(members: &[Member]) -> String {
 }
 
 /// What differs between two declarations of one block, first difference only.
-fn difference(a: &ProgramShader, x: &Block, b: &ProgramShader, y: &Block) -> Option<(String, String)> {
+fn difference(
+    a: &ProgramShader,
+    x: &Block,
+    b: &ProgramShader,
+    y: &Block,
+) -> Option<(String, String)> {
     let members_differ = x.members.len() != y.members.len()
-        || x.members.iter().zip(&y.members).any(|(m, n)| {
-            m.name != n.name || same_type(a, &m.ty, b, &n.ty) == Some(false)
-        });
+        || x.members
+            .iter()
+            .zip(&y.members)
+            .any(|(m, n)| m.name != n.name || same_type(a, &m.ty, b, &n.ty) == Some(false));
     if members_differ {
         return Some((
-            format!("the block `{}` has other members here than in `{}`", y.name, a.shown),
+            format!(
+                "the block `{}` has other members here than in `{}`",
+                y.name, a.shown
+            ),
             format!(
                 "here: `{{ {} }}`; in `{}`: `{{ {} }}`",
                 show(&y.members),
@@ -104,7 +113,10 @@ fn difference(a: &ProgramShader, x: &Block, b: &ProgramShader, y: &Block) -> Opt
             Some(Some(n)) => format!("an array of {n}"),
             Some(None) => "an array".to_owned(),
         };
-        let known = !matches!((x.array, y.array), (Some(None), Some(_)) | (Some(_), Some(None)));
+        let known = !matches!(
+            (x.array, y.array),
+            (Some(None), Some(_)) | (Some(_), Some(None))
+        );
         if known {
             return Some((
                 format!(
@@ -133,7 +145,10 @@ fn difference(a: &ProgramShader, x: &Block, b: &ProgramShader, y: &Block) -> Opt
     if let (Some(p), Some(q)) = (x.qualifiers.binding, y.qualifiers.binding) {
         if p != q {
             return Some((
-                format!("the block `{}` has binding {q} here but {p} in `{}`", y.name, a.shown),
+                format!(
+                    "the block `{}` has binding {q} here but {p} in `{}`",
+                    y.name, a.shown
+                ),
                 "one block has one binding point".into(),
             ));
         }
@@ -210,7 +225,12 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
     for (producer, consumer) in context.pairs() {
         for a in context.of_stage(producer) {
             for b in context.of_stage(consumer) {
-                for x in a.interface.blocks.iter().filter(|x| x.storage == BlockStorage::Out) {
+                for x in a
+                    .interface
+                    .blocks
+                    .iter()
+                    .filter(|x| x.storage == BlockStorage::Out)
+                {
                     let Some(y) = b.interface.block(&x.name, BlockStorage::In) else {
                         continue;
                     };
@@ -252,10 +272,16 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
     // on the other side of a stage boundary: one name, two objects.
     for (producer, consumer) in context.pairs() {
         for (a, b, outputs) in [(producer, consumer, true), (consumer, producer, false)] {
-            let storage = if outputs { BlockStorage::Out } else { BlockStorage::In };
+            let storage = if outputs {
+                BlockStorage::Out
+            } else {
+                BlockStorage::In
+            };
             let other = if outputs { "in" } else { "out" };
             for x in context.of_stage(a) {
-                for block in x.interface.blocks.iter().filter(|k| k.storage == storage && k.instance.is_none() && !k.name.starts_with("gl_")) {
+                for block in x.interface.blocks.iter().filter(|k| {
+                    k.storage == storage && k.instance.is_none() && !k.name.starts_with("gl_")
+                }) {
                     for member in &block.members {
                         for y in context.of_stage(b) {
                             let clash = y.resolution.symbols.iter().enumerate().find(|(i, s)| {

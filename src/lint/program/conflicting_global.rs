@@ -97,8 +97,8 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
                     .version(s.version.number, s.version.is_es())
                     .filter(|row| row.uniforms_match_when_declared)
             });
-            let both_read = uniform
-                && (declared.is_some() || (a.used.contains(ai) && b.used.contains(bi)));
+            let both_read =
+                uniform && (declared.is_some() || (a.used.contains(ai) && b.used.contains(bi)));
             if !(same_stage || both_read) {
                 continue;
             }
@@ -124,10 +124,13 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
                         sa.ty, a.shown
                     ));
                 }
-                if let Some(row) = declared.filter(|_| !a.used.contains(ai) || !b.used.contains(bi)) {
+                if let Some(row) = declared.filter(|_| !a.used.contains(ai) || !b.used.contains(bi))
+                {
                     diagnostic = diagnostic.note(row.uniforms_match_spec.clone());
                 }
-                out.push(diagnostic.help("declare it with the same type everywhere, or rename one"));
+                out.push(
+                    diagnostic.help("declare it with the same type everywhere, or rename one"),
+                );
                 continue;
             }
             if !uniform {
@@ -168,8 +171,8 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
                     Value::Float(x) => f64::from(x),
                     Value::Double(x) => x,
                 };
-                let differ = ia.len() == ib.len()
-                    && ia.iter().zip(ib).any(|(x, y)| number(x) != number(y));
+                let differ =
+                    ia.len() == ib.len() && ia.iter().zip(ib).any(|(x, y)| number(x) != number(y));
                 if differ {
                     out.push(
                         Diagnostic::new(

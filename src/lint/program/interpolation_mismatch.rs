@@ -1,6 +1,6 @@
 use crate::declare_rule;
-use crate::lint::diagnostic::Diagnostic;
 use crate::link::interface::{BlockStorage, Interpolation, Qualifiers};
+use crate::lint::diagnostic::Diagnostic;
 use crate::lint::program::{producer_of, InterfaceVariable, ProgramContext};
 use crate::sema::tables::tables;
 

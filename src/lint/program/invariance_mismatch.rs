@@ -125,8 +125,7 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
         }
         // Builtin inputs whose invariance follows the previous stage's builtin output.
         for shader in context.of_stage(consumer) {
-            let Some(row) = tables().version(shader.version.number, shader.version.is_es())
-            else {
+            let Some(row) = tables().version(shader.version.number, shader.version.is_es()) else {
                 continue;
             };
             for (input, output) in &row.invariant_builtin_pairs {

@@ -18,9 +18,9 @@ pub mod missing_vertex_stage;
 pub mod position_required;
 pub mod tess_control_without_evaluation;
 pub mod undefined_function;
+pub mod uniform_precision_mismatch;
 pub mod unlinkable_shader;
 pub mod unmatched_input;
-pub mod uniform_precision_mismatch;
 pub mod unprovided_by_host;
 pub mod unused_input;
 pub mod unused_library_function;
@@ -450,13 +450,8 @@ impl ProgramShader {
         let used = resolution.uses.values().copied().collect();
         let locations = locations(&unit, &renames);
         let interpolation = interpolations(&unit, &renames);
-        let interface = crate::link::interface::interface(
-            &unit,
-            &renames,
-            &resolution,
-            stage,
-            version.is_es(),
-        );
+        let interface =
+            crate::link::interface::interface(&unit, &renames, &resolution, stage, version.is_es());
         ProgramShader {
             path,
             shown,
@@ -511,10 +506,8 @@ fn same_type_at(
             if na != nb {
                 return Some(false);
             }
-            let (Some(ma), Some(mb)) = (
-                a.interface.structs.get(na),
-                b.interface.structs.get(nb),
-            ) else {
+            let (Some(ma), Some(mb)) = (a.interface.structs.get(na), b.interface.structs.get(nb))
+            else {
                 return Some(true);
             };
             if ma.len() != mb.len() {

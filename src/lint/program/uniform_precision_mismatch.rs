@@ -129,12 +129,29 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
                 continue;
             };
             let (mut pa, mut pb) = (Vec::new(), Vec::new());
-            precisions(a, sa.name.clone(), &sa.ty, ga.qualifiers.precision, &mut pa, 0);
-            precisions(b, sb.name.clone(), &sb.ty, gb.qualifiers.precision, &mut pb, 0);
-            let differing = pa.iter().zip(&pb).find_map(|((path, x), (_, y))| match (x, y) {
-                (Some(x), Some(y)) if x != y => Some((path, *x, *y)),
-                _ => None,
-            });
+            precisions(
+                a,
+                sa.name.clone(),
+                &sa.ty,
+                ga.qualifiers.precision,
+                &mut pa,
+                0,
+            );
+            precisions(
+                b,
+                sb.name.clone(),
+                &sb.ty,
+                gb.qualifiers.precision,
+                &mut pb,
+                0,
+            );
+            let differing = pa
+                .iter()
+                .zip(&pb)
+                .find_map(|((path, x), (_, y))| match (x, y) {
+                    (Some(x), Some(y)) if x != y => Some((path, *x, *y)),
+                    _ => None,
+                });
             let Some((path, x, y)) = differing else {
                 continue;
             };

@@ -61,8 +61,7 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
         let outputs = context.interface(producer, true);
         for input in context.interface(consumer, false) {
             // Only a statically read input needs a producer (the table of §4.3.4).
-            if producer_of(&outputs, &input).is_some() || !input.used
-            {
+            if producer_of(&outputs, &input).is_some() || !input.used {
                 continue;
             }
             // A member of a producer's block without instance name: one name
