@@ -256,12 +256,17 @@ impl Walker<'_> {
                 }
             }
             ast::DeclarationData::Invariant(identifier) => {
+                // `invariant x;` names a global declared before it (GLSL ES 1.00
+                // §4.6.1), which this walk, in declaration order, has already met.
                 let name = self.name(identifier);
-                let symbol = self.resolution.symbols.iter().rposition(|s| {
-                    s.depth == 0 && s.name == name && s.span.start < node_span(identifier).start
-                });
-                match symbol.and_then(|index| self.out.globals.get_mut(&index)) {
-                    Some(global) => global.qualifiers.invariant = true,
+                let resolution = self.resolution;
+                let global = self
+                    .out
+                    .globals
+                    .iter_mut()
+                    .find(|(index, _)| resolution.symbols[**index].name == name);
+                match global {
+                    Some((_, global)) => global.qualifiers.invariant = true,
                     None if name.starts_with("gl_") => {
                         self.out
                             .invariant_builtins

@@ -4,6 +4,7 @@ use crate::lint::diagnostic::Diagnostic;
 use crate::lint::program::{same_type, ProgramContext, ProgramShader};
 use crate::sema::resolve::SymbolKind;
 use crate::sema::tables::tables;
+use crate::sema::types::Ty;
 
 declare_rule! {
     /// ## What it does
@@ -70,6 +71,15 @@ declare_rule! {
         category: Link,
         fix: None,
         program_check: check,
+    }
+}
+
+/// Whether `row_major`/`column_major` applies: a matrix, or an array of them.
+fn is_matrix(ty: &Ty) -> bool {
+    match ty {
+        Ty::Matrix(..) => true,
+        Ty::Array(element, _) => is_matrix(element),
+        _ => false,
     }
 }
 
@@ -155,7 +165,7 @@ fn difference(
     }
     for (m, n) in x.members.iter().zip(&y.members) {
         if let (Some(p), Some(q)) = (m.qualifiers.matrix, n.qualifiers.matrix) {
-            if p != q && m.ty.to_string().contains("mat") {
+            if p != q && is_matrix(&m.ty) {
                 return Some((
                     format!(
                         "the member `{}` of the block `{}` is `{}` here but `{}` in `{}`",

@@ -1,8 +1,9 @@
 use crate::declare_rule;
 use crate::lint::diagnostic::Diagnostic;
-use crate::lint::program::{same_type, ProgramContext};
+use crate::lint::program::{same_type, ProgramContext, ProgramShader};
 use crate::sema::consteval::Value;
 use crate::sema::tables::tables;
+use crate::sema::types::Ty;
 
 declare_rule! {
     /// ## What it does
@@ -11,7 +12,8 @@ declare_rule! {
     /// stage, or a uniform of the same name in two stages (in desktop GLSL
     /// when both read it; in GLSL ES whenever both declare it); and uniforms
     /// of the same name with different `location`s, `binding`s or
-    /// initializers.
+    /// initializers, and uniforms of different names whose explicit
+    /// locations overlap.
     ///
     /// ## Why is this bad?
     /// The shaders of a stage share one global name space, and every stage
@@ -53,7 +55,10 @@ declare_rule! {
     /// type"); GLSL 4.60 §4.3.5 "Uniform Variables" ("the types, initializers,
     /// and any location specifiers of all statically used uniform variables
     /// with the same name must match across all shaders"); GLSL 4.60 §4.4.6
-    /// (different bindings for the same opaque-uniform name); ESSL 1.00 §4.3.4
+    /// (different bindings for the same opaque-uniform name); GLSL 4.60 §4.4.3
+    /// ("default-block uniform variable declarations sharing the same location
+    /// linked in the program have to match by name, type, qualifiers and
+    /// arrayness"); ESSL 1.00 §4.3.4
     /// and §11.4 L0001, ESSL 3.00 §4.3.5 (every uniform of the name).
     pub static CONFLICTING_GLOBAL = {
         code: "GL0704",
@@ -64,7 +69,69 @@ declare_rule! {
     }
 }
 
+/// How many uniform locations a uniform of this type takes (GLSL 4.60 §4.4.3:
+/// array elements and struct members take consecutive locations), when known.
+fn location_count(shader: &ProgramShader, ty: &Ty, depth: usize) -> Option<i64> {
+    match ty {
+        Ty::Scalar(_) | Ty::Vector(..) | Ty::Matrix(..) | Ty::Opaque(_) => Some(1),
+        Ty::Array(element, Some(n)) => {
+            Some(i64::from(*n) * location_count(shader, element, depth)?)
+        }
+        Ty::Named(name) if depth < 16 => {
+            let members = shader.interface.structs.get(name)?;
+            members
+                .iter()
+                .map(|m| location_count(shader, &m.ty, depth + 1))
+                .sum()
+        }
+        _ => None,
+    }
+}
+
+/// Uniforms of different names whose explicit locations overlap.
+fn overlapping_locations(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
+    let mut placed: Vec<(&ProgramShader, usize, i64, i64)> = Vec::new();
+    for shader in context.shaders {
+        for (index, storage) in shader.globals() {
+            let symbol = &shader.resolution.symbols[index];
+            if storage != "uniform" || symbol.name.starts_with("gl_") {
+                continue;
+            }
+            let Some(location) = shader.global(index).and_then(|g| g.qualifiers.location) else {
+                continue;
+            };
+            let Some(count) = location_count(shader, &symbol.ty, 0) else {
+                continue;
+            };
+            placed.push((shader, index, location, location + count));
+        }
+    }
+    for (n, (a, ai, a_start, a_end)) in placed.iter().enumerate() {
+        for (b, bi, b_start, b_end) in &placed[n + 1..] {
+            let (sa, sb) = (&a.resolution.symbols[*ai], &b.resolution.symbols[*bi]);
+            if sa.name == sb.name || a_start >= b_end || b_start >= a_end {
+                continue;
+            }
+            let at = (*a_start).max(*b_start);
+            out.push(
+                Diagnostic::new(
+                    &CONFLICTING_GLOBAL,
+                    b.span(sb.span),
+                    format!(
+                        "the uniforms `{}` and `{}` share location {at}",
+                        sb.name, sa.name
+                    ),
+                )
+                .label(a.span(sa.span), format!("`{}` takes location {at} here", sa.name))
+                .note("uniforms that share a location must be one uniform: the same name, type and qualifiers")
+                .help("give one of them another location"),
+            );
+        }
+    }
+}
+
 fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
+    overlapping_locations(context, out);
     // (shader, symbol, storage) of every global with a storage qualifier.
     let globals: Vec<_> = context
         .shaders

@@ -34,7 +34,6 @@ use super::diagnostic::Diagnostic;
 use super::registry::RULES;
 use super::rule::Check;
 use super::settings::Settings;
-use crate::sema::consteval::layout_integer;
 use crate::sema::resolve::{node_span, parameter_types, Resolution, SymbolKind};
 use crate::sema::types::Ty;
 use crate::sema::version::ShaderVersion;
@@ -66,11 +65,6 @@ pub struct ProgramShader {
     pub writes: BTreeSet<String>,
     /// Symbols that some expression uses (reads or writes), by index.
     pub used: HashSet<usize>,
-    /// `layout(location = N)` of global declarations, by variable or block name.
-    pub locations: BTreeMap<String, i64>,
-    /// The interpolation qualifier of global declarations (`flat`,
-    /// `noperspective`; `smooth` when none is written), by variable or block name.
-    pub interpolation: BTreeMap<String, &'static str>,
     /// The declared interface as typed facts (qualifiers, blocks, structs).
     pub interface: crate::link::interface::Interface,
 }
@@ -286,11 +280,15 @@ impl<'a> ProgramContext<'a> {
                     Some(block) => format!("block {block}"),
                     None => symbol.name.clone(),
                 };
-                let location = shader
-                    .locations
-                    .get(&symbol.name)
-                    .or_else(|| shader.locations.get(name.trim_start_matches("block ")))
-                    .copied();
+                let location = match shader.global(index) {
+                    Some(global) => global.qualifiers.location,
+                    None => shader
+                        .interface
+                        .blocks
+                        .iter()
+                        .find(|b| b.symbols.contains(&index))
+                        .and_then(|b| b.qualifiers.location),
+                };
                 found.push(InterfaceVariable {
                     shader,
                     name,
@@ -354,84 +352,6 @@ pub fn is_block_member(resolution: &Resolution, name: &str) -> bool {
     })
 }
 
-fn interpolation_of(qualifier: &ast::TypeQualifier) -> &'static str {
-    qualifier
-        .qualifiers
-        .iter()
-        .find_map(|q| match &q.content {
-            ast::TypeQualifierSpecData::Interpolation(i) => Some(match i.content {
-                ast::InterpolationQualifierData::Flat => "flat",
-                ast::InterpolationQualifierData::Smooth => "smooth",
-                ast::InterpolationQualifierData::NoPerspective => "noperspective",
-            }),
-            _ => None,
-        })
-        .unwrap_or("smooth")
-}
-
-/// The interpolation qualifiers of the global declarations and blocks of a tree.
-fn interpolations(
-    unit: &ast::TranslationUnit,
-    renames: &Renames,
-) -> BTreeMap<String, &'static str> {
-    let mut found = BTreeMap::new();
-    for external in &unit.0 {
-        let ast::ExternalDeclarationData::Declaration(d) = &external.content else {
-            continue;
-        };
-        match &d.content {
-            ast::DeclarationData::InitDeclaratorList(list) => {
-                let Some(qualifier) = &list.head.ty.qualifier else {
-                    continue;
-                };
-                let kind = interpolation_of(qualifier);
-                if let Some(name) = &list.head.name {
-                    found.insert(renames.original(&name.0).to_owned(), kind);
-                }
-                for tail in &list.tail {
-                    found.insert(renames.original(&tail.ident.ident.0).to_owned(), kind);
-                }
-            }
-            ast::DeclarationData::Block(block) => {
-                found.insert(
-                    renames.original(&block.name.0).to_owned(),
-                    interpolation_of(&block.qualifier),
-                );
-            }
-            _ => {}
-        }
-    }
-    found
-}
-
-/// `layout(location = N)` of the global declarations and blocks of a tree.
-fn locations(unit: &ast::TranslationUnit, renames: &Renames) -> BTreeMap<String, i64> {
-    let mut found = BTreeMap::new();
-    for external in &unit.0 {
-        let ast::ExternalDeclarationData::Declaration(d) = &external.content else {
-            continue;
-        };
-        match &d.content {
-            ast::DeclarationData::InitDeclaratorList(list) => {
-                let (Some(qualifier), Some(name)) = (&list.head.ty.qualifier, &list.head.name)
-                else {
-                    continue;
-                };
-                if let Some(Some(location)) = layout_integer(qualifier, "location") {
-                    found.insert(renames.original(&name.0).to_owned(), location);
-                }
-            }
-            ast::DeclarationData::Block(block) => {
-                if let Some(Some(location)) = layout_integer(&block.qualifier, "location") {
-                    found.insert(renames.original(&block.name.0).to_owned(), location);
-                }
-            }
-            _ => {}
-        }
-    }
-    found
-}
-
 impl ProgramShader {
     /// Collects what the program rules ask of a shader's tree.
     #[allow(clippy::too_many_arguments)]
@@ -448,8 +368,6 @@ impl ProgramShader {
         let facts = crate::sema::effects::effects(&unit, &renames);
         let (calls, writes) = (facts.calls, facts.assigns);
         let used = resolution.uses.values().copied().collect();
-        let locations = locations(&unit, &renames);
-        let interpolation = interpolations(&unit, &renames);
         let interface =
             crate::link::interface::interface(&unit, &renames, &resolution, stage, version.is_es());
         ProgramShader {
@@ -464,8 +382,6 @@ impl ProgramShader {
             calls,
             writes,
             used,
-            locations,
-            interpolation,
             interface,
         }
     }
