@@ -98,6 +98,26 @@ impl MatrixLayout {
     }
 }
 
+/// The memory layout of a uniform or buffer block (GLSL 4.60 §4.4.5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Packing {
+    Shared,
+    Packed,
+    Std140,
+    Std430,
+}
+
+impl Packing {
+    pub fn keyword(self) -> &'static str {
+        match self {
+            Packing::Shared => "shared",
+            Packing::Packed => "packed",
+            Packing::Std140 => "std140",
+            Packing::Std430 => "std430",
+        }
+    }
+}
+
 /// The storage of an interface block.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum BlockStorage {
@@ -131,6 +151,8 @@ pub struct Qualifiers {
     pub location: Option<i64>,
     pub binding: Option<i64>,
     pub matrix: Option<MatrixLayout>,
+    /// The block layout written (`std140`, `shared`...).
+    pub packing: Option<Packing>,
 }
 
 /// A global variable outside any block.
@@ -311,14 +333,23 @@ impl Walker<'_> {
                     ast::TypeQualifierSpecData::Invariant => found.invariant = true,
                     ast::TypeQualifierSpecData::Layout(layout) => {
                         for id in &layout.ids {
-                            if let ast::LayoutQualifierSpecData::Identifier(name, None) =
-                                &id.content
-                            {
-                                if name.0 == "row_major" {
-                                    found.matrix = Some(MatrixLayout::RowMajor);
-                                } else if name.0 == "column_major" {
-                                    found.matrix = Some(MatrixLayout::ColumnMajor);
+                            match &id.content {
+                                ast::LayoutQualifierSpecData::Identifier(name, None) => {
+                                    match name.0.as_str() {
+                                        "row_major" => found.matrix = Some(MatrixLayout::RowMajor),
+                                        "column_major" => {
+                                            found.matrix = Some(MatrixLayout::ColumnMajor)
+                                        }
+                                        "packed" => found.packing = Some(Packing::Packed),
+                                        "std140" => found.packing = Some(Packing::Std140),
+                                        "std430" => found.packing = Some(Packing::Std430),
+                                        _ => {}
+                                    }
                                 }
+                                ast::LayoutQualifierSpecData::Shared => {
+                                    found.packing = Some(Packing::Shared)
+                                }
+                                _ => {}
                             }
                         }
                     }

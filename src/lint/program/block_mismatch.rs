@@ -11,7 +11,8 @@ declare_rule! {
     /// Reports uniform and buffer blocks of the same block name in two shaders
     /// of a program that do not match: other members (number, order, names or
     /// types), another array size, an instance name in one and none in the
-    /// other, different `binding`s, different explicit `row_major` /
+    /// other, different `binding`s, different explicit block layouts
+    /// (`std140`, `shared`...), different explicit `row_major` /
     /// `column_major` on a member, or, where the version requires it
     /// (`block_member_precision_must_match`: GLSL ES 3.00), different member
     /// precisions. Also reports a uniform outside blocks that has the name of
@@ -160,6 +161,20 @@ fn difference(
                     y.name, a.shown
                 ),
                 "one block has one binding point".into(),
+            ));
+        }
+    }
+    if let (Some(p), Some(q)) = (x.qualifiers.packing, y.qualifiers.packing) {
+        if p != q {
+            return Some((
+                format!(
+                    "the block `{}` is `{}` here but `{}` in `{}`",
+                    y.name,
+                    q.keyword(),
+                    p.keyword(),
+                    a.shown
+                ),
+                "one block has one memory layout".into(),
             ));
         }
     }
