@@ -29,33 +29,52 @@ fn covers(comment: &SuppressionComment, diagnostic: &Diagnostic) -> bool {
 /// diagnostic at `offset` of that file: for program diagnostics, which the
 /// file's own check never sees.
 pub fn suppresses(text: &str, offset: usize, diagnostic: &Diagnostic) -> bool {
-    let scan = crate::syntax::directives::scan(0, text);
-    if scan.suppressions.is_empty() {
-        return false;
+    FileSuppressions::new(text).suppresses(offset, diagnostic)
+}
+
+/// The suppression comments of one file, scanned once, for judging many
+/// diagnostics (a program's diagnostics point into a few files).
+pub struct FileSuppressions {
+    scan: crate::syntax::directives::DirectiveScan,
+    source: Option<crate::syntax::SourceFile>,
+}
+
+impl FileSuppressions {
+    pub fn new(text: &str) -> FileSuppressions {
+        let scan = crate::syntax::directives::scan(0, text);
+        let source = (!scan.suppressions.is_empty())
+            .then(|| crate::syntax::SourceFile::from_bytes("", text.as_bytes()));
+        FileSuppressions { scan, source }
     }
-    let source = crate::syntax::SourceFile::from_bytes("", text.as_bytes());
-    let line = source.line_of(offset);
-    let last_line = source.line_count().saturating_sub(1);
-    scan.suppressions.iter().any(|comment| {
-        let covered = match comment.kind {
-            SuppressionKind::NextLine => source.line_of(comment.span.end as usize) + 1 == line,
-            SuppressionKind::File => true,
-            SuppressionKind::Disable => {
-                let end = scan
-                    .suppressions
-                    .iter()
-                    .filter(|other| {
-                        other.kind == SuppressionKind::Enable && other.line > comment.line
-                    })
-                    .map(|other| other.line)
-                    .min()
-                    .unwrap_or(last_line);
-                (comment.line..=end).contains(&line)
-            }
-            SuppressionKind::Enable => false,
+
+    pub fn suppresses(&self, offset: usize, diagnostic: &Diagnostic) -> bool {
+        let Some(source) = &self.source else {
+            return false;
         };
-        covered && covers(comment, diagnostic)
-    })
+        let scan = &self.scan;
+        let line = source.line_of(offset);
+        let last_line = source.line_count().saturating_sub(1);
+        scan.suppressions.iter().any(|comment| {
+            let covered = match comment.kind {
+                SuppressionKind::NextLine => source.line_of(comment.span.end as usize) + 1 == line,
+                SuppressionKind::File => true,
+                SuppressionKind::Disable => {
+                    let end = scan
+                        .suppressions
+                        .iter()
+                        .filter(|other| {
+                            other.kind == SuppressionKind::Enable && other.line > comment.line
+                        })
+                        .map(|other| other.line)
+                        .min()
+                        .unwrap_or(last_line);
+                    (comment.line..=end).contains(&line)
+                }
+                SuppressionKind::Enable => false,
+            };
+            covered && covers(comment, diagnostic)
+        })
+    }
 }
 
 pub fn apply(

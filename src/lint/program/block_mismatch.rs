@@ -229,10 +229,15 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
         .filter(|(_, b)| matches!(b.storage, BlockStorage::Uniform | BlockStorage::Buffer))
         .filter(|(_, b)| !b.name.starts_with("gl_"))
         .collect();
+    // Same-named blocks side by side (a stable sort keeps their order).
+    let mut blocks = blocks;
+    blocks.sort_by(|(_, x), (_, y)| x.name.cmp(&y.name));
     for (n, (a, x)) in blocks.iter().enumerate() {
-        // Compare with the first later declaration in another file only: one report a pair of files.
         for (b, y) in &blocks[n + 1..] {
-            if x.name != y.name || x.storage != y.storage || a.file == b.file {
+            if x.name != y.name {
+                break;
+            }
+            if x.storage != y.storage || a.file == b.file {
                 continue;
             }
             if let Some((message, note)) = difference(a, x, b, y) {

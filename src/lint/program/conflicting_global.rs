@@ -149,10 +149,20 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
                 .map(move |(i, _)| (s, i, r.storage.get(&i).copied().unwrap_or("")))
         })
         .collect();
+    // Same-named globals side by side (a stable sort keeps their order).
+    let mut globals = globals;
+    globals.sort_by(|(a, ai, _), (b, bi, _)| {
+        a.resolution.symbols[*ai]
+            .name
+            .cmp(&b.resolution.symbols[*bi].name)
+    });
     for (n, (a, ai, a_storage)) in globals.iter().enumerate() {
         for (b, bi, b_storage) in &globals[n + 1..] {
             let (sa, sb) = (&a.resolution.symbols[*ai], &b.resolution.symbols[*bi]);
-            if sa.name != sb.name || a.file == b.file || a_storage != b_storage {
+            if sa.name != sb.name {
+                break;
+            }
+            if a.file == b.file || a_storage != b_storage {
                 continue;
             }
             let uniform = *a_storage == "uniform";

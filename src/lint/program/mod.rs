@@ -460,6 +460,9 @@ pub fn run(context: &ProgramContext<'_>) -> Vec<Diagnostic> {
             }
         }
     }
+    // Each file's suppression comments, scanned once.
+    let mut suppressions: std::collections::HashMap<u32, super::suppression::FileSuppressions> =
+        std::collections::HashMap::new();
     let mut kept: Vec<Diagnostic> = found
         .into_iter()
         .filter_map(|mut d| {
@@ -470,8 +473,10 @@ pub fn run(context: &ProgramContext<'_>) -> Vec<Diagnostic> {
             }
             d.severity = selection.severity(d.rule);
             // `// glint-disable-next-line GL0707` in the shader it points into.
-            let text = &context.sources.get(d.span.file).text;
-            if super::suppression::suppresses(text, d.span.start as usize, &d) {
+            let file = suppressions.entry(d.span.file).or_insert_with(|| {
+                super::suppression::FileSuppressions::new(&context.sources.get(d.span.file).text)
+            });
+            if file.suppresses(d.span.start as usize, &d) {
                 return None;
             }
             Some(d)

@@ -115,10 +115,21 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
                 .map(move |(i, _)| (s, i))
         })
         .collect();
+    // Same-named uniforms side by side (a stable sort keeps their order),
+    // so that only they are compared.
+    let mut uniforms = uniforms;
+    uniforms.sort_by(|(a, ai), (b, bi)| {
+        a.resolution.symbols[*ai]
+            .name
+            .cmp(&b.resolution.symbols[*bi].name)
+    });
     for (n, (a, ai)) in uniforms.iter().enumerate() {
         for (b, bi) in &uniforms[n + 1..] {
             let (sa, sb) = (&a.resolution.symbols[*ai], &b.resolution.symbols[*bi]);
-            if sa.name != sb.name || a.file == b.file {
+            if sa.name != sb.name {
+                break;
+            }
+            if a.file == b.file {
                 continue;
             }
             // A type mismatch is `conflicting-global`'s.

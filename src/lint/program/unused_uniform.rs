@@ -1,6 +1,6 @@
 use crate::declare_rule;
 use crate::lint::diagnostic::Diagnostic;
-use crate::lint::program::{is_block_member, ProgramContext};
+use crate::lint::program::ProgramContext;
 use crate::sema::resolve::SymbolKind;
 use crate::sema::types::Ty;
 
@@ -53,23 +53,40 @@ declare_rule! {
 }
 
 fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
-    let read = |name: &str| {
-        context.shaders.iter().any(|s| {
-            s.globals().iter().any(|(i, storage)| {
-                *storage == "uniform" && s.resolution.symbols[*i].name == name && s.used.contains(i)
-            })
+    // The uniform names some shader reads, collected once.
+    let read: std::collections::HashSet<&str> = context
+        .shaders
+        .iter()
+        .flat_map(|s| {
+            s.globals()
+                .into_iter()
+                .filter(move |(i, storage)| *storage == "uniform" && s.used.contains(i))
+                .map(move |(i, _)| s.resolution.symbols[i].name.as_str())
         })
-    };
+        .collect();
     let mut reported = std::collections::BTreeSet::new();
     for shader in context.shaders {
+        let blocks: std::collections::HashSet<&str> = shader
+            .resolution
+            .symbols
+            .iter()
+            .filter(|s| s.kind == SymbolKind::Block)
+            .map(|s| s.name.as_str())
+            .collect();
+        let members: std::collections::HashSet<&str> = blocks
+            .iter()
+            .filter_map(|b| shader.resolution.members.get(*b))
+            .flatten()
+            .map(|(m, _)| m.as_str())
+            .collect();
         for (index, storage) in shader.globals() {
             let symbol = &shader.resolution.symbols[index];
             if storage != "uniform"
                 || symbol.kind != SymbolKind::Variable
                 || symbol.name.starts_with("gl_")
-                || is_block_member(&shader.resolution, &symbol.name)
-                || matches!(&symbol.ty, Ty::Named(n) if shader.resolution.symbols.iter().any(|s| s.kind == SymbolKind::Block && s.name == *n))
-                || read(&symbol.name)
+                || members.contains(symbol.name.as_str())
+                || matches!(&symbol.ty, Ty::Named(n) if blocks.contains(n.as_str()))
+                || read.contains(symbol.name.as_str())
                 || !reported.insert(symbol.name.clone())
             {
                 continue;
