@@ -1,12 +1,15 @@
 use crate::declare_rule;
 use crate::lint::diagnostic::Diagnostic;
-use crate::lint::program::{per_vertex, producer_of, ProgramContext};
+use crate::lint::program::{per_vertex, producer_of, same_type, ProgramContext};
 
 declare_rule! {
     /// ## What it does
     /// Reports an input whose type differs from the output of the previous
     /// stage it matches, after removing the extra per-vertex array level of
-    /// tessellation and geometry interfaces.
+    /// tessellation and geometry interfaces. Struct types match when they
+    /// have the same name and the same members (names and types, in order).
+    /// Also reports a `patch` output read as a per-vertex input, or the
+    /// reverse.
     ///
     /// ## Why is this bad?
     /// Matched outputs and inputs must have the same type (the arrayed stages
@@ -90,24 +93,81 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
                         .note(format!("in the {} stage: `{{ {} }}`", producer.name(), show(&theirs)))
                         .help("declare the block with the same members, in the same order, in both stages"),
                     );
+                    continue;
+                }
+                let a = per_vertex(&output.ty, producer, true, output.patch);
+                let b = per_vertex(&input.ty, consumer, false, input.patch);
+                let size = |ty: &crate::sema::types::Ty| match ty {
+                    crate::sema::types::Ty::Array(_, Some(n)) => Some(Some(*n)),
+                    crate::sema::types::Ty::Array(_, None) => Some(None),
+                    _ => None,
+                };
+                let (sa, sb) = (size(&a), size(&b));
+                let known = !matches!((sa, sb), (Some(None), _) | (_, Some(None)));
+                if known && sa != sb {
+                    let show = |s: Option<Option<u32>>| match s {
+                        Some(Some(n)) => format!("an array of {n}"),
+                        _ => "not an array".to_owned(),
+                    };
+                    out.push(
+                        Diagnostic::new(
+                            &INTERFACE_TYPE_MISMATCH,
+                            input.span,
+                            format!(
+                                "the block `{block}` is {} here but {} in the {} stage",
+                                show(sb),
+                                show(sa),
+                                producer.name()
+                            ),
+                        )
+                        .label(output.span, format!("the {} output is declared here", producer.name()))
+                        .note("a matched block declared as an array must have the same size on both sides (beyond the per-vertex level)")
+                        .help("declare the block with the same array size in both stages"),
+                    );
                 }
                 continue;
             }
-            let a = per_vertex(&output.ty, producer, true, output.patch);
-            let b = per_vertex(&input.ty, consumer, false, input.patch);
-            if a.is_known() && b.is_known() && a != b {
+            if output.patch != input.patch {
+                let kind = |patch: bool| if patch { "a `patch`" } else { "a per-vertex" };
                 out.push(
                     Diagnostic::new(
                         &INTERFACE_TYPE_MISMATCH,
                         input.span,
-                        format!("`{}` is a `{a}` output but a `{b}` input", input.name),
+                        format!(
+                            "`{}` is {} output but {} input",
+                            input.name,
+                            kind(output.patch),
+                            kind(input.patch)
+                        ),
                     )
                     .label(
                         output.span,
                         format!("the {} output is declared here", producer.name()),
                     )
-                    .help("declare both with the same type"),
+                    .note("matched outputs and inputs must have the same qualification, `patch` included")
+                    .help("qualify both `patch`, or neither"),
                 );
+                continue;
+            }
+            let a = per_vertex(&output.ty, producer, true, output.patch);
+            let b = per_vertex(&input.ty, consumer, false, input.patch);
+            if same_type(output.shader, &a, input.shader, &b) == Some(false) {
+                let mut diagnostic = Diagnostic::new(
+                    &INTERFACE_TYPE_MISMATCH,
+                    input.span,
+                    format!("`{}` is a `{a}` output but a `{b}` input", input.name),
+                )
+                .label(
+                    output.span,
+                    format!("the {} output is declared here", producer.name()),
+                );
+                if a == b {
+                    diagnostic = diagnostic.note(format!(
+                        "the struct `{a}` is defined with other members in the {} stage",
+                        producer.name()
+                    ));
+                }
+                out.push(diagnostic.help("declare both with the same type"));
             }
         }
     }

@@ -4,18 +4,21 @@
 //! whose spans point into the program's [`SourceMap`] (one main file per
 //! shader, in the order given).
 
+pub mod block_mismatch;
 pub mod builtin_varying_not_written;
 pub mod conflicting_global;
 pub mod duplicate_function;
 pub mod incompatible_versions;
 pub mod interface_type_mismatch;
 pub mod interpolation_mismatch;
+pub mod invariance_mismatch;
 pub mod loop_beyond_scene_lights;
 pub mod main_per_stage;
 pub mod missing_vertex_stage;
 pub mod position_required;
 pub mod tess_control_without_evaluation;
 pub mod undefined_function;
+pub mod uniform_precision_mismatch;
 pub mod unlinkable_shader;
 pub mod unmatched_input;
 pub mod unprovided_by_host;
@@ -31,7 +34,6 @@ use super::diagnostic::Diagnostic;
 use super::registry::RULES;
 use super::rule::Check;
 use super::settings::Settings;
-use crate::sema::consteval::layout_integer;
 use crate::sema::resolve::{node_span, parameter_types, Resolution, SymbolKind};
 use crate::sema::types::Ty;
 use crate::sema::version::ShaderVersion;
@@ -63,11 +65,8 @@ pub struct ProgramShader {
     pub writes: BTreeSet<String>,
     /// Symbols that some expression uses (reads or writes), by index.
     pub used: HashSet<usize>,
-    /// `layout(location = N)` of global declarations, by variable or block name.
-    pub locations: BTreeMap<String, i64>,
-    /// The interpolation qualifier of global declarations (`flat`,
-    /// `noperspective`; `smooth` when none is written), by variable or block name.
-    pub interpolation: BTreeMap<String, &'static str>,
+    /// The declared interface as typed facts (qualifiers, blocks, structs).
+    pub interface: crate::link::interface::Interface,
 }
 
 impl ProgramShader {
@@ -176,6 +175,9 @@ pub struct InterfaceVariable<'a> {
     pub symbol: usize,
     pub location: Option<i64>,
     pub patch: bool,
+    /// Whether the shader statically uses it (any member, for a block without
+    /// instance name).
+    pub used: bool,
 }
 
 impl<'a> ProgramContext<'a> {
@@ -204,10 +206,27 @@ impl<'a> ProgramContext<'a> {
     }
 
     /// The user-declared inputs (`outputs == false`) or outputs of a stage.
+    /// A block is one entry named `block B` (matched by block name, GLSL
+    /// 4.60 §4.3.9), with or without instance name; its type keeps the
+    /// instance's array.
     pub fn interface(&self, stage: Stage, outputs: bool) -> Vec<InterfaceVariable<'a>> {
         let mut found = Vec::new();
         for shader in self.of_stage(stage) {
             let r = &shader.resolution;
+            let storage = if outputs {
+                crate::link::interface::BlockStorage::Out
+            } else {
+                crate::link::interface::BlockStorage::In
+            };
+            // The members of blocks without instance name, by symbol index.
+            let anonymous: BTreeMap<usize, &crate::link::interface::Block> = shader
+                .interface
+                .blocks
+                .iter()
+                .filter(|b| b.storage == storage && b.instance.is_none())
+                .flat_map(|b| b.symbols.iter().map(move |i| (*i, b)))
+                .collect();
+            let mut emitted = BTreeSet::new();
             for (index, storage) in shader.globals() {
                 let symbol = &r.symbols[index];
                 if symbol.name.starts_with("gl_") {
@@ -227,6 +246,22 @@ impl<'a> ProgramContext<'a> {
                 if !is {
                     continue;
                 }
+                if let Some(block) = anonymous.get(&index) {
+                    if block.name.starts_with("gl_") || !emitted.insert(block.name.clone()) {
+                        continue;
+                    }
+                    found.push(InterfaceVariable {
+                        shader,
+                        name: format!("block {}", block.name),
+                        ty: Ty::Named(block.name.clone()),
+                        span: shader.span(block.span),
+                        symbol: index,
+                        location: block.qualifiers.location,
+                        patch: block.symbols.iter().any(|i| r.patch.contains(i)),
+                        used: block.symbols.iter().any(|i| shader.used.contains(i)),
+                    });
+                    continue;
+                }
                 // A block instance matches by its block name (GLSL 4.60 §4.3.9).
                 let block = match &symbol.ty {
                     Ty::Named(name) => Some(name.clone()),
@@ -241,23 +276,28 @@ impl<'a> ProgramContext<'a> {
                         .iter()
                         .any(|s| s.kind == SymbolKind::Block && s.name == *name)
                 });
-                let (name, ty) = match block {
-                    Some(block) => (format!("block {block}"), Ty::Named(block)),
-                    None => (symbol.name.clone(), symbol.ty.clone()),
+                let name = match block {
+                    Some(block) => format!("block {block}"),
+                    None => symbol.name.clone(),
                 };
-                let location = shader
-                    .locations
-                    .get(&symbol.name)
-                    .or_else(|| shader.locations.get(name.trim_start_matches("block ")))
-                    .copied();
+                let location = match shader.global(index) {
+                    Some(global) => global.qualifiers.location,
+                    None => shader
+                        .interface
+                        .blocks
+                        .iter()
+                        .find(|b| b.symbols.contains(&index))
+                        .and_then(|b| b.qualifiers.location),
+                };
                 found.push(InterfaceVariable {
                     shader,
                     name,
-                    ty,
+                    ty: symbol.ty.clone(),
                     span: shader.span(symbol.span),
                     symbol: index,
                     location,
                     patch: r.patch.contains(&index),
+                    used: shader.used.contains(&index),
                 });
             }
         }
@@ -312,84 +352,6 @@ pub fn is_block_member(resolution: &Resolution, name: &str) -> bool {
     })
 }
 
-fn interpolation_of(qualifier: &ast::TypeQualifier) -> &'static str {
-    qualifier
-        .qualifiers
-        .iter()
-        .find_map(|q| match &q.content {
-            ast::TypeQualifierSpecData::Interpolation(i) => Some(match i.content {
-                ast::InterpolationQualifierData::Flat => "flat",
-                ast::InterpolationQualifierData::Smooth => "smooth",
-                ast::InterpolationQualifierData::NoPerspective => "noperspective",
-            }),
-            _ => None,
-        })
-        .unwrap_or("smooth")
-}
-
-/// The interpolation qualifiers of the global declarations and blocks of a tree.
-fn interpolations(
-    unit: &ast::TranslationUnit,
-    renames: &Renames,
-) -> BTreeMap<String, &'static str> {
-    let mut found = BTreeMap::new();
-    for external in &unit.0 {
-        let ast::ExternalDeclarationData::Declaration(d) = &external.content else {
-            continue;
-        };
-        match &d.content {
-            ast::DeclarationData::InitDeclaratorList(list) => {
-                let Some(qualifier) = &list.head.ty.qualifier else {
-                    continue;
-                };
-                let kind = interpolation_of(qualifier);
-                if let Some(name) = &list.head.name {
-                    found.insert(renames.original(&name.0).to_owned(), kind);
-                }
-                for tail in &list.tail {
-                    found.insert(renames.original(&tail.ident.ident.0).to_owned(), kind);
-                }
-            }
-            ast::DeclarationData::Block(block) => {
-                found.insert(
-                    renames.original(&block.name.0).to_owned(),
-                    interpolation_of(&block.qualifier),
-                );
-            }
-            _ => {}
-        }
-    }
-    found
-}
-
-/// `layout(location = N)` of the global declarations and blocks of a tree.
-fn locations(unit: &ast::TranslationUnit, renames: &Renames) -> BTreeMap<String, i64> {
-    let mut found = BTreeMap::new();
-    for external in &unit.0 {
-        let ast::ExternalDeclarationData::Declaration(d) = &external.content else {
-            continue;
-        };
-        match &d.content {
-            ast::DeclarationData::InitDeclaratorList(list) => {
-                let (Some(qualifier), Some(name)) = (&list.head.ty.qualifier, &list.head.name)
-                else {
-                    continue;
-                };
-                if let Some(Some(location)) = layout_integer(qualifier, "location") {
-                    found.insert(renames.original(&name.0).to_owned(), location);
-                }
-            }
-            ast::DeclarationData::Block(block) => {
-                if let Some(Some(location)) = layout_integer(&block.qualifier, "location") {
-                    found.insert(renames.original(&block.name.0).to_owned(), location);
-                }
-            }
-            _ => {}
-        }
-    }
-    found
-}
-
 impl ProgramShader {
     /// Collects what the program rules ask of a shader's tree.
     #[allow(clippy::too_many_arguments)]
@@ -406,8 +368,8 @@ impl ProgramShader {
         let facts = crate::sema::effects::effects(&unit, &renames);
         let (calls, writes) = (facts.calls, facts.assigns);
         let used = resolution.uses.values().copied().collect();
-        let locations = locations(&unit, &renames);
-        let interpolation = interpolations(&unit, &renames);
+        let interface =
+            crate::link::interface::interface(&unit, &renames, &resolution, stage, version.is_es());
         ProgramShader {
             path,
             shown,
@@ -420,9 +382,67 @@ impl ProgramShader {
             calls,
             writes,
             used,
-            locations,
-            interpolation,
+            interface,
         }
+    }
+
+    /// The interface facts of a global outside blocks, by symbol index.
+    pub fn global(&self, symbol: usize) -> Option<&crate::link::interface::Global> {
+        self.interface.globals.get(&symbol)
+    }
+}
+
+/// Whether two types, each read in its own shader, are the same type: struct
+/// types must have the same name and the same members, in order, with the
+/// same names and types, recursively (GLSL 4.60 §4.2 "Scoping": "structures
+/// must have the same name, sequence of type names, and type definitions, and
+/// member names"; ESSL 1.00 §11.4 L0001). `None` when glint cannot tell.
+pub fn same_type(a: &ProgramShader, ta: &Ty, b: &ProgramShader, tb: &Ty) -> Option<bool> {
+    same_type_at(a, ta, b, tb, 0)
+}
+
+fn same_type_at(
+    a: &ProgramShader,
+    ta: &Ty,
+    b: &ProgramShader,
+    tb: &Ty,
+    depth: usize,
+) -> Option<bool> {
+    if !ta.is_known() || !tb.is_known() || depth > 16 {
+        return None;
+    }
+    match (ta, tb) {
+        (Ty::Array(ea, na), Ty::Array(eb, nb)) => {
+            if na.is_some() && nb.is_some() && na != nb {
+                return Some(false);
+            }
+            same_type_at(a, ea, b, eb, depth + 1)
+        }
+        (Ty::Named(na), Ty::Named(nb)) => {
+            if na != nb {
+                return Some(false);
+            }
+            let (Some(ma), Some(mb)) = (a.interface.structs.get(na), b.interface.structs.get(nb))
+            else {
+                return Some(true);
+            };
+            if ma.len() != mb.len() {
+                return Some(false);
+            }
+            let mut known = true;
+            for (x, y) in ma.iter().zip(mb) {
+                if x.name != y.name {
+                    return Some(false);
+                }
+                match same_type_at(a, &x.ty, b, &y.ty, depth + 1) {
+                    Some(false) => return Some(false),
+                    None => known = false,
+                    Some(true) => {}
+                }
+            }
+            known.then_some(true)
+        }
+        _ => Some(ta == tb),
     }
 }
 
@@ -440,6 +460,9 @@ pub fn run(context: &ProgramContext<'_>) -> Vec<Diagnostic> {
             }
         }
     }
+    // Each file's suppression comments, scanned once.
+    let mut suppressions: std::collections::HashMap<u32, super::suppression::FileSuppressions> =
+        std::collections::HashMap::new();
     let mut kept: Vec<Diagnostic> = found
         .into_iter()
         .filter_map(|mut d| {
@@ -450,8 +473,10 @@ pub fn run(context: &ProgramContext<'_>) -> Vec<Diagnostic> {
             }
             d.severity = selection.severity(d.rule);
             // `// glint-disable-next-line GL0707` in the shader it points into.
-            let text = &context.sources.get(d.span.file).text;
-            if super::suppression::suppresses(text, d.span.start as usize, &d) {
+            let file = suppressions.entry(d.span.file).or_insert_with(|| {
+                super::suppression::FileSuppressions::new(&context.sources.get(d.span.file).text)
+            });
+            if file.suppresses(d.span.start as usize, &d) {
                 return None;
             }
             Some(d)
