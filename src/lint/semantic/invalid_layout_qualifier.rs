@@ -155,9 +155,13 @@ impl Judge<'_, '_> {
         for layout in layouts(qualifier) {
             for id in &layout.ids {
                 let (name, value, span) = match &id.content {
-                    ast::LayoutQualifierSpecData::Identifier(name, value) => {
-                        (name.0.to_string(), value.as_deref(), node_span(name))
-                    }
+                    // `shared` is a name before GLSL 4.30, so it reaches the
+                    // tree renamed; the layout keyword is the original word.
+                    ast::LayoutQualifierSpecData::Identifier(name, value) => (
+                        self.context.parse.renames.original(&name.0).to_owned(),
+                        value.as_deref(),
+                        node_span(name),
+                    ),
                     ast::LayoutQualifierSpecData::Shared => {
                         ("shared".to_owned(), None, node_span(id))
                     }
