@@ -231,24 +231,17 @@ impl Walk<'_> {
             }
         });
         self.sizes.insert(symbol, (declared.clone(), size));
-        if size.is_none() {
-            if let Some(folded) = array.and_then(limit_folded_size) {
-                self.limit_sizes.insert(symbol, folded);
-                if let Some(row) = unsized_builtin(&name.0) {
-                    if beyond(folded, &row.limit) {
-                        self.findings.push(Finding {
-                            span: node_span(name),
-                            name: name.0.to_string(),
-                            problem: Problem::BeyondLimit {
-                                limit: row.limit.clone(),
-                                index: false,
-                            },
-                        });
-                    }
-                }
-            }
-        } else if let (Some(size), Some(row)) = (size, unsized_builtin(&name.0)) {
-            if beyond([size, size], &row.limit) {
+        // A literal size is the same at both factors; one written with limits
+        // is kept for the constant indices that follow.
+        let folded = match size {
+            Some(size) => Some([size, size]),
+            None => array.and_then(limit_folded_size),
+        };
+        if let (None, Some(folded)) = (size, folded) {
+            self.limit_sizes.insert(symbol, folded);
+        }
+        if let (Some(folded), Some(row)) = (folded, unsized_builtin(&name.0)) {
+            if beyond(folded, &row.limit) {
                 self.findings.push(Finding {
                     span: node_span(name),
                     name: name.0.to_string(),
