@@ -258,11 +258,14 @@ struct VariableFile {
     structs: Vec<StructRow>,
     #[serde(rename = "unsized_array", default)]
     unsized_arrays: Vec<UnsizedArrayRow>,
+    #[serde(rename = "sized_array", default)]
+    sized_arrays: Vec<UnsizedArrayRow>,
 }
 
 /// A builtin array predeclared without a size, and the builtin constant that
 /// bounds the size a shader gives it (`[[unsized_array]]` in
-/// `rules/builtins/variables.toml`).
+/// `rules/builtins/variables.toml`); or one predeclared with that constant
+/// as its size (`[[sized_array]]`).
 #[derive(Debug, Clone, Deserialize)]
 pub struct UnsizedArrayRow {
     pub name: String,
@@ -321,6 +324,7 @@ pub struct Builtins {
     pub variables: Vec<VariableRow>,
     pub structs: Vec<StructRow>,
     pub unsized_arrays: Vec<UnsizedArrayRow>,
+    pub sized_arrays: Vec<UnsizedArrayRow>,
     pub functions: Vec<FunctionRow>,
     variables_by_name: HashMap<String, Vec<usize>>,
     functions_by_name: HashMap<String, Vec<usize>>,
@@ -390,6 +394,7 @@ pub fn builtins() -> &'static Builtins {
             types: types.types,
             structs: variables.structs,
             unsized_arrays: variables.unsized_arrays,
+            sized_arrays: variables.sized_arrays,
             variables: variables.variables,
             functions: functions.functions,
             variables_by_name,

@@ -132,6 +132,10 @@ pub struct ImplementationLimits {
 }
 
 impl ImplementationLimits {
+    /// The two factors a value is folded with: the limits at their minimums,
+    /// and far larger.
+    pub const FACTORS: [i64; 2] = [1, 64];
+
     /// The value of builtin constant `name` under this factor.
     pub fn limit(&self, name: &str) -> Option<i64> {
         super::builtins::builtins()

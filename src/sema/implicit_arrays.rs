@@ -155,7 +155,7 @@ fn is_unsized(array: Option<&ast::ArraySpecifier>) -> bool {
     })
 }
 
-const FACTORS: [i64; 2] = [1, 64];
+const FACTORS: [i64; 2] = consteval::ImplementationLimits::FACTORS;
 
 /// `expr` folded with the implementation limits at both factors.
 fn limit_folded(expr: &ast::Expr) -> Option<[i64; 2]> {
@@ -280,7 +280,12 @@ impl Walk<'_> {
                 None => return,
             },
             None => {
-                let Some(row) = unsized_builtin(&name.0) else {
+                // A builtin sized by its limit: only constant indices are judged.
+                let sized = super::builtins::builtins()
+                    .sized_arrays
+                    .iter()
+                    .find(|row| row.name == name.0.as_str());
+                let Some(row) = unsized_builtin(&name.0).or(sized) else {
                     return;
                 };
                 let limits = FACTORS
@@ -288,7 +293,7 @@ impl Walk<'_> {
                 let [Some(low), Some(high)] = limits else {
                     return;
                 };
-                ([low, high], Some(row))
+                ([low, high], Some((row, sized.is_none())))
             }
         };
         match limit_folded(index) {
@@ -297,7 +302,7 @@ impl Walk<'_> {
                     span: node_span(index),
                     name: name.0.to_string(),
                     problem: match unsized_row {
-                        Some(row) => Problem::BeyondLimit {
+                        Some((row, _)) => Problem::BeyondLimit {
                             limit: row.limit.clone(),
                             index: true,
                         },
@@ -305,7 +310,9 @@ impl Walk<'_> {
                     },
                 });
             }
-            None if unsized_row.is_some() && self.provably_variable(index) => {
+            None if unsized_row.is_some_and(|(_, predeclared_unsized)| predeclared_unsized)
+                && self.provably_variable(index) =>
+            {
                 self.handled.insert(NodeId::of(base));
                 self.findings.push(Finding {
                     span: node_span(base),

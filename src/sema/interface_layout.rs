@@ -101,8 +101,9 @@ impl Finding {
 /// The problems of one translation unit, in source order.
 pub fn analyse(unit: &ast::TranslationUnit) -> Vec<Finding> {
     let structs = structs(unit);
-    let low = Walk::run(unit, &structs, 1);
-    let high = Walk::run(unit, &structs, 64);
+    let [low, high] = consteval::ImplementationLimits::FACTORS;
+    let low = Walk::run(unit, &structs, low);
+    let high = Walk::run(unit, &structs, high);
     low.into_iter()
         .filter(|finding| {
             high.iter().any(|other| {

@@ -17,7 +17,9 @@ declare_rule! {
     /// `gl_CullDistance`, `gl_TexCoord`; `[[unsized_array]]` in
     /// `rules/builtins/variables.toml`) follow the same rules, and are also
     /// reported when sized or indexed past the limit that bounds them, as far
-    /// as that holds whatever the implementation's limit is.
+    /// as that holds whatever the implementation's limit is; so are constant
+    /// indices of the builtin arrays whose size is a limit (`gl_FragData`,
+    /// `gl_LightSource`, `gl_TextureMatrix`...; `[[sized_array]]`).
     ///
     /// Until it is sized, such an array may only be indexed with constant
     /// expressions; its size is then implied by the largest index. From GLSL
