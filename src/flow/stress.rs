@@ -14,6 +14,7 @@
 use std::collections::HashMap;
 
 use crate::flow::ranges::GivenRange;
+use crate::sema::ids::NodeId;
 use crate::sema::numeric::numeric_tables;
 use crate::sema::resolve::{node_span, root_variable, Resolution};
 use crate::sema::types::{Base, Ty};
@@ -220,8 +221,9 @@ pub fn stress(
         .collect();
     let mut trip_limited = [0; 3];
     let mut discarded = 0;
-    let mut local: HashMap<Span, LocalStat> = HashMap::new();
-    let mut first_bad: HashMap<(usize, Span), (usize, String)> = HashMap::new();
+    // Operations are told apart by node: the tokens of one macro expansion share a span.
+    let mut local: HashMap<NodeId, LocalStat> = HashMap::new();
+    let mut first_bad: HashMap<(usize, NodeId), (Span, usize, String)> = HashMap::new();
     for sample in 0..samples {
         let values: Vec<Vec<f64>> = inputs
             .iter()
@@ -265,15 +267,15 @@ pub fn stress(
             )?;
             let slot = [0, 1, 0, 2][k];
             if k != 2 {
-                if let Some((span, operation)) = &run.first_bad {
+                if let Some((node, span, operation)) = &run.first_bad {
                     first_bad
-                        .entry((slot, *span))
-                        .or_insert((0, operation.clone()))
-                        .0 += 1;
+                        .entry((slot, *node))
+                        .or_insert((*span, 0, operation.clone()))
+                        .1 += 1;
                 }
             }
-            for (span, stat) in run.local {
-                local.entry(span).or_default().merge(stat);
+            for (node, stat) in run.local {
+                local.entry(node).or_default().merge(stat);
             }
             if run.trip_limited && k != 2 {
                 trip_limited[slot] += 1;
@@ -302,7 +304,8 @@ pub fn stress(
     }
     // Per line: the worst operation's mean, the worst max.
     let mut by_line: HashMap<u32, LocalError> = HashMap::new();
-    for (span, stat) in local {
+    for stat in local.into_values() {
+        let Some(span) = stat.span else { continue };
         let n = stat.count.max(1) as f64;
         let entry = LocalError {
             line: line_of(span),
@@ -343,7 +346,7 @@ pub fn stress(
             .then(a.line.cmp(&b.line))
     });
     let mut first_non_finite: [Option<FirstNonFinite>; 3] = [None, None, None];
-    for ((slot, span), (samples, operation)) in first_bad {
+    for ((slot, _), (span, samples, operation)) in first_bad {
         let better = match &first_non_finite[slot] {
             Some(current) => {
                 (samples, std::cmp::Reverse(span.start))
@@ -460,6 +463,7 @@ impl<'a> Evaluator<'a> {
 #[derive(Debug, Clone, Default)]
 struct LocalStat {
     operation: String,
+    span: Option<Span>,
     count: usize,
     f32_max: f64,
     f32_sum: f64,
@@ -471,6 +475,7 @@ impl LocalStat {
     fn merge(&mut self, other: LocalStat) {
         if self.operation.is_empty() {
             self.operation = other.operation;
+            self.span = other.span;
         }
         self.count += other.count;
         self.f32_max = self.f32_max.max(other.f32_max);
@@ -479,9 +484,10 @@ impl LocalStat {
         self.f16_sum += other.f16_sum;
     }
 
-    fn add(&mut self, operation: &str, f32_bits: f64, f16_bits: f64) {
+    fn add(&mut self, operation: &str, span: Span, f32_bits: f64, f16_bits: f64) {
         if self.operation.is_empty() {
             self.operation = operation.to_owned();
+            self.span = Some(span);
         }
         self.count += 1;
         self.f32_max = self.f32_max.max(f32_bits);
@@ -672,9 +678,9 @@ struct Run {
     trip_limited: bool,
     discarded: bool,
     /// The first operation that gave a NaN or infinity from finite operands.
-    first_bad: Option<(Span, String)>,
+    first_bad: Option<(NodeId, Span, String)>,
     /// Local error per operation (tracked runs only).
-    local: HashMap<Span, LocalStat>,
+    local: HashMap<NodeId, LocalStat>,
 }
 
 /// How a statement ended.
@@ -703,8 +709,8 @@ struct Machine<'p, 'a> {
     lookups: u64,
     /// Measure the local error of every operation (the reference run).
     track_local: bool,
-    local: HashMap<Span, LocalStat>,
-    first_bad: Option<(Span, String)>,
+    local: HashMap<NodeId, LocalStat>,
+    first_bad: Option<(NodeId, Span, String)>,
 }
 
 impl<'a> Program<'a> {
@@ -1741,7 +1747,10 @@ impl Machine<'_, '_> {
                     *worst = worst.max(error_bits(format, *exact, format.round(v)));
                 }
             }
-            self.local.entry(span).or_default().add(symbol, e32, e16);
+            self.local
+                .entry(NodeId::of(expr))
+                .or_default()
+                .add(symbol, span, e32, e16);
         }
         self.note_non_finite(expr, symbol, operands, result);
     }
@@ -1757,7 +1766,7 @@ impl Machine<'_, '_> {
             && result.iter().any(|x| !x.is_finite())
             && operands.iter().all(|v| v.iter().all(|x| x.is_finite()))
         {
-            self.first_bad = Some((node_span(expr), operation.to_owned()));
+            self.first_bad = Some((NodeId::of(expr), node_span(expr), operation.to_owned()));
         }
     }
 
@@ -1784,10 +1793,12 @@ impl Machine<'_, '_> {
                 worst[k] = worst[k].max(error_bits(format, *e, *a));
             }
         }
-        self.local
-            .entry(node_span(expr))
-            .or_default()
-            .add(name, worst[0], worst[1]);
+        self.local.entry(NodeId::of(expr)).or_default().add(
+            name,
+            node_span(expr),
+            worst[0],
+            worst[1],
+        );
     }
 
     fn user_call(
