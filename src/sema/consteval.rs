@@ -485,19 +485,30 @@ fn binary(op: &ast::BinaryOpData, a: Value, b: Value) -> Option<Value> {
 /// The value of `layout(wanted = N)` in a qualifier: `None` when absent,
 /// `Some(None)` when present without a literal integer value.
 pub fn layout_integer(qualifier: &ast::TypeQualifier, wanted: &str) -> Option<Option<i64>> {
-    for spec in &qualifier.qualifiers {
-        let ast::TypeQualifierSpecData::Layout(layout) = &spec.content else {
-            continue;
-        };
-        for id in &layout.ids {
-            if let ast::LayoutQualifierSpecData::Identifier(name, value) = &id.content {
-                if name.0.eq_ignore_ascii_case(wanted) {
-                    return Some(value.as_deref().and_then(literal_integer));
-                }
+    layout_id(qualifier, wanted).map(|(_, value)| value.and_then(literal_integer))
+}
+
+/// The first `layout` id named `wanted` (case-insensitively) and its value.
+pub fn layout_id<'q>(
+    qualifier: &'q ast::TypeQualifier,
+    wanted: &str,
+) -> Option<(&'q ast::LayoutQualifierSpec, Option<&'q ast::Expr>)> {
+    qualifier
+        .qualifiers
+        .iter()
+        .filter_map(|spec| match &spec.content {
+            ast::TypeQualifierSpecData::Layout(layout) => Some(layout),
+            _ => None,
+        })
+        .flat_map(|layout| &layout.ids)
+        .find_map(|id| match &id.content {
+            ast::LayoutQualifierSpecData::Identifier(name, value)
+                if name.0.eq_ignore_ascii_case(wanted) =>
+            {
+                Some((id, value.as_deref()))
             }
-        }
-    }
-    None
+            _ => None,
+        })
 }
 
 #[cfg(test)]

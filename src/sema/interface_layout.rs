@@ -263,22 +263,9 @@ fn layout_value(
     wanted: &str,
     limits: &Limits,
 ) -> Option<(Option<i64>, Span)> {
-    for spec in &qualifier?.qualifiers {
-        let ast::TypeQualifierSpecData::Layout(layout) = &spec.content else {
-            continue;
-        };
-        for id in &layout.ids {
-            if let ast::LayoutQualifierSpecData::Identifier(name, value) = &id.content {
-                if name.0.eq_ignore_ascii_case(wanted) {
-                    let value = value
-                        .as_deref()
-                        .and_then(|e| consteval::eval(e, limits).value()?.integer());
-                    return Some((value, node_span(id)));
-                }
-            }
-        }
-    }
-    None
+    let (id, value) = consteval::layout_id(qualifier?, wanted)?;
+    let value = value.and_then(|e| consteval::eval(e, limits).value()?.integer());
+    Some((value, node_span(id)))
 }
 
 fn is_output(qualifier: Option<&ast::TypeQualifier>) -> bool {
