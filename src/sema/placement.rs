@@ -91,6 +91,24 @@ pub struct Placement {
     /// A parameter's second direction (`in in`, `in out`) or second
     /// qualifier of another kind it may carry once.
     pub repeated_parameter_qualifiers: Vec<(Span, QualifierKind)>,
+    /// The second `layout(…)` of any qualifier list that has more than one
+    /// (declarations, blocks, standalone layouts, parameters).
+    pub repeated_layouts: Vec<Span>,
+    /// Qualifiers other than precision on the members of a structure, and
+    /// whether each is a memory or layout qualifier (which bindless images
+    /// carry as members).
+    pub struct_member_qualifiers: Vec<(Span, bool)>,
+    /// The qualifiers of interface block members that can disagree with their
+    /// block: the qualifier, the block's storage, and what the qualifier is.
+    pub block_member_qualifiers: Vec<(Span, StorageKind, MemberQualifier)>,
+}
+
+/// A block member's qualifier that only some blocks allow.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MemberQualifier {
+    Storage(StorageKind),
+    Interpolation,
+    Auxiliary,
 }
 
 /// What a variable declaration's qualifiers say, and of what type.
@@ -276,23 +294,28 @@ fn invariant_of(qualifier: &ast::TypeQualifier) -> Option<(Span, StorageKind)> {
 
 /// The storage qualifier of a declaration, with its span.
 fn storage_of(qualifier: &ast::TypeQualifier) -> Option<(Span, StorageKind)> {
-    qualifier.qualifiers.iter().find_map(|q| match &q.content {
-        ast::TypeQualifierSpecData::Storage(storage) => Some((
-            node_span(q),
-            match storage.content {
-                ast::StorageQualifierData::Out => StorageKind::Out,
-                ast::StorageQualifierData::In => StorageKind::In,
-                ast::StorageQualifierData::Varying => StorageKind::Varying,
-                ast::StorageQualifierData::Attribute => StorageKind::Attribute,
-                ast::StorageQualifierData::Uniform => StorageKind::Uniform,
-                ast::StorageQualifierData::Buffer => StorageKind::Buffer,
-                ast::StorageQualifierData::Shared => StorageKind::Shared,
-                ast::StorageQualifierData::Const => StorageKind::Const,
-                // `centroid`, `patch`, `sample`, memory qualifiers: not storage.
-                _ => return None,
-            },
-        )),
-        _ => None,
+    qualifier
+        .qualifiers
+        .iter()
+        .find_map(|q| storage_kind(q).map(|kind| (node_span(q), kind)))
+}
+
+/// The storage a qualifier gives; `None` for `centroid`, `patch`, `sample`,
+/// memory qualifiers and every other kind of qualifier.
+fn storage_kind(spec: &ast::TypeQualifierSpec) -> Option<StorageKind> {
+    let ast::TypeQualifierSpecData::Storage(storage) = &spec.content else {
+        return None;
+    };
+    Some(match storage.content {
+        ast::StorageQualifierData::Out => StorageKind::Out,
+        ast::StorageQualifierData::In => StorageKind::In,
+        ast::StorageQualifierData::Varying => StorageKind::Varying,
+        ast::StorageQualifierData::Attribute => StorageKind::Attribute,
+        ast::StorageQualifierData::Uniform => StorageKind::Uniform,
+        ast::StorageQualifierData::Buffer => StorageKind::Buffer,
+        ast::StorageQualifierData::Shared => StorageKind::Shared,
+        ast::StorageQualifierData::Const => StorageKind::Const,
+        _ => return None,
     })
 }
 
@@ -456,6 +479,17 @@ impl Finder {
 }
 
 impl Visitor for Finder {
+    fn visit_type_qualifier(&mut self, qualifier: &ast::TypeQualifier) -> Visit {
+        let mut layouts = qualifier
+            .qualifiers
+            .iter()
+            .filter(|q| matches!(q.content, ast::TypeQualifierSpecData::Layout(_)));
+        if let (Some(_), Some(second)) = (layouts.next(), layouts.next()) {
+            self.placement.repeated_layouts.push(node_span(second));
+        }
+        Visit::Children
+    }
+
     /// A type with several dimensions, wherever it stands (declarations,
     /// parameters, members, return types, constructors in expressions).
     fn visit_type_specifier(&mut self, ty: &ast::TypeSpecifier) -> Visit {
@@ -505,9 +539,56 @@ impl Visitor for Finder {
         Visit::Children
     }
 
+    fn visit_struct_specifier(&mut self, specifier: &ast::StructSpecifier) -> Visit {
+        for field in &specifier.fields {
+            let Some(qualifier) = &field.qualifier else {
+                continue;
+            };
+            for spec in &qualifier.qualifiers {
+                use ast::StorageQualifierData as S;
+                let image_qualifier = match &spec.content {
+                    ast::TypeQualifierSpecData::Precision(_) => continue,
+                    ast::TypeQualifierSpecData::Layout(_) => true,
+                    ast::TypeQualifierSpecData::Storage(storage) => matches!(
+                        storage.content,
+                        S::Coherent | S::Volatile | S::Restrict | S::ReadOnly | S::WriteOnly
+                    ),
+                    _ => false,
+                };
+                self.placement
+                    .struct_member_qualifiers
+                    .push((node_span(spec), image_qualifier));
+            }
+        }
+        Visit::Children
+    }
+
     fn visit_block(&mut self, block: &ast::Block) -> Visit {
         if let Some(identifier) = &block.identifier {
             self.declarator(0, &identifier.ident, identifier.array_spec.as_ref());
+        }
+        let block_storage = storage_of(&block.qualifier).map_or(StorageKind::None, |(_, s)| s);
+        for field in &block.fields {
+            let Some(qualifier) = &field.qualifier else {
+                continue;
+            };
+            for spec in &qualifier.qualifiers {
+                use ast::StorageQualifierData as S;
+                let what = match &spec.content {
+                    ast::TypeQualifierSpecData::Interpolation(_) => MemberQualifier::Interpolation,
+                    ast::TypeQualifierSpecData::Storage(storage) => match storage.content {
+                        S::Centroid | S::Sample | S::Patch => MemberQualifier::Auxiliary,
+                        _ => match storage_kind(spec) {
+                            Some(kind) => MemberQualifier::Storage(kind),
+                            None => continue,
+                        },
+                    },
+                    _ => continue,
+                };
+                self.placement
+                    .block_member_qualifiers
+                    .push((node_span(spec), block_storage, what));
+            }
         }
         Visit::Children
     }

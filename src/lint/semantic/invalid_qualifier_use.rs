@@ -2,7 +2,7 @@ use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
 use crate::sema::builtins::builtins;
-use crate::sema::placement::{QualifierKind, StorageKind, TypeKind};
+use crate::sema::placement::{MemberQualifier, QualifierKind, StorageKind, TypeKind};
 use crate::syntax::Stage;
 
 declare_rule! {
@@ -17,13 +17,21 @@ declare_rule! {
     ///   parameter;
     /// - before GLSL 4.20 and ESSL 3.10 (the `any-qualifier-order` row),
     ///   qualifiers out of the strict order (`out layout(location = 0)`,
-    ///   `in centroid`, `highp in`);
+    ///   `in centroid`, `highp in`), and more than one `layout(…)` in one
+    ///   declaration (the `multiple-layout-qualifiers` row);
     /// - a `buffer` variable outside a block, and (when compiling for Vulkan)
     ///   a `uniform` of a non-opaque type outside a block;
     /// - two qualifiers of a kind a declaration carries once (`in out`,
     ///   `smooth flat`, `centroid centroid`, `const in` on a global; a
     ///   parameter's `const in` is its pair), and `centroid` or `sample` on a
-    ///   vertex shader input or a fragment shader output;
+    ///   vertex shader input or a fragment shader output, or on anything but
+    ///   a global input or output (`sample uniform`);
+    /// - any qualifier but precision on a structure member (bindless
+    ///   textures add images as members, with their memory and format
+    ///   qualifiers: the `image-struct-members` row), and on an
+    ///   interface block member a storage qualifier other than the block's or
+    ///   (in a `uniform` or `buffer` block) an interpolation or auxiliary
+    ///   storage qualifier;
     /// - a structure as a fragment shader output, or as an interface between
     ///   stages before GLSL 1.50 and ESSL 3.00 (the `interface-structs` row
     ///   of `rules/language.toml`).
@@ -56,7 +64,11 @@ declare_rule! {
     /// "Interpolation Qualifiers", §4.7.2 (precision on int, float and opaque types
     /// only), §4.3.5 and §4.3.7 (uniforms outside a block under Vulkan, buffer
     /// variables outside a block), §4.10 "Order and Repetition of Qualification", §6.1.1 (parameter
-    /// qualifiers); ESSL 1.00 §4.5.2; ESSL 3.00 §4.3 and §4.5.
+    /// qualifiers), §4.1.8 ("Member declarations may contain precision qualifiers, but use of any
+    /// other qualifier results in a compile-time error"), §4.3.9 (block members' qualifiers "must
+    /// declare an input, output, or uniform member consistent with the interface qualifier of the
+    /// block"), §4.4 (one `layout` before 4.20); GLSL 1.30 §9 grammar (`centroid` only with `in`,
+    /// `out`, `varying`); ESSL 1.00 §4.5.2; ESSL 3.00 §4.3 and §4.5.
     pub static INVALID_QUALIFIER_USE = {
         code: "GL0241",
         name: "invalid-qualifier-use",
@@ -74,6 +86,22 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let target = crate::lint::names::target(context, &context.enabled_extensions);
     let interface_structs = builtins().feature("interface-structs", &target);
     let any_order = builtins().feature("any-qualifier-order", &target);
+    if !builtins().feature("multiple-layout-qualifiers", &target) {
+        for &span in &placement.repeated_layouts {
+            out.push(
+                Diagnostic::new(
+                    &INVALID_QUALIFIER_USE,
+                    span,
+                    "a second layout qualifier in one declaration",
+                )
+                .note(format!(
+                    "before GLSL 4.20 and GLSL ES 3.10 a declaration has at most one `layout(…)` ({})",
+                    crate::lint::names::spelled(context)
+                ))
+                .help("merge the two into one `layout(…)`, or enable `GL_ARB_shading_language_420pack`"),
+            );
+        }
+    }
     // Extensions that add interpolation qualifiers to `varying` (EXT_gpu_shader4).
     let varying_interpolation = context.enabled_extensions.iter().any(|name| {
         crate::sema::tables::tables()
@@ -91,6 +119,50 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         _ => false,
     };
     let text = |span: crate::syntax::Span| context.text_at(span).to_owned();
+    let image_members = builtins().feature("image-struct-members", &target);
+    for &(span, image_qualifier) in &placement.struct_member_qualifiers {
+        if image_qualifier && image_members {
+            continue;
+        }
+        let word = text(span);
+        out.push(
+            Diagnostic::new(
+                &INVALID_QUALIFIER_USE,
+                span,
+                format!("`{word}` on a structure member"),
+            )
+            .note("a structure's members may carry a precision qualifier, and no other")
+            .help(format!(
+                "remove `{word}`; qualify the variables of the structure's type instead"
+            )),
+        );
+    }
+    for &(span, block, what) in &placement.block_member_qualifiers {
+        let word = text(span);
+        let Some(block_word) = block.keyword() else {
+            continue;
+        };
+        let note = match what {
+            MemberQualifier::Storage(storage) if storage != block => {
+                format!("a member's storage is its block's: `{block_word}`, written again or left out")
+            }
+            MemberQualifier::Interpolation | MemberQualifier::Auxiliary
+                if matches!(block, StorageKind::Uniform | StorageKind::Buffer) =>
+            {
+                "interpolation and auxiliary storage qualifiers apply to the members of input and output blocks".to_owned()
+            }
+            _ => continue,
+        };
+        out.push(
+            Diagnostic::new(
+                &INVALID_QUALIFIER_USE,
+                span,
+                format!("`{word}` on a member of a `{block_word}` block"),
+            )
+            .note(note)
+            .help(format!("remove `{word}`")),
+        );
+    }
     for facts in &placement.qualified {
         if let Some((span, kind)) = facts.repeated {
             out.push(repeated(span, kind, text(span)));
@@ -115,12 +187,24 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         }
         if let Some(span) = facts.auxiliary {
             let word = text(span);
+            // Locals are `local-storage-qualifier`'s (GL0231).
             let place = match (facts.storage, context.stage) {
-                (StorageKind::In, Some(Stage::Vertex)) => Some("a vertex shader input"),
-                (StorageKind::Out, Some(Stage::Fragment)) => Some("a fragment shader output"),
-                _ => None,
+                _ if facts.local => None,
+                // `patch` on a vertex input or a fragment output is the stage
+                // rules' to judge.
+                (StorageKind::In, Some(Stage::Vertex)) if word != "patch" => {
+                    Some("a vertex shader input".to_owned())
+                }
+                (StorageKind::Out, Some(Stage::Fragment)) if word != "patch" => {
+                    Some("a fragment shader output".to_owned())
+                }
+                (StorageKind::In | StorageKind::Out | StorageKind::Varying, _) => None,
+                (storage, _) => Some(match storage.keyword() {
+                    Some(keyword) => format!("a `{keyword}` declaration"),
+                    None => "a declaration without `in` or `out`".to_owned(),
+                }),
             };
-            if let (Some(place), false) = (place, word == "patch") {
+            if let Some(place) = place {
                 out.push(
                     Diagnostic::new(&INVALID_QUALIFIER_USE, span, format!("`{word}` on {place}"))
                         .note("auxiliary storage qualifiers apply to the interfaces between stages")

@@ -9,7 +9,8 @@ declare_rule! {
     /// Reports standalone layout declarations of one shader that disagree:
     /// two primitive modes of a tessellation evaluation shader, two input or
     /// output primitives of a geometry shader, or one setting (`vertices`,
-    /// `max_vertices`, `local_size_x`...) declared with two values.
+    /// `max_vertices`, `local_size_x`, a geometry shader's `invocations`...)
+/// declared with two values.
     ///
     /// ## Why is this bad?
     /// A stage has one patch size, one primitive and one workgroup size; the
@@ -45,6 +46,11 @@ declare_rule! {
     }
 }
 
+/// Settings a stage need not declare but must declare alike wherever it
+/// does: a geometry shader's invocation count (GLSL 4.60 §4.4.1.2, "all
+/// such declarations must specify the same count").
+const SETTINGS: &[(Stage, &str, &[&str])] = &[(Stage::Geometry, "in", &["invocations"])];
+
 fn shown(l: &DefaultLayout) -> String {
     match l.value {
         Some(v) => format!("{} = {v}", l.id),
@@ -73,7 +79,14 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             keep
         });
     }
-    for (storage, words, _, _, one_of) in needs(stage) {
+    let needed = needs(stage)
+        .iter()
+        .map(|(storage, words, _, _, one_of)| (storage, words, one_of));
+    let settings = SETTINGS
+        .iter()
+        .filter(|(s, _, _)| *s == stage)
+        .map(|(_, storage, words)| (storage, words, &false));
+    for (storage, words, one_of) in needed.chain(settings) {
         let found: Vec<&DefaultLayout> = layouts
             .iter()
             .filter(|l| l.storage == *storage && words.contains(&l.id.as_str()))
