@@ -135,9 +135,13 @@ fn run(
     for external in &unit.0 {
         match &external.content {
             ast::ExternalDeclarationData::Declaration(declaration) => {
+                if let ast::DeclarationData::FunctionPrototype(prototype) = &declaration.content {
+                    checker.written_array_parameters(prototype);
+                }
                 checker.declaration(declaration)
             }
             ast::ExternalDeclarationData::FunctionDefinition(definition) => {
+                checker.written_array_parameters(&definition.prototype);
                 checker.return_type = Some(types::from_specifier(&definition.prototype.ty.ty));
                 for statement in &definition.statement.statement_list {
                     checker.statement(statement);
@@ -451,6 +455,32 @@ impl Checker<'_> {
     /// "`what` in GLSL x.yz" (`what`: "… is not available") when the version lacks `feature`
     /// (a row of `rules/language.toml`); whether it was reported.
     #[inline(never)]
+    /// An `out` or `inout` parameter copies its value back by assignment,
+    /// which arrays lack before GLSL 1.20 and ESSL 3.00.
+    fn written_array_parameters(&mut self, prototype: &ast::FunctionPrototype) {
+        for parameter in &prototype.parameters {
+            let (qualifier, specifier, declarator_array) = match &parameter.content {
+                ast::FunctionParameterDeclarationData::Named(qualifier, declarator) => (
+                    qualifier.as_ref(),
+                    &declarator.ty,
+                    declarator.ident.array_spec.is_some(),
+                ),
+                ast::FunctionParameterDeclarationData::Unnamed(qualifier, specifier) => {
+                    (qualifier.as_ref(), specifier, false)
+                }
+            };
+            let array = declarator_array || specifier.array_specifier.is_some();
+            if array && direction(qualifier).1 {
+                self.lacks(
+                    "array-assignment-and-equality",
+                    ProblemKind::ReadOnly,
+                    node_span(parameter),
+                    "an `out` or `inout` array parameter is not available",
+                );
+            }
+        }
+    }
+
     fn lacks(&mut self, feature: &str, kind: ProblemKind, span: Span, what: &str) -> bool {
         if self.feature(feature) {
             return false;
