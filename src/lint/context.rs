@@ -46,6 +46,10 @@ pub struct LintContext<'a> {
     /// The type of each expression, by node (`Unknown` where not modelled).
     pub expression_types:
         &'a std::collections::HashMap<crate::sema::ids::NodeId, crate::sema::types::Ty>,
+    /// The folded value of each layout value that is a constant expression
+    /// (not a literal), by node (`sema::typecheck::TypeFacts::folded`).
+    pub folded:
+        &'a std::collections::HashMap<crate::sema::ids::NodeId, crate::sema::consteval::Value>,
     /// The cost model with branch uniformity and cause chains, computed on first use.
     pub cost: std::cell::OnceCell<Option<Costing>>,
     /// The static call graph, computed on first use ([`Self::call_graph`]).

@@ -396,7 +396,7 @@ fn check_one(
         extensions: &enabled,
         arb_compatibility: settings.arb_compatibility,
     };
-    let (type_problems, expression_types) = match (&parsed.unit, &resolution) {
+    let type_facts = match (&parsed.unit, &resolution) {
         (Some(unit), Some(resolution)) => crate::sema::typecheck::check_with_types(
             unit,
             resolution,
@@ -409,11 +409,12 @@ fn check_one(
     };
     let context = LintContext {
         enabled_extensions: enabled.clone(),
-        type_problems: &type_problems,
+        type_problems: &type_facts.problems,
         flow: std::cell::OnceCell::new(),
         minimum: std::cell::OnceCell::new(),
         uniformity: std::cell::OnceCell::new(),
-        expression_types: &expression_types,
+        expression_types: &type_facts.types,
+        folded: &type_facts.folded,
         cost: std::cell::OnceCell::new(),
         dead: std::cell::OnceCell::new(),
         placement: std::cell::OnceCell::new(),

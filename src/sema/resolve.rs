@@ -509,6 +509,12 @@ impl Resolver<'_> {
             ast::DeclarationData::Precision(_, _) => {}
             ast::DeclarationData::Block(block) => {
                 let block_name = self.original(&block.name.0);
+                self.layout_values(&block.qualifier);
+                for field in &block.fields {
+                    if let Some(qualifier) = &field.qualifier {
+                        self.layout_values(qualifier);
+                    }
+                }
                 self.declare(&block.name.0, SymbolKind::Block, &block.name);
                 let members = self.members_of(&block.fields);
                 for field in &block.fields {
@@ -569,12 +575,30 @@ impl Resolver<'_> {
                 }
                 self.out.members.entry(block_name).or_insert(members);
             }
-            ast::DeclarationData::Invariant(_) | ast::DeclarationData::TypeOnly(_) => {}
+            ast::DeclarationData::TypeOnly(qualifier) => self.layout_values(qualifier),
+            ast::DeclarationData::Invariant(_) => {}
         }
     }
 
     fn fully_specified_type(&mut self, ty: &ast::FullySpecifiedType) {
+        if let Some(qualifier) = &ty.qualifier {
+            self.layout_values(qualifier);
+        }
         self.type_specifier(&ty.ty);
+    }
+
+    /// Layout values may be constant expressions naming the shader's
+    /// constants (GLSL 4.40 §4.4): resolve their uses.
+    fn layout_values(&mut self, qualifier: &ast::TypeQualifier) {
+        for spec in &qualifier.qualifiers {
+            if let ast::TypeQualifierSpecData::Layout(layout) = &spec.content {
+                for id in &layout.ids {
+                    if let ast::LayoutQualifierSpecData::Identifier(_, Some(value)) = &id.content {
+                        self.expr(value);
+                    }
+                }
+            }
+        }
     }
 
     fn type_specifier(&mut self, specifier: &ast::TypeSpecifier) {

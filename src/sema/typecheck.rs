@@ -67,7 +67,7 @@ pub fn check(
     es: bool,
     target: Option<&super::builtins::Target<'_>>,
 ) -> Vec<TypeProblem> {
-    run(unit, resolution, renames, number, es, target, false).0
+    run(unit, resolution, renames, number, es, target, false).problems
 }
 
 /// `check`, and the type of every expression it visited.
@@ -78,7 +78,7 @@ pub fn check_with_types(
     number: u16,
     es: bool,
     target: Option<&super::builtins::Target<'_>>,
-) -> (Vec<TypeProblem>, HashMap<NodeId, Ty>) {
+) -> TypeFacts {
     run(unit, resolution, renames, number, es, target, true)
 }
 
@@ -92,7 +92,7 @@ pub fn expression_types(
     number: u16,
     es: bool,
 ) -> HashMap<NodeId, Ty> {
-    run(unit, resolution, renames, number, es, None, true).1
+    run(unit, resolution, renames, number, es, None, true).types
 }
 
 fn run(
@@ -103,7 +103,7 @@ fn run(
     es: bool,
     target: Option<&super::builtins::Target<'_>>,
     record: bool,
-) -> (Vec<TypeProblem>, HashMap<NodeId, Ty>) {
+) -> TypeFacts {
     // A function's return type, when every declaration of the name agrees.
     let mut returns: HashMap<String, Option<Ty>> = HashMap::new();
     for symbol in resolution
@@ -131,6 +131,7 @@ fn run(
         return_type: None,
         constants: HashMap::new(),
         types: record.then(HashMap::new),
+        folded: HashMap::new(),
     };
     for external in &unit.0 {
         match &external.content {
@@ -138,10 +139,14 @@ fn run(
                 if let ast::DeclarationData::FunctionPrototype(prototype) = &declaration.content {
                     checker.written_array_parameters(prototype);
                 }
+                checker.fold_layouts(declaration);
                 checker.declaration(declaration)
             }
             ast::ExternalDeclarationData::FunctionDefinition(definition) => {
                 checker.written_array_parameters(&definition.prototype);
+                if let Some(qualifier) = &definition.prototype.ty.qualifier {
+                    checker.fold_layout(qualifier);
+                }
                 checker.return_type = Some(types::from_specifier(&definition.prototype.ty.ty));
                 for statement in &definition.statement.statement_list {
                     checker.statement(statement);
@@ -151,7 +156,22 @@ fn run(
             ast::ExternalDeclarationData::Preprocessor(_) => {}
         }
     }
-    (checker.problems, checker.types.unwrap_or_default())
+    TypeFacts {
+        problems: checker.problems,
+        types: checker.types.unwrap_or_default(),
+        folded: checker.folded,
+    }
+}
+
+/// What the typer finds: problems, and (when asked) every expression's type;
+/// always the folded layout values.
+#[derive(Debug, Default)]
+pub struct TypeFacts {
+    pub problems: Vec<TypeProblem>,
+    pub types: HashMap<NodeId, Ty>,
+    /// Layout qualifier values that are constant expressions, folded with
+    /// the shader's `const` variables (GLSL 4.40 §4.4, ARB_enhanced_layouts).
+    pub folded: HashMap<NodeId, consteval::Value>,
 }
 
 /// A binary operator as written.
@@ -316,6 +336,9 @@ struct Checker<'a> {
     constants: HashMap<usize, Const>,
     /// Every expression's type, when asked for (`expression_types`).
     types: Option<HashMap<NodeId, Ty>>,
+    /// The folded value of each layout qualifier's value that is a constant
+    /// expression, by node, with the shader's constants in scope.
+    folded: HashMap<NodeId, consteval::Value>,
 }
 
 impl consteval::Env for Checker<'_> {
@@ -455,6 +478,52 @@ impl Checker<'_> {
     /// "`what` in GLSL x.yz" (`what`: "… is not available") when the version lacks `feature`
     /// (a row of `rules/language.toml`); whether it was reported.
     #[inline(never)]
+    /// Folds the layout values of a global declaration's qualifiers (the
+    /// declaration's own, a block's, its members').
+    fn fold_layouts(&mut self, declaration: &ast::Declaration) {
+        match &declaration.content {
+            ast::DeclarationData::InitDeclaratorList(list) => {
+                if let Some(qualifier) = &list.head.ty.qualifier {
+                    self.fold_layout(qualifier);
+                }
+            }
+            ast::DeclarationData::TypeOnly(qualifier) => self.fold_layout(qualifier),
+            ast::DeclarationData::Block(block) => {
+                self.fold_layout(&block.qualifier);
+                for field in &block.fields {
+                    if let Some(qualifier) = &field.qualifier {
+                        self.fold_layout(qualifier);
+                    }
+                }
+            }
+            ast::DeclarationData::FunctionPrototype(prototype) => {
+                if let Some(qualifier) = &prototype.ty.qualifier {
+                    self.fold_layout(qualifier);
+                }
+            }
+            ast::DeclarationData::Precision(..) | ast::DeclarationData::Invariant(_) => {}
+        }
+    }
+
+    fn fold_layout(&mut self, qualifier: &ast::TypeQualifier) {
+        for spec in &qualifier.qualifiers {
+            let ast::TypeQualifierSpecData::Layout(layout) = &spec.content else {
+                continue;
+            };
+            for id in &layout.ids {
+                let ast::LayoutQualifierSpecData::Identifier(_, Some(expr)) = &id.content else {
+                    continue;
+                };
+                if consteval::is_literal(expr) {
+                    continue;
+                }
+                if let Some(value) = consteval::eval(expr, &*self).value() {
+                    self.folded.insert(NodeId::of(expr), value);
+                }
+            }
+        }
+    }
+
     /// An `out` or `inout` parameter copies its value back by assignment,
     /// which arrays lack before GLSL 1.20 and ESSL 3.00.
     fn written_array_parameters(&mut self, prototype: &ast::FunctionPrototype) {

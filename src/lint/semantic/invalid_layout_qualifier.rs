@@ -408,7 +408,15 @@ impl Judge<'_, '_> {
                     );
                     return;
                 }
-                let Some(n) = consteval::literal_integer(expr) else {
+                // A constant expression is judged by its folded value.
+                let folded = || {
+                    self.context
+                        .folded
+                        .get(&crate::sema::ids::NodeId::of(expr))
+                        .and_then(|v| v.integer())
+                };
+                let literal = consteval::literal_integer(expr);
+                let Some(n) = literal.or_else(folded) else {
                     return;
                 };
                 let low = row.min.is_some_and(|min| n < min);
@@ -424,7 +432,13 @@ impl Judge<'_, '_> {
                         Diagnostic::new(
                             &INVALID_LAYOUT_QUALIFIER,
                             node_span(expr),
-                            format!("`{name} = {n}` is out of range"),
+                            match literal {
+                                Some(_) => format!("`{name} = {n}` is out of range"),
+                                None => format!(
+                                    "`{name} = {}` is {n}, out of range",
+                                    self.context.text_at(node_span(expr))
+                                ),
+                            },
                         )
                         .note(format!("`{name}` must be {range} ({})", row.presence.spec)),
                     );
