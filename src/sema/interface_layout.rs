@@ -42,6 +42,13 @@ pub enum Problem {
         block: i64,
         block_span: Span,
     },
+    /// A block member's `stream` differs from its block's (the block's own,
+    /// or the current default stream of `layout(stream = N) out;`).
+    MemberStream {
+        member: i64,
+        block: i64,
+        block_span: Span,
+    },
     /// A second, different `xfb_stride` for one buffer.
     StrideMismatch {
         buffer: i64,
@@ -238,6 +245,8 @@ struct Walk<'a> {
     factor: i64,
     findings: Vec<Finding>,
     default_buffer: i64,
+    /// The stream of outputs declared without one (GLSL 4.60 §4.4.2.2).
+    default_stream: i64,
     buffers: HashMap<i64, Buffer>,
 }
 
@@ -295,6 +304,7 @@ impl<'a> Walk<'a> {
             factor,
             findings: Vec::new(),
             default_buffer: 0,
+            default_stream: 0,
             buffers: HashMap::new(),
         };
         for external in &unit.0 {
@@ -383,6 +393,11 @@ impl<'a> Walk<'a> {
                     return;
                 }
                 let limits = self.limits();
+                match layout_value(Some(qualifier), "stream", &limits) {
+                    Some((Some(stream), _)) => self.default_stream = stream,
+                    Some((None, _)) => self.default_stream = -1,
+                    None => {}
+                }
                 let explicit = layout_value(Some(qualifier), "xfb_buffer", &limits);
                 let buffer = match explicit {
                     Some((Some(b), span)) => {
@@ -434,6 +449,36 @@ impl<'a> Walk<'a> {
         }
     }
 
+    /// Members with a `stream` other than their block's. A stream folded to
+    /// nothing (`-1`: unknown) is not judged.
+    fn member_streams(&mut self, block: &ast::Block, limits: &Limits) {
+        let (stream, block_span) = match layout_value(Some(&block.qualifier), "stream", limits) {
+            Some((Some(s), span)) => (s, span),
+            Some((None, _)) => return,
+            None => (self.default_stream, node_span(&block.name)),
+        };
+        if stream < 0 {
+            return;
+        }
+        for field in &block.fields {
+            if let Some((Some(member), span)) =
+                layout_value(field.qualifier.as_ref(), "stream", limits)
+            {
+                if member != stream {
+                    self.push(
+                        span,
+                        field.identifiers.first().map(|i| &i.ident),
+                        Problem::MemberStream {
+                            member,
+                            block: stream,
+                            block_span,
+                        },
+                    );
+                }
+            }
+        }
+    }
+
     fn block(&mut self, block: &ast::Block) {
         let qualifier = Some(&block.qualifier);
         let limits = self.limits();
@@ -452,6 +497,7 @@ impl<'a> Walk<'a> {
         if !is_output(qualifier) {
             return;
         }
+        self.member_streams(block, &limits);
         let instances = match block
             .identifier
             .as_ref()

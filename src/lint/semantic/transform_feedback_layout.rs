@@ -10,7 +10,9 @@ declare_rule! {
     /// requires:
     /// - a buffer number from 0 to `gl_MaxTransformFeedbackBuffers - 1`,
     ///   counting the buffers an array of blocks takes;
-    /// - a block member's `xfb_buffer` equal to its block's;
+    /// - a block member's `xfb_buffer` equal to its block's, and a geometry
+    ///   shader block member's `stream` equal to its block's (the block's
+    ///   own, or the default of the last `layout(stream = N) out;`);
     /// - one stride per buffer, a multiple of 4 (of 8 when the buffer
     ///   captures doubles), at most
     ///   `gl_MaxTransformFeedbackInterleavedComponents` × 4 bytes, whether
@@ -54,7 +56,9 @@ declare_rule! {
     /// "different values specified for the stride for the same buffer", "the
     /// stride must be a multiple of 8, otherwise ... of 4", and the stride
     /// "divided by 4, must be less than or equal to ...
-    /// gl_MaxTransformFeedbackInterleavedComponents"); GL_ARB_enhanced_layouts.
+    /// gl_MaxTransformFeedbackInterleavedComponents"); GL_ARB_enhanced_layouts;
+    /// GLSL 4.60 §4.4.2.2 and ARB_gpu_shader5 ("the specified stream must
+    /// match the stream associated with the containing block").
     pub static TRANSFORM_FEEDBACK_LAYOUT = {
         code: "GL0244",
         name: "transform-feedback-layout",
@@ -97,6 +101,14 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             .label(*block_span, format!("the block's buffer is {block}"))
             .note("every member of a block goes to its block's transform feedback buffer")
             .help(format!("remove the member's `xfb_buffer`, or write `xfb_buffer = {block}`")),
+            Problem::MemberStream { member, block, block_span } => Diagnostic::new(
+                &TRANSFORM_FEEDBACK_LAYOUT,
+                finding.span,
+                format!("member `{name}` is given stream {member}, but its block goes to stream {block}"),
+            )
+            .label(*block_span, format!("the block's stream is {block}"))
+            .note("a block member may repeat its block's `stream`, never name another one")
+            .help(format!("remove the member's `stream`, or write `stream = {block}`")),
             Problem::StrideMismatch { buffer, stride, first, first_span } => Diagnostic::new(
                 &TRANSFORM_FEEDBACK_LAYOUT,
                 finding.span,
