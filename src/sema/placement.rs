@@ -98,6 +98,12 @@ pub struct Placement {
     /// whether each is a memory or layout qualifier (which bindless images
     /// carry as members).
     pub struct_member_qualifiers: Vec<(Span, bool)>,
+    /// Structure or block members that define a structure in place
+    /// (`struct { float f; } s;`): the inner specifier, and whether the
+    /// member is an interface block's.
+    pub embedded_structs: Vec<(Span, bool)>,
+    /// Structure or block members without a declarator (`S;`).
+    pub anonymous_members: Vec<Span>,
     /// The qualifiers of interface block members that can disagree with their
     /// block: the qualifier, the block's storage, and what the qualifier is.
     pub block_member_qualifiers: Vec<(Span, StorageKind, MemberQualifier)>,
@@ -320,6 +326,22 @@ fn storage_kind(spec: &ast::TypeQualifierSpec) -> Option<StorageKind> {
 }
 
 impl Finder {
+    fn members(&mut self, fields: &[ast::StructFieldSpecifier], block: bool) {
+        for field in fields {
+            if matches!(
+                field.ty.ty.content,
+                ast::TypeSpecifierNonArrayData::Struct(_)
+            ) {
+                self.placement
+                    .embedded_structs
+                    .push((node_span(&field.ty), block));
+            }
+            if field.identifiers.is_empty() {
+                self.placement.anonymous_members.push(node_span(field));
+            }
+        }
+    }
+
     fn qualified(&mut self, qualifier: &ast::TypeQualifier, ty: &ast::TypeSpecifier) {
         use ast::TypeSpecifierNonArrayData as T;
         let mut facts = Qualified {
@@ -540,6 +562,7 @@ impl Visitor for Finder {
     }
 
     fn visit_struct_specifier(&mut self, specifier: &ast::StructSpecifier) -> Visit {
+        self.members(&specifier.fields, false);
         for field in &specifier.fields {
             let Some(qualifier) = &field.qualifier else {
                 continue;
@@ -567,6 +590,7 @@ impl Visitor for Finder {
         if let Some(identifier) = &block.identifier {
             self.declarator(0, &identifier.ident, identifier.array_spec.as_ref());
         }
+        self.members(&block.fields, true);
         let block_storage = storage_of(&block.qualifier).map_or(StorageKind::None, |(_, s)| s);
         for field in &block.fields {
             let Some(qualifier) = &field.qualifier else {

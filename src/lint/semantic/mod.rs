@@ -10,6 +10,7 @@ pub mod invalid_component;
 pub mod invalid_invariant;
 pub mod invalid_layout_qualifier;
 pub mod invalid_qualifier_use;
+pub mod invalid_struct_member;
 pub mod invalid_vertex_input;
 pub mod jump_outside_loop;
 pub mod late_redeclaration;
