@@ -57,7 +57,11 @@ fn stress_rate(input: &Input, settings: &Settings, samples: usize) -> Option<f64
         &types,
         &given,
         &[],
-        glint::flow::stress::StressOptions { samples, seed: 1 },
+        glint::flow::stress::StressOptions {
+            samples,
+            seed: 1,
+            fragment: first.stage == Some(glint::syntax::Stage::Fragment),
+        },
         &|_| 0,
     )
     .ok()?;

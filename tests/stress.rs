@@ -120,13 +120,121 @@ fn the_same_seed_gives_the_same_report() {
 
 #[test]
 fn what_the_evaluator_does_not_model_is_named() {
-    let (code, _, stderr) = stress("struct.frag", &[]);
+    // Derivatives need the neighbouring fragments, which one run has not.
+    let (code, _, stderr) = stress("derivative.frag", &[]);
     assert_eq!(code, 2, "{stderr}");
     assert!(
         stderr.contains("not supported by the evaluator"),
         "{stderr}"
     );
-    assert!(stderr.contains("`Light`"), "{stderr}");
+    assert!(stderr.contains("`fwidth`"), "{stderr}");
+}
+
+#[test]
+fn a_struct_input_is_sampled_member_by_member() {
+    let (code, report, stderr) = stress("struct.frag", &[]);
+    assert_eq!(code, 0, "{stderr}");
+    let names: Vec<&str> = report["inputs"]
+        .as_array()
+        .expect("inputs")
+        .iter()
+        .map(|i| i["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["light.position", "light.power", "p"]);
+    // The witness names the members, and pasted back runs that sample.
+    let result = output(&report, "result");
+    let input = result["input"].as_str().expect("input");
+    assert!(input.contains("light.position="), "{input}");
+    let (code, again, stderr) = stress_path(
+        "tests/data/stress/struct.frag",
+        &["--no-config", "--samples", "1", "--input", input],
+    );
+    assert_eq!(code, 0, "{stderr}");
+    assert_eq!(
+        number(&output(&again, "result")["f16"]["max_bits"]),
+        number(&result["f16"]["max_bits"])
+    );
+}
+
+#[test]
+fn arrays_and_structs_are_evaluated() {
+    // Constructors, indexing, members, assignment, `.length()`, arrays and
+    // structs passed to functions; every value is a sum of products of
+    // inputs, so nothing is NaN, and `w[1]` is 3 + 2 (+ 1: `copies[2] == one`).
+    let (code, report, stderr) = stress("aggregates.frag", &[]);
+    assert_eq!(code, 0, "{stderr}");
+    let lengths = output(&report, "result.w");
+    assert_eq!(number(&lengths["f32"]["max_bits"]), 0.0, "{lengths}");
+    assert_eq!(number(&lengths["f16"]["max_bits"]), 0.0, "{lengths}");
+    for component in ["result.x", "result.y", "result.z"] {
+        let o = output(&report, component);
+        assert_eq!(number(&o["f64"]["non_finite"]), 0.0, "{o}");
+        assert!(number(&o["f32"]["max_bits"]) > 0.0, "{o}");
+    }
+    // One multiplication of two inputs: half an ulp at most.
+    let (code, report, stderr) = stress("matrix_functions.frag", &[]);
+    assert_eq!(code, 0, "{stderr}");
+    let product = output(&report, "result.w");
+    assert!(
+        number(&product["f32"]["max_bits"]) <= 1.5f64.log2() + 1e-9,
+        "{product}"
+    );
+}
+
+/// `corpus/`'s shaders, every stage, in order.
+fn corpus_shaders(dir: &std::path::Path, out: &mut Vec<std::path::PathBuf>) {
+    let mut entries: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    entries.sort();
+    for path in entries {
+        if path.is_dir() {
+            corpus_shaders(&path, out);
+        } else if path.extension().is_some_and(|e| {
+            ["vert", "frag", "comp", "geom", "tesc", "tese"]
+                .iter()
+                .any(|x| e == *x)
+        }) {
+            out.push(path);
+        }
+    }
+}
+
+#[test]
+fn every_corpus_shader_runs_or_says_why() {
+    let root = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let mut shaders = Vec::new();
+    corpus_shaders(&root.join("corpus"), &mut shaders);
+    let mut listing = String::new();
+    let mut ran = 0;
+    for path in &shaders {
+        let shown = path.strip_prefix(&root).unwrap().display().to_string();
+        let (code, report, stderr) =
+            stress_path(&shown, &["--no-config", "--samples", "16"]);
+        match code {
+            0 => {
+                ran += 1;
+                assert!(!report["outputs"].as_array().unwrap().is_empty(), "{shown}");
+                listing.push_str(&format!("{shown}: runs\n"));
+            }
+            2 => {
+                let reason = stderr
+                    .trim()
+                    .split_once("`: ")
+                    .map_or(stderr.trim(), |(_, why)| why);
+                assert!(
+                    reason.starts_with("not supported by the evaluator")
+                        || reason.starts_with("the shader does not compile"),
+                    "{shown}: {stderr}"
+                );
+                listing.push_str(&format!("{shown}: {reason}\n"));
+            }
+            _ => panic!("{shown}: exit {code}: {stderr}"),
+        }
+    }
+    assert!(ran >= 36, "{listing}");
+    insta::assert_snapshot!(listing);
 }
 
 fn stress_path(path: &str, extra: &[&str]) -> (i32, serde_json::Value, String) {

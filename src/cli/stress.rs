@@ -39,6 +39,11 @@ pub struct StressArgs {
     /// The ulp bound of `--cross-check`.
     #[arg(long, default_value_t = DEFAULT_ULPS)]
     ulps: f64,
+    /// Also write a self-contained HTML report to this file: the error
+    /// table, the witnesses, the local error ranked and shown against the
+    /// source, and the first NaN or infinity.
+    #[arg(long, value_name = "FILE")]
+    html: Option<PathBuf>,
     /// The stage of the file.
     #[arg(long)]
     stage: Option<String>,
@@ -124,7 +129,49 @@ fn cross_check_gl(
         if legacy { "attribute" } else { "in" }
     );
     let mut body = String::new();
+    let mut declared_roots: Vec<&str> = Vec::new();
     for input in &evaluator.inputs {
+        if input.storage == "builtin" {
+            // A fixed-function input (compatibility profile): the generated
+            // vertex shader writes the outputs it is derived from.
+            let pair = crate::sema::builtins::builtins()
+                .varying_pairs
+                .iter()
+                .find(|pair| pair.input == input.root);
+            if let Some(pair) = pair {
+                if !declared_roots.contains(&input.root.as_str()) {
+                    declared_roots.push(&input.root);
+                    let leaves = evaluator
+                        .inputs
+                        .iter()
+                        .filter(|i| i.root == input.root)
+                        .count();
+                    let array = if input.aggregate {
+                        format!("[{leaves}]")
+                    } else {
+                        String::new()
+                    };
+                    vertex.push_str(&format!(
+                        "uniform {} glint_in_{}{array};\n",
+                        input.ty, input.root
+                    ));
+                }
+                let suffix = &input.name[input.root.len()..];
+                for output in &pair.outputs {
+                    body.push_str(&format!(
+                        "    {output}{suffix} = glint_in_{};\n",
+                        input.name
+                    ));
+                }
+                continue;
+            }
+        }
+        if input.aggregate && input.storage != "uniform" {
+            return Err(format!(
+                "the input `{}`, part of an array or struct (the driver cross-check passes on scalars, vectors and matrices)",
+                input.root
+            ));
+        }
         if input.ty.starts_with("mat") {
             return Err(format!(
                 "the matrix input `{}` (the driver cross-check sets vectors and scalars)",
@@ -178,9 +225,56 @@ fn cross_check_gl(
             }
         }
     }
+    // One texel per sampler and sample: a 1 x 1 texture on the driver's side.
+    let mut textures = Vec::new();
+    for (name, ty) in evaluator.samplers() {
+        let target = match ty.as_str() {
+            "sampler1D" => "1D",
+            "sampler2D" => "2D",
+            "sampler3D" => "3D",
+            "samplerCube" => "Cube",
+            "sampler2DRect" => "Rect",
+            _ => {
+                return Err(format!(
+                    "the sampler `{name}` of type `{ty}` (the driver cross-check binds 1D, 2D, 3D, cube and rectangle textures of unorm texels)"
+                ))
+            }
+        };
+        textures.push((name, target.to_owned()));
+    }
+    let texels: Vec<Vec<[u8; 4]>> = (0..drawn.len())
+        .map(|sample| {
+            (0..textures.len())
+                .map(|unit| {
+                    let mut state = seed
+                        ^ (sample as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)
+                        ^ (unit as u64 + 1).wrapping_mul(0xD6E8_FEB8_6659_FD93);
+                    let mut texel = [0u8; 4];
+                    for byte in &mut texel {
+                        // splitmix64
+                        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+                        let mut z = state;
+                        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+                        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+                        *byte = ((z ^ (z >> 31)) % 256) as u8;
+                    }
+                    texel
+                })
+                .collect()
+        })
+        .collect();
     let mut expected = Vec::new();
-    for values in &drawn {
-        expected.push(evaluator.run_f32(values).map_err(|u| u.0)?);
+    for (values, sample_texels) in drawn.iter().zip(&texels) {
+        let bound: Vec<(String, [f64; 4])> = textures
+            .iter()
+            .zip(sample_texels)
+            .map(|((name, _), texel)| {
+                // The unorm8 value k is k / 255 (OpenGL 4.6 §2.3.5.1), in f32.
+                let value = texel.map(|k| f64::from((f64::from(k) / 255.0) as f32));
+                (name.clone(), value)
+            })
+            .collect();
+        expected.push(evaluator.run_f32(values, &bound).map_err(|u| u.0)?);
     }
     let job = crate::oracle::gl::RenderJob {
         core: version.number >= 140 && version.profile != Profile::Compatibility,
@@ -198,6 +292,9 @@ fn cross_check_gl(
                         let name = match input.storage.as_str() {
                             "uniform" => input.name.clone(),
                             "in" | "varying" => format!("glint_in_{}", input.name),
+                            "builtin" if declared_roots.contains(&input.root.as_str()) => {
+                                format!("glint_in_{}", input.name)
+                            }
                             _ => return None,
                         };
                         Some((name, input.integer, value.clone()))
@@ -205,6 +302,8 @@ fn cross_check_gl(
                     .collect()
             })
             .collect(),
+        textures,
+        texels,
     };
     let (info, pixels) = crate::oracle::gl::render(&job, &crate::oracle::OracleOptions::default())
         .map_err(|why| format!("the driver: {why}"))?;
@@ -274,7 +373,8 @@ pub fn parse_inputs(texts: &[String]) -> Result<Vec<(String, Vec<f64>)>, String>
 }
 
 enum Checked {
-    Stress(crate::flow::stress::StressReport),
+    /// The report, and the main file's text (for `--html`).
+    Stress(crate::flow::stress::StressReport, String),
     Driver(CrossCheck),
 }
 
@@ -426,17 +526,25 @@ pub fn run(args: StressArgs) -> Result<ExitCode, ToolError> {
             crate::flow::stress::StressOptions {
                 samples: args.samples,
                 seed: args.seed,
+                fragment: first.stage == Some(crate::syntax::Stage::Fragment),
             },
             &line_of,
         )
-        .map(Checked::Stress)
+        .map(|report| Checked::Stress(report, parsed.sources.main().text.clone()))
         .map_err(|unsupported| format!("not supported by the evaluator: {}", unsupported.0))
     })
     .map_err(|what| ToolError::Io(format!("glint failed on `{shown}`: {what}")))?;
-    let report = match result.map_err(|why| ToolError::Usage(format!("`{shown}`: {why}")))? {
-        Checked::Stress(report) => report,
-        Checked::Driver(check) => return Ok(print_cross_check(&shown, &check, &args)),
-    };
+    let (report, source) =
+        match result.map_err(|why| ToolError::Usage(format!("`{shown}`: {why}")))? {
+            Checked::Stress(report, source) => (report, source),
+            Checked::Driver(check) => return Ok(print_cross_check(&shown, &check, &args)),
+        };
+    if let Some(html) = &args.html {
+        let page = crate::report::stress::render_html(&shown, &report, low_f32, &source);
+        std::fs::write(html, page).map_err(|e| {
+            ToolError::Io(format!("cannot write `{}`: {e}", html.display()))
+        })?;
+    }
     match args.format {
         ListFormat::Json => print!("{}", crate::report::stress::render_json(&shown, &report)),
         _ => print!(

@@ -93,6 +93,12 @@ pub struct InputRange {
     pub storage: String,
     /// The interpolation qualifier written on the input (`flat`...).
     pub interpolation: Option<&'static str>,
+    /// The variable the input is part of (`light` for `light.position`),
+    /// and where in its flattened value.
+    pub root: String,
+    pub offset: usize,
+    /// Part of a struct or array.
+    pub aggregate: bool,
 }
 
 /// The statistics of one output component.
@@ -165,6 +171,9 @@ pub struct StressReport {
 pub struct StressOptions {
     pub samples: usize,
     pub seed: u64,
+    /// A fragment shader: the compatibility profile's fixed-function
+    /// inputs (`gl_Color`, `gl_TexCoord[]`) are inputs to sample.
+    pub fragment: bool,
 }
 
 /// Loop iterations per run before the loop is stopped.
@@ -188,8 +197,12 @@ pub fn stress(
     options: StressOptions,
     line_of: &dyn Fn(Span) -> u32,
 ) -> Result<StressReport, Unsupported> {
-    let StressOptions { samples, seed } = options;
-    let program = Program::new(unit, resolution, renames, types)?;
+    let StressOptions {
+        samples,
+        seed,
+        fragment,
+    } = options;
+    let program = Program::new(unit, resolution, renames, types, fragment)?;
     let mut inputs = program.inputs(given)?;
     for (name, values) in fixed {
         let input = inputs.iter_mut().find(|i| &i.name == name).ok_or_else(|| {
@@ -264,6 +277,7 @@ pub fn stress(
                 &outputs,
                 (texture_seed, inputs_in),
                 k == 0,
+                None,
             )?;
             let slot = [0, 1, 0, 2][k];
             if k != 2 {
@@ -391,7 +405,7 @@ impl<'a> Evaluator<'a> {
         types: &'a HashMap<crate::sema::ids::NodeId, Ty>,
         given: &[GivenRange],
     ) -> Result<Evaluator<'a>, Unsupported> {
-        let program = Program::new(unit, resolution, renames, types)?;
+        let program = Program::new(unit, resolution, renames, types, true)?;
         let inputs = program.inputs(given)?;
         let outputs = program.outputs()?;
         if outputs.is_empty() {
@@ -438,10 +452,33 @@ impl<'a> Evaluator<'a> {
             .collect()
     }
 
-    /// The f32 run on `values` (by input): the outputs' components in
-    /// order, or `None` when the sample is discarded. A texture lookup is
-    /// refused: glint's sampled texels are not the driver's.
-    pub fn run_f32(&self, values: &[Vec<f64>]) -> Result<Option<Vec<f64>>, Unsupported> {
+    /// The samplers `main` may look up (uniforms), by name and type.
+    pub fn samplers(&self) -> Vec<(String, String)> {
+        let resolution = self.program.resolution;
+        let mut samplers: Vec<(String, String)> = resolution
+            .symbols
+            .iter()
+            .enumerate()
+            .filter(|(index, symbol)| {
+                symbol.depth == 0 && resolution.storage.get(index).copied() == Some("uniform")
+            })
+            .filter_map(|(_, symbol)| match &symbol.ty {
+                Ty::Opaque(ty) => Some((symbol.name.clone(), ty.clone())),
+                _ => None,
+            })
+            .collect();
+        samplers.sort();
+        samplers
+    }
+
+    /// The f32 run on `values` (by input) with `texels` (one per sampler,
+    /// returned by every lookup of it): the outputs' components in order,
+    /// or `None` when the sample is discarded.
+    pub fn run_f32(
+        &self,
+        values: &[Vec<f64>],
+        texels: &[(String, [f64; 4])],
+    ) -> Result<Option<Vec<f64>>, Unsupported> {
         let run = self.program.run(
             Precision::F32,
             &self.inputs,
@@ -449,12 +486,8 @@ impl<'a> Evaluator<'a> {
             &self.outputs,
             (0, Precision::F32),
             false,
+            Some(texels),
         )?;
-        if run.looked_up {
-            return Err(Unsupported(
-                "texture lookups (glint's sampled texels are not the driver's)".into(),
-            ));
-        }
         Ok((!run.discarded).then_some(run.outputs))
     }
 }
@@ -665,16 +698,17 @@ struct Program<'a> {
     functions: HashMap<String, &'a ast::FunctionDefinition>,
     main: &'a ast::FunctionDefinition,
     /// Global initializers, in order.
-    globals: Vec<(usize, &'a ast::Expr)>,
+    globals: Vec<(usize, &'a ast::Initializer)>,
     /// Interpolation qualifiers of globals, by symbol index.
     interpolation: HashMap<usize, &'static str>,
+    /// The compatibility-profile fragment inputs the shader reads, with
+    /// their types (the typer leaves those whose type changed with the version unknown).
+    builtin_types: Vec<(String, Ty)>,
 }
 
 /// What one run produced.
 struct Run {
     outputs: Vec<f64>,
-    /// A texture was sampled.
-    looked_up: bool,
     trip_limited: bool,
     discarded: bool,
     /// The first operation that gave a NaN or infinity from finite operands.
@@ -711,6 +745,11 @@ struct Machine<'p, 'a> {
     track_local: bool,
     local: HashMap<NodeId, LocalStat>,
     first_bad: Option<(NodeId, Span, String)>,
+    /// The matrix shape of the built-in call being evaluated (`transpose`).
+    result_shape: Option<(usize, usize)>,
+    /// For the driver cross-check: one texel per sampler for the whole run,
+    /// whatever the coordinates (the driver binds a 1 x 1 texture of it).
+    texels: Option<&'p [(String, [f64; 4])]>,
 }
 
 impl<'a> Program<'a> {
@@ -719,6 +758,7 @@ impl<'a> Program<'a> {
         resolution: &'a Resolution,
         renames: &'a Renames,
         types: &'a HashMap<crate::sema::ids::NodeId, Ty>,
+        fragment: bool,
     ) -> Result<Program<'a>, Unsupported> {
         let mut functions = HashMap::new();
         let mut globals = Vec::new();
@@ -770,14 +810,7 @@ impl<'a> Program<'a> {
                             if let (Some(index), Some(init)) =
                                 (resolution.symbol_declared(name), initializer)
                             {
-                                match &init.content {
-                                    ast::InitializerData::Simple(expr) => {
-                                        globals.push((index, &**expr))
-                                    }
-                                    ast::InitializerData::List(_) => {
-                                        return Err(Unsupported("initializer lists".into()))
-                                    }
-                                }
+                                globals.push((index, init));
                             }
                         }
                     }
@@ -788,6 +821,23 @@ impl<'a> Program<'a> {
         let main = *functions
             .get("main")
             .ok_or_else(|| Unsupported("the shader has no `main`".into()))?;
+        // The compatibility inputs the shader reads, typed by their variable
+        // rows: `gl_TexCoord` is `vec4[gl_MaxTextureCoords]`, at the minimum.
+        let mut builtin_types = Vec::new();
+        for row in &numeric_tables().compatibility_inputs {
+            if !fragment || !resolution.unresolved.iter().any(|u| u.name == row.name) {
+                continue;
+            }
+            let spelling = crate::sema::builtins::builtins()
+                .variable_rows(&row.name)
+                .find(|v| v.storage == "in" && v.presence.stages.iter().any(|s| s == "fragment"))
+                .map(|v| v.ty.clone())
+                .unwrap_or_default();
+            builtin_types.push((
+                row.name.clone(),
+                compatibility_type(&spelling, row.size_limit.as_deref()),
+            ));
+        }
         Ok(Program {
             resolution,
             renames,
@@ -796,6 +846,7 @@ impl<'a> Program<'a> {
             main,
             globals,
             interpolation,
+            builtin_types,
         })
     }
 
@@ -810,28 +861,43 @@ impl<'a> Program<'a> {
             if !matches!(storage, Some("in" | "uniform" | "varying" | "attribute")) {
                 continue;
             }
-            let Some(width) = numeric_width(&symbol.ty) else {
-                if matches!(symbol.ty, Ty::Opaque(_)) {
-                    continue; // samplers: lookups are unsupported where used
-                }
+            if matches!(symbol.ty, Ty::Opaque(_)) {
+                continue; // samplers: their lookups return sampled texels
+            }
+            // A struct or array is sampled leaf by leaf, each by its GLSL name.
+            let mut leaves = Vec::new();
+            if self
+                .leaves(symbol.name.clone(), &symbol.ty, 0, &mut leaves)
+                .is_none()
+            {
                 return Err(Unsupported(format!(
                     "the input `{}` of type `{}`",
                     symbol.name, symbol.ty
                 )));
-            };
-            let range = given.iter().rev().find(|g| g.name == symbol.name);
-            inputs.push(InputRange {
-                name: symbol.name.clone(),
-                components: width,
-                lo: range.map_or(-1.0, |r| r.lo),
-                hi: range.map_or(1.0, |r| r.hi),
-                given: range.is_some(),
-                fixed: None,
-                integer: matches!(symbol.ty.base(), Some(Base::Int | Base::UInt | Base::Bool)),
-                ty: symbol.ty.to_string(),
-                storage: storage.unwrap_or("").to_owned(),
-                interpolation: self.interpolation.get(&index).copied(),
-            });
+            }
+            for (name, ty, offset) in leaves {
+                // A leaf's own range wins over its variable's.
+                let range = given
+                    .iter()
+                    .rev()
+                    .find(|g| g.name == name)
+                    .or_else(|| given.iter().rev().find(|g| g.name == symbol.name));
+                inputs.push(InputRange {
+                    components: numeric_width(&ty).unwrap_or(1),
+                    lo: range.map_or(-1.0, |r| r.lo),
+                    hi: range.map_or(1.0, |r| r.hi),
+                    given: range.is_some(),
+                    fixed: None,
+                    integer: matches!(ty.base(), Some(Base::Int | Base::UInt | Base::Bool)),
+                    ty: ty.to_string(),
+                    storage: storage.unwrap_or("").to_owned(),
+                    interpolation: self.interpolation.get(&index).copied(),
+                    root: symbol.name.clone(),
+                    offset,
+                    aggregate: !matches!(symbol.ty, Ty::Scalar(_) | Ty::Vector(..) | Ty::Matrix(..)),
+                    name,
+                });
+            }
         }
         // Built-in inputs the shader reads, with the table's bounds.
         let mut builtins: Vec<&str> = self
@@ -888,7 +954,43 @@ impl<'a> Program<'a> {
                     .unwrap_or_default(),
                 storage: "builtin".to_owned(),
                 interpolation: None,
+                root: name.to_owned(),
+                offset: 0,
+                aggregate: false,
             });
+        }
+        // The fixed-function fragment inputs of the compatibility profile.
+        for (name, ty) in &self.builtin_types {
+            let row = numeric_tables()
+                .compatibility_inputs
+                .iter()
+                .find(|row| &row.name == name);
+            let range = given.iter().rev().find(|g| &g.name == name);
+            let mut leaves = Vec::new();
+            self.leaves(name.clone(), ty, 0, &mut leaves)
+                .ok_or_else(|| Unsupported(format!("the built-in `{name}` of type `{ty}`")))?;
+            for (leaf, leaf_ty, offset) in leaves {
+                let (lo, hi, given) = match (range, row.and_then(|r| r.min.zip(r.max))) {
+                    (Some(range), _) => (range.lo, range.hi, true),
+                    (None, Some((lo, hi))) => (lo, hi, true),
+                    (None, None) => (-1.0, 1.0, false),
+                };
+                inputs.push(InputRange {
+                    name: leaf,
+                    components: numeric_width(&leaf_ty).unwrap_or(1),
+                    lo,
+                    hi,
+                    given,
+                    fixed: None,
+                    integer: false,
+                    ty: leaf_ty.to_string(),
+                    storage: "builtin".to_owned(),
+                    interpolation: None,
+                    root: name.clone(),
+                    offset,
+                    aggregate: matches!(ty, Ty::Array(..)),
+                });
+            }
         }
         Ok(inputs)
     }
@@ -924,6 +1026,7 @@ impl<'a> Program<'a> {
         outputs: &[(String, usize, Option<usize>)],
         (texture_seed, texel_format): (u64, Precision),
         track_local: bool,
+        texels: Option<&[(String, [f64; 4])]>,
     ) -> Result<Run, Unsupported> {
         let mut machine = Machine {
             program: self,
@@ -939,6 +1042,8 @@ impl<'a> Program<'a> {
             track_local,
             local: HashMap::new(),
             first_bad: None,
+            result_shape: None,
+            texels,
         };
         for (input, value) in inputs.iter().zip(values) {
             let value: Vec<f64> = value.iter().map(|x| precision.round(*x)).collect();
@@ -946,10 +1051,29 @@ impl<'a> Program<'a> {
                 .resolution
                 .symbols
                 .iter()
-                .position(|s| s.depth == 0 && s.name == input.name)
+                .position(|s| s.depth == 0 && s.name == input.root)
             {
+                Some(index) if input.aggregate => {
+                    let size = self.size_of(&self.resolution.symbols[index].ty).unwrap_or(0);
+                    let whole = machine
+                        .vars
+                        .entry(index)
+                        .or_insert_with(|| vec![f64::NAN; size]);
+                    for (k, x) in value.into_iter().enumerate() {
+                        if let Some(slot) = whole.get_mut(input.offset + k) {
+                            *slot = x;
+                        }
+                    }
+                }
                 Some(index) => {
                     machine.vars.insert(index, value);
+                }
+                None if input.aggregate => {
+                    let whole = machine.builtins.entry(input.root.clone()).or_default();
+                    if whole.len() < input.offset + value.len() {
+                        whole.resize(input.offset + value.len(), f64::NAN);
+                    }
+                    whole[input.offset..input.offset + value.len()].copy_from_slice(&value);
                 }
                 None => {
                     let mut full = value.clone();
@@ -961,8 +1085,8 @@ impl<'a> Program<'a> {
                 }
             }
         }
-        for (index, expr) in &self.globals {
-            let value = machine.expr(expr)?;
+        for (index, initializer) in &self.globals {
+            let value = machine.initializer(initializer)?;
             machine.vars.insert(*index, value);
         }
         let mut discarded = false;
@@ -974,7 +1098,6 @@ impl<'a> Program<'a> {
         if discarded {
             return Ok(Run {
                 outputs: Vec::new(),
-                looked_up: machine.lookups > 0,
                 trip_limited: machine.trip_limited,
                 discarded,
                 first_bad: machine.first_bad,
@@ -994,12 +1117,35 @@ impl<'a> Program<'a> {
         }
         Ok(Run {
             outputs: out,
-            looked_up: machine.lookups > 0,
             trip_limited: machine.trip_limited,
             discarded,
             first_bad: machine.first_bad,
             local: machine.local,
         })
+    }
+}
+
+/// A built-in variable row's type (`vec4[]`), an array sized by the
+/// row's limit (`gl_MaxTextureCoords`) at its minimum value.
+fn compatibility_type(spelling: &str, size_limit: Option<&str>) -> Ty {
+    let element = crate::sema::types::from_table(spelling.split('[').next().unwrap_or(""));
+    match spelling.split_once('[') {
+        None => element,
+        Some((_, size)) => {
+            let size = size.trim_end_matches(']');
+            let size = if size.is_empty() {
+                size_limit.unwrap_or("")
+            } else {
+                size
+            };
+            let n = size.parse::<i64>().ok().or_else(|| {
+                crate::sema::consteval::ImplementationLimits { factor: 1 }.limit(size)
+            });
+            match n.and_then(|n| u32::try_from(n).ok()) {
+                Some(n) => Ty::Array(Box::new(element), Some(n)),
+                None => Ty::Unknown,
+            }
+        }
     }
 }
 
@@ -1021,17 +1167,110 @@ fn matrix_shape(ty: &Ty) -> Option<(usize, usize)> {
     }
 }
 
+/// Components of one value at most: an array or struct past this is refused
+/// (bad input never takes unbounded memory).
+const VALUE_LIMIT: usize = 1 << 16;
+
+impl Program<'_> {
+    /// Components of a value of `ty`, flattened: arrays element after
+    /// element, structs member after member, matrices column by column.
+    /// `None` for a type without a size (an unsized array, a sampler).
+    fn size_of(&self, ty: &Ty) -> Option<usize> {
+        self.size_within(ty, 0).filter(|&n| n <= VALUE_LIMIT)
+    }
+
+    fn size_within(&self, ty: &Ty, depth: usize) -> Option<usize> {
+        if depth > 16 {
+            return None;
+        }
+        match ty {
+            Ty::Array(element, Some(n)) => self
+                .size_within(element, depth + 1)?
+                .checked_mul(*n as usize)
+                .filter(|&n| n <= VALUE_LIMIT),
+            Ty::Named(name) => {
+                let members = self.resolution.members.get(name)?;
+                let mut total = 0usize;
+                for (_, member) in members {
+                    total = total.checked_add(self.size_within(member, depth + 1)?)?;
+                }
+                (total <= VALUE_LIMIT).then_some(total)
+            }
+            other => numeric_width(other),
+        }
+    }
+
+    /// A struct member's offset in the flattened struct, and its type.
+    fn member(&self, ty: &Ty, field: &str) -> Option<(usize, Ty)> {
+        let Ty::Named(name) = ty else { return None };
+        let mut offset = 0;
+        for (member, member_ty) in self.resolution.members.get(name)? {
+            if member == field {
+                return Some((offset, member_ty.clone()));
+            }
+            offset += self.size_of(member_ty)?;
+        }
+        None
+    }
+
+    /// The scalars, vectors and matrices inside a value of `ty`, each with
+    /// the name GLSL gives it (`light.position`, `weights[2]`) and its offset.
+    fn leaves(
+        &self,
+        name: String,
+        ty: &Ty,
+        offset: usize,
+        out: &mut Vec<(String, Ty, usize)>,
+    ) -> Option<()> {
+        match ty {
+            Ty::Array(element, Some(n)) => {
+                let size = self.size_of(element)?;
+                for i in 0..*n as usize {
+                    self.leaves(format!("{name}[{i}]"), element, offset + i * size, out)?;
+                }
+            }
+            Ty::Named(struct_name) => {
+                let mut at = offset;
+                for (member, member_ty) in self.resolution.members.get(struct_name)? {
+                    self.leaves(format!("{name}.{member}"), member_ty, at, out)?;
+                    at += self.size_of(member_ty)?;
+                }
+            }
+            other => {
+                numeric_width(other)?;
+                out.push((name, other.clone(), offset));
+            }
+        }
+        Some(())
+    }
+}
+
 impl Machine<'_, '_> {
     fn r(&self, x: f64) -> f64 {
         self.precision.round(x)
     }
 
     fn ty(&self, expr: &ast::Expr) -> Ty {
-        self.program
+        let ty = self
+            .program
             .types
             .get(&crate::sema::ids::NodeId::of(expr))
             .cloned()
-            .unwrap_or(Ty::Unknown)
+            .unwrap_or(Ty::Unknown);
+        if let (Ty::Unknown, ast::ExprData::Variable(name)) = (&ty, &expr.content) {
+            if self.program.resolution.symbol_used(name).is_none() {
+                let original = self.program.renames.original(&name.0);
+                if let Some((_, ty)) = self
+                    .program
+                    .builtin_types
+                    .iter()
+                    .find(|(n, _)| n == original)
+                {
+                    return ty.clone();
+                }
+            }
+        }
+        ty
     }
 
     fn block(&mut self, statements: &[ast::Statement]) -> Result<Flow, Unsupported> {
@@ -1171,21 +1410,49 @@ impl Machine<'_, '_> {
                 continue;
             };
             let ty = &self.program.resolution.symbols[index].ty;
-            let width = numeric_width(ty)
-                .ok_or_else(|| Unsupported(format!("the local `{}` of type `{ty}`", name.0)))?;
-            let value = match initializer.map(|i| &i.content) {
-                Some(ast::InitializerData::Simple(expr)) => self.expr(expr)?,
-                Some(ast::InitializerData::List(_)) => {
-                    return Err(Unsupported("initializer lists".into()))
-                }
-                None => vec![0.0; width],
+            let width = self.program.size_of(ty);
+            let value = match initializer {
+                Some(initializer) => self.initializer(initializer)?,
+                None => vec![
+                    0.0;
+                    width.ok_or_else(|| Unsupported(format!(
+                        "the local `{}` of type `{ty}`",
+                        name.0
+                    )))?
+                ],
             };
-            if value.len() != width {
-                return Err(Unsupported(format!("the initializer of `{}`", name.0)));
+            // An array declared without a size takes its initializer's.
+            let fits = match (width, ty) {
+                (Some(width), _) => value.len() == width,
+                (None, Ty::Array(element, None)) => self
+                    .program
+                    .size_of(element)
+                    .is_some_and(|e| e > 0 && value.len() % e == 0),
+                _ => false,
+            };
+            if !fits {
+                return Err(Unsupported(format!(
+                    "the local `{}` of type `{ty}`",
+                    name.0
+                )));
             }
             self.vars.insert(index, value);
         }
         Ok(())
+    }
+
+    /// `= e` or `= { a, b }` (GLSL 4.60 §4.1.11), flattened.
+    fn initializer(&mut self, initializer: &ast::Initializer) -> Result<Vec<f64>, Unsupported> {
+        match &initializer.content {
+            ast::InitializerData::Simple(expr) => self.expr(expr),
+            ast::InitializerData::List(items) => {
+                let mut flat = Vec::new();
+                for item in items {
+                    flat.extend(self.initializer(item)?);
+                }
+                Ok(flat)
+            }
+        }
     }
 
     fn truth(&mut self, expr: &ast::Expr) -> Result<bool, Unsupported> {
@@ -1227,48 +1494,106 @@ impl Machine<'_, '_> {
     }
 
     fn write(&mut self, target: &ast::Expr, value: Vec<f64>) -> Result<(), Unsupported> {
-        match &target.content {
-            ast::ExprData::Variable(name) => {
-                self.store(name, value);
-                Ok(())
+        let (name, positions) = self.place(target)?;
+        let Some(positions) = positions else {
+            self.store(name, value);
+            return Ok(());
+        };
+        let size = match self.program.resolution.symbol_used(name) {
+            Some(index) => self
+                .program
+                .size_of(&self.program.resolution.symbols[index].ty),
+            None => None,
+        };
+        let mut old = match self.read(name) {
+            Ok(old) => old,
+            Err(_) => vec![f64::NAN; size.unwrap_or(4)],
+        };
+        for (k, &p) in positions.iter().enumerate() {
+            if p >= old.len() {
+                if p >= VALUE_LIMIT {
+                    continue;
+                }
+                old.resize(p + 1, f64::NAN);
             }
+            old[p] = value.get(k).or(value.first()).copied().unwrap_or(f64::NAN);
+        }
+        self.store(name, old);
+        Ok(())
+    }
+
+    /// What an assignment writes: the variable, and the positions in its
+    /// flattened value (`None`: all of it). An index past the end writes
+    /// nothing (GLSL 4.60 §5.9 leaves it undefined).
+    fn place<'e>(
+        &mut self,
+        target: &'e ast::Expr,
+    ) -> Result<(&'e ast::Identifier, Option<Vec<usize>>), Unsupported> {
+        let pick = |base: &Option<Vec<usize>>, i: usize| -> Option<usize> {
+            match base {
+                Some(positions) => positions.get(i).copied(),
+                None => Some(i),
+            }
+        };
+        match &target.content {
+            ast::ExprData::Variable(name) => Ok((name, None)),
             ast::ExprData::Dot(base, field) => {
-                let ast::ExprData::Variable(name) = &base.content else {
-                    return Err(Unsupported("a write through a nested member".into()));
-                };
+                let base_ty = self.ty(base);
+                let (name, outer) = self.place(base)?;
+                if let Some((offset, member_ty)) = self.program.member(&base_ty, &field.0) {
+                    let size = self
+                        .program
+                        .size_of(&member_ty)
+                        .ok_or_else(|| Unsupported(format!("the member `{}`", field.0)))?;
+                    let positions = (offset..offset + size)
+                        .filter_map(|i| pick(&outer, i))
+                        .collect();
+                    return Ok((name, Some(positions)));
+                }
                 let indices = swizzle(&field.0)
                     .ok_or_else(|| Unsupported(format!("the member `{}`", field.0)))?;
-                let mut old = match self.read(name) {
-                    Ok(old) => old,
-                    Err(_) => vec![f64::NAN; 4],
-                };
-                for (k, &i) in indices.iter().enumerate() {
-                    if i >= old.len() {
-                        old.resize(i + 1, f64::NAN);
-                    }
-                    old[i] = value.get(k).or(value.first()).copied().unwrap_or(f64::NAN);
-                }
-                self.store(name, old);
-                Ok(())
+                let positions = indices
+                    .into_iter()
+                    .filter_map(|i| pick(&outer, i))
+                    .collect();
+                Ok((name, Some(positions)))
             }
             ast::ExprData::Bracket(base, index) => {
-                let ast::ExprData::Variable(name) = &base.content else {
-                    return Err(Unsupported("a write through a nested index".into()));
-                };
-                let i = self.expr(index)?.first().copied().unwrap_or(0.0) as usize;
-                let mut old = self.read(name)?;
-                if let Some((_, rows)) = matrix_shape(&self.ty(base)) {
-                    // A column.
-                    for (k, v) in value.iter().take(rows).enumerate() {
-                        if let Some(slot) = old.get_mut(i * rows + k) {
-                            *slot = *v;
+                let base_ty = self.ty(base);
+                let i = self.expr(index)?.first().copied().unwrap_or(0.0);
+                let (name, outer) = self.place(base)?;
+                let (start, size) = match &base_ty {
+                    Ty::Array(element, _) => {
+                        let size = self
+                            .program
+                            .size_of(element)
+                            .ok_or_else(|| Unsupported("an array of this type".into()))?;
+                        let length = match &base_ty {
+                            Ty::Array(_, Some(n)) => Some(*n as f64),
+                            _ => None,
+                        };
+                        if i < 0.0 || length.is_some_and(|n| i >= n) {
+                            return Ok((name, Some(Vec::new())));
                         }
+                        (i as usize * size, size)
                     }
-                } else if i < old.len() {
-                    old[i] = value.first().copied().unwrap_or(f64::NAN);
-                }
-                self.store(name, old);
-                Ok(())
+                    Ty::Matrix(columns, rows) => {
+                        if i < 0.0 || i >= f64::from(*columns) {
+                            return Ok((name, Some(Vec::new())));
+                        }
+                        (i as usize * usize::from(*rows), usize::from(*rows))
+                    }
+                    _ => {
+                        if i < 0.0 || i >= 4.0 {
+                            return Ok((name, Some(Vec::new())));
+                        }
+                        (i as usize, 1)
+                    }
+                };
+                let positions = (start..start + size)
+                    .filter_map(|k| pick(&outer, k))
+                    .collect();
+                Ok((name, Some(positions)))
             }
             _ => Err(Unsupported("an assignment to this expression".into())),
         }
@@ -1326,6 +1651,12 @@ impl Machine<'_, '_> {
                     B::Or => {
                         let l = self.truth(left)?;
                         Ok(vec![f64::from(u8::from(l || self.truth(right)?))])
+                    }
+                    B::Equal | B::NonEqual => {
+                        // Any two values of one type, component by component (§5.9).
+                        let a = self.expr(left)?;
+                        let b = self.expr(right)?;
+                        self.binary(&op.content, &a, &b, integer)
                     }
                     _ => {
                         let (lt, rt) = (self.ty(left), self.ty(right));
@@ -1400,14 +1731,40 @@ impl Machine<'_, '_> {
                         .map(|k| b.get(i * rows + k).copied().unwrap_or(f64::NAN))
                         .collect());
                 }
+                if let Ty::Array(element, length) = &base_ty {
+                    let size = self
+                        .program
+                        .size_of(element)
+                        .ok_or_else(|| Unsupported(format!("an array of `{element}`")))?;
+                    let i = self.expr(index)?.first().copied().unwrap_or(0.0);
+                    let length = length.map_or(b.len() / size.max(1), |n| n as usize);
+                    // Past the end: undefined (GLSL 4.60 §5.9), NaN here.
+                    if i < 0.0 || i as usize >= length {
+                        return Ok(vec![f64::NAN; size]);
+                    }
+                    let start = i as usize * size;
+                    return Ok((start..start + size)
+                        .map(|k| b.get(k).copied().unwrap_or(f64::NAN))
+                        .collect());
+                }
                 if !matches!(base_ty, Ty::Vector(..)) {
-                    return Err(Unsupported("indexing an array".into()));
+                    return Err(Unsupported(format!("indexing a value of type `{base_ty}`")));
                 }
                 let i = self.expr(index)?.first().copied().unwrap_or(0.0);
                 Ok(vec![b.get(i as usize).copied().unwrap_or(f64::NAN)])
             }
             ast::ExprData::Dot(base, field) => {
                 let b = self.expr(base)?;
+                let base_ty = self.ty(base);
+                if let Some((offset, member_ty)) = self.program.member(&base_ty, &field.0) {
+                    let size = self
+                        .program
+                        .size_of(&member_ty)
+                        .ok_or_else(|| Unsupported(format!("the member `{}`", field.0)))?;
+                    return Ok((offset..offset + size)
+                        .map(|k| b.get(k).copied().unwrap_or(f64::NAN))
+                        .collect());
+                }
                 let indices = swizzle(&field.0)
                     .filter(|_| plain(&self.ty(base)) || base_is_builtin(base))
                     .ok_or_else(|| Unsupported(format!("the member `{}`", field.0)))?;
@@ -1503,6 +1860,21 @@ impl Machine<'_, '_> {
         let name = match &function.content {
             ast::FunIdentifierData::TypeSpecifier(_) => {
                 let ty = self.ty(expr);
+                if matches!(ty, Ty::Array(..) | Ty::Named(_)) {
+                    // An array or struct constructor: its arguments in order (§5.4.3, §5.4.4).
+                    let size = self
+                        .program
+                        .size_of(&ty)
+                        .ok_or_else(|| Unsupported(format!("the constructor of `{ty}`")))?;
+                    let mut flat = Vec::new();
+                    for argument in arguments {
+                        flat.extend(self.expr(argument)?);
+                    }
+                    if flat.len() != size {
+                        return Err(Unsupported(format!("the constructor of `{ty}`")));
+                    }
+                    return Ok(flat);
+                }
                 let width = numeric_width(&ty)
                     .ok_or_else(|| Unsupported(format!("the constructor of `{ty}`")))?;
                 if let Some((columns, rows)) = matrix_shape(&ty) {
@@ -1528,6 +1900,11 @@ impl Machine<'_, '_> {
             }
             ast::FunIdentifierData::Expr(callee) => match &callee.content {
                 ast::ExprData::Variable(name) => self.program.renames.original(&name.0).to_owned(),
+                ast::ExprData::Dot(object, method)
+                    if self.program.renames.original(&method.0) == "length" =>
+                {
+                    return self.length_method(object);
+                }
                 _ => return Err(Unsupported("a method call".into())),
             },
         };
@@ -1535,12 +1912,19 @@ impl Machine<'_, '_> {
             return self.user_call(definition, arguments);
         }
         if numeric_tables().is_lookup(&name) {
-            return self.lookup(expr, arguments);
+            return self.lookup(expr, &name, arguments);
         }
         let values: Vec<Vec<f64>> = arguments
             .iter()
             .map(|a| self.expr(a))
             .collect::<Result<_, _>>()?;
+        self.result_shape = matrix_shape(&self.ty(expr)).or_else(|| match arguments {
+            // The typer may leave `transpose`'s result unknown: its argument's shape, swapped.
+            [argument] if name == "transpose" => {
+                matrix_shape(&self.ty(argument)).map(|(columns, rows)| (rows, columns))
+            }
+            _ => None,
+        });
         let result = self
             .builtin(&name, &values)
             .ok_or_else(|| Unsupported(format!("the built-in `{name}`")))?;
@@ -1557,6 +1941,22 @@ impl Machine<'_, '_> {
             self.note_non_finite(expr, &name, &operands, &result);
         }
         Ok(result)
+    }
+
+    /// `a.length()`: an array's elements, a vector's components, a matrix's
+    /// columns (GLSL 4.60 §5.9); a runtime-sized array's from its value.
+    fn length_method(&mut self, object: &ast::Expr) -> Result<Vec<f64>, Unsupported> {
+        let n = match self.ty(object) {
+            Ty::Array(_, Some(n)) => n as usize,
+            Ty::Array(element, None) => {
+                let size = self.program.size_of(&element).unwrap_or(0).max(1);
+                self.expr(object)?.len() / size
+            }
+            Ty::Vector(_, n) => usize::from(n),
+            Ty::Matrix(columns, _) => usize::from(columns),
+            other => return Err(Unsupported(format!("`length()` of a `{other}`"))),
+        };
+        Ok(vec![n as f64])
     }
 
     /// `matN(...)`: a scalar on the diagonal, a matrix resized (identity
@@ -1692,6 +2092,7 @@ impl Machine<'_, '_> {
     fn lookup(
         &mut self,
         expr: &ast::Expr,
+        function: &str,
         arguments: &[ast::Expr],
     ) -> Result<Vec<f64>, Unsupported> {
         for argument in arguments.iter().skip(1) {
@@ -1700,6 +2101,28 @@ impl Machine<'_, '_> {
             }
         }
         let width = numeric_width(&self.ty(expr)).unwrap_or(4);
+        if let Some(texels) = self.texels {
+            if function.starts_with("texelFetch") || function.starts_with("textureGather") {
+                // The driver's result depends on the coordinates or on
+                // four texels, not on the one texel bound.
+                return Err(Unsupported(format!(
+                    "`{function}` (the driver cross-check binds one texel per sampler)"
+                )));
+            }
+            let name = match arguments.first().map(|a| &a.content) {
+                Some(ast::ExprData::Variable(name)) => {
+                    self.program.resolution.symbol_used(name).map(|index| {
+                        self.program.resolution.symbols[index].name.clone()
+                    })
+                }
+                _ => None,
+            };
+            let texel = name
+                .and_then(|name| texels.iter().find(|(n, _)| *n == name))
+                .ok_or_else(|| Unsupported("a lookup of a sampler glint binds no texel to".into()))?;
+            self.lookups += 1;
+            return Ok(texel.1.iter().take(width).copied().collect());
+        }
         let place = u64::from(node_span(expr).start);
         self.lookups += 1;
         let mut state = self.texture_seed
@@ -1827,8 +2250,11 @@ impl Machine<'_, '_> {
             let value = if reads {
                 self.expr(argument)?
             } else {
-                let width = numeric_width(&self.program.resolution.symbols[index].ty)
-                    .ok_or_else(|| Unsupported("a parameter of this type".into()))?;
+                let ty = &self.program.resolution.symbols[index].ty;
+                let width = self
+                    .program
+                    .size_of(ty)
+                    .ok_or_else(|| Unsupported(format!("an `out` parameter of type `{ty}`")))?;
                 vec![0.0; width]
             };
             bound.push((index, value, writes.then_some(argument)));
@@ -1953,13 +2379,83 @@ impl Machine<'_, '_> {
             }
             ("matrixCompMult", 2) => per(self, &|a| a[0] * a[1]),
             ("transpose", 1) => {
-                // Square matrices (the typer gives the shape of others).
+                // The result's shape from the typer; a square one from the size.
                 let n = (values[0].len() as f64).sqrt() as usize;
-                if n * n != values[0].len() {
+                let (columns, rows) = self.result_shape.unwrap_or((n, n));
+                if columns * rows != values[0].len() {
                     return None;
                 }
-                (0..n * n).map(|i| values[0][(i % n) * n + i / n]).collect()
+                // Result (column c, row r) is the argument's (column r, row c).
+                (0..columns * rows)
+                    .map(|i| values[0][(i % rows) * columns + i / rows])
+                    .collect()
             }
+            ("outerProduct", 2) => {
+                // c * r^T: column j is c scaled by r[j] (GLSL 4.60 §8.6).
+                let (c, rr) = (&values[0], &values[1]);
+                rr.iter()
+                    .flat_map(|y| c.iter().map(move |x| (x, y)))
+                    .map(|(x, y)| r(x * y))
+                    .collect()
+            }
+            ("determinant", 1) => {
+                let n = (values[0].len() as f64).sqrt() as usize;
+                if n * n != values[0].len() || !(2..=4).contains(&n) {
+                    return None;
+                }
+                vec![determinant(&values[0], n, &r)]
+            }
+            ("inverse", 1) => {
+                // The adjugate over the determinant, each cofactor a
+                // determinant of a minor (GLSL 4.60 §8.6 leaves a singular
+                // matrix's inverse undefined: here infinite or NaN).
+                let n = (values[0].len() as f64).sqrt() as usize;
+                if n * n != values[0].len() || !(2..=4).contains(&n) {
+                    return None;
+                }
+                let m = &values[0];
+                let d = determinant(m, n, &r);
+                let mut out = vec![0.0; n * n];
+                for row in 0..n {
+                    for column in 0..n {
+                        // inverse(row, column) = cofactor(column, row) / det.
+                        let minor: Vec<f64> = (0..n)
+                            .filter(|&c| c != row)
+                            .flat_map(|c| {
+                                (0..n).filter(|&w| w != column).map(move |w| m[c * n + w])
+                            })
+                            .collect();
+                        let sign = if (row + column) % 2 == 0 { 1.0 } else { -1.0 };
+                        let cofactor = if n == 2 {
+                            sign * minor[0]
+                        } else {
+                            sign * determinant(&minor, n - 1, &r)
+                        };
+                        out[column * n + row] = r(cofactor / d);
+                    }
+                }
+                out
+            }
+            ("sinh", 1) => per(self, &|a| a[0].sinh()),
+            ("cosh", 1) => per(self, &|a| a[0].cosh()),
+            ("tanh", 1) => per(self, &|a| a[0].tanh()),
+            ("asinh", 1) => per(self, &|a| a[0].asinh()),
+            ("acosh", 1) => per(self, &|a| a[0].acosh()),
+            ("atanh", 1) => per(self, &|a| a[0].atanh()),
+            ("trunc", 1) => per(self, &|a| a[0].trunc()),
+            // The direction of a half is the implementation's (§8.3): to even, as Mesa.
+            ("round" | "roundEven", 1) => per(self, &|a| a[0].round_ties_even()),
+            ("lessThan", 2) => per(self, &|a| f64::from(u8::from(a[0] < a[1]))),
+            ("lessThanEqual", 2) => per(self, &|a| f64::from(u8::from(a[0] <= a[1]))),
+            ("greaterThan", 2) => per(self, &|a| f64::from(u8::from(a[0] > a[1]))),
+            ("greaterThanEqual", 2) => per(self, &|a| f64::from(u8::from(a[0] >= a[1]))),
+            ("equal", 2) => per(self, &|a| f64::from(u8::from(a[0] == a[1]))),
+            ("notEqual", 2) => per(self, &|a| f64::from(u8::from(a[0] != a[1]))),
+            ("not", 1) => per(self, &|a| f64::from(u8::from(a[0] == 0.0))),
+            ("any", 1) => vec![f64::from(u8::from(values[0].iter().any(|x| *x != 0.0)))],
+            ("all", 1) => vec![f64::from(u8::from(values[0].iter().all(|x| *x != 0.0)))],
+            ("isnan", 1) => per(self, &|a| f64::from(u8::from(a[0].is_nan()))),
+            ("isinf", 1) => per(self, &|a| f64::from(u8::from(a[0].is_infinite()))),
             ("reflect", 2) => {
                 // I - 2 * dot(N, I) * N
                 let d = dot(&values[1], &values[0]);
@@ -2004,6 +2500,24 @@ impl Machine<'_, '_> {
             _ => return None,
         })
     }
+}
+
+/// The determinant of an n x n matrix stored column by column, by cofactor
+/// expansion down the first column, each operation rounded by `r`.
+fn determinant(m: &[f64], n: usize, r: &dyn Fn(f64) -> f64) -> f64 {
+    if n == 2 {
+        return r(r(m[0] * m[3]) - r(m[2] * m[1]));
+    }
+    let mut sum = 0.0;
+    for row in 0..n {
+        // The minor without `row` and column 0.
+        let minor: Vec<f64> = (1..n)
+            .flat_map(|c| (0..n).filter(|&w| w != row).map(move |w| m[c * n + w]))
+            .collect();
+        let term = r(m[row] * determinant(&minor, n - 1, r));
+        sum = if row % 2 == 0 { r(sum + term) } else { r(sum - term) };
+    }
+    sum
 }
 
 fn binary_symbol(op: &ast::BinaryOpData) -> &'static str {

@@ -254,6 +254,12 @@ pub struct RenderJob {
     pub width: usize,
     /// Per sample: (uniform name, integer, values).
     pub samples: Vec<Vec<(String, bool, Vec<f64>)>>,
+    /// The samplers to bind a texture to: (uniform name, target: `1D`,
+    /// `2D`, `3D`, `Cube` or `Rect`). Each is a 1 x 1 texture of one RGBA8
+    /// texel, sampled nearest, so that every lookup returns that texel.
+    pub textures: Vec<(String, String)>,
+    /// Per sample, the texel of each texture (unorm bytes), in `textures` order.
+    pub texels: Vec<Vec<[u8; 4]>>,
 }
 
 /// The pixels of a render job, in sample order, or why there are none (no
@@ -335,8 +341,22 @@ fn encode_render(job: &RenderJob) -> Vec<u8> {
     frame(&mut out, job.vertex.as_bytes());
     frame(&mut out, job.fragment.as_bytes());
     frame(&mut out, job.width.to_string().as_bytes());
+    frame(&mut out, job.textures.len().to_string().as_bytes());
+    for (name, target) in &job.textures {
+        frame(&mut out, name.as_bytes());
+        frame(&mut out, target.as_bytes());
+    }
     frame(&mut out, job.samples.len().to_string().as_bytes());
-    for sample in &job.samples {
+    for (index, sample) in job.samples.iter().enumerate() {
+        for k in 0..job.textures.len() {
+            let texel = job
+                .texels
+                .get(index)
+                .and_then(|t| t.get(k))
+                .copied()
+                .unwrap_or([0; 4]);
+            frame(&mut out, &texel);
+        }
         frame(&mut out, sample.len().to_string().as_bytes());
         for (name, integer, values) in sample {
             frame(&mut out, name.as_bytes());
@@ -354,7 +374,9 @@ struct RequestedRender {
     vertex: String,
     fragment: String,
     width: usize,
+    textures: Vec<(String, String)>,
     samples: Vec<Vec<(String, bool, Vec<f32>)>>,
+    texels: Vec<Vec<[u8; 4]>>,
 }
 
 fn decode_render(mut input: &[u8]) -> Result<RequestedRender, String> {
@@ -373,12 +395,31 @@ fn decode_render(mut input: &[u8]) -> Result<RequestedRender, String> {
     let vertex = text(unframe(&mut input).ok_or_else(bad)?);
     let fragment = text(unframe(&mut input).ok_or_else(bad)?);
     let width = number(unframe(&mut input).ok_or_else(bad)?)?;
+    let texture_count = number(unframe(&mut input).ok_or_else(bad)?)?;
+    if texture_count > 16 {
+        return Err(bad());
+    }
+    let mut textures = Vec::new();
+    for _ in 0..texture_count {
+        let name = text(unframe(&mut input).ok_or_else(bad)?);
+        let target = text(unframe(&mut input).ok_or_else(bad)?);
+        textures.push((name, target));
+    }
     let count = number(unframe(&mut input).ok_or_else(bad)?)?;
     if width == 0 || count > 1 << 16 {
         return Err(bad());
     }
     let mut samples = Vec::new();
+    let mut texels = Vec::new();
     for _ in 0..count {
+        let mut sample_texels = Vec::new();
+        for _ in 0..texture_count {
+            match unframe(&mut input).ok_or_else(bad)? {
+                [r, g, b, a] => sample_texels.push([*r, *g, *b, *a]),
+                _ => return Err(bad()),
+            }
+        }
+        texels.push(sample_texels);
         let uniforms = number(unframe(&mut input).ok_or_else(bad)?)?;
         let mut sample = Vec::new();
         for _ in 0..uniforms {
@@ -398,7 +439,9 @@ fn decode_render(mut input: &[u8]) -> Result<RequestedRender, String> {
         vertex,
         fragment,
         width,
+        textures,
         samples,
+        texels,
     })
 }
 
@@ -736,6 +779,7 @@ pub fn child_main(request: &Path) -> i32 {
                 &job.vertex,
                 &job.fragment,
                 job.width,
+                (&job.textures, &job.texels),
                 &job.samples,
             )
         }) {
@@ -1000,6 +1044,7 @@ mod driver {
             vertex: &str,
             fragment: &str,
             width: usize,
+            (textures, texels): (&[(String, String)], &[Vec<[u8; 4]>]),
             samples: &[Vec<(String, bool, Vec<f32>)>],
         ) -> Result<Vec<[f32; 4]>, String> {
             let width = width.max(1);
@@ -1096,9 +1141,96 @@ mod driver {
                     gl.enable_vertex_attrib_array(0);
                     gl.vertex_attrib_pointer_f32(0, 2, glow::FLOAT, false, 0, 0);
                     gl.use_program(Some(program));
+                    // Units from 1: unit 0 keeps the framebuffer's texture.
+                    let mut bound = Vec::new();
+                    for (unit, (name, target)) in textures.iter().enumerate() {
+                        let target = match target.as_str() {
+                            "1D" => glow::TEXTURE_1D,
+                            "3D" => glow::TEXTURE_3D,
+                            "Cube" => glow::TEXTURE_CUBE_MAP,
+                            "Rect" => glow::TEXTURE_RECTANGLE,
+                            _ => glow::TEXTURE_2D,
+                        };
+                        let texture = gl.create_texture()?;
+                        gl.active_texture(glow::TEXTURE1 + unit as u32);
+                        gl.bind_texture(target, Some(texture));
+                        for (parameter, value) in [
+                            (glow::TEXTURE_MIN_FILTER, glow::NEAREST),
+                            (glow::TEXTURE_MAG_FILTER, glow::NEAREST),
+                            (glow::TEXTURE_WRAP_S, glow::CLAMP_TO_EDGE),
+                            (glow::TEXTURE_WRAP_T, glow::CLAMP_TO_EDGE),
+                            (glow::TEXTURE_WRAP_R, glow::CLAMP_TO_EDGE),
+                        ] {
+                            gl.tex_parameter_i32(target, parameter, value as i32);
+                        }
+                        if let Some(location) = gl.get_uniform_location(program, name) {
+                            gl.uniform_1_i32(Some(&location), unit as i32 + 1);
+                        }
+                        bound.push((target, texture));
+                    }
                     for (index, sample) in samples.iter().enumerate() {
                         let (x, y) = ((index % width) as i32, (index / width) as i32);
                         gl.viewport(x, y, 1, 1);
+                        for (unit, &(target, _)) in bound.iter().enumerate() {
+                            let texel = texels
+                                .get(index)
+                                .and_then(|t| t.get(unit))
+                                .copied()
+                                .unwrap_or([0; 4]);
+                            let data = glow::PixelUnpackData::Slice(Some(&texel));
+                            gl.active_texture(glow::TEXTURE1 + unit as u32);
+                            let rgba8 = glow::RGBA8 as i32;
+                            match target {
+                                glow::TEXTURE_1D => gl.tex_image_1d(
+                                    target,
+                                    0,
+                                    rgba8,
+                                    1,
+                                    0,
+                                    glow::RGBA,
+                                    glow::UNSIGNED_BYTE,
+                                    data,
+                                ),
+                                glow::TEXTURE_3D => gl.tex_image_3d(
+                                    target,
+                                    0,
+                                    rgba8,
+                                    1,
+                                    1,
+                                    1,
+                                    0,
+                                    glow::RGBA,
+                                    glow::UNSIGNED_BYTE,
+                                    data,
+                                ),
+                                glow::TEXTURE_CUBE_MAP => {
+                                    for face in 0..6 {
+                                        gl.tex_image_2d(
+                                            glow::TEXTURE_CUBE_MAP_POSITIVE_X + face,
+                                            0,
+                                            rgba8,
+                                            1,
+                                            1,
+                                            0,
+                                            glow::RGBA,
+                                            glow::UNSIGNED_BYTE,
+                                            glow::PixelUnpackData::Slice(Some(&texel)),
+                                        );
+                                    }
+                                }
+                                _ => gl.tex_image_2d(
+                                    target,
+                                    0,
+                                    rgba8,
+                                    1,
+                                    1,
+                                    0,
+                                    glow::RGBA,
+                                    glow::UNSIGNED_BYTE,
+                                    data,
+                                ),
+                            }
+                        }
                         for (name, integer, values) in sample {
                             let location = gl.get_uniform_location(program, name);
                             let Some(location) = location.as_ref() else {
@@ -1135,6 +1267,10 @@ mod driver {
                     );
                     gl.delete_buffer(buffer);
                     gl.delete_vertex_array(array);
+                    for (_, texture) in bound {
+                        gl.delete_texture(texture);
+                    }
+                    gl.active_texture(glow::TEXTURE0);
                     cleanup(gl);
                     let floats: Vec<f32> = bytes
                         .chunks_exact(4)

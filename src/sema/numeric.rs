@@ -133,6 +133,17 @@ pub struct EsInputRow {
     pub spec: String,
 }
 
+/// A fixed-function fragment input `glint stress` samples (compatibility profile).
+#[derive(Debug, Clone, Deserialize)]
+pub struct CompatibilityInputRow {
+    pub name: String,
+    /// The limit an array declared without a size is sized by.
+    pub size_limit: Option<String>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub spec: String,
+}
+
 #[derive(Deserialize)]
 struct NumericFile {
     function: Vec<FunctionRow>,
@@ -141,6 +152,7 @@ struct NumericFile {
     format: Vec<FormatRow>,
     default_precision: Vec<DefaultPrecisionRow>,
     es_input: Vec<EsInputRow>,
+    compatibility_input: Vec<CompatibilityInputRow>,
 }
 
 pub struct NumericTables {
@@ -150,6 +162,7 @@ pub struct NumericTables {
     pub formats: Vec<FormatRow>,
     pub default_precisions: Vec<DefaultPrecisionRow>,
     pub es_inputs: Vec<EsInputRow>,
+    pub compatibility_inputs: Vec<CompatibilityInputRow>,
     functions_by_name: HashMap<String, usize>,
 }
 
@@ -221,6 +234,7 @@ pub fn numeric_tables() -> &'static NumericTables {
             formats: file.format,
             default_precisions: file.default_precision,
             es_inputs: file.es_input,
+            compatibility_inputs: file.compatibility_input,
             functions_by_name,
         }
     })
@@ -291,6 +305,17 @@ mod tests {
             .chain(tables.es_inputs.iter().map(|r| &r.spec))
         {
             assert!(spec.starts_with("ESSL "), "{spec}");
+        }
+        for row in &tables.compatibility_inputs {
+            assert!(cites_a_section(&row.spec), "{}: {}", row.name, row.spec);
+            assert!(
+                crate::sema::builtins::builtins()
+                    .varying_pairs
+                    .iter()
+                    .any(|pair| pair.input == row.name),
+                "{} is not a fixed-function fragment input",
+                row.name
+            );
         }
         for row in &tables.es_inputs {
             assert!(
