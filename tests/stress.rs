@@ -364,3 +364,40 @@ fn matrices_multiply_column_by_column() {
     assert!(number(&back["f32"]["max_bits"]) >= 20.0, "{back}");
     assert_eq!(number(&back["f64"]["non_finite"]), 0.0, "{back}");
 }
+
+#[test]
+fn the_html_report_is_self_contained_and_deterministic() {
+    let dir = tempfile::tempdir().unwrap();
+    let page = |name: &str| -> String {
+        let out = dir.path().join(name);
+        let (code, _, stderr) = stress_path(
+            "corpus/normals/normals.frag",
+            &[
+                "--no-config",
+                "--samples",
+                "200",
+                "--html",
+                out.to_str().unwrap(),
+            ],
+        );
+        assert_eq!(code, 0, "{stderr}");
+        std::fs::read_to_string(out).unwrap()
+    };
+    let html = page("first.html");
+    assert_eq!(html, page("again.html"));
+    for external in ["<script", "<link", "src=", "http://", "https://", "url("] {
+        assert!(!html.contains(external), "{external}");
+    }
+    // The error table, the ranked lines against the source, the NaN shares
+    // and first statements, and the witness.
+    for section in [
+        "Error per output",
+        "Local error, worst first by f16",
+        "First NaN or infinity",
+        "Witnesses",
+        "--input &#39;",
+    ] {
+        assert!(html.contains(section), "{section}");
+    }
+    insta::assert_snapshot!(html);
+}

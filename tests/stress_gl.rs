@@ -2,6 +2,7 @@
 //! (llvmpipe on CI) on every fragment shader of `corpus/`. Each shader is
 //! either compared (within the default ulp bound) or listed with the reason
 //! it is not: the list is a snapshot, so no shader is skipped silently.
+//! Under `CI=true` a missing driver fails (`common::gl_available`).
 
 mod common;
 
@@ -90,8 +91,14 @@ fn every_corpus_fragment_shader_matches_llvmpipe_or_says_why() {
             _ => panic!("{shown}: exit {code}: {report} {stderr}"),
         }
     }
-    eprintln!("worst: {worst} ulps over {compared} shaders");
-    assert!(compared >= 6, "{listing}");
+    eprintln!(
+        "worst: {worst} ulps over {compared} shaders checked, {} refused",
+        shaders.len() - compared
+    );
+    // Texture lookups (one bound texel per sampler) and the compatibility
+    // profile's fragment inputs are checked too.
+    assert!(compared >= 25, "{listing}");
+    assert!(worst <= 384.0, "{worst}");
     insta::assert_snapshot!(listing);
 }
 
@@ -107,6 +114,61 @@ fn exact_arithmetic_agrees_to_the_bit() {
         assert_eq!(report["max_ulps"], 0.0, "{file}: {report}");
         assert_eq!(report["compared"], 256, "{file}: {report}");
     }
+}
+
+#[test]
+fn arrays_structs_and_matrix_built_ins_agree_with_the_driver() {
+    if !common::gl_available() {
+        return;
+    }
+    // Struct and array uniforms are set member by member (`taps[1].offset`).
+    let path = common::root().join("tests/data/stress/aggregates.frag");
+    let (code, report, stderr) = cross_check(&path, &["--ulps", "0"]);
+    assert_eq!(code, 0, "{report} {stderr}");
+    assert_eq!(report["compared"], 256, "{report}");
+    // inverse, determinant, transpose, outerProduct, matrixCompMult: the
+    // driver's formulas round differently from glint's cofactors.
+    let path = common::root().join("tests/data/stress/matrix_functions.frag");
+    let (code, report, stderr) = cross_check(&path, &["--ulps", "64"]);
+    assert_eq!(code, 0, "{report} {stderr}");
+    assert!(report["compared"].as_u64().unwrap() >= 250, "{report}");
+}
+
+#[test]
+fn texture_lookups_see_the_texel_glint_binds() {
+    if !common::gl_available() {
+        return;
+    }
+    // The texel as looked up (a 2D and a cube texture): llvmpipe's unorm8
+    // conversion is within one ulp of the correctly rounded k / 255.
+    let path = common::root().join("tests/data/stress/texel.frag");
+    let (code, report, stderr) = cross_check(&path, &["--ulps", "1"]);
+    assert_eq!(code, 0, "{report} {stderr}");
+    assert_eq!(report["compared"], 256, "{report}");
+    // texel * 2 - 1: that ulp, doubled, is 2^-24 near 0 (128 ulps at the 2^-8 floor).
+    let path = common::root().join("tests/data/stress/texture.frag");
+    let (code, report, stderr) = cross_check(&path, &["--ulps", "128"]);
+    assert_eq!(code, 0, "{report} {stderr}");
+    assert_eq!(report["compared"], 256, "{report}");
+}
+
+#[test]
+fn undefined_built_in_calls_are_not_compared() {
+    if !common::gl_available() {
+        return;
+    }
+    // `pow(max(0.0, d), shininess)` with a shininess sampled in [-1, 1]:
+    // pow(0, y <= 0) is undefined (GLSL 4.60 §8.2), and those samples are
+    // counted apart.
+    let path = common::root().join("corpus/phong/phong.frag");
+    let (code, report, stderr) = cross_check(&path, &[]);
+    assert_eq!(code, 0, "{report} {stderr}");
+    assert!(report["undefined"].as_u64().unwrap() > 0, "{report}");
+    assert_eq!(
+        report["compared"].as_u64().unwrap() + report["undefined"].as_u64().unwrap(),
+        256,
+        "{report}"
+    );
 }
 
 #[test]

@@ -76,6 +76,10 @@ struct CrossCheck {
     nan_in_glint_only: usize,
     /// Samples glint discards and the driver does not.
     discard_mismatch: usize,
+    /// Samples not compared because they call a built-in where the
+    /// specification leaves its result undefined (`pow(0.0, -1.0)`,
+    /// `rules/numeric.toml`'s undefined cases).
+    undefined: usize,
 }
 
 /// Magnitudes below this count as this much (one step of an 8-bit colour
@@ -316,9 +320,14 @@ fn cross_check_gl(
         above: 0,
         nan_in_glint_only: 0,
         discard_mismatch: 0,
+        undefined: 0,
     };
     for (index, (glint, pixel)) in expected.iter().zip(&pixels).enumerate() {
-        let Some(glint) = glint else {
+        if let Some((_, true)) = glint {
+            check.undefined += 1;
+            continue;
+        }
+        let Some((glint, _)) = glint else {
             // The driver must have discarded it too: the pixel keeps the clear colour.
             if !pixel.iter().all(|v| v.is_nan()) {
                 check.above += 1;
@@ -347,6 +356,9 @@ fn cross_check_gl(
                 check.worst = Some((name, index, g, d));
             }
         }
+    }
+    if check.compared == 0 && check.discard_mismatch == 0 && check.undefined > 0 {
+        return Err("every sample calls a built-in where its result is undefined".into());
     }
     if check.compared == 0 && check.discard_mismatch == 0 {
         return Err("every sample was discarded: nothing to compare".into());
@@ -405,6 +417,7 @@ fn print_cross_check(shown: &str, check: &CrossCheck, args: &StressArgs) -> Exit
                 "above_bound": check.above,
                 "nan_in_glint_only": check.nan_in_glint_only,
                 "discard_mismatch": check.discard_mismatch,
+                "undefined": check.undefined,
                 "worst": worst,
             });
             println!(
@@ -428,6 +441,12 @@ fn print_cross_check(shown: &str, check: &CrossCheck, args: &StressArgs) -> Exit
                 println!(
                     "  {} samples discarded by glint but not by the driver",
                     check.discard_mismatch
+                );
+            }
+            if check.undefined > 0 {
+                println!(
+                    "  {} samples not compared: they call a built-in where its result is undefined",
+                    check.undefined
                 );
             }
             if check.nan_in_glint_only > 0 {

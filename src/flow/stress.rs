@@ -473,12 +473,13 @@ impl<'a> Evaluator<'a> {
 
     /// The f32 run on `values` (by input) with `texels` (one per sampler,
     /// returned by every lookup of it): the outputs' components in order,
-    /// or `None` when the sample is discarded.
+    /// or `None` when the sample is discarded; and whether the run called
+    /// a built-in where its result is undefined (`pow(0.0, -1.0)`).
     pub fn run_f32(
         &self,
         values: &[Vec<f64>],
         texels: &[(String, [f64; 4])],
-    ) -> Result<Option<Vec<f64>>, Unsupported> {
+    ) -> Result<Option<(Vec<f64>, bool)>, Unsupported> {
         let run = self.program.run(
             Precision::F32,
             &self.inputs,
@@ -488,7 +489,7 @@ impl<'a> Evaluator<'a> {
             false,
             Some(texels),
         )?;
-        Ok((!run.discarded).then_some(run.outputs))
+        Ok((!run.discarded).then_some((run.outputs, run.undefined)))
     }
 }
 
@@ -711,6 +712,7 @@ struct Run {
     outputs: Vec<f64>,
     trip_limited: bool,
     discarded: bool,
+    undefined: bool,
     /// The first operation that gave a NaN or infinity from finite operands.
     first_bad: Option<(NodeId, Span, String)>,
     /// Local error per operation (tracked runs only).
@@ -750,6 +752,9 @@ struct Machine<'p, 'a> {
     /// For the driver cross-check: one texel per sampler for the whole run,
     /// whatever the coordinates (the driver binds a 1 x 1 texture of it).
     texels: Option<&'p [(String, [f64; 4])]>,
+    /// A built-in was called where the specification leaves its result
+    /// undefined (a row's undefined case in `rules/numeric.toml`).
+    undefined: bool,
 }
 
 impl<'a> Program<'a> {
@@ -1044,6 +1049,7 @@ impl<'a> Program<'a> {
             first_bad: None,
             result_shape: None,
             texels,
+            undefined: false,
         };
         for (input, value) in inputs.iter().zip(values) {
             let value: Vec<f64> = value.iter().map(|x| precision.round(*x)).collect();
@@ -1100,6 +1106,7 @@ impl<'a> Program<'a> {
                 outputs: Vec::new(),
                 trip_limited: machine.trip_limited,
                 discarded,
+                undefined: machine.undefined,
                 first_bad: machine.first_bad,
                 local: machine.local,
             });
@@ -1119,6 +1126,7 @@ impl<'a> Program<'a> {
             outputs: out,
             trip_limited: machine.trip_limited,
             discarded,
+            undefined: machine.undefined,
             first_bad: machine.first_bad,
             local: machine.local,
         })
@@ -1928,6 +1936,9 @@ impl Machine<'_, '_> {
         let result = self
             .builtin(&name, &values)
             .ok_or_else(|| Unsupported(format!("the built-in `{name}`")))?;
+        if !self.undefined && undefined_case(&name, &values) {
+            self.undefined = true;
+        }
         let floats = !matches!(
             self.ty(expr).base(),
             Some(Base::Int | Base::UInt | Base::Bool)
@@ -2500,6 +2511,42 @@ impl Machine<'_, '_> {
             _ => return None,
         })
     }
+}
+
+/// Whether a call of built-in `name` on `values` is one of its row's
+/// undefined cases (`rules/numeric.toml`, GLSL 4.60 §8.1–8.3), in any component.
+fn undefined_case(name: &str, values: &[Vec<f64>]) -> bool {
+    use crate::sema::numeric::Undefined as U;
+    let Some(row) = numeric_tables().function(name) else {
+        return false;
+    };
+    let width = values.iter().map(Vec::len).max().unwrap_or(1);
+    let at = |argument: usize, i: usize| -> f64 {
+        match values.get(argument) {
+            Some(v) if v.len() == 1 => v[0],
+            Some(v) => v.get(i).copied().unwrap_or(f64::NAN),
+            None => f64::NAN,
+        }
+    };
+    row.undefined.iter().any(|case| match case {
+        U::ZeroLength { argument } => values
+            .get(*argument)
+            .is_some_and(|v| v.iter().all(|x| *x == 0.0)),
+        _ => (0..width).any(|i| match case {
+            U::Below { argument, bound } => at(*argument, i) < *bound,
+            U::AtMost { argument, bound } => at(*argument, i) <= *bound,
+            U::AtLeast { argument, bound } => at(*argument, i) >= *bound,
+            U::MagnitudeAbove { argument, bound } => at(*argument, i).abs() > *bound,
+            U::Zero { argument } => at(*argument, i) == 0.0,
+            U::ZeroAndAtMost { arguments, bound } => {
+                at(arguments[0], i) == 0.0 && at(arguments[1], i) <= *bound
+            }
+            U::BothZero { arguments } => at(arguments[0], i) == 0.0 && at(arguments[1], i) == 0.0,
+            U::Greater { arguments } => at(arguments[0], i) > at(arguments[1], i),
+            U::NotLess { arguments } => at(arguments[0], i) >= at(arguments[1], i),
+            U::ZeroLength { .. } => false,
+        }),
+    })
 }
 
 /// The determinant of an n x n matrix stored column by column, by cofactor
