@@ -210,8 +210,7 @@ fn every_corpus_shader_runs_or_says_why() {
     let mut ran = 0;
     for path in &shaders {
         let shown = path.strip_prefix(&root).unwrap().display().to_string();
-        let (code, report, stderr) =
-            stress_path(&shown, &["--no-config", "--samples", "16"]);
+        let (code, report, stderr) = stress_path(&shown, &["--no-config", "--samples", "16"]);
         match code {
             0 => {
                 ran += 1;
@@ -395,7 +394,7 @@ fn the_html_report_is_self_contained_and_deterministic() {
         "Local error, worst first by f16",
         "First NaN or infinity",
         "Witnesses",
-        "--input &#39;",
+        "--input 'lightPosition=",
     ] {
         assert!(html.contains(section), "{section}");
     }

@@ -560,9 +560,8 @@ pub fn run(args: StressArgs) -> Result<ExitCode, ToolError> {
         };
     if let Some(html) = &args.html {
         let page = crate::report::stress::render_html(&shown, &report, low_f32, &source);
-        std::fs::write(html, page).map_err(|e| {
-            ToolError::Io(format!("cannot write `{}`: {e}", html.display()))
-        })?;
+        std::fs::write(html, page)
+            .map_err(|e| ToolError::Io(format!("cannot write `{}`: {e}", html.display())))?;
     }
     match args.format {
         ListFormat::Json => print!("{}", crate::report::stress::render_json(&shown, &report)),

@@ -899,7 +899,10 @@ impl<'a> Program<'a> {
                     interpolation: self.interpolation.get(&index).copied(),
                     root: symbol.name.clone(),
                     offset,
-                    aggregate: !matches!(symbol.ty, Ty::Scalar(_) | Ty::Vector(..) | Ty::Matrix(..)),
+                    aggregate: !matches!(
+                        symbol.ty,
+                        Ty::Scalar(_) | Ty::Vector(..) | Ty::Matrix(..)
+                    ),
                     name,
                 });
             }
@@ -1060,7 +1063,9 @@ impl<'a> Program<'a> {
                 .position(|s| s.depth == 0 && s.name == input.root)
             {
                 Some(index) if input.aggregate => {
-                    let size = self.size_of(&self.resolution.symbols[index].ty).unwrap_or(0);
+                    let size = self
+                        .size_of(&self.resolution.symbols[index].ty)
+                        .unwrap_or(0);
                     let whole = machine
                         .vars
                         .entry(index)
@@ -1146,9 +1151,10 @@ fn compatibility_type(spelling: &str, size_limit: Option<&str>) -> Ty {
             } else {
                 size
             };
-            let n = size.parse::<i64>().ok().or_else(|| {
-                crate::sema::consteval::ImplementationLimits { factor: 1 }.limit(size)
-            });
+            let n = size
+                .parse::<i64>()
+                .ok()
+                .or_else(|| crate::sema::consteval::ImplementationLimits { factor: 1 }.limit(size));
             match n.and_then(|n| u32::try_from(n).ok()) {
                 Some(n) => Ty::Array(Box::new(element), Some(n)),
                 None => Ty::Unknown,
@@ -2121,16 +2127,18 @@ impl Machine<'_, '_> {
                 )));
             }
             let name = match arguments.first().map(|a| &a.content) {
-                Some(ast::ExprData::Variable(name)) => {
-                    self.program.resolution.symbol_used(name).map(|index| {
-                        self.program.resolution.symbols[index].name.clone()
-                    })
-                }
+                Some(ast::ExprData::Variable(name)) => self
+                    .program
+                    .resolution
+                    .symbol_used(name)
+                    .map(|index| self.program.resolution.symbols[index].name.clone()),
                 _ => None,
             };
             let texel = name
                 .and_then(|name| texels.iter().find(|(n, _)| *n == name))
-                .ok_or_else(|| Unsupported("a lookup of a sampler glint binds no texel to".into()))?;
+                .ok_or_else(|| {
+                    Unsupported("a lookup of a sampler glint binds no texel to".into())
+                })?;
             self.lookups += 1;
             return Ok(texel.1.iter().take(width).copied().collect());
         }
@@ -2562,7 +2570,11 @@ fn determinant(m: &[f64], n: usize, r: &dyn Fn(f64) -> f64) -> f64 {
             .flat_map(|c| (0..n).filter(|&w| w != row).map(move |w| m[c * n + w]))
             .collect();
         let term = r(m[row] * determinant(&minor, n - 1, r));
-        sum = if row % 2 == 0 { r(sum + term) } else { r(sum - term) };
+        sum = if row % 2 == 0 {
+            r(sum + term)
+        } else {
+            r(sum - term)
+        };
     }
     sum
 }

@@ -267,10 +267,7 @@ pub fn render_html(path: &str, report: &StressReport, by_f32: bool, source: &str
     let number = |x: f64| escape(&crate::flow::ranges::format_number(x));
     let mut out = String::new();
     out.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
-    out.push_str(&format!(
-        "<title>glint stress: {}</title>\n",
-        escape(path)
-    ));
+    out.push_str(&format!("<title>glint stress: {}</title>\n", escape(path)));
     out.push_str(
         "<style>\n\
          body { font-family: sans-serif; margin: 2em; color: #222; }\n\
@@ -294,12 +291,20 @@ pub fn render_html(path: &str, report: &StressReport, by_f32: bool, source: &str
     for input in &report.inputs {
         let (range, from) = match &input.fixed {
             Some(fixed) => (
-                fixed.iter().map(|v| format!("{v:?}")).collect::<Vec<_>>().join(", "),
+                fixed
+                    .iter()
+                    .map(|v| format!("{v:?}"))
+                    .collect::<Vec<_>>()
+                    .join(", "),
                 "--input",
             ),
             None => (
                 format!("[{}, {}]", number(input.lo), number(input.hi)),
-                if input.given { "given" } else { "default (no range given)" },
+                if input.given {
+                    "given"
+                } else {
+                    "default (no range given)"
+                },
             ),
         };
         out.push_str(&format!(
