@@ -22,6 +22,7 @@ const TABLES: &[&str] = &[
     "builtins/constant_arguments.toml",
     "builtins/argument_storage.toml",
     "builtins/varying_pairs.toml",
+    "builtins/memory_access.toml",
     "cost.toml",
     "uniformity.toml",
     "numeric.toml",

@@ -106,6 +106,15 @@ pub struct LayoutRow {
     pub limits: Vec<LayoutLimit>,
     #[serde(default)]
     pub limits_spec: String,
+    /// For an image format: the component type of the images it fits
+    /// (`float`, `int`, `uint`).
+    #[serde(default)]
+    pub image_format: Option<String>,
+    /// For an image format: GLSL ES lets an image of this format be read and
+    /// written (`r32f`, `r32i`, `r32ui`); every other format needs `readonly`
+    /// or `writeonly` there.
+    #[serde(default)]
+    pub es_read_write: bool,
     #[serde(flatten)]
     pub presence: Presence,
 }
@@ -165,6 +174,24 @@ pub struct ArgumentStorageRow {
     #[serde(default)]
     pub es_no_selection: bool,
     pub spec: String,
+}
+
+/// A builtin function that reads or writes the memory of its image argument
+/// (`rules/builtins/memory_access.toml`).
+#[derive(Debug, Clone, Deserialize)]
+pub struct MemoryAccessRow {
+    pub name: String,
+    pub reads: bool,
+    pub writes: bool,
+    /// The image must be declared with a format layout qualifier.
+    pub format: bool,
+    pub spec: String,
+}
+
+#[derive(Deserialize)]
+struct MemoryAccessFile {
+    #[serde(rename = "access", default)]
+    access: Vec<MemoryAccessRow>,
 }
 
 #[derive(Deserialize)]
@@ -319,6 +346,7 @@ pub struct Builtins {
     pub migrations: Vec<MigrationRow>,
     pub constant_arguments: Vec<ConstantArgumentRow>,
     pub argument_storage: Vec<ArgumentStorageRow>,
+    pub memory_access: Vec<MemoryAccessRow>,
     pub varying_pairs: Vec<VaryingPairRow>,
     pub types: Vec<TypeRow>,
     pub variables: Vec<VariableRow>,
@@ -336,6 +364,7 @@ const CONSTANT_ARGUMENTS: &str = include_str!(concat!(
 ));
 const ARGUMENT_STORAGE: &str =
     include_str!(concat!(env!("OUT_DIR"), "/builtins_argument_storage.json"));
+const MEMORY_ACCESS: &str = include_str!(concat!(env!("OUT_DIR"), "/builtins_memory_access.json"));
 const VARYING_PAIRS: &str = include_str!(concat!(env!("OUT_DIR"), "/builtins_varying_pairs.json"));
 const MIGRATIONS: &str = include_str!(concat!(env!("OUT_DIR"), "/migrations.json"));
 const DEPRECATIONS: &str = include_str!(concat!(env!("OUT_DIR"), "/deprecations.json"));
@@ -356,6 +385,8 @@ pub fn builtins() -> &'static Builtins {
             .expect("rules/builtins/constant_arguments.toml");
         let argument_storage: ArgumentStorageFile =
             serde_json::from_str(ARGUMENT_STORAGE).expect("rules/builtins/argument_storage.toml");
+        let memory_access: MemoryAccessFile =
+            serde_json::from_str(MEMORY_ACCESS).expect("rules/builtins/memory_access.toml");
         let migrations: MigrationFile =
             serde_json::from_str(MIGRATIONS).expect("rules/migrations.toml");
         let varying_pairs: VaryingPairFile =
@@ -390,6 +421,7 @@ pub fn builtins() -> &'static Builtins {
             migrations: migrations.migrations,
             constant_arguments: constant_arguments.arguments,
             argument_storage: argument_storage.arguments,
+            memory_access: memory_access.access,
             varying_pairs: varying_pairs.pairs,
             types: types.types,
             structs: variables.structs,
@@ -603,6 +635,19 @@ impl Builtins {
             return Lookup::Available;
         }
         lookup(rows.into_iter().map(|row| &row.presence), target)
+    }
+
+    /// The row of an image format layout qualifier (`rgba8`, `r32ui`...), if
+    /// `name` is one. Desktop GLSL matches layout identifiers without case.
+    pub fn image_format(&self, name: &str) -> Option<&LayoutRow> {
+        self.layouts
+            .iter()
+            .find(|row| row.image_format.is_some() && row.name.eq_ignore_ascii_case(name))
+    }
+
+    /// How a builtin function touches the memory of its image argument, if it does.
+    pub fn memory_access(&self, name: &str) -> Option<&MemoryAccessRow> {
+        self.memory_access.iter().find(|row| row.name == name)
     }
 
     /// Whether `target` has a language feature of `rules/language.toml`. A name

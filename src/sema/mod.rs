@@ -11,6 +11,7 @@ pub mod emits;
 pub mod ids;
 pub mod implicit_arrays;
 pub mod interface_layout;
+pub mod memory;
 pub mod numeric;
 pub mod overloads;
 pub mod placement;

@@ -10,6 +10,7 @@
 
 use glsl_lang::visitor::{Host, Visit, Visitor};
 
+use super::memory::{ImageComponent, Memory, MemoryQualifier};
 use super::resolve::node_span;
 use crate::syntax::{ast, Span};
 
@@ -104,6 +105,15 @@ pub struct Placement {
     pub embedded_structs: Vec<(Span, bool)>,
     /// Structure or block members without a declarator (`S;`).
     pub anonymous_members: Vec<Span>,
+    /// Qualifiers a function parameter cannot carry: anything but `in`,
+    /// `out`, `inout`, `const`, precision, memory qualifiers and `precise`.
+    pub parameter_qualifiers: Vec<Span>,
+    /// Declarations of image variables and parameters, and of anything else
+    /// that carries an image format.
+    pub images: Vec<ImageDeclaration>,
+    /// Memory qualifiers on declarations that take none (neither an image, nor
+    /// a buffer variable, nor a shader storage block).
+    pub misplaced_memory: Vec<(Span, MemoryQualifier)>,
     /// The qualifiers of interface block members that can disagree with their
     /// block: the qualifier, the block's storage, and what the qualifier is.
     pub block_member_qualifiers: Vec<(Span, StorageKind, MemberQualifier)>,
@@ -145,6 +155,22 @@ pub struct Qualified {
     /// before 4.20 puts after it (`out layout(…)`, `in centroid`), and the
     /// one it follows.
     pub misordered: Option<(Span, Span)>,
+}
+
+/// A declaration of an image (or of another type with an image format).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ImageDeclaration {
+    /// The type specifier.
+    pub ty: Span,
+    pub type_name: String,
+    /// The image's component type; `None` when the type is not an image.
+    pub component: Option<ImageComponent>,
+    /// The format layout qualifier, and its span.
+    pub format: Option<(String, Span)>,
+    pub memory: Memory,
+    /// A function parameter (formats and the readonly/writeonly demands of
+    /// GLSL ES apply to image variables, not to parameters).
+    pub parameter: bool,
 }
 
 /// The kinds of qualifiers a declaration has at most one of.
@@ -342,6 +368,46 @@ impl Finder {
         }
     }
 
+    /// The image facts and misplaced memory qualifiers of a declaration.
+    fn memory_facts(
+        &mut self,
+        qualifier: Option<&ast::TypeQualifier>,
+        ty: &ast::TypeSpecifier,
+        parameter: bool,
+        memory_allowed: bool,
+    ) {
+        let type_name = match super::types::from_specifier(ty) {
+            super::types::Ty::Opaque(name) => name,
+            super::types::Ty::Array(inner, _) => inner.to_string(),
+            other => other.to_string(),
+        };
+        let component = ImageComponent::of_type(&type_name);
+        let format = super::memory::format_of(qualifier).and_then(|spec| match &spec.content {
+            ast::LayoutQualifierSpecData::Identifier(name, _) => {
+                Some((name.0.to_string(), node_span(spec)))
+            }
+            _ => None,
+        });
+        let memory = Memory::of(qualifier);
+        if component.is_none() && !memory_allowed && !parameter {
+            for spec in qualifier.into_iter().flat_map(|q| q.qualifiers.iter()) {
+                if let Some(q) = MemoryQualifier::of_spec(spec) {
+                    self.placement.misplaced_memory.push((node_span(spec), q));
+                }
+            }
+        }
+        if component.is_some() || format.is_some() {
+            self.placement.images.push(ImageDeclaration {
+                ty: node_span(ty),
+                type_name,
+                component,
+                format,
+                memory,
+                parameter,
+            });
+        }
+    }
+
     fn qualified(&mut self, qualifier: &ast::TypeQualifier, ty: &ast::TypeSpecifier) {
         use ast::TypeSpecifierNonArrayData as T;
         let mut facts = Qualified {
@@ -386,6 +452,12 @@ impl Finder {
         if let Some((_, storage)) = storage_of(qualifier) {
             facts.storage = storage;
         }
+        self.memory_facts(
+            Some(qualifier),
+            ty,
+            false,
+            facts.storage == StorageKind::Buffer,
+        );
         for spec in &qualifier.qualifiers {
             match &spec.content {
                 ast::TypeQualifierSpecData::Interpolation(_) => {
@@ -437,6 +509,29 @@ impl Finder {
                 | ast::FunctionParameterDeclarationData::Unnamed(q, _) => q.as_ref(),
             };
             if let Some(qualifier) = qualifier {
+                for spec in &qualifier.qualifiers {
+                    use ast::StorageQualifierData as S;
+                    let allowed = match &spec.content {
+                        ast::TypeQualifierSpecData::Storage(storage) => matches!(
+                            storage.content,
+                            S::In
+                                | S::Out
+                                | S::InOut
+                                | S::Const
+                                | S::Coherent
+                                | S::Volatile
+                                | S::Restrict
+                                | S::ReadOnly
+                                | S::WriteOnly
+                        ),
+                        ast::TypeQualifierSpecData::Precision(_)
+                        | ast::TypeQualifierSpecData::Precise => true,
+                        _ => false,
+                    };
+                    if !allowed {
+                        self.placement.parameter_qualifiers.push(node_span(spec));
+                    }
+                }
                 let constant = qualifier.qualifiers.iter().find(|q| {
                     matches!(&q.content, ast::TypeQualifierSpecData::Storage(s) if matches!(s.content, ast::StorageQualifierData::Const))
                 });
@@ -465,6 +560,11 @@ impl Finder {
                     self.placement.repeated_parameter_qualifiers.push(repeated);
                 }
             }
+            let parameter_type = match &parameter.content {
+                ast::FunctionParameterDeclarationData::Named(_, declarator) => &declarator.ty,
+                ast::FunctionParameterDeclarationData::Unnamed(_, ty) => ty,
+            };
+            self.memory_facts(qualifier, parameter_type, true, true);
             let (ty, named) = match &parameter.content {
                 ast::FunctionParameterDeclarationData::Named(_, declarator) => {
                     (&declarator.ty, true)
@@ -592,6 +692,17 @@ impl Visitor for Finder {
         }
         self.members(&block.fields, true);
         let block_storage = storage_of(&block.qualifier).map_or(StorageKind::None, |(_, s)| s);
+        let buffer = block_storage == StorageKind::Buffer;
+        if !buffer {
+            for spec in &block.qualifier.qualifiers {
+                if let Some(q) = MemoryQualifier::of_spec(spec) {
+                    self.placement.misplaced_memory.push((node_span(spec), q));
+                }
+            }
+        }
+        for field in &block.fields {
+            self.memory_facts(field.qualifier.as_ref(), &field.ty, false, buffer);
+        }
         for field in &block.fields {
             let Some(qualifier) = &field.qualifier else {
                 continue;

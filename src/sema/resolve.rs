@@ -6,6 +6,7 @@
 use std::collections::{HashMap, HashSet};
 
 use super::ids::NodeId;
+use super::memory::{self, Memory};
 use super::types::{self, Ty};
 use crate::syntax::ast;
 use crate::syntax::keywords::Renames;
@@ -85,6 +86,16 @@ pub struct Resolution {
     pub members: HashMap<String, Vec<(String, Ty)>>,
     /// (block, member) for the members a block declares `readonly`.
     pub readonly_members: HashSet<(String, String)>,
+    /// The memory qualifiers of each variable or parameter that has some, by
+    /// index (an anonymous block's members include the block's; a named
+    /// block's instance has the block's).
+    pub memory: HashMap<usize, Memory>,
+    /// The memory qualifiers a named block's member declares itself, by
+    /// (block, member).
+    pub member_memory: HashMap<(String, String), Memory>,
+    /// The image format layout qualifier of each image variable or parameter
+    /// that has one, by index.
+    pub formats: HashMap<usize, String>,
     pub symbols: Vec<Symbol>,
     pub unresolved: Vec<Unresolved>,
     /// Every function the shader declares or defines, wherever (for "declared later" notes).
@@ -361,6 +372,22 @@ impl Resolver<'_> {
         }
     }
 
+    /// Records the memory qualifiers and image format of the symbol declared last.
+    fn mark_memory(&mut self, qualifiers: &[Option<&ast::TypeQualifier>]) {
+        let index = self.out.symbols.len() - 1;
+        let memory = qualifiers
+            .iter()
+            .fold(Memory::default(), |m, q| m.union(Memory::of(*q)));
+        if !memory.is_empty() {
+            self.out.memory.insert(index, memory);
+        }
+        if let Some(format) = qualifiers.iter().find_map(|q| memory::format_of(*q)) {
+            if let ast::LayoutQualifierSpecData::Identifier(name, _) = &format.content {
+                self.out.formats.insert(index, name.0.to_string());
+            }
+        }
+    }
+
     /// Marks the symbol declared last as read-only.
     fn mark_read_only(&mut self, reason: &'static str) {
         let index = self.out.symbols.len() - 1;
@@ -442,6 +469,7 @@ impl Resolver<'_> {
                     if let ast::FunctionParameterDeclarationData::Named(Some(qualifier), _) =
                         &parameter.content
                     {
+                        self.mark_memory(&[Some(qualifier)]);
                         if read_only_reason(Some(qualifier)) == Some("const") {
                             self.mark_read_only("const");
                         }
@@ -481,6 +509,7 @@ impl Resolver<'_> {
                     };
                     self.declare_typed(&name.0, SymbolKind::Variable, name, ty);
                     self.mark_storage(head.ty.qualifier.as_ref());
+                    self.mark_memory(&[head.ty.qualifier.as_ref()]);
                     if let Some(reason) = read_only_reason(head.ty.qualifier.as_ref()) {
                         self.mark_read_only(reason);
                     }
@@ -501,6 +530,7 @@ impl Resolver<'_> {
                         ty,
                     );
                     self.mark_storage(head.ty.qualifier.as_ref());
+                    self.mark_memory(&[head.ty.qualifier.as_ref()]);
                     if let Some(reason) = read_only_reason(head.ty.qualifier.as_ref()) {
                         self.mark_read_only(reason);
                     }
@@ -524,6 +554,15 @@ impl Resolver<'_> {
                     }
                 }
                 for field in &block.fields {
+                    let memory = Memory::of(field.qualifier.as_ref());
+                    if !memory.is_empty() {
+                        for identifier in &field.identifiers {
+                            self.out.member_memory.insert(
+                                (block_name.clone(), self.original(&identifier.ident.0)),
+                                memory,
+                            );
+                        }
+                    }
                     if read_only_reason(field.qualifier.as_ref()) == Some("readonly") {
                         for identifier in &field.identifiers {
                             self.out
@@ -546,6 +585,7 @@ impl Resolver<'_> {
                             ty,
                         );
                         self.mark_storage(Some(&block.qualifier));
+                        self.mark_memory(&[Some(&block.qualifier)]);
                         if let Some(reason) = read_only_reason(Some(&block.qualifier)) {
                             self.mark_read_only(reason);
                         }
@@ -564,6 +604,10 @@ impl Resolver<'_> {
                                     ty.clone(),
                                 );
                                 self.mark_storage(Some(&block.qualifier));
+                                self.mark_memory(&[
+                                    Some(&block.qualifier),
+                                    field.qualifier.as_ref(),
+                                ]);
                                 if let Some(reason) =
                                     read_only_reason(Some(&block.qualifier)).or(member_reason)
                                 {

@@ -4,11 +4,12 @@
 //! operators with no matching operands, bad swizzles and missing members, and
 //! `return`s and conditions of the wrong type. Everything else is `Unknown`.
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 use super::builtins::builtins;
 use super::consteval::{self, Const, Value};
 use super::ids::NodeId;
+use super::memory::{ImageComponent, Memory, MemoryQualifier};
 use super::resolve::{node_span, Resolution, SymbolKind};
 use super::types::{self, arithmetic, assignable, common_base, swizzle, Base, Ty};
 use crate::syntax::ast;
@@ -47,7 +48,14 @@ pub enum ProblemKind {
     Constructor,
     /// `{ ... }` where the version has no initializer lists.
     InitializerList,
+    /// A memory access its memory qualifiers forbid: a read of a `writeonly`
+    /// buffer variable, an image builtin that reads a `writeonly` image or
+    /// writes a `readonly` one, a load or atomic on an image without a format,
+    /// a memory qualifier dropped by a user function's parameter.
+    Memory,
 }
+
+const WRITEONLY_NOTE: &str = "a `writeonly` buffer variable can be written, never read (`+=`, `++` and `inout` arguments read it too)";
 
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct TypeProblem {
@@ -132,6 +140,8 @@ fn run(
         constants: HashMap::new(),
         types: record.then(HashMap::new),
         folded: HashMap::new(),
+        stored: HashSet::new(),
+        memory_reported: HashSet::new(),
     };
     for external in &unit.0 {
         match &external.content {
@@ -225,6 +235,8 @@ struct Signature {
     parameters: Vec<Ty>,
     /// Per parameter: copied in, copied out.
     directions: Vec<(bool, bool)>,
+    /// Per parameter: its memory qualifiers.
+    memory: Vec<Memory>,
     returns: Ty,
 }
 
@@ -287,6 +299,7 @@ fn signatures(unit: &ast::TranslationUnit, renames: &Renames) -> HashMap<String,
     for prototype in super::resolve::function_prototypes(unit) {
         let mut parameters = Vec::new();
         let mut directions = Vec::new();
+        let mut memory = Vec::new();
         for parameter in &prototype.parameters {
             let (qualifier, ty) = match &parameter.content {
                 ast::FunctionParameterDeclarationData::Named(qualifier, declarator) => {
@@ -306,10 +319,12 @@ fn signatures(unit: &ast::TranslationUnit, renames: &Renames) -> HashMap<String,
             }
             parameters.push(ty);
             directions.push(direction(qualifier));
+            memory.push(Memory::of(qualifier));
         }
         let signature = Signature {
             parameters,
             directions,
+            memory,
             returns: types::from_specifier(&prototype.ty.ty),
         };
         let entry = out
@@ -339,6 +354,11 @@ struct Checker<'a> {
     /// The folded value of each layout qualifier's value that is a constant
     /// expression, by node, with the shader's constants in scope.
     folded: HashMap<NodeId, consteval::Value>,
+    /// Expressions that are only written (the target of `=`, an `out`
+    /// argument, the array of `.length()`), so not reads of their memory.
+    stored: HashSet<NodeId>,
+    /// Expressions whose memory access was reported once already.
+    memory_reported: HashSet<NodeId>,
 }
 
 impl consteval::Env for Checker<'_> {
@@ -1012,7 +1032,10 @@ impl Checker<'_> {
 
     fn expr_inner(&mut self, expr: &ast::Expr) -> Ty {
         match &expr.content {
-            ast::ExprData::Variable(name) => self.variable(name),
+            ast::ExprData::Variable(name) => {
+                self.writeonly_variable(expr, name);
+                self.variable(name)
+            }
             ast::ExprData::IntConst(_) => Ty::Scalar(Base::Int),
             ast::ExprData::UIntConst(_) => Ty::Scalar(Base::UInt),
             ast::ExprData::BoolConst(_) => Ty::Scalar(Base::Bool),
@@ -1088,6 +1111,9 @@ impl Checker<'_> {
                 self.ternary(expr, a, b)
             }
             ast::ExprData::Assignment(target, op, value) => {
+                if matches!(op.content, ast::AssignmentOpData::Equal) {
+                    self.mark_stored(target);
+                }
                 self.check_lvalue(target);
                 let (t, v) = (self.expr(target), self.expr(value));
                 if matches!(t, Ty::Array(..)) {
@@ -1191,7 +1217,12 @@ impl Checker<'_> {
                     }
                     Ty::Named(name) => match self.resolution.members.get(name) {
                         Some(members) => match members.iter().find(|(m, _)| *m == field_name) {
-                            Some((_, member)) => member.clone(),
+                            Some((_, member)) => {
+                                let member = member.clone();
+                                let block = name.clone();
+                                self.writeonly_member(expr, &block, field);
+                                member
+                            }
                             None => {
                                 let list: Vec<String> =
                                     members.iter().map(|(m, _)| format!("`{m}`")).collect();
@@ -1210,11 +1241,15 @@ impl Checker<'_> {
                 }
             }
             ast::ExprData::FunCall(function, arguments) => {
+                self.mark_out_arguments(function, arguments);
                 let argument_types: Vec<Ty> = arguments.iter().map(|a| self.expr(a)).collect();
                 self.written_arguments(function, arguments);
                 if let Some(name) = self.builtin_callee(function) {
                     self.constant_arguments(&name, arguments);
                     self.argument_storage(&name, arguments);
+                    self.image_access(&name, arguments);
+                } else {
+                    self.dropped_memory(function, arguments, &argument_types);
                 }
                 if let ast::FunIdentifierData::Expr(callee) = &function.content {
                     if let ast::ExprData::Variable(name) = &callee.content {
@@ -1246,6 +1281,8 @@ impl Checker<'_> {
                         ast::ExprData::Dot(object, method)
                             if self.renames.original(&method.0) == "length" =>
                         {
+                            // A query, not a read (GLSL 4.60 §4.10).
+                            self.mark_stored(object);
                             let object_ty = self.expr(object);
                             if !arguments.is_empty() {
                                 self.problem(
@@ -1619,6 +1656,250 @@ impl Checker<'_> {
     /// Overload resolution among a user function's declarations, when every type
     /// is known and no builtin shares the name: the return type of the match, or
     /// `Unknown` after reporting that nothing matches.
+    /// Marks an l-value chain (`a`, `a[i]`, `a.b.c`) as written, not read.
+    fn mark_stored(&mut self, target: &ast::Expr) {
+        let mut current = target;
+        loop {
+            self.stored.insert(NodeId::of(current));
+            match &current.content {
+                ast::ExprData::Bracket(base, _) | ast::ExprData::Dot(base, _) => current = base,
+                _ => break,
+            }
+        }
+    }
+
+    /// Marks the arguments a call only writes (`out` parameters of every
+    /// overload with that many parameters).
+    fn mark_out_arguments(&mut self, function: &ast::FunIdentifier, arguments: &[ast::Expr]) {
+        let ast::FunIdentifierData::Expr(callee) = &function.content else {
+            return;
+        };
+        let ast::ExprData::Variable(name) = &callee.content else {
+            return;
+        };
+        let original = self.renames.original(&name.0).to_owned();
+        let count = arguments.len();
+        let out_only: Vec<bool> = match self.signatures.get(&original) {
+            Some(candidates) => {
+                let matching: Vec<&Signature> = candidates
+                    .iter()
+                    .filter(|c| c.parameters.len() == count)
+                    .collect();
+                (0..count)
+                    .map(|i| {
+                        !matching.is_empty()
+                            && matching.iter().all(|c| c.directions[i] == (false, true))
+                    })
+                    .collect()
+            }
+            None => {
+                let rows: Vec<_> = builtins()
+                    .function_rows(&original)
+                    .filter(|row| row.params.len() == count)
+                    .collect();
+                (0..count)
+                    .map(|i| {
+                        !rows.is_empty()
+                            && rows
+                                .iter()
+                                .all(|row| row.parameter_direction(i) == Some((false, true)))
+                    })
+                    .collect()
+            }
+        };
+        for (argument, out) in arguments.iter().zip(out_only) {
+            if out {
+                self.mark_stored(argument);
+            }
+        }
+    }
+
+    fn memory_problem(&mut self, at: &ast::Expr, span: Span, message: String, note: String) {
+        if self.memory_reported.insert(NodeId::of(at)) {
+            self.problem(ProblemKind::Memory, span, message, Some(note));
+        }
+    }
+
+    /// A read of a `writeonly` buffer variable (GLSL 4.60 §4.10: "It is a
+    /// compile-time error ... to read from a buffer variable qualified with
+    /// writeonly").
+    fn writeonly_variable(&mut self, expr: &ast::Expr, name: &ast::Identifier) {
+        if self.stored.contains(&NodeId::of(expr)) {
+            return;
+        }
+        let Some(index) = self.resolution.symbol_used(name) else {
+            return;
+        };
+        let buffer = self.resolution.storage.get(&index).copied() == Some("buffer");
+        let writeonly = self
+            .resolution
+            .memory
+            .get(&index)
+            .is_some_and(|m| m.has(MemoryQualifier::WriteOnly));
+        if buffer && writeonly {
+            let shown = self.renames.original(&name.0).to_owned();
+            self.memory_problem(
+                expr,
+                node_span(name),
+                format!("`{shown}` is read, but it is `writeonly`"),
+                WRITEONLY_NOTE.into(),
+            );
+        }
+    }
+
+    /// A read of a named block's `writeonly` member (`block.member`).
+    fn writeonly_member(&mut self, expr: &ast::Expr, block: &str, field: &ast::Identifier) {
+        if self.stored.contains(&NodeId::of(expr)) {
+            return;
+        }
+        let member = self.renames.original(&field.0).to_owned();
+        let writeonly = self
+            .resolution
+            .member_memory
+            .get(&(block.to_owned(), member.clone()))
+            .is_some_and(|m| m.has(MemoryQualifier::WriteOnly));
+        if writeonly {
+            self.memory_problem(
+                expr,
+                node_span(field),
+                format!("`.{member}` is read, but it is `writeonly`"),
+                WRITEONLY_NOTE.into(),
+            );
+        }
+    }
+
+    /// An image builtin that reads a `writeonly` image, writes a `readonly`
+    /// one, or loads from an image without a format
+    /// (`rules/builtins/memory_access.toml`).
+    fn image_access(&mut self, original: &str, arguments: &[ast::Expr]) {
+        let Some(row) = builtins().memory_access(original) else {
+            return;
+        };
+        let Some(argument) = arguments.first() else {
+            return;
+        };
+        let Some(root) = super::resolve::root_variable(argument) else {
+            return;
+        };
+        let Some(index) = self.resolution.symbol_used(root) else {
+            return;
+        };
+        let memory = self
+            .resolution
+            .memory
+            .get(&index)
+            .copied()
+            .unwrap_or_default();
+        let shown = self.renames.original(&root.0).to_owned();
+        let image = match &self.resolution.symbols[index].ty {
+            Ty::Opaque(name) => ImageComponent::of_type(name).is_some(),
+            Ty::Array(inner, _) => {
+                matches!(&**inner, Ty::Opaque(name) if ImageComponent::of_type(name).is_some())
+            }
+            _ => false,
+        };
+        if !image {
+            return;
+        }
+        if row.reads && memory.has(MemoryQualifier::WriteOnly) {
+            self.memory_problem(
+                argument,
+                node_span(argument),
+                format!("`{original}` reads the image `{shown}`, which is `writeonly`"),
+                "a `writeonly` image cannot be passed to a built-in function that reads image memory".into(),
+            );
+        } else if row.writes && memory.has(MemoryQualifier::ReadOnly) {
+            self.memory_problem(
+                argument,
+                node_span(argument),
+                format!("`{original}` writes the image `{shown}`, which is `readonly`"),
+                "a `readonly` image cannot be passed to a built-in function that modifies image memory".into(),
+            );
+        } else if row.format
+            && self.resolution.symbols[index].kind == SymbolKind::Variable
+            && !self.resolution.formats.contains_key(&index)
+            // Without GL_EXT_shader_image_load_formatted an image without a
+            // format is `writeonly` or already an error where declared; with
+            // it, loads are allowed and atomics still need the format.
+            && row.writes
+            && self.feature("unformatted-image-loads")
+        {
+            self.memory_problem(
+                argument,
+                node_span(argument),
+                format!("`{original}` needs an image with a format, and `{shown}` has none"),
+                "an image passed to an image load or atomic function must be declared with a format layout qualifier (`layout(rgba8)`, `layout(r32ui)`...)".into(),
+            );
+        }
+    }
+
+    /// An image argument whose memory qualifiers the user function's parameter
+    /// drops (GLSL 4.60 §4.10: only `restrict` can be taken away).
+    fn dropped_memory(
+        &mut self,
+        function: &ast::FunIdentifier,
+        arguments: &[ast::Expr],
+        argument_types: &[Ty],
+    ) {
+        let ast::FunIdentifierData::Expr(callee) = &function.content else {
+            return;
+        };
+        let ast::ExprData::Variable(name) = &callee.content else {
+            return;
+        };
+        let original = self.renames.original(&name.0).to_owned();
+        let Some(candidates) = self.signatures.get(&original) else {
+            return;
+        };
+        let chosen = candidates
+            .iter()
+            .find(|c| c.parameters == argument_types)
+            .or_else(|| {
+                let same: Vec<&Signature> = candidates
+                    .iter()
+                    .filter(|c| c.parameters.len() == arguments.len())
+                    .collect();
+                (same.len() == 1).then(|| same[0])
+            });
+        let Some(chosen) = chosen.cloned() else {
+            return;
+        };
+        for (position, argument) in arguments.iter().enumerate() {
+            let Some(Ty::Opaque(_)) = argument_types.get(position) else {
+                continue;
+            };
+            let Some(root) = super::resolve::root_variable(argument) else {
+                continue;
+            };
+            let Some(index) = self.resolution.symbol_used(root) else {
+                continue;
+            };
+            let memory = self
+                .resolution
+                .memory
+                .get(&index)
+                .copied()
+                .unwrap_or_default();
+            let parameter = chosen.memory.get(position).copied().unwrap_or_default();
+            let dropped = memory
+                .iter()
+                .find(|q| *q != MemoryQualifier::Restrict && !parameter.has(*q));
+            if let Some(first) = dropped {
+                let shown = self.renames.original(&root.0).to_owned();
+                self.memory_problem(
+                    argument,
+                    node_span(argument),
+                    format!(
+                        "`{shown}` is `{}`, and parameter {} of `{original}` is not",
+                        first.keyword(),
+                        position + 1
+                    ),
+                    "an image passed to a user function keeps its `coherent`, `volatile`, `readonly` and `writeonly` qualifiers: the parameter must have them too (only `restrict` can be dropped)".into(),
+                );
+            }
+        }
+    }
+
     fn user_call(&mut self, name: &ast::Identifier, arguments: &[Ty]) -> Option<Ty> {
         let original = self.renames.original(&name.0).to_owned();
         let resolved = self.resolution.symbol_used(name).is_some()

@@ -32,6 +32,9 @@ declare_rule! {
     ///   interface block member a storage qualifier other than the block's or
     ///   (in a `uniform` or `buffer` block) an interpolation or auxiliary
     ///   storage qualifier;
+    /// - on a function parameter, a qualifier other than `in`, `out`,
+    ///   `inout`, `const`, precision, memory qualifiers and `precise`
+    ///   (`uniform float x`, `flat vec4 c`, `layout(rgba8) image2D i`);
     /// - a structure as a fragment shader output, or as an interface between
     ///   stages before GLSL 1.50 and ESSL 3.00 (the `interface-structs` row
     ///   of `rules/language.toml`).
@@ -326,6 +329,17 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 );
             }
         }
+    }
+    for &span in &placement.parameter_qualifiers {
+        out.push(
+            Diagnostic::new(
+                &INVALID_QUALIFIER_USE,
+                span,
+                format!("`{}` on a function parameter", text(span)),
+            )
+            .note("a parameter takes only `in`, `out`, `inout`, `const`, precision and memory qualifiers (and `precise`)")
+            .help("remove the qualifier; a parameter's value comes from the caller"),
+        );
     }
     for &(span, kind) in &placement.repeated_parameter_qualifiers {
         out.push(repeated(span, kind, text(span)));

@@ -6,6 +6,7 @@ pub mod bool_interface;
 pub mod discard_outside_fragment;
 pub mod fragment_output_mix;
 pub mod function_redeclaration;
+pub mod image_format;
 pub mod invalid_component;
 pub mod invalid_invariant;
 pub mod invalid_layout_qualifier;

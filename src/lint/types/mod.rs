@@ -9,6 +9,7 @@ pub mod invalid_member;
 pub mod invalid_operands;
 pub mod invalid_switch;
 pub mod lossy_conversion;
+pub mod memory_access;
 pub mod no_matching_overload;
 pub mod non_constant_initializer;
 pub mod read_only_assignment;
