@@ -403,7 +403,8 @@ EXT_BY_NAME = {
     "packSnorm2x16": ["GL_ARB_shading_language_packing"], "unpackSnorm2x16": ["GL_ARB_shading_language_packing"],
     "packHalf2x16": ["GL_ARB_shading_language_packing"], "unpackHalf2x16": ["GL_ARB_shading_language_packing"],
     "packDouble2x32": ["GL_ARB_gpu_shader_fp64"], "unpackDouble2x32": ["GL_ARB_gpu_shader_fp64"],
-    "textureGather": ["GL_ARB_texture_gather"] + GPU5 + ["GL_EXT_gpu_shader5", "GL_OES_gpu_shader5"],
+    # GL_ARB_texture_gather: only the forms it lists (ARB_TEXTURE_GATHER below).
+    "textureGather": GPU5 + ["GL_EXT_gpu_shader5", "GL_OES_gpu_shader5"],
     "textureGatherOffset": GPU5 + ["GL_EXT_gpu_shader5", "GL_OES_gpu_shader5"],
     "textureGatherOffsets": GPU5 + ["GL_EXT_gpu_shader5", "GL_OES_gpu_shader5"],
     "interpolateAtCentroid": GPU5 + ["GL_OES_shader_multisample_interpolation"],
@@ -420,7 +421,8 @@ EXT_BY_NAME = {
     "imageSamples": ["GL_ARB_shader_texture_image_samples"],
     "imageSize": ["GL_ARB_shader_image_size"],
     "imageLoad": ["GL_ARB_shader_image_load_store"], "imageStore": ["GL_ARB_shader_image_load_store"],
-    "memoryBarrier": ["GL_ARB_shader_image_load_store"],
+    # ARB_compute_shader.txt, "Modify Section 8.14 (8.13?), Shader Memory Control Functions" table
+    "memoryBarrier": ["GL_ARB_shader_image_load_store", "GL_ARB_compute_shader"],
     "memoryBarrierAtomicCounter": ["GL_ARB_compute_shader"], "memoryBarrierBuffer": ["GL_ARB_compute_shader"],
     "memoryBarrierImage": ["GL_ARB_compute_shader"], "memoryBarrierShared": ["GL_ARB_compute_shader"],
     "groupMemoryBarrier": ["GL_ARB_compute_shader"],
@@ -435,16 +437,16 @@ EXT_BY_NAME = {
     "anyInvocation": ["GL_ARB_shader_group_vote"], "allInvocations": ["GL_ARB_shader_group_vote"],
     "allInvocationsEqual": ["GL_ARB_shader_group_vote"],
 }
-for _n in ("Add", "Subtract", "Min", "Max", "And", "Or", "Xor", "Exchange", "CompSwap"):
-    EXT_BY_NAME["atomicCounter" + _n] = ["GL_ARB_shader_atomic_counter_ops"]
+# GL_ARB_shader_atomic_counter_ops names its functions with an ARB suffix (EXT_ONLY below);
+# the unsuffixed names are GLSL 4.60's.
 for _n in ("Add", "Min", "Max", "And", "Or", "Xor", "Exchange", "CompSwap"):
     EXT_BY_NAME["atomic" + _n] = ["GL_ARB_compute_shader", "GL_ARB_shader_storage_buffer_object"]
     EXT_BY_NAME["imageAtomic" + _n] = ["GL_ARB_shader_image_load_store", "GL_OES_shader_image_atomic"]
 EXT_BY_TYPE = [  # (regex on params, extensions)
-    (re.compile(r"CubeArray"), ["GL_ARB_texture_cube_map_array", "GL_EXT_texture_cube_map_array",
-                               "GL_OES_texture_cube_map_array"]),
-    (re.compile(r"2DMSArray"), ["GL_OES_texture_storage_multisample_2d_array"]),
-    (re.compile(r"sampler2DMS\b"), ["GL_ARB_texture_multisample"]),
+    # OES/EXT_texture_cube_map_array.txt, "Changes to Section 8.9" (textureSize, texture,
+    # textureLod, textureGrad, textureGather) and their image functions (imageLoad,
+    # imageStore, imageSize, imageAtomic*); ARB_texture_cube_map_array is below.
+    (re.compile(r"CubeArray"), ["GL_EXT_texture_cube_map_array", "GL_OES_texture_cube_map_array"]),
     (re.compile(r"(sampler|image)Buffer"), ["GL_EXT_texture_buffer", "GL_OES_texture_buffer"]),
     (DOUBLE_RE, ["GL_ARB_gpu_shader_fp64"]),
 ]
@@ -456,9 +458,37 @@ MESA_INTEGER = {"frexp", "ldexp", "uaddCarry", "usubBorrow", "umulExtended", "im
                 "bitfieldExtract", "bitfieldInsert", "bitfieldReverse", "bitCount", "findLSB", "findMSB"}
 
 
+# ARB_texture_cube_map_array.txt, "Add to section 8.7": only textureSize, texture (with
+# bias and the shadow compare form), textureLod and textureGrad on cube map arrays.  Its
+# textureGather forms come with ARB_texture_gather / ARB_gpu_shader5 (ARB_texture_gather.txt
+# §8.7), its image forms with ARB_shader_image_load_store, its query forms with
+# ARB_texture_query_lod / ARB_texture_query_levels.  textureSize is written for
+# samplerCubeArray only; the i/u forms are kept, as GLSL 4.00 §8.7 writes gsamplerCubeArray.
+ARB_CUBE_ARRAY = {"textureSize", "texture", "textureLod", "textureGrad"}
+# ARB_texture_gather.txt, "Add to section 8.7": textureGather(gsampler2D/2DArray/Cube/
+# CubeArray, coord) and textureGatherOffset(gsampler2D/2DArray, coord, ivec2); no
+# component argument, no shadow or rectangle forms (those are ARB_gpu_shader5's).
+ARB_TEXTURE_GATHER = {
+    ("textureGather", ("gsampler2D", "vec2")), ("textureGather", ("gsampler2DArray", "vec3")),
+    ("textureGather", ("gsamplerCube", "vec3")), ("textureGather", ("gsamplerCubeArray", "vec4")),
+    ("textureGatherOffset", ("gsampler2D", "vec2", "ivec2")),
+    ("textureGatherOffset", ("gsampler2DArray", "vec3", "ivec2")),
+}
+
+
 def extensions_for(name, ret, params):
     out = list(EXT_BY_NAME.get(name, []))
     sig = " ".join((ret,) + params)
+    if name in ARB_CUBE_ARRAY and "CubeArray" in sig:
+        out += ["GL_ARB_texture_cube_map_array"]
+    if (name, tuple(params)) in ARB_TEXTURE_GATHER:
+        out += ["GL_ARB_texture_gather"]
+    if name in ("texelFetch", "textureSize") and params and params[0] in ("gsampler2DMS", "gsampler2DMSArray"):
+        # ARB_texture_multisample.txt and OES_texture_storage_multisample_2d_array.txt, "Add to
+        # section 8.7": texelFetch and textureSize on (array) multisample samplers only
+        out += ["GL_ARB_texture_multisample"]
+        if params[0] == "gsampler2DMSArray":
+            out += ["GL_OES_texture_storage_multisample_2d_array"]
     if name in MESA_INTEGER and not DOUBLE_RE.search(sig):
         out += ["GL_MESA_shader_integer_functions"]
     for rx, exts in EXT_BY_TYPE:
@@ -531,6 +561,22 @@ _ext([("texture2D", "vec4", ("samplerExternalOES", "vec2")),
       ("texture2DProj", "vec4", ("samplerExternalOES", "vec3")),
       ("texture2DProj", "vec4", ("samplerExternalOES", "vec4"))],
      ["GL_OES_EGL_image_external"], "OES_EGL_image_external.txt", es=100)
+
+# ARB_shader_atomic_counter_ops.txt, "Modify Section 8.10, Atomic Counter Functions"
+_ext([("atomicCounter%sARB" % _n, "uint", ("atomic_uint", "uint"))
+      for _n in ("Add", "Subtract", "Min", "Max", "And", "Or", "Xor", "Exchange")] +
+     [("atomicCounterCompSwapARB", "uint", ("atomic_uint", "uint", "uint"))],
+     ["GL_ARB_shader_atomic_counter_ops"], "ARB_shader_atomic_counter_ops.txt (its \u00a78.10)",
+     desktop=450)
+# AMD_shader_trinary_minmax.txt, "Modify Section 8.3, Common Functions"
+_ext([(_n, _t, (_t, _t, _t)) for _n in ("min3", "max3", "mid3")
+      for _t in ("genType", "genIType", "genUType")],
+     ["GL_AMD_shader_trinary_minmax"], "AMD_shader_trinary_minmax.txt (its \u00a78.3)", desktop=430)
+# EXT_shader_samples_identical.txt, "Add to the table in section 8.7"
+_ext([("textureSamplesIdenticalEXT", "bool", ("gsampler2DMS", "ivec2")),
+      ("textureSamplesIdenticalEXT", "bool", ("gsampler2DMSArray", "ivec3"))],
+     ["GL_EXT_shader_samples_identical"], "EXT_shader_samples_identical.txt (its \u00a78.7)",
+     desktop=450, es=310)
 
 
 # ---------------------------------------------------------------- build
