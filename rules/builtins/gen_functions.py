@@ -397,7 +397,11 @@ EXT_BY_NAME = {
     "uaddCarry": GPU5, "usubBorrow": GPU5, "umulExtended": GPU5, "imulExtended": GPU5,
     "bitfieldExtract": GPU5, "bitfieldInsert": GPU5, "bitfieldReverse": GPU5, "bitCount": GPU5,
     "findLSB": GPU5, "findMSB": GPU5,
-    "packUnorm4x8": GPU5, "packSnorm4x8": GPU5, "unpackUnorm4x8": GPU5, "unpackSnorm4x8": GPU5,
+    # ARB_shading_language_packing.txt, "Modify Section 8.4": the 4x8 forms as well as the 2x16 ones
+    "packUnorm4x8": GPU5 + ["GL_ARB_shading_language_packing"],
+    "packSnorm4x8": GPU5 + ["GL_ARB_shading_language_packing"],
+    "unpackUnorm4x8": GPU5 + ["GL_ARB_shading_language_packing"],
+    "unpackSnorm4x8": GPU5 + ["GL_ARB_shading_language_packing"],
     "packUnorm2x16": GPU5 + ["GL_ARB_shading_language_packing"],
     "unpackUnorm2x16": GPU5 + ["GL_ARB_shading_language_packing"],
     "packSnorm2x16": ["GL_ARB_shading_language_packing"], "unpackSnorm2x16": ["GL_ARB_shading_language_packing"],
@@ -434,8 +438,8 @@ EXT_BY_NAME = {
     "dFdyCoarse": ["GL_ARB_derivative_control"], "fwidthCoarse": ["GL_ARB_derivative_control"],
     "dFdx": ["GL_OES_standard_derivatives"], "dFdy": ["GL_OES_standard_derivatives"],
     "fwidth": ["GL_OES_standard_derivatives"],
-    "anyInvocation": ["GL_ARB_shader_group_vote"], "allInvocations": ["GL_ARB_shader_group_vote"],
-    "allInvocationsEqual": ["GL_ARB_shader_group_vote"],
+    # GL_ARB_shader_group_vote names its functions with an ARB suffix (EXT_ONLY below); the
+    # unsuffixed names are GLSL 4.60's.
 }
 # GL_ARB_shader_atomic_counter_ops names its functions with an ARB suffix (EXT_ONLY below);
 # the unsuffixed names are GLSL 4.60's.
@@ -578,6 +582,49 @@ _ext([("textureSamplesIdenticalEXT", "bool", ("gsampler2DMS", "ivec2")),
      ["GL_EXT_shader_samples_identical"], "EXT_shader_samples_identical.txt (its \u00a78.7)",
      desktop=450, es=310)
 
+# ARB_shader_group_vote.txt, "Section 8.18, Shader Invocation Group Functions" (every stage)
+_ext([(_n, "bool", ("bool",)) for _n in ("anyInvocationARB", "allInvocationsARB", "allInvocationsEqualARB")],
+     ["GL_ARB_shader_group_vote"], "ARB_shader_group_vote.txt (its \u00a78.18)", desktop=430)
+# ARB_texture_query_lod.txt, "Add to section 8.7": textureQueryLOD (capital LOD; GLSL 4.00 names it
+# textureQueryLod, whose rows also name the extension), "only available [in] fragment shaders"
+_ext([("textureQueryLOD", "vec2", (_s, _c)) for _s, _c in (
+        ("gsampler1D", "float"), ("gsampler2D", "vec2"), ("gsampler3D", "vec3"), ("gsamplerCube", "vec3"),
+        ("gsampler1DArray", "float"), ("gsampler2DArray", "vec2"), ("gsamplerCubeArray", "vec3"),
+        ("sampler1DShadow", "float"), ("sampler2DShadow", "vec2"), ("samplerCubeShadow", "vec3"),
+        ("sampler1DArrayShadow", "float"), ("sampler2DArrayShadow", "vec2"),
+        ("samplerCubeArrayShadow", "vec3"))],
+     ["GL_ARB_texture_query_lod"], "ARB_texture_query_lod.txt (its \u00a78.7)", desktop=130,
+     stages=["fragment"])
+# ARB_fragment_shader_interlock.txt, "Add a new section 8.X": fragment shaders only
+_ext([("beginInvocationInterlockARB", "void", ()), ("endInvocationInterlockARB", "void", ())],
+     ["GL_ARB_fragment_shader_interlock"], "ARB_fragment_shader_interlock.txt (its \u00a78.X)",
+     desktop=420, stages=["fragment"])
+
+# GLSL_EXT_demote_to_helper_invocation.txt, "Add a new section 8.X Miscellaneous Functions"
+# (the demote statement itself is a keyword: rules/extensions.toml)
+_ext([("helperInvocationEXT", "bool", ())], ["GL_EXT_demote_to_helper_invocation"],
+     "GLSL_EXT_demote_to_helper_invocation.txt (its \u00a78.X)", desktop=450, es=310, stages=["fragment"])
+
+
+# GLSL_NV_compute_shader_derivatives.txt (and the KHR version, unmerged-PR text), "Modify
+# Section 8.9" (the bias parameter "is optional for fragment and compute shaders"), "Modify
+# Section 8.9.1" (textureQueryLod "available only in fragment and compute shaders") and
+# "Modify Section 8.13" (derivative functions "are available in both fragment and compute
+# shaders"): each such fragment-only row gets a compute-only twin that the extensions bring.
+COMPUTE_DERIVATIVES = {"textureQueryLod"} | {_n + _s for _n in ("dFdx", "dFdy", "fwidth")
+                                             for _s in ("", "Fine", "Coarse")}
+COMPUTE_DERIVATIVE_EXTS = ["GL_KHR_compute_shader_derivatives", "GL_NV_compute_shader_derivatives"]
+
+
+def compute_derivative_row(row):
+    twin = {k: v for k, v in row.items() if k not in ("desktop", "desktop_until", "es", "es_until")}
+    twin["stages"] = ["compute"]
+    twin["ext_desktop"] = 450
+    twin["ext_es"] = 320
+    twin["extensions"] = COMPUTE_DERIVATIVE_EXTS
+    twin["spec"] = row["spec"] + "; extension GLSL_NV_compute_shader_derivatives.txt (its \u00a78.9, \u00a78.13: compute)"
+    return twin
+
 
 # ---------------------------------------------------------------- build
 def collect():
@@ -615,6 +662,15 @@ def collect():
     for key in sorted(k for k in table if k[0] in mat_fns):
         occ = {w: val for w, val in table[key].items() if not w[0] and w[1] >= 400}
         dkey = (key[0], dbl(key[1]), tuple(dbl(t) for t in key[2]))
+        if occ and dkey not in table:
+            table[dkey] = {w: (sec, False) for w, (sec, _) in occ.items()}
+    # GLSL 4.00+ §8.7 (GLSL 4.60 §8.7) and ARB_gpu_shader_fp64.txt "Modify Section 8.6": in the
+    # vector relational functions the placeholder vec stands for "vec2, vec3, vec4, dvec2, dvec3,
+    # dvec4"; the prototypes are written with vec only.
+    rel_fns = {"lessThan", "lessThanEqual", "greaterThan", "greaterThanEqual", "equal", "notEqual"}
+    for key in sorted(k for k in table if k[0] in rel_fns and k[2] == ("vec", "vec")):
+        occ = {w: val for w, val in table[key].items() if not w[0] and w[1] >= 400}
+        dkey = (key[0], key[1], ("dvec", "dvec"))
         if occ and dkey not in table:
             table[dkey] = {w: (sec, False) for w, (sec, _) in occ.items()}
     return table, notes
@@ -703,6 +759,8 @@ def build_rows():
                 rows.append(late)
             continue
         rows.append(row)
+        if bias or name in COMPUTE_DERIVATIVES:
+            rows.append(compute_derivative_row(row))
     known = {(r["name"], r["returns"], tuple(r["params"])) for r in rows}
     for e in EXT_ONLY:
         key = (e["name"], e["returns"], tuple(e["params"]))
@@ -783,6 +841,8 @@ HEADER = """\
 # ftransform: deprecated 1.30, removed 1.40 (kept under ARB_compatibility / the
 # compatibility profile).  noise1..noise4: deprecated in 4.40 (not removed).
 # Vulkan-only subpassLoad (4.60/3.20 "Subpass-Input Functions") is omitted.
+# Derivative functions, textureQueryLod and the bias variants also have a compute-only row
+# brought by GL_NV_compute_shader_derivatives / GL_KHR_compute_shader_derivatives.
 """
 
 GENERIC = """\

@@ -45,6 +45,11 @@ pub fn to_judge<'r>(
         if context.parse.recovered_names.contains(&unresolved.name) {
             continue;
         }
+        // A word an enabled extension makes a keyword (`demote;`), which the
+        // parser reads as a name.
+        if extension_keyword(&unresolved.name, extensions) {
+            continue;
+        }
         match lookup(&unresolved.name, &target) {
             Lookup::Available => {}
             Lookup::Unavailable(reasons) => {
@@ -60,6 +65,14 @@ pub fn to_judge<'r>(
         }
     }
     out
+}
+
+/// Whether `name` is a word that an enabled extension makes a keyword.
+fn extension_keyword(name: &str, extensions: &HashSet<String>) -> bool {
+    extensions
+        .iter()
+        .filter_map(|e| tables().extension(e))
+        .any(|row| row.keywords.iter().any(|k| k == name))
 }
 
 /// Whether a lookup's failure could be explained by an uncatalogued extension.
