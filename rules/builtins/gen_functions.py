@@ -600,6 +600,22 @@ _ext([("beginInvocationInterlockARB", "void", ()), ("endInvocationInterlockARB",
      ["GL_ARB_fragment_shader_interlock"], "ARB_fragment_shader_interlock.txt (its \u00a78.X)",
      desktop=420, stages=["fragment"])
 
+# EXT_texture_shadow_lod.txt, "Add to section 8.9.2": shadow lookups with bias (fragment only, as every
+# bias form), explicit lod and lod with offset on array and cube shadow samplers
+_ext([("texture", "float", ("sampler2DArrayShadow", "vec4", "float")),
+      ("texture", "float", ("samplerCubeArrayShadow", "vec4", "float", "float")),
+      ("textureOffset", "float", ("sampler2DArrayShadow", "vec4", "ivec2", "float"))],
+     ["GL_EXT_texture_shadow_lod"], "EXT_texture_shadow_lod.txt (its \u00a78.9.2)", desktop=130, es=300,
+     stages=["fragment"])
+_ext([("texture", "float", ("sampler2DArrayShadow", "vec4")),
+      ("texture", "float", ("samplerCubeArrayShadow", "vec4", "float")),
+      ("textureOffset", "float", ("sampler2DArrayShadow", "vec4", "ivec2")),
+      ("textureLod", "float", ("sampler2DArrayShadow", "vec4", "float")),
+      ("textureLod", "float", ("samplerCubeShadow", "vec4", "float")),
+      ("textureLod", "float", ("samplerCubeArrayShadow", "vec4", "float", "float")),
+      ("textureLodOffset", "float", ("sampler2DArrayShadow", "vec4", "float", "ivec2"))],
+     ["GL_EXT_texture_shadow_lod"], "EXT_texture_shadow_lod.txt (its \u00a78.9.2)", desktop=130, es=300)
+
 # GLSL_EXT_demote_to_helper_invocation.txt, "Add a new section 8.X Miscellaneous Functions"
 # (the demote statement itself is a keyword: rules/extensions.toml)
 _ext([("helperInvocationEXT", "bool", ())], ["GL_EXT_demote_to_helper_invocation"],
