@@ -616,6 +616,48 @@ _ext([("texture", "float", ("sampler2DArrayShadow", "vec4")),
       ("textureLodOffset", "float", ("sampler2DArrayShadow", "vec4", "float", "ivec2"))],
      ["GL_EXT_texture_shadow_lod"], "EXT_texture_shadow_lod.txt (its \u00a78.9.2)", desktop=130, es=300)
 
+# GL_KHR_shader_subgroup.txt, "Add Section 8.18, Shader Invocation Group Functions" (one
+# subsection per extension; GLSL 1.40+ / ESSL 3.10+). Enabling any of them also enables
+# GL_KHR_shader_subgroup_basic ("implicitly enabled"), so the basic functions name them all.
+# subgroupMemoryBarrierShared is "only available in compute shaders".
+_SG = "GL_KHR_shader_subgroup_"
+_SG_ALL = [_SG + _e for _e in ("basic", "vote", "arithmetic", "ballot", "shuffle", "shuffle_relative",
+                                "clustered", "quad")]
+_SG_SPEC = "GL_KHR_shader_subgroup.txt (its \u00a78.18)"
+_ext([(_n, "void", ()) for _n in ("subgroupBarrier", "subgroupMemoryBarrier", "subgroupMemoryBarrierBuffer",
+                                   "subgroupMemoryBarrierImage")] + [("subgroupElect", "bool", ())],
+     _SG_ALL, _SG_SPEC, desktop=140, es=310)
+_ext([("subgroupMemoryBarrierShared", "void", ())], _SG_ALL, _SG_SPEC, desktop=140, es=310, stages=["compute"])
+_SG_ANY = ("genType", "genIType", "genUType", "genBType", "genDType")
+_SG_NUM = ("genType", "genIType", "genUType", "genDType")
+_SG_BITS = ("genIType", "genUType", "genBType")
+_ext([("subgroupAll", "bool", ("bool",)), ("subgroupAny", "bool", ("bool",))] +
+     [("subgroupAllEqual", "bool", (_t,)) for _t in _SG_ANY], [_SG + "vote"], _SG_SPEC, desktop=140, es=310)
+_ext([(_n, _t, (_t, "uint")) for _n in ("subgroupBroadcast",) for _t in _SG_ANY] +
+     [("subgroupBroadcastFirst", _t, (_t,)) for _t in _SG_ANY] +
+     [("subgroupBallot", "uvec4", ("bool",)), ("subgroupInverseBallot", "bool", ("uvec4",)),
+      ("subgroupBallotBitExtract", "bool", ("uvec4", "uint"))] +
+     [(_n, "uint", ("uvec4",)) for _n in ("subgroupBallotBitCount", "subgroupBallotInclusiveBitCount",
+                                          "subgroupBallotExclusiveBitCount", "subgroupBallotFindLSB",
+                                          "subgroupBallotFindMSB")],
+     [_SG + "ballot"], _SG_SPEC, desktop=140, es=310)
+_ext([(_n, _t, (_t, "uint")) for _n in ("subgroupShuffle", "subgroupShuffleXor") for _t in _SG_ANY],
+     [_SG + "shuffle"], _SG_SPEC, desktop=140, es=310)
+_ext([(_n, _t, (_t, "uint")) for _n in ("subgroupShuffleUp", "subgroupShuffleDown") for _t in _SG_ANY],
+     [_SG + "shuffle_relative"], _SG_SPEC, desktop=140, es=310)
+_ext([("subgroup" + _p + _o, _t, (_t,)) for _p in ("", "Inclusive", "Exclusive")
+      for _o, _ts in (("Add", _SG_NUM), ("Mul", _SG_NUM), ("Min", _SG_NUM), ("Max", _SG_NUM),
+                      ("And", _SG_BITS), ("Or", _SG_BITS), ("Xor", _SG_BITS)) for _t in _ts],
+     [_SG + "arithmetic"], _SG_SPEC, desktop=140, es=310)
+_ext([("subgroupClustered" + _o, _t, (_t, "uint"))
+      for _o, _ts in (("Add", _SG_NUM), ("Mul", _SG_NUM), ("Min", _SG_NUM), ("Max", _SG_NUM),
+                      ("And", _SG_BITS), ("Or", _SG_BITS), ("Xor", _SG_BITS)) for _t in _ts],
+     [_SG + "clustered"], _SG_SPEC, desktop=140, es=310)
+_ext([("subgroupQuadBroadcast", _t, (_t, "uint")) for _t in _SG_ANY] +
+     [(_n, _t, (_t,)) for _n in ("subgroupQuadSwapHorizontal", "subgroupQuadSwapVertical",
+                                 "subgroupQuadSwapDiagonal") for _t in _SG_ANY],
+     [_SG + "quad"], _SG_SPEC, desktop=140, es=310)
+
 # GLSL_EXT_demote_to_helper_invocation.txt, "Add a new section 8.X Miscellaneous Functions"
 # (the demote statement itself is a keyword: rules/extensions.toml)
 _ext([("helperInvocationEXT", "bool", ())], ["GL_EXT_demote_to_helper_invocation"],
