@@ -566,6 +566,20 @@ _ext([("texture2D", "vec4", ("samplerExternalOES", "vec2")),
       ("texture2DProj", "vec4", ("samplerExternalOES", "vec4"))],
      ["GL_OES_EGL_image_external"], "OES_EGL_image_external.txt", es=100)
 
+# OES_EGL_image_external_essl3.txt, "Changes to section 8.8": lookups on samplerExternalOES in ESSL 3.x
+# (the bias forms are fragment-only, as every bias form)
+_ext([("textureSize", "ivec2", ("samplerExternalOES", "int")),
+      ("texture", "vec4", ("samplerExternalOES", "vec2")),
+      ("textureProj", "vec4", ("samplerExternalOES", "vec3")),
+      ("textureProj", "vec4", ("samplerExternalOES", "vec4")),
+      ("texelFetch", "vec4", ("samplerExternalOES", "ivec2", "int"))],
+     ["GL_OES_EGL_image_external_essl3"], "OES_EGL_image_external_essl3.txt (its \u00a78.8)", es=300)
+_ext([("texture", "vec4", ("samplerExternalOES", "vec2", "float")),
+      ("textureProj", "vec4", ("samplerExternalOES", "vec3", "float")),
+      ("textureProj", "vec4", ("samplerExternalOES", "vec4", "float"))],
+     ["GL_OES_EGL_image_external_essl3"], "OES_EGL_image_external_essl3.txt (its \u00a78.8)", es=300,
+     stages=["fragment"])
+
 # ARB_shader_atomic_counter_ops.txt, "Modify Section 8.10, Atomic Counter Functions"
 _ext([("atomicCounter%sARB" % _n, "uint", ("atomic_uint", "uint"))
       for _n in ("Add", "Subtract", "Min", "Max", "And", "Or", "Xor", "Exchange")] +
@@ -621,8 +635,9 @@ _ext([("texture", "float", ("sampler2DArrayShadow", "vec4")),
 # GL_KHR_shader_subgroup_basic ("implicitly enabled"), so the basic functions name them all.
 # subgroupMemoryBarrierShared is "only available in compute shaders".
 _SG = "GL_KHR_shader_subgroup_"
+# GL_KHR_shader_subgroup_rotate.txt: enabling it also enables _basic.
 _SG_ALL = [_SG + _e for _e in ("basic", "vote", "arithmetic", "ballot", "shuffle", "shuffle_relative",
-                                "clustered", "quad")]
+                                "clustered", "quad", "rotate")]
 _SG_SPEC = "GL_KHR_shader_subgroup.txt (its \u00a78.18)"
 _ext([(_n, "void", ()) for _n in ("subgroupBarrier", "subgroupMemoryBarrier", "subgroupMemoryBarrierBuffer",
                                    "subgroupMemoryBarrierImage")] + [("subgroupElect", "bool", ())],
@@ -657,6 +672,10 @@ _ext([("subgroupQuadBroadcast", _t, (_t, "uint")) for _t in _SG_ANY] +
      [(_n, _t, (_t,)) for _n in ("subgroupQuadSwapHorizontal", "subgroupQuadSwapVertical",
                                  "subgroupQuadSwapDiagonal") for _t in _SG_ANY],
      [_SG + "quad"], _SG_SPEC, desktop=140, es=310)
+# GL_KHR_shader_subgroup_rotate.txt, "Add to Section 8.18"
+_ext([("subgroupRotate", _t, (_t, "uint")) for _t in _SG_ANY] +
+     [("subgroupClusteredRotate", _t, (_t, "uint", "uint")) for _t in _SG_ANY],
+     [_SG + "rotate"], "GL_KHR_shader_subgroup_rotate.txt (its \u00a78.18)", desktop=140, es=310)
 
 # GLSL_EXT_demote_to_helper_invocation.txt, "Add a new section 8.X Miscellaneous Functions"
 # (the demote statement itself is a keyword: rules/extensions.toml)
