@@ -397,13 +397,18 @@ EXT_BY_NAME = {
     "uaddCarry": GPU5, "usubBorrow": GPU5, "umulExtended": GPU5, "imulExtended": GPU5,
     "bitfieldExtract": GPU5, "bitfieldInsert": GPU5, "bitfieldReverse": GPU5, "bitCount": GPU5,
     "findLSB": GPU5, "findMSB": GPU5,
-    "packUnorm4x8": GPU5, "packSnorm4x8": GPU5, "unpackUnorm4x8": GPU5, "unpackSnorm4x8": GPU5,
+    # ARB_shading_language_packing.txt, "Modify Section 8.4": the 4x8 forms as well as the 2x16 ones
+    "packUnorm4x8": GPU5 + ["GL_ARB_shading_language_packing"],
+    "packSnorm4x8": GPU5 + ["GL_ARB_shading_language_packing"],
+    "unpackUnorm4x8": GPU5 + ["GL_ARB_shading_language_packing"],
+    "unpackSnorm4x8": GPU5 + ["GL_ARB_shading_language_packing"],
     "packUnorm2x16": GPU5 + ["GL_ARB_shading_language_packing"],
     "unpackUnorm2x16": GPU5 + ["GL_ARB_shading_language_packing"],
     "packSnorm2x16": ["GL_ARB_shading_language_packing"], "unpackSnorm2x16": ["GL_ARB_shading_language_packing"],
     "packHalf2x16": ["GL_ARB_shading_language_packing"], "unpackHalf2x16": ["GL_ARB_shading_language_packing"],
     "packDouble2x32": ["GL_ARB_gpu_shader_fp64"], "unpackDouble2x32": ["GL_ARB_gpu_shader_fp64"],
-    "textureGather": ["GL_ARB_texture_gather"] + GPU5 + ["GL_EXT_gpu_shader5", "GL_OES_gpu_shader5"],
+    # GL_ARB_texture_gather: only the forms it lists (ARB_TEXTURE_GATHER below).
+    "textureGather": GPU5 + ["GL_EXT_gpu_shader5", "GL_OES_gpu_shader5"],
     "textureGatherOffset": GPU5 + ["GL_EXT_gpu_shader5", "GL_OES_gpu_shader5"],
     "textureGatherOffsets": GPU5 + ["GL_EXT_gpu_shader5", "GL_OES_gpu_shader5"],
     "interpolateAtCentroid": GPU5 + ["GL_OES_shader_multisample_interpolation"],
@@ -420,7 +425,8 @@ EXT_BY_NAME = {
     "imageSamples": ["GL_ARB_shader_texture_image_samples"],
     "imageSize": ["GL_ARB_shader_image_size"],
     "imageLoad": ["GL_ARB_shader_image_load_store"], "imageStore": ["GL_ARB_shader_image_load_store"],
-    "memoryBarrier": ["GL_ARB_shader_image_load_store"],
+    # ARB_compute_shader.txt, "Modify Section 8.14 (8.13?), Shader Memory Control Functions" table
+    "memoryBarrier": ["GL_ARB_shader_image_load_store", "GL_ARB_compute_shader"],
     "memoryBarrierAtomicCounter": ["GL_ARB_compute_shader"], "memoryBarrierBuffer": ["GL_ARB_compute_shader"],
     "memoryBarrierImage": ["GL_ARB_compute_shader"], "memoryBarrierShared": ["GL_ARB_compute_shader"],
     "groupMemoryBarrier": ["GL_ARB_compute_shader"],
@@ -432,19 +438,19 @@ EXT_BY_NAME = {
     "dFdyCoarse": ["GL_ARB_derivative_control"], "fwidthCoarse": ["GL_ARB_derivative_control"],
     "dFdx": ["GL_OES_standard_derivatives"], "dFdy": ["GL_OES_standard_derivatives"],
     "fwidth": ["GL_OES_standard_derivatives"],
-    "anyInvocation": ["GL_ARB_shader_group_vote"], "allInvocations": ["GL_ARB_shader_group_vote"],
-    "allInvocationsEqual": ["GL_ARB_shader_group_vote"],
+    # GL_ARB_shader_group_vote names its functions with an ARB suffix (EXT_ONLY below); the
+    # unsuffixed names are GLSL 4.60's.
 }
-for _n in ("Add", "Subtract", "Min", "Max", "And", "Or", "Xor", "Exchange", "CompSwap"):
-    EXT_BY_NAME["atomicCounter" + _n] = ["GL_ARB_shader_atomic_counter_ops"]
+# GL_ARB_shader_atomic_counter_ops names its functions with an ARB suffix (EXT_ONLY below);
+# the unsuffixed names are GLSL 4.60's.
 for _n in ("Add", "Min", "Max", "And", "Or", "Xor", "Exchange", "CompSwap"):
     EXT_BY_NAME["atomic" + _n] = ["GL_ARB_compute_shader", "GL_ARB_shader_storage_buffer_object"]
     EXT_BY_NAME["imageAtomic" + _n] = ["GL_ARB_shader_image_load_store", "GL_OES_shader_image_atomic"]
 EXT_BY_TYPE = [  # (regex on params, extensions)
-    (re.compile(r"CubeArray"), ["GL_ARB_texture_cube_map_array", "GL_EXT_texture_cube_map_array",
-                               "GL_OES_texture_cube_map_array"]),
-    (re.compile(r"2DMSArray"), ["GL_OES_texture_storage_multisample_2d_array"]),
-    (re.compile(r"sampler2DMS\b"), ["GL_ARB_texture_multisample"]),
+    # OES/EXT_texture_cube_map_array.txt, "Changes to Section 8.9" (textureSize, texture,
+    # textureLod, textureGrad, textureGather) and their image functions (imageLoad,
+    # imageStore, imageSize, imageAtomic*); ARB_texture_cube_map_array is below.
+    (re.compile(r"CubeArray"), ["GL_EXT_texture_cube_map_array", "GL_OES_texture_cube_map_array"]),
     (re.compile(r"(sampler|image)Buffer"), ["GL_EXT_texture_buffer", "GL_OES_texture_buffer"]),
     (DOUBLE_RE, ["GL_ARB_gpu_shader_fp64"]),
 ]
@@ -456,9 +462,37 @@ MESA_INTEGER = {"frexp", "ldexp", "uaddCarry", "usubBorrow", "umulExtended", "im
                 "bitfieldExtract", "bitfieldInsert", "bitfieldReverse", "bitCount", "findLSB", "findMSB"}
 
 
+# ARB_texture_cube_map_array.txt, "Add to section 8.7": only textureSize, texture (with
+# bias and the shadow compare form), textureLod and textureGrad on cube map arrays.  Its
+# textureGather forms come with ARB_texture_gather / ARB_gpu_shader5 (ARB_texture_gather.txt
+# §8.7), its image forms with ARB_shader_image_load_store, its query forms with
+# ARB_texture_query_lod / ARB_texture_query_levels.  textureSize is written for
+# samplerCubeArray only; the i/u forms are kept, as GLSL 4.00 §8.7 writes gsamplerCubeArray.
+ARB_CUBE_ARRAY = {"textureSize", "texture", "textureLod", "textureGrad"}
+# ARB_texture_gather.txt, "Add to section 8.7": textureGather(gsampler2D/2DArray/Cube/
+# CubeArray, coord) and textureGatherOffset(gsampler2D/2DArray, coord, ivec2); no
+# component argument, no shadow or rectangle forms (those are ARB_gpu_shader5's).
+ARB_TEXTURE_GATHER = {
+    ("textureGather", ("gsampler2D", "vec2")), ("textureGather", ("gsampler2DArray", "vec3")),
+    ("textureGather", ("gsamplerCube", "vec3")), ("textureGather", ("gsamplerCubeArray", "vec4")),
+    ("textureGatherOffset", ("gsampler2D", "vec2", "ivec2")),
+    ("textureGatherOffset", ("gsampler2DArray", "vec3", "ivec2")),
+}
+
+
 def extensions_for(name, ret, params):
     out = list(EXT_BY_NAME.get(name, []))
     sig = " ".join((ret,) + params)
+    if name in ARB_CUBE_ARRAY and "CubeArray" in sig:
+        out += ["GL_ARB_texture_cube_map_array"]
+    if (name, tuple(params)) in ARB_TEXTURE_GATHER:
+        out += ["GL_ARB_texture_gather"]
+    if name in ("texelFetch", "textureSize") and params and params[0] in ("gsampler2DMS", "gsampler2DMSArray"):
+        # ARB_texture_multisample.txt and OES_texture_storage_multisample_2d_array.txt, "Add to
+        # section 8.7": texelFetch and textureSize on (array) multisample samplers only
+        out += ["GL_ARB_texture_multisample"]
+        if params[0] == "gsampler2DMSArray":
+            out += ["GL_OES_texture_storage_multisample_2d_array"]
     if name in MESA_INTEGER and not DOUBLE_RE.search(sig):
         out += ["GL_MESA_shader_integer_functions"]
     for rx, exts in EXT_BY_TYPE:
@@ -532,6 +566,142 @@ _ext([("texture2D", "vec4", ("samplerExternalOES", "vec2")),
       ("texture2DProj", "vec4", ("samplerExternalOES", "vec4"))],
      ["GL_OES_EGL_image_external"], "OES_EGL_image_external.txt", es=100)
 
+# OES_EGL_image_external_essl3.txt, "Changes to section 8.8": lookups on samplerExternalOES in ESSL 3.x
+# (the bias forms are fragment-only, as every bias form)
+_ext([("textureSize", "ivec2", ("samplerExternalOES", "int")),
+      ("texture", "vec4", ("samplerExternalOES", "vec2")),
+      ("textureProj", "vec4", ("samplerExternalOES", "vec3")),
+      ("textureProj", "vec4", ("samplerExternalOES", "vec4")),
+      ("texelFetch", "vec4", ("samplerExternalOES", "ivec2", "int"))],
+     ["GL_OES_EGL_image_external_essl3"], "OES_EGL_image_external_essl3.txt (its \u00a78.8)", es=300)
+_ext([("texture", "vec4", ("samplerExternalOES", "vec2", "float")),
+      ("textureProj", "vec4", ("samplerExternalOES", "vec3", "float")),
+      ("textureProj", "vec4", ("samplerExternalOES", "vec4", "float"))],
+     ["GL_OES_EGL_image_external_essl3"], "OES_EGL_image_external_essl3.txt (its \u00a78.8)", es=300,
+     stages=["fragment"])
+
+# ARB_shader_atomic_counter_ops.txt, "Modify Section 8.10, Atomic Counter Functions"
+_ext([("atomicCounter%sARB" % _n, "uint", ("atomic_uint", "uint"))
+      for _n in ("Add", "Subtract", "Min", "Max", "And", "Or", "Xor", "Exchange")] +
+     [("atomicCounterCompSwapARB", "uint", ("atomic_uint", "uint", "uint"))],
+     ["GL_ARB_shader_atomic_counter_ops"], "ARB_shader_atomic_counter_ops.txt (its \u00a78.10)",
+     desktop=450)
+# AMD_shader_trinary_minmax.txt, "Modify Section 8.3, Common Functions"
+_ext([(_n, _t, (_t, _t, _t)) for _n in ("min3", "max3", "mid3")
+      for _t in ("genType", "genIType", "genUType")],
+     ["GL_AMD_shader_trinary_minmax"], "AMD_shader_trinary_minmax.txt (its \u00a78.3)", desktop=430)
+# EXT_shader_samples_identical.txt, "Add to the table in section 8.7"
+_ext([("textureSamplesIdenticalEXT", "bool", ("gsampler2DMS", "ivec2")),
+      ("textureSamplesIdenticalEXT", "bool", ("gsampler2DMSArray", "ivec3"))],
+     ["GL_EXT_shader_samples_identical"], "EXT_shader_samples_identical.txt (its \u00a78.7)",
+     desktop=450, es=310)
+
+# ARB_shader_group_vote.txt, "Section 8.18, Shader Invocation Group Functions" (every stage)
+_ext([(_n, "bool", ("bool",)) for _n in ("anyInvocationARB", "allInvocationsARB", "allInvocationsEqualARB")],
+     ["GL_ARB_shader_group_vote"], "ARB_shader_group_vote.txt (its \u00a78.18)", desktop=430)
+# ARB_texture_query_lod.txt, "Add to section 8.7": textureQueryLOD (capital LOD; GLSL 4.00 names it
+# textureQueryLod, whose rows also name the extension), "only available [in] fragment shaders"
+_ext([("textureQueryLOD", "vec2", (_s, _c)) for _s, _c in (
+        ("gsampler1D", "float"), ("gsampler2D", "vec2"), ("gsampler3D", "vec3"), ("gsamplerCube", "vec3"),
+        ("gsampler1DArray", "float"), ("gsampler2DArray", "vec2"), ("gsamplerCubeArray", "vec3"),
+        ("sampler1DShadow", "float"), ("sampler2DShadow", "vec2"), ("samplerCubeShadow", "vec3"),
+        ("sampler1DArrayShadow", "float"), ("sampler2DArrayShadow", "vec2"),
+        ("samplerCubeArrayShadow", "vec3"))],
+     ["GL_ARB_texture_query_lod"], "ARB_texture_query_lod.txt (its \u00a78.7)", desktop=130,
+     stages=["fragment"])
+# ARB_fragment_shader_interlock.txt, "Add a new section 8.X": fragment shaders only
+_ext([("beginInvocationInterlockARB", "void", ()), ("endInvocationInterlockARB", "void", ())],
+     ["GL_ARB_fragment_shader_interlock"], "ARB_fragment_shader_interlock.txt (its \u00a78.X)",
+     desktop=420, stages=["fragment"])
+
+# EXT_texture_shadow_lod.txt, "Add to section 8.9.2": shadow lookups with bias (fragment only, as every
+# bias form), explicit lod and lod with offset on array and cube shadow samplers
+_ext([("texture", "float", ("sampler2DArrayShadow", "vec4", "float")),
+      ("texture", "float", ("samplerCubeArrayShadow", "vec4", "float", "float")),
+      ("textureOffset", "float", ("sampler2DArrayShadow", "vec4", "ivec2", "float"))],
+     ["GL_EXT_texture_shadow_lod"], "EXT_texture_shadow_lod.txt (its \u00a78.9.2)", desktop=130, es=300,
+     stages=["fragment"])
+_ext([("texture", "float", ("sampler2DArrayShadow", "vec4")),
+      ("texture", "float", ("samplerCubeArrayShadow", "vec4", "float")),
+      ("textureOffset", "float", ("sampler2DArrayShadow", "vec4", "ivec2")),
+      ("textureLod", "float", ("sampler2DArrayShadow", "vec4", "float")),
+      ("textureLod", "float", ("samplerCubeShadow", "vec4", "float")),
+      ("textureLod", "float", ("samplerCubeArrayShadow", "vec4", "float", "float")),
+      ("textureLodOffset", "float", ("sampler2DArrayShadow", "vec4", "float", "ivec2"))],
+     ["GL_EXT_texture_shadow_lod"], "EXT_texture_shadow_lod.txt (its \u00a78.9.2)", desktop=130, es=300)
+
+# GL_KHR_shader_subgroup.txt, "Add Section 8.18, Shader Invocation Group Functions" (one
+# subsection per extension; GLSL 1.40+ / ESSL 3.10+). Enabling any of them also enables
+# GL_KHR_shader_subgroup_basic ("implicitly enabled"), so the basic functions name them all.
+# subgroupMemoryBarrierShared is "only available in compute shaders".
+_SG = "GL_KHR_shader_subgroup_"
+# GL_KHR_shader_subgroup_rotate.txt: enabling it also enables _basic.
+_SG_ALL = [_SG + _e for _e in ("basic", "vote", "arithmetic", "ballot", "shuffle", "shuffle_relative",
+                                "clustered", "quad", "rotate")]
+_SG_SPEC = "GL_KHR_shader_subgroup.txt (its \u00a78.18)"
+_ext([(_n, "void", ()) for _n in ("subgroupBarrier", "subgroupMemoryBarrier", "subgroupMemoryBarrierBuffer",
+                                   "subgroupMemoryBarrierImage")] + [("subgroupElect", "bool", ())],
+     _SG_ALL, _SG_SPEC, desktop=140, es=310)
+_ext([("subgroupMemoryBarrierShared", "void", ())], _SG_ALL, _SG_SPEC, desktop=140, es=310, stages=["compute"])
+_SG_ANY = ("genType", "genIType", "genUType", "genBType", "genDType")
+_SG_NUM = ("genType", "genIType", "genUType", "genDType")
+_SG_BITS = ("genIType", "genUType", "genBType")
+_ext([("subgroupAll", "bool", ("bool",)), ("subgroupAny", "bool", ("bool",))] +
+     [("subgroupAllEqual", "bool", (_t,)) for _t in _SG_ANY], [_SG + "vote"], _SG_SPEC, desktop=140, es=310)
+_ext([(_n, _t, (_t, "uint")) for _n in ("subgroupBroadcast",) for _t in _SG_ANY] +
+     [("subgroupBroadcastFirst", _t, (_t,)) for _t in _SG_ANY] +
+     [("subgroupBallot", "uvec4", ("bool",)), ("subgroupInverseBallot", "bool", ("uvec4",)),
+      ("subgroupBallotBitExtract", "bool", ("uvec4", "uint"))] +
+     [(_n, "uint", ("uvec4",)) for _n in ("subgroupBallotBitCount", "subgroupBallotInclusiveBitCount",
+                                          "subgroupBallotExclusiveBitCount", "subgroupBallotFindLSB",
+                                          "subgroupBallotFindMSB")],
+     [_SG + "ballot"], _SG_SPEC, desktop=140, es=310)
+_ext([(_n, _t, (_t, "uint")) for _n in ("subgroupShuffle", "subgroupShuffleXor") for _t in _SG_ANY],
+     [_SG + "shuffle"], _SG_SPEC, desktop=140, es=310)
+_ext([(_n, _t, (_t, "uint")) for _n in ("subgroupShuffleUp", "subgroupShuffleDown") for _t in _SG_ANY],
+     [_SG + "shuffle_relative"], _SG_SPEC, desktop=140, es=310)
+_ext([("subgroup" + _p + _o, _t, (_t,)) for _p in ("", "Inclusive", "Exclusive")
+      for _o, _ts in (("Add", _SG_NUM), ("Mul", _SG_NUM), ("Min", _SG_NUM), ("Max", _SG_NUM),
+                      ("And", _SG_BITS), ("Or", _SG_BITS), ("Xor", _SG_BITS)) for _t in _ts],
+     [_SG + "arithmetic"], _SG_SPEC, desktop=140, es=310)
+_ext([("subgroupClustered" + _o, _t, (_t, "uint"))
+      for _o, _ts in (("Add", _SG_NUM), ("Mul", _SG_NUM), ("Min", _SG_NUM), ("Max", _SG_NUM),
+                      ("And", _SG_BITS), ("Or", _SG_BITS), ("Xor", _SG_BITS)) for _t in _ts],
+     [_SG + "clustered"], _SG_SPEC, desktop=140, es=310)
+_ext([("subgroupQuadBroadcast", _t, (_t, "uint")) for _t in _SG_ANY] +
+     [(_n, _t, (_t,)) for _n in ("subgroupQuadSwapHorizontal", "subgroupQuadSwapVertical",
+                                 "subgroupQuadSwapDiagonal") for _t in _SG_ANY],
+     [_SG + "quad"], _SG_SPEC, desktop=140, es=310)
+# GL_KHR_shader_subgroup_rotate.txt, "Add to Section 8.18"
+_ext([("subgroupRotate", _t, (_t, "uint")) for _t in _SG_ANY] +
+     [("subgroupClusteredRotate", _t, (_t, "uint", "uint")) for _t in _SG_ANY],
+     [_SG + "rotate"], "GL_KHR_shader_subgroup_rotate.txt (its \u00a78.18)", desktop=140, es=310)
+
+# GLSL_EXT_demote_to_helper_invocation.txt, "Add a new section 8.X Miscellaneous Functions"
+# (the demote statement itself is a keyword: rules/extensions.toml)
+_ext([("helperInvocationEXT", "bool", ())], ["GL_EXT_demote_to_helper_invocation"],
+     "GLSL_EXT_demote_to_helper_invocation.txt (its \u00a78.X)", desktop=450, es=310, stages=["fragment"])
+
+
+# GLSL_NV_compute_shader_derivatives.txt (and the KHR version, unmerged-PR text), "Modify
+# Section 8.9" (the bias parameter "is optional for fragment and compute shaders"), "Modify
+# Section 8.9.1" (textureQueryLod "available only in fragment and compute shaders") and
+# "Modify Section 8.13" (derivative functions "are available in both fragment and compute
+# shaders"): each such fragment-only row gets a compute-only twin that the extensions bring.
+COMPUTE_DERIVATIVES = {"textureQueryLod"} | {_n + _s for _n in ("dFdx", "dFdy", "fwidth")
+                                             for _s in ("", "Fine", "Coarse")}
+COMPUTE_DERIVATIVE_EXTS = ["GL_KHR_compute_shader_derivatives", "GL_NV_compute_shader_derivatives"]
+
+
+def compute_derivative_row(row):
+    twin = {k: v for k, v in row.items() if k not in ("desktop", "desktop_until", "es", "es_until")}
+    twin["stages"] = ["compute"]
+    twin["ext_desktop"] = 450
+    twin["ext_es"] = 320
+    twin["extensions"] = COMPUTE_DERIVATIVE_EXTS
+    twin["spec"] = row["spec"] + "; extension GLSL_NV_compute_shader_derivatives.txt (its \u00a78.9, \u00a78.13: compute)"
+    return twin
+
 
 # ---------------------------------------------------------------- build
 def collect():
@@ -569,6 +739,15 @@ def collect():
     for key in sorted(k for k in table if k[0] in mat_fns):
         occ = {w: val for w, val in table[key].items() if not w[0] and w[1] >= 400}
         dkey = (key[0], dbl(key[1]), tuple(dbl(t) for t in key[2]))
+        if occ and dkey not in table:
+            table[dkey] = {w: (sec, False) for w, (sec, _) in occ.items()}
+    # GLSL 4.00+ §8.7 (GLSL 4.60 §8.7) and ARB_gpu_shader_fp64.txt "Modify Section 8.6": in the
+    # vector relational functions the placeholder vec stands for "vec2, vec3, vec4, dvec2, dvec3,
+    # dvec4"; the prototypes are written with vec only.
+    rel_fns = {"lessThan", "lessThanEqual", "greaterThan", "greaterThanEqual", "equal", "notEqual"}
+    for key in sorted(k for k in table if k[0] in rel_fns and k[2] == ("vec", "vec")):
+        occ = {w: val for w, val in table[key].items() if not w[0] and w[1] >= 400}
+        dkey = (key[0], key[1], ("dvec", "dvec"))
         if occ and dkey not in table:
             table[dkey] = {w: (sec, False) for w, (sec, _) in occ.items()}
     return table, notes
@@ -657,6 +836,8 @@ def build_rows():
                 rows.append(late)
             continue
         rows.append(row)
+        if bias or name in COMPUTE_DERIVATIVES:
+            rows.append(compute_derivative_row(row))
     known = {(r["name"], r["returns"], tuple(r["params"])) for r in rows}
     for e in EXT_ONLY:
         key = (e["name"], e["returns"], tuple(e["params"]))
@@ -737,6 +918,8 @@ HEADER = """\
 # ftransform: deprecated 1.30, removed 1.40 (kept under ARB_compatibility / the
 # compatibility profile).  noise1..noise4: deprecated in 4.40 (not removed).
 # Vulkan-only subpassLoad (4.60/3.20 "Subpass-Input Functions") is omitted.
+# Derivative functions, textureQueryLod and the bias variants also have a compute-only row
+# brought by GL_NV_compute_shader_derivatives / GL_KHR_compute_shader_derivatives.
 """
 
 GENERIC = """\

@@ -535,14 +535,29 @@ pub enum Lookup {
 }
 
 fn lookup<'r>(rows: impl Iterator<Item = &'r Presence>, target: &Target<'_>) -> Lookup {
+    // The reasons of the rows for this stage, when some row is for it (the
+    // version or profile is what is wrong); otherwise every row's reason, so
+    // that a name of other stages only is reported as a stage problem.
     let mut reasons = Vec::new();
+    let mut stage_reasons = Vec::new();
+    let mut any_row = false;
     for presence in rows {
+        any_row = true;
         match presence.available(target) {
             Ok(()) => return Lookup::Available,
-            Err(missing) => reasons.push(missing),
+            Err(missing) => {
+                if presence.in_stage(target).is_ok() {
+                    reasons.push(missing);
+                } else {
+                    stage_reasons.push(presence.in_stage(target).unwrap_err());
+                }
+            }
         }
     }
     if reasons.is_empty() {
+        reasons = stage_reasons;
+    }
+    if !any_row {
         Lookup::Unknown
     } else {
         reasons.dedup();
