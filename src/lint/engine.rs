@@ -580,6 +580,14 @@ fn unknown_extensions(input: &Input) -> Vec<String> {
         .collect()
 }
 
+/// What the syntax layer returns for `input` (decode, scan, preprocess, parse
+/// with recovery), for the test that compares the two parsers.
+pub fn parse_output(input: &Input, settings: &Settings) -> crate::syntax::parse::ParseOutput {
+    let unknown = unknown_extensions(input);
+    let registry = registry_with(&unknown.iter().map(String::as_str).collect::<Vec<_>>());
+    parse(&debug_request(input, settings, &registry))
+}
+
 /// The syntax layer alone (decode, scan, preprocess, parse with recovery), for the
 /// benchmark that keeps the later layers within a budget of the parse.
 pub fn parse_only(input: &Input, settings: &Settings) -> usize {

@@ -2,6 +2,7 @@
 //! glsl-lang preprocess and parse. It knows nothing of rules, and never fails:
 //! it returns a tree (when it could build one) and syntax errors as data.
 
+pub mod descent;
 pub mod directives;
 pub mod expansion;
 pub mod extension_syntax;

@@ -700,7 +700,126 @@ fn processor_state(request: &ParseRequest<'_>) -> glsl_lang_pp::processor::Proce
     state.finish()
 }
 
+/// Which parser `run_parser` uses (see [`with_parser`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ParserChoice {
+    /// glint's recursive-descent parser (`syntax::descent`); on any syntax error
+    /// glsl-lang's parser runs again over the same input, so that errors and
+    /// recovery are glsl-lang's.
+    DescentThenGlslLang,
+    /// glsl-lang's LALR parser only.
+    GlslLang,
+    /// The recursive-descent parser only: where it gives up, the attempt fails
+    /// with a placeholder error and recovery stops (for the differential test).
+    DescentOnly,
+}
+
+thread_local! {
+    static PARSER: std::cell::Cell<ParserChoice> =
+        const { std::cell::Cell::new(ParserChoice::DescentThenGlslLang) };
+}
+
+/// Runs `job` with `choice` as this thread's parser.
+pub fn with_parser<R>(choice: ParserChoice, job: impl FnOnce() -> R) -> R {
+    let previous = PARSER.with(|parser| parser.replace(choice));
+    struct Restore(ParserChoice);
+    impl Drop for Restore {
+        fn drop(&mut self) {
+            PARSER.with(|parser| parser.set(self.0));
+        }
+    }
+    let _restore = Restore(previous);
+    job()
+}
+
+impl GlintFs {
+    /// The same file system for another run of the preprocessor.
+    fn again(&self) -> GlintFs {
+        GlintFs {
+            overrides: self.overrides.clone(),
+            roots: self.roots.clone(),
+            allow_outside: self.allow_outside,
+            masked_words: self.masked_words.clone(),
+            files: self.files.clone(),
+            renames: self.renames.clone(),
+        }
+    }
+}
+
 fn run_parser(
+    request: &ParseRequest<'_>,
+    fs: GlintFs,
+    main_text: &str,
+    cap: u64,
+    state: glsl_lang_pp::processor::ProcessorState,
+) -> Attempt {
+    let choice = PARSER.with(std::cell::Cell::get);
+    if choice == ParserChoice::GlslLang {
+        return run_glsl_lang(request, fs, main_text, cap, state);
+    }
+    let fallback = fs.again();
+    if let Some(unit) = run_descent(request, fs, main_text, cap, state.clone()) {
+        return Attempt::Parsed(Box::new(unit));
+    }
+    if choice == ParserChoice::DescentOnly {
+        return Attempt::Failed(Failure {
+            kind: SyntaxErrorKind::UnexpectedEnd,
+            span: Span::new(0, 0, 0),
+            message: "the recursive-descent parser gave up".into(),
+            notes: Vec::new(),
+            blank: 0..0,
+        });
+    }
+    // The files the first run read are read again, in the same order.
+    *fallback.files.borrow_mut() = Files::default();
+    run_glsl_lang(request, fallback, main_text, cap, state)
+}
+
+/// The recursive-descent parse over glsl-lang's preprocessor and lexer, as
+/// [`run_glsl_lang`] sets them up; `None` when it gives up (a syntax or lexical
+/// error, the token cap, a panic of the preprocessor, deep nesting).
+fn run_descent(
+    request: &ParseRequest<'_>,
+    fs: GlintFs,
+    main_text: &str,
+    cap: u64,
+    state: glsl_lang_pp::processor::ProcessorState,
+) -> Option<ast::TranslationUnit> {
+    use glsl_lang::lexer::LangLexer;
+
+    let roots = fs.roots.clone();
+    let mut processor = Processor::new_with_fs(fs);
+    processor.system_paths_mut().extend(roots);
+    let preprocessed = with_final_newline(main_text);
+    let file = processor
+        .open_source(&preprocessed, &request.main_directory)
+        .with_state(state)
+        .with_registry(request.registry);
+    let options = ParseOptions {
+        default_version: request.default_version,
+        ..ParseOptions::default()
+    };
+    let limit = super::expansion::limit_stream(cap);
+    IN_PARSER.with(|flag| flag.set(true));
+    let context = glsl_lang::parse::ParseContext::new_with_policy(SubroutineTypes::scan(main_text));
+    for name in &request.type_names {
+        context.add_type_name(ast::IdentifierData::from(name.as_str()).into());
+    }
+    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        let lexer =
+            super::expansion::Capped::<glsl_lang::lexer::full::fs::Lexer<'_, '_, GlintFs>>::new(
+                file, &options,
+            );
+        super::descent::parse_translation_unit(lexer.run(context.clone()), &context)
+    }));
+    IN_PARSER.with(|flag| flag.set(false));
+    if limit.hit() {
+        return None;
+    }
+    result.ok().flatten()
+}
+
+fn run_glsl_lang(
     request: &ParseRequest<'_>,
     fs: GlintFs,
     main_text: &str,
