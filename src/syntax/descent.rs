@@ -73,6 +73,14 @@ enum DeclarationOrDefinition {
     Definition(ast::FunctionDefinition),
 }
 
+/// `items` without spare capacity: a vector grown by pushes keeps room for
+/// at least four elements, and glsl-lang's nodes are large (a statement is
+/// about 400 bytes), so that spare room was a third of a big file's tree.
+fn tight<T>(mut items: Vec<T>) -> Vec<T> {
+    items.shrink_to_fit();
+    items
+}
+
 fn is_qualifier_start(token: &Token) -> bool {
     matches!(
         token,
@@ -502,7 +510,7 @@ where
             };
             declarations.push(self.node(declaration, start)?);
         }
-        Ok(ast::TranslationUnit(declarations))
+        Ok(ast::TranslationUnit(tight(declarations)))
     }
 
     fn declaration(&mut self) -> R<ast::Declaration> {
@@ -573,7 +581,7 @@ where
             ast::BlockData {
                 qualifier,
                 name,
-                fields,
+                fields: tight(fields),
                 identifier,
             },
             start,
@@ -655,7 +663,13 @@ where
                 item_start,
             )?);
         }
-        let list = self.node(ast::InitDeclaratorListData { head, tail }, start)?;
+        let list = self.node(
+            ast::InitDeclaratorListData {
+                head,
+                tail: tight(tail),
+            },
+            start,
+        )?;
         self.expect(&Token::Semicolon)?;
         let declaration = self.node(ast::DeclarationData::InitDeclaratorList(list), start)?;
         Ok(DeclarationOrDefinition::Declaration(declaration))
@@ -681,7 +695,7 @@ where
             ast::FunctionPrototypeData {
                 ty,
                 name,
-                parameters,
+                parameters: tight(parameters),
             },
             start,
         )
@@ -740,7 +754,12 @@ where
             };
             dimensions.push(self.node(dimension, dimension_start)?);
         }
-        self.node(ast::ArraySpecifierData { dimensions }, start)
+        self.node(
+            ast::ArraySpecifierData {
+                dimensions: tight(dimensions),
+            },
+            start,
+        )
     }
 
     fn initializer(&mut self) -> R<ast::Initializer> {
@@ -755,7 +774,7 @@ where
                     }
                 }
                 this.expect(&Token::RightBrace)?;
-                this.node(ast::InitializerData::List(list), start)
+                this.node(ast::InitializerData::List(tight(list)), start)
             } else {
                 let value = this.assignment()?;
                 this.node(ast::InitializerData::Simple(Box::new(value)), start)
@@ -799,8 +818,10 @@ where
                     }
                     self.expect(&Token::RightParen)?;
                 }
-                let storage =
-                    self.node(ast::StorageQualifierData::Subroutine(types), spec_start)?;
+                let storage = self.node(
+                    ast::StorageQualifierData::Subroutine(tight(types)),
+                    spec_start,
+                )?;
                 ast::TypeQualifierSpecData::Storage(storage)
             } else if *token == Token::Layout {
                 ast::TypeQualifierSpecData::Layout(self.layout_qualifier()?)
@@ -821,7 +842,12 @@ where
         if qualifiers.len() == first {
             return Err(GiveUp);
         }
-        self.node(ast::TypeQualifierData { qualifiers }, start)
+        self.node(
+            ast::TypeQualifierData {
+                qualifiers: tight(qualifiers),
+            },
+            start,
+        )
     }
 
     fn layout_qualifier(&mut self) -> R<ast::LayoutQualifier> {
@@ -836,7 +862,7 @@ where
             ids.push(self.layout_qualifier_spec()?);
         }
         self.expect(&Token::RightParen)?;
-        self.node(ast::LayoutQualifierData { ids }, start)
+        self.node(ast::LayoutQualifierData { ids: tight(ids) }, start)
     }
 
     fn layout_qualifier_spec(&mut self) -> R<ast::LayoutQualifierSpec> {
@@ -901,7 +927,13 @@ where
             // next token lexed: that token still reads the name as an identifier.
             this.peek()?;
             let name = name.map(|name| this.context.add_type_name(name));
-            this.node(ast::StructSpecifierData { name, fields }, start)
+            this.node(
+                ast::StructSpecifierData {
+                    name,
+                    fields: tight(fields),
+                },
+                start,
+            )
         })
     }
 
@@ -925,7 +957,7 @@ where
             ast::StructFieldSpecifierData {
                 qualifier,
                 ty,
-                identifiers,
+                identifiers: tight(identifiers),
             },
             start,
         )
@@ -941,7 +973,12 @@ where
             statement_list.push(self.statement()?);
         }
         self.bump()?;
-        self.node(ast::CompoundStatementData { statement_list }, start)
+        self.node(
+            ast::CompoundStatementData {
+                statement_list: tight(statement_list),
+            },
+            start,
+        )
     }
 
     fn statement(&mut self) -> R<ast::Statement> {
@@ -1049,7 +1086,7 @@ where
                 self.bump()?;
                 let switch = ast::SwitchStatementData {
                     head: Box::new(head),
-                    body,
+                    body: tight(body),
                 };
                 S::Switch(self.node(switch, start)?)
             }
@@ -1373,6 +1410,6 @@ where
             }
         }
         self.expect(&Token::RightParen)?;
-        self.node(ast::ExprData::FunCall(callee, arguments), start)
+        self.node(ast::ExprData::FunCall(callee, tight(arguments)), start)
     }
 }

@@ -495,7 +495,7 @@ pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
             files: files.clone(),
             renames: renames.clone(),
         };
-        let attempt = run_parser(request, fs, &main_text, cap, state.clone());
+        let attempt = run_parser(request, fs, &main_text, cap, state.clone(), attempts == 0);
         let files = Rc::try_unwrap(files)
             .map(RefCell::into_inner)
             .unwrap_or_else(|shared| std::mem::take(&mut *shared.borrow_mut()));
@@ -746,15 +746,19 @@ impl GlintFs {
     }
 }
 
+/// One attempt. `first` is false once an attempt failed: the descent parser,
+/// which would stop at an error again and make glsl-lang's parser preprocess
+/// the file a second time, is then left out.
 fn run_parser(
     request: &ParseRequest<'_>,
     fs: GlintFs,
     main_text: &str,
     cap: u64,
     state: glsl_lang_pp::processor::ProcessorState,
+    first: bool,
 ) -> Attempt {
     let choice = PARSER.with(std::cell::Cell::get);
-    if choice == ParserChoice::GlslLang {
+    if choice == ParserChoice::GlslLang || (choice == ParserChoice::DescentThenGlslLang && !first) {
         return run_glsl_lang(request, fs, main_text, cap, state);
     }
     let fallback = fs.again();
