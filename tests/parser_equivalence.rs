@@ -115,7 +115,8 @@ fn the_descent_parser_builds_glsl_langs_tree_on_every_suite() {
         }
         (checked, failures)
     });
-    assert!(checked > 5_000, "only {checked} files");
+    // The five suites hold 4,633 shaders; fewer means a suite went missing.
+    assert!(checked > 4_500, "only {checked} files");
     assert!(
         failures.is_empty(),
         "{} of {checked} files differ; the first:\n{}",
