@@ -229,6 +229,19 @@ pub fn analyse(
     renames: &Renames,
     statements: bool,
 ) -> Analysis {
+    let graph = crate::sema::calls::call_graph(unit, renames);
+    analyse_with_calls(unit, resolution, renames, statements, &graph)
+}
+
+/// [`analyse`] with the shader's call graph (`sema::calls::call_graph`)
+/// computed already: the lint context builds it once for every rule.
+pub fn analyse_with_calls(
+    unit: &ast::TranslationUnit,
+    resolution: &Resolution,
+    renames: &Renames,
+    statements: bool,
+    graph: &crate::sema::calls::CallGraph,
+) -> Analysis {
     let definitions: Vec<&ast::FunctionDefinition> = unit
         .0
         .iter()
@@ -237,7 +250,7 @@ pub fn analyse(
             _ => None,
         })
         .collect();
-    let order = callees_first(unit, renames, &definitions);
+    let order = callees_first(graph, renames, &definitions);
     let mut shared = Shared {
         resolution,
         renames,
@@ -314,20 +327,30 @@ pub fn analyse(
 /// directly or through the caller's own parameters; `None` where every call
 /// passes a uniform one.
 fn parameter_causes(shared: &mut Shared<'_>) -> HashMap<String, Vec<Option<CauseId>>> {
-    let mut causes: HashMap<String, Vec<Option<CauseId>>> = HashMap::new();
     let edges = std::mem::take(&mut shared.arguments);
+    // Functions by index, looked up once: every pass visits every edge, and
+    // on a chain of calls as long as the pass limit the hashing of names in
+    // those visits was a tenth of a big file's check.
+    let mut function_index: HashMap<&str, usize> = HashMap::new();
+    let mut ends: Vec<(usize, usize)> = Vec::with_capacity(edges.len());
+    for edge in &edges {
+        let next = function_index.len();
+        let callee = *function_index.entry(edge.callee.as_str()).or_insert(next);
+        let next = function_index.len();
+        let caller = *function_index.entry(edge.caller.as_str()).or_insert(next);
+        ends.push((callee, caller));
+    }
+    let mut causes: Vec<Vec<Option<CauseId>>> = vec![Vec::new(); function_index.len()];
     // Each pass can only fill more entries; a chain of calls needs one pass a step.
     for _pass in 0..=edges.len().min(64) {
         let mut changed = false;
-        for edge in &edges {
-            let known = causes
-                .get(&edge.callee)
-                .and_then(|c| c.get(edge.position).copied().flatten());
+        for (edge, &(callee, caller)) in edges.iter().zip(&ends) {
+            let known = causes[callee].get(edge.position).copied().flatten();
             if known.is_some() {
                 continue;
             }
             let from = edge.value.cause.or_else(|| {
-                let caller = causes.get(&edge.caller)?;
+                let caller = &causes[caller];
                 (0..caller.len().min(64))
                     .filter(|p| edge.value.params & (1 << p) != 0)
                     .find_map(|p| caller[p])
@@ -340,7 +363,7 @@ fn parameter_causes(shared: &mut Shared<'_>) -> HashMap<String, Vec<Option<Cause
                 },
                 Some(from),
             );
-            let entry = causes.entry(edge.callee.clone()).or_default();
+            let entry = &mut causes[callee];
             if entry.len() <= edge.position {
                 entry.resize(edge.position + 1, None);
             }
@@ -351,7 +374,14 @@ fn parameter_causes(shared: &mut Shared<'_>) -> HashMap<String, Vec<Option<Cause
             break;
         }
     }
-    causes
+    // Only functions with an entry set, as the callers expect.
+    function_index
+        .into_iter()
+        .filter_map(|(name, index)| {
+            let entry = std::mem::take(&mut causes[index]);
+            (!entry.is_empty()).then(|| (name.to_owned(), entry))
+        })
+        .collect()
 }
 
 /// Statement visits per shader before the analysis gives up: about a hundred
@@ -361,11 +391,10 @@ const STATEMENT_BUDGET: usize = 1_000_000;
 /// Indices into `definitions` with every callee before its callers (cycles,
 /// which are errors, in any order).
 fn callees_first(
-    unit: &ast::TranslationUnit,
+    graph: &crate::sema::calls::CallGraph,
     renames: &Renames,
     definitions: &[&ast::FunctionDefinition],
 ) -> Vec<usize> {
-    let graph = crate::sema::calls::call_graph(unit, renames);
     let mut by_name: HashMap<&str, Vec<usize>> = HashMap::new();
     for (i, d) in definitions.iter().enumerate() {
         by_name
@@ -393,7 +422,7 @@ fn callees_first(
     }
     for d in definitions {
         let name = renames.original(&d.prototype.name.0);
-        visit(name, &graph, &by_name, &mut done, &mut order, 0);
+        visit(name, graph, &by_name, &mut done, &mut order, 0);
     }
     order
 }

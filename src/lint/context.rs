@@ -107,11 +107,12 @@ impl LintContext<'_> {
                 }
                 let unit = self.parse.unit.as_ref()?;
                 // With the per-statement facts: the cost model reads them too.
-                Some(crate::flow::uniformity::analyse(
+                Some(crate::flow::uniformity::analyse_with_calls(
                     unit,
                     self.resolution?,
                     &self.parse.renames,
                     true,
+                    self.call_graph()?,
                 ))
             })
             .as_ref()
