@@ -284,7 +284,7 @@ pub struct ShaderCost {
 struct Walker<'a> {
     renames: &'a Renames,
     resolution: &'a Resolution,
-    types: &'a HashMap<NodeId, Ty>,
+    types: &'a crate::sema::ids::NodeMap<Ty>,
     uniform: &'a dyn Fn(Span) -> Option<bool>,
     width: f64,
     definitions: HashMap<String, &'a ast::FunctionDefinition>,
@@ -1025,7 +1025,7 @@ pub fn analyse(
     unit: &ast::TranslationUnit,
     resolution: &Resolution,
     renames: &Renames,
-    types: &HashMap<NodeId, Ty>,
+    types: &crate::sema::ids::NodeMap<Ty>,
     options: &Options<'_>,
 ) -> ShaderCost {
     let Options {

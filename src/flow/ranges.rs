@@ -428,7 +428,7 @@ pub fn analyse(
     unit: &ast::TranslationUnit,
     resolution: &Resolution,
     renames: &Renames,
-    types: &HashMap<NodeId, Ty>,
+    types: &crate::sema::ids::NodeMap<Ty>,
     given: &[GivenRange],
 ) -> Analysis {
     analyse_shader(
@@ -446,7 +446,7 @@ pub fn analyse_shader(
     unit: &ast::TranslationUnit,
     resolution: &Resolution,
     renames: &Renames,
-    types: &HashMap<NodeId, Ty>,
+    types: &crate::sema::ids::NodeMap<Ty>,
     given: &[GivenRange],
     shader: ShaderFacts,
 ) -> Analysis {
@@ -670,7 +670,7 @@ impl State {
 struct Walker<'a> {
     resolution: &'a Resolution,
     renames: &'a Renames,
-    types: &'a HashMap<NodeId, Ty>,
+    types: &'a crate::sema::ids::NodeMap<Ty>,
     shader: ShaderFacts,
     /// Ranges given by name (annotations, the config): globals are set from
     /// them once; built-in inputs (`gl_FragCoord.xy`) on each read.

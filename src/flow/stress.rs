@@ -182,7 +182,7 @@ pub fn stress(
     unit: &ast::TranslationUnit,
     resolution: &Resolution,
     renames: &Renames,
-    types: &HashMap<crate::sema::ids::NodeId, Ty>,
+    types: &crate::sema::ids::NodeMap<Ty>,
     given: &[GivenRange],
     fixed: &[(String, Vec<f64>)],
     options: StressOptions,
@@ -222,7 +222,7 @@ pub fn stress(
     let mut trip_limited = [0; 3];
     let mut discarded = 0;
     // Operations are told apart by node: the tokens of one macro expansion share a span.
-    let mut local: HashMap<NodeId, LocalStat> = HashMap::new();
+    let mut local: crate::sema::ids::NodeMap<LocalStat> = Default::default();
     let mut first_bad: HashMap<(usize, NodeId), (Span, usize, String)> = HashMap::new();
     for sample in 0..samples {
         let values: Vec<Vec<f64>> = inputs
@@ -388,7 +388,7 @@ impl<'a> Evaluator<'a> {
         unit: &'a ast::TranslationUnit,
         resolution: &'a Resolution,
         renames: &'a Renames,
-        types: &'a HashMap<crate::sema::ids::NodeId, Ty>,
+        types: &'a crate::sema::ids::NodeMap<Ty>,
         given: &[GivenRange],
     ) -> Result<Evaluator<'a>, Unsupported> {
         let program = Program::new(unit, resolution, renames, types)?;
@@ -661,7 +661,7 @@ fn draw(rng: &mut Rng, input: &InputRange, sample: usize, component: usize) -> f
 struct Program<'a> {
     resolution: &'a Resolution,
     renames: &'a Renames,
-    types: &'a HashMap<crate::sema::ids::NodeId, Ty>,
+    types: &'a crate::sema::ids::NodeMap<Ty>,
     functions: HashMap<String, &'a ast::FunctionDefinition>,
     main: &'a ast::FunctionDefinition,
     /// Global initializers, in order.
@@ -680,7 +680,7 @@ struct Run {
     /// The first operation that gave a NaN or infinity from finite operands.
     first_bad: Option<(NodeId, Span, String)>,
     /// Local error per operation (tracked runs only).
-    local: HashMap<NodeId, LocalStat>,
+    local: crate::sema::ids::NodeMap<LocalStat>,
 }
 
 /// How a statement ended.
@@ -709,7 +709,7 @@ struct Machine<'p, 'a> {
     lookups: u64,
     /// Measure the local error of every operation (the reference run).
     track_local: bool,
-    local: HashMap<NodeId, LocalStat>,
+    local: crate::sema::ids::NodeMap<LocalStat>,
     first_bad: Option<(NodeId, Span, String)>,
 }
 
@@ -718,7 +718,7 @@ impl<'a> Program<'a> {
         unit: &'a ast::TranslationUnit,
         resolution: &'a Resolution,
         renames: &'a Renames,
-        types: &'a HashMap<crate::sema::ids::NodeId, Ty>,
+        types: &'a crate::sema::ids::NodeMap<Ty>,
     ) -> Result<Program<'a>, Unsupported> {
         let mut functions = HashMap::new();
         let mut globals = Vec::new();
@@ -937,7 +937,7 @@ impl<'a> Program<'a> {
             texel_format,
             lookups: 0,
             track_local,
-            local: HashMap::new(),
+            local: Default::default(),
             first_bad: None,
         };
         for (input, value) in inputs.iter().zip(values) {

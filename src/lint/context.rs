@@ -44,8 +44,7 @@ pub struct LintContext<'a> {
     /// some stages ask).
     pub uniformity: std::cell::OnceCell<Option<crate::flow::uniformity::Analysis>>,
     /// The type of each expression, by node (`Unknown` where not modelled).
-    pub expression_types:
-        &'a std::collections::HashMap<crate::sema::ids::NodeId, crate::sema::types::Ty>,
+    pub expression_types: &'a crate::sema::ids::NodeMap<crate::sema::types::Ty>,
     /// The cost model with branch uniformity and cause chains, computed on first use.
     pub cost: std::cell::OnceCell<Option<Costing>>,
     /// The static call graph, computed on first use ([`Self::call_graph`]).

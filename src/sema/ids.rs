@@ -17,6 +17,37 @@ use lang_util::NodeContent;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct NodeId(usize);
 
+/// A map keyed by node: the facts of every analysis (an expression's type, an
+/// identifier's symbol) are looked up here once per visit of a node, and the
+/// default SipHash of those lookups was a twentieth of a big file's check.
+pub type NodeMap<V> = std::collections::HashMap<NodeId, V, BuildNodeHasher>;
+
+/// Builds [`NodeHasher`]s.
+pub type BuildNodeHasher = std::hash::BuildHasherDefault<NodeHasher>;
+
+/// The hash of a node's address: a multiplication, with the well-mixed high
+/// bits turned down to the low ones the table indexes by. Addresses are not
+/// chosen by the shader's author, so no keyed hash is needed against
+/// crafted collisions.
+#[derive(Default)]
+pub struct NodeHasher(u64);
+
+impl std::hash::Hasher for NodeHasher {
+    fn finish(&self) -> u64 {
+        self.0.rotate_left(26)
+    }
+
+    fn write(&mut self, bytes: &[u8]) {
+        for &byte in bytes {
+            self.0 = (self.0 ^ u64::from(byte)).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        }
+    }
+
+    fn write_usize(&mut self, value: usize) {
+        self.0 = (self.0 ^ value as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+    }
+}
+
 impl NodeId {
     pub fn of<T: NodeContent>(node: &Node<T>) -> NodeId {
         NodeId(node as *const Node<T> as usize)

@@ -69,7 +69,7 @@ pub struct Finding {
 pub fn analyse(
     unit: &ast::TranslationUnit,
     resolution: &Resolution,
-    types: &HashMap<NodeId, Ty>,
+    types: &crate::sema::ids::NodeMap<Ty>,
 ) -> Vec<Finding> {
     let mut walk = Walk {
         resolution,
@@ -131,7 +131,7 @@ pub fn analyse(
 
 struct Walk<'a> {
     resolution: &'a Resolution,
-    types: &'a HashMap<NodeId, Ty>,
+    types: &'a crate::sema::ids::NodeMap<Ty>,
     /// Arrays declared without a size and without an initializer.
     unsized_symbols: HashSet<usize>,
     /// Every array declaration's type and size (declared, or from its initializer).

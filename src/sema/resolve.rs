@@ -72,9 +72,9 @@ pub struct Resolution {
     /// Parameters of function definitions (not of prototypes), by index.
     pub defined_parameters: HashSet<usize>,
     /// For each resolved variable use (by its identifier node), the symbol it refers to.
-    pub uses: HashMap<NodeId, usize>,
+    pub uses: crate::sema::ids::NodeMap<usize>,
     /// For each declaring identifier node, the symbol it declares.
-    pub declarations: HashMap<NodeId, usize>,
+    pub declarations: crate::sema::ids::NodeMap<usize>,
     /// Every resolved use with where it is written, in tree order: for position
     /// queries (an editor's hover and go-to-definition), never for facts.
     pub use_sites: Vec<(Span, usize)>,

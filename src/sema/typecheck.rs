@@ -78,7 +78,7 @@ pub fn check_with_types(
     number: u16,
     es: bool,
     target: Option<&super::builtins::Target<'_>>,
-) -> (Vec<TypeProblem>, HashMap<NodeId, Ty>) {
+) -> (Vec<TypeProblem>, crate::sema::ids::NodeMap<Ty>) {
     run(unit, resolution, renames, number, es, target, true)
 }
 
@@ -91,7 +91,7 @@ pub fn expression_types(
     renames: &Renames,
     number: u16,
     es: bool,
-) -> HashMap<NodeId, Ty> {
+) -> crate::sema::ids::NodeMap<Ty> {
     run(unit, resolution, renames, number, es, None, true).1
 }
 
@@ -103,7 +103,7 @@ fn run(
     es: bool,
     target: Option<&super::builtins::Target<'_>>,
     record: bool,
-) -> (Vec<TypeProblem>, HashMap<NodeId, Ty>) {
+) -> (Vec<TypeProblem>, crate::sema::ids::NodeMap<Ty>) {
     // A function's return type, when every declaration of the name agrees.
     let mut returns: HashMap<String, Option<Ty>> = HashMap::new();
     for symbol in resolution
@@ -130,7 +130,7 @@ fn run(
         problems: Vec::new(),
         return_type: None,
         constants: HashMap::new(),
-        types: record.then(HashMap::new),
+        types: record.then(Default::default),
     };
     for external in &unit.0 {
         match &external.content {
@@ -311,7 +311,7 @@ struct Checker<'a> {
     /// The constness of each `const` variable's initializer, by symbol index.
     constants: HashMap<usize, Const>,
     /// Every expression's type, when asked for (`expression_types`).
-    types: Option<HashMap<NodeId, Ty>>,
+    types: Option<crate::sema::ids::NodeMap<Ty>>,
 }
 
 impl consteval::Env for Checker<'_> {
