@@ -44,8 +44,7 @@ pub struct LintContext<'a> {
     /// some stages ask).
     pub uniformity: std::cell::OnceCell<Option<crate::flow::uniformity::Analysis>>,
     /// The type of each expression, by node (`Unknown` where not modelled).
-    pub expression_types:
-        &'a std::collections::HashMap<crate::sema::ids::NodeId, crate::sema::types::Ty>,
+    pub expression_types: &'a crate::sema::ids::NodeMap<crate::sema::types::Ty>,
     /// The folded value of each layout value that is a constant expression
     /// (not a literal), by node (`sema::typecheck::TypeFacts::folded`).
     pub folded:
@@ -111,11 +110,12 @@ impl LintContext<'_> {
                 }
                 let unit = self.parse.unit.as_ref()?;
                 // With the per-statement facts: the cost model reads them too.
-                Some(crate::flow::uniformity::analyse(
+                Some(crate::flow::uniformity::analyse_with_calls(
                     unit,
                     self.resolution?,
                     &self.parse.renames,
                     true,
+                    self.call_graph()?,
                 ))
             })
             .as_ref()

@@ -99,7 +99,7 @@ pub fn expression_types(
     renames: &Renames,
     number: u16,
     es: bool,
-) -> HashMap<NodeId, Ty> {
+) -> crate::sema::ids::NodeMap<Ty> {
     run(unit, resolution, renames, number, es, None, true).types
 }
 
@@ -138,7 +138,7 @@ fn run(
         problems: Vec::new(),
         return_type: None,
         constants: HashMap::new(),
-        types: record.then(HashMap::new),
+        types: record.then(Default::default),
         folded: HashMap::new(),
         stored: HashSet::new(),
         memory_reported: HashSet::new(),
@@ -178,7 +178,7 @@ fn run(
 #[derive(Debug, Default)]
 pub struct TypeFacts {
     pub problems: Vec<TypeProblem>,
-    pub types: HashMap<NodeId, Ty>,
+    pub types: crate::sema::ids::NodeMap<Ty>,
     /// Layout qualifier values that are constant expressions, folded with
     /// the shader's `const` variables (GLSL 4.40 §4.4, ARB_enhanced_layouts).
     pub folded: HashMap<NodeId, consteval::Value>,
@@ -350,7 +350,7 @@ struct Checker<'a> {
     /// The constness of each `const` variable's initializer, by symbol index.
     constants: HashMap<usize, Const>,
     /// Every expression's type, when asked for (`expression_types`).
-    types: Option<HashMap<NodeId, Ty>>,
+    types: Option<crate::sema::ids::NodeMap<Ty>>,
     /// The folded value of each layout qualifier's value that is a constant
     /// expression, by node, with the shader's constants in scope.
     folded: HashMap<NodeId, consteval::Value>,
