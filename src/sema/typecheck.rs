@@ -1671,42 +1671,7 @@ impl Checker<'_> {
     /// Marks the arguments a call only writes (`out` parameters of every
     /// overload with that many parameters).
     fn mark_out_arguments(&mut self, function: &ast::FunIdentifier, arguments: &[ast::Expr]) {
-        let ast::FunIdentifierData::Expr(callee) = &function.content else {
-            return;
-        };
-        let ast::ExprData::Variable(name) = &callee.content else {
-            return;
-        };
-        let original = self.renames.original(&name.0).to_owned();
-        let count = arguments.len();
-        let out_only: Vec<bool> = match self.signatures.get(&original) {
-            Some(candidates) => {
-                let matching: Vec<&Signature> = candidates
-                    .iter()
-                    .filter(|c| c.parameters.len() == count)
-                    .collect();
-                (0..count)
-                    .map(|i| {
-                        !matching.is_empty()
-                            && matching.iter().all(|c| c.directions[i] == (false, true))
-                    })
-                    .collect()
-            }
-            None => {
-                let rows: Vec<_> = builtins()
-                    .function_rows(&original)
-                    .filter(|row| row.params.len() == count)
-                    .collect();
-                (0..count)
-                    .map(|i| {
-                        !rows.is_empty()
-                            && rows
-                                .iter()
-                                .all(|row| row.parameter_direction(i) == Some((false, true)))
-                    })
-                    .collect()
-            }
-        };
+        let out_only = self.argument_directions(function, arguments.len(), |d| d == (false, true));
         for (argument, out) in arguments.iter().zip(out_only) {
             if out {
                 self.mark_stored(argument);
@@ -2046,27 +2011,44 @@ impl Checker<'_> {
     /// overload with that many parameters) must be writable l-values.
     #[inline(never)]
     fn written_arguments(&mut self, function: &ast::FunIdentifier, arguments: &[ast::Expr]) {
+        let written = self.argument_directions(function, arguments.len(), |(_, writes)| writes);
+        for (argument, writes) in arguments.iter().zip(written) {
+            if writes && matches!(argument.content, ast::ExprData::Variable(_)) {
+                self.check_lvalue(argument);
+            }
+        }
+    }
+
+    /// For each argument of a call with `count` arguments: whether every
+    /// overload of the callee with that many parameters (a user function's,
+    /// or else a builtin's) copies it in the way `test` asks ((copied in,
+    /// copied out) per parameter). All `false` for an unknown callee.
+    fn argument_directions(
+        &self,
+        function: &ast::FunIdentifier,
+        count: usize,
+        test: impl Fn((bool, bool)) -> bool,
+    ) -> Vec<bool> {
         let ast::FunIdentifierData::Expr(callee) = &function.content else {
-            return;
+            return vec![false; count];
         };
         let ast::ExprData::Variable(name) = &callee.content else {
-            return;
+            return vec![false; count];
         };
-        let original = self.renames.original(&name.0).to_owned();
-        let count = arguments.len();
-        let written: Vec<bool> = match self.signatures.get(&original) {
+        let original = self.renames.original(&name.0);
+        match self.signatures.get(original) {
             Some(candidates) => {
                 let matching: Vec<&Signature> = candidates
                     .iter()
                     .filter(|c| c.parameters.len() == count)
                     .collect();
                 (0..count)
-                    .map(|i| !matching.is_empty() && matching.iter().all(|c| c.directions[i].1))
+                    .map(|i| !matching.is_empty() && matching.iter().all(|c| test(c.directions[i])))
                     .collect()
             }
             None => {
                 let rows: Vec<_> = builtins()
-                    .function_rows(&original)
+                    .function_rows(original)
                     .filter(|row| row.params.len() == count)
                     .collect();
                 (0..count)
@@ -2074,14 +2056,9 @@ impl Checker<'_> {
                         !rows.is_empty()
                             && rows
                                 .iter()
-                                .all(|row| row.parameter_direction(i).is_some_and(|(_, w)| w))
+                                .all(|row| row.parameter_direction(i).is_some_and(&test))
                     })
                     .collect()
-            }
-        };
-        for (argument, writes) in arguments.iter().zip(written) {
-            if writes && matches!(argument.content, ast::ExprData::Variable(_)) {
-                self.check_lvalue(argument);
             }
         }
     }
