@@ -1192,6 +1192,9 @@ impl Checker<'_> {
             }
             ast::ExprData::Dot(base, field) => {
                 let ty = self.expr(base);
+                if let Ty::Named(block) = &ty {
+                    self.writeonly_member(expr, block, field);
+                }
                 let field_name = self.renames.original(&field.0).to_owned();
                 match &ty {
                     Ty::Vector(b, n) => match swizzle(*b, *n, &field_name) {
@@ -1217,12 +1220,7 @@ impl Checker<'_> {
                     }
                     Ty::Named(name) => match self.resolution.members.get(name) {
                         Some(members) => match members.iter().find(|(m, _)| *m == field_name) {
-                            Some((_, member)) => {
-                                let member = member.clone();
-                                let block = name.clone();
-                                self.writeonly_member(expr, &block, field);
-                                member
-                            }
+                            Some((_, member)) => member.clone(),
                             None => {
                                 let list: Vec<String> =
                                     members.iter().map(|(m, _)| format!("`{m}`")).collect();
@@ -1240,72 +1238,7 @@ impl Checker<'_> {
                     _ => Ty::Unknown,
                 }
             }
-            ast::ExprData::FunCall(function, arguments) => {
-                self.mark_out_arguments(function, arguments);
-                let argument_types: Vec<Ty> = arguments.iter().map(|a| self.expr(a)).collect();
-                self.written_arguments(function, arguments);
-                if let Some(name) = self.builtin_callee(function) {
-                    self.constant_arguments(&name, arguments);
-                    self.argument_storage(&name, arguments);
-                    self.image_access(&name, arguments);
-                } else {
-                    self.dropped_memory(function, arguments, &argument_types);
-                }
-                if let ast::FunIdentifierData::Expr(callee) = &function.content {
-                    if let ast::ExprData::Variable(name) = &callee.content {
-                        if self.hidden_callee(name) {
-                            return Ty::Unknown;
-                        }
-                        if let Some(ty) = self.user_call(name, &argument_types) {
-                            return ty;
-                        }
-                        if let Some(ty) = self.builtin_call(name, &argument_types) {
-                            return ty;
-                        }
-                    }
-                }
-                match &function.content {
-                    ast::FunIdentifierData::TypeSpecifier(specifier) => {
-                        let ty = self.known(types::from_specifier(specifier));
-                        self.constructor(expr, &ty, arguments, &argument_types)
-                    }
-                    ast::FunIdentifierData::Expr(callee) => match &callee.content {
-                        ast::ExprData::Variable(name) => {
-                            let original = self.renames.original(&name.0);
-                            self.returns
-                                .get(original)
-                                .cloned()
-                                .flatten()
-                                .unwrap_or(Ty::Unknown)
-                        }
-                        ast::ExprData::Dot(object, method)
-                            if self.renames.original(&method.0) == "length" =>
-                        {
-                            // A query, not a read (GLSL 4.60 §4.10).
-                            self.mark_stored(object);
-                            let object_ty = self.expr(object);
-                            if !arguments.is_empty() {
-                                self.problem(
-                                    ProblemKind::Member,
-                                    node_span(method),
-                                    "`length()` takes no arguments".into(),
-                                    Some("the length method of arrays, vectors and matrices has no parameters (GLSL 4.60 §5.9)".into()),
-                                );
-                            }
-                            if matches!(object_ty, Ty::Array(..)) {
-                                self.lacks(
-                                    "array-length-method",
-                                    ProblemKind::Member,
-                                    node_span(method),
-                                    "the `length()` method of arrays is not available",
-                                );
-                            }
-                            Ty::Scalar(Base::Int)
-                        }
-                        _ => Ty::Unknown,
-                    },
-                }
-            }
+            ast::ExprData::FunCall(function, arguments) => self.call(expr, function, arguments),
             ast::ExprData::Comma(left, right) => {
                 self.expr(left);
                 self.expr(right)
@@ -1656,7 +1589,83 @@ impl Checker<'_> {
     /// Overload resolution among a user function's declarations, when every type
     /// is known and no builtin shares the name: the return type of the match, or
     /// `Unknown` after reporting that nothing matches.
+    /// A call: a user function, a builtin or a constructor (out of
+    /// [`Self::expr_inner`], whose frame every nested expression pays for).
+    #[inline(never)]
+    fn call(
+        &mut self,
+        expr: &ast::Expr,
+        function: &ast::FunIdentifier,
+        arguments: &[ast::Expr],
+    ) -> Ty {
+        self.mark_out_arguments(function, arguments);
+        let argument_types: Vec<Ty> = arguments.iter().map(|a| self.expr(a)).collect();
+        self.written_arguments(function, arguments);
+        if let Some(name) = self.builtin_callee(function) {
+            self.constant_arguments(&name, arguments);
+            self.argument_storage(&name, arguments);
+            self.image_access(&name, arguments);
+        } else {
+            self.dropped_memory(function, arguments, &argument_types);
+        }
+        if let ast::FunIdentifierData::Expr(callee) = &function.content {
+            if let ast::ExprData::Variable(name) = &callee.content {
+                if self.hidden_callee(name) {
+                    return Ty::Unknown;
+                }
+                if let Some(ty) = self.user_call(name, &argument_types) {
+                    return ty;
+                }
+                if let Some(ty) = self.builtin_call(name, &argument_types) {
+                    return ty;
+                }
+            }
+        }
+        match &function.content {
+            ast::FunIdentifierData::TypeSpecifier(specifier) => {
+                let ty = self.known(types::from_specifier(specifier));
+                self.constructor(expr, &ty, arguments, &argument_types)
+            }
+            ast::FunIdentifierData::Expr(callee) => match &callee.content {
+                ast::ExprData::Variable(name) => {
+                    let original = self.renames.original(&name.0);
+                    self.returns
+                        .get(original)
+                        .cloned()
+                        .flatten()
+                        .unwrap_or(Ty::Unknown)
+                }
+                ast::ExprData::Dot(object, method)
+                    if self.renames.original(&method.0) == "length" =>
+                {
+                    // A query, not a read (GLSL 4.60 §4.10).
+                    self.mark_stored(object);
+                    let object_ty = self.expr(object);
+                    if !arguments.is_empty() {
+                        self.problem(
+                            ProblemKind::Member,
+                            node_span(method),
+                            "`length()` takes no arguments".into(),
+                            Some("the length method of arrays, vectors and matrices has no parameters (GLSL 4.60 §5.9)".into()),
+                        );
+                    }
+                    if matches!(object_ty, Ty::Array(..)) {
+                        self.lacks(
+                            "array-length-method",
+                            ProblemKind::Member,
+                            node_span(method),
+                            "the `length()` method of arrays is not available",
+                        );
+                    }
+                    Ty::Scalar(Base::Int)
+                }
+                _ => Ty::Unknown,
+            },
+        }
+    }
+
     /// Marks an l-value chain (`a`, `a[i]`, `a.b.c`) as written, not read.
+    #[inline(never)]
     fn mark_stored(&mut self, target: &ast::Expr) {
         let mut current = target;
         loop {
@@ -1670,6 +1679,7 @@ impl Checker<'_> {
 
     /// Marks the arguments a call only writes (`out` parameters of every
     /// overload with that many parameters).
+    #[inline(never)]
     fn mark_out_arguments(&mut self, function: &ast::FunIdentifier, arguments: &[ast::Expr]) {
         let out_only = self.argument_directions(function, arguments.len(), |d| d == (false, true));
         for (argument, out) in arguments.iter().zip(out_only) {
@@ -1688,6 +1698,7 @@ impl Checker<'_> {
     /// A read of a `writeonly` buffer variable (GLSL 4.60 §4.10: "It is a
     /// compile-time error ... to read from a buffer variable qualified with
     /// writeonly").
+    #[inline(never)]
     fn writeonly_variable(&mut self, expr: &ast::Expr, name: &ast::Identifier) {
         if self.stored.contains(&NodeId::of(expr)) {
             return;
@@ -1713,6 +1724,7 @@ impl Checker<'_> {
     }
 
     /// A read of a named block's `writeonly` member (`block.member`).
+    #[inline(never)]
     fn writeonly_member(&mut self, expr: &ast::Expr, block: &str, field: &ast::Identifier) {
         if self.stored.contains(&NodeId::of(expr)) {
             return;
@@ -1736,6 +1748,7 @@ impl Checker<'_> {
     /// An image builtin that reads a `writeonly` image, writes a `readonly`
     /// one, or loads from an image without a format
     /// (`rules/builtins/memory_access.toml`).
+    #[inline(never)]
     fn image_access(&mut self, original: &str, arguments: &[ast::Expr]) {
         let Some(row) = builtins().memory_access(original) else {
             return;
@@ -1800,6 +1813,7 @@ impl Checker<'_> {
 
     /// An image argument whose memory qualifiers the user function's parameter
     /// drops (GLSL 4.60 §4.10: only `restrict` can be taken away).
+    #[inline(never)]
     fn dropped_memory(
         &mut self,
         function: &ast::FunIdentifier,
