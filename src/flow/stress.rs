@@ -1026,6 +1026,9 @@ impl<'a> Program<'a> {
         Ok(outputs)
     }
 
+    // The run's inputs and options are independent; a struct of them would
+    // only be built here and taken apart again.
+    #[allow(clippy::too_many_arguments)]
     fn run(
         &self,
         precision: Precision,
@@ -1598,7 +1601,7 @@ impl Machine<'_, '_> {
                         (i as usize * usize::from(*rows), usize::from(*rows))
                     }
                     _ => {
-                        if i < 0.0 || i >= 4.0 {
+                        if !(0.0..4.0).contains(&i) {
                             return Ok((name, Some(Vec::new())));
                         }
                         (i as usize, 1)

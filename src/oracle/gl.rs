@@ -848,6 +848,10 @@ mod driver {
 
     use super::DriverInfo;
 
+    /// The textures of a render (uniform name, texture target) and the texels of
+    /// each sample.
+    pub type Textures<'t> = (&'t [(String, String)], &'t [Vec<[u8; 4]>]);
+
     const PLATFORM_SURFACELESS_MESA: egl::Enum = 0x31DD;
     const PLATFORM_DEVICE_EXT: egl::Enum = 0x313F;
 
@@ -1044,7 +1048,7 @@ mod driver {
             vertex: &str,
             fragment: &str,
             width: usize,
-            (textures, texels): (&[(String, String)], &[Vec<[u8; 4]>]),
+            (textures, texels): Textures<'_>,
             samples: &[Vec<(String, bool, Vec<f32>)>],
         ) -> Result<Vec<[f32; 4]>, String> {
             let width = width.max(1);
