@@ -84,8 +84,6 @@ pub struct Resolution {
     pub redeclared_arrays: Vec<(usize, usize)>,
     /// Members of user structs and interface blocks, by type name.
     pub members: HashMap<String, Vec<(String, Ty)>>,
-    /// (block, member) for the members a block declares `readonly`.
-    pub readonly_members: HashSet<(String, String)>,
     /// The memory qualifiers of each variable or parameter that has some, by
     /// index (an anonymous block's members include the block's; a named
     /// block's instance has the block's).
@@ -561,13 +559,6 @@ impl Resolver<'_> {
                                 (block_name.clone(), self.original(&identifier.ident.0)),
                                 memory,
                             );
-                        }
-                    }
-                    if read_only_reason(field.qualifier.as_ref()) == Some("readonly") {
-                        for identifier in &field.identifiers {
-                            self.out
-                                .readonly_members
-                                .insert((block_name.clone(), self.original(&identifier.ident.0)));
                         }
                     }
                 }

@@ -1745,6 +1745,23 @@ impl Checker<'_> {
         }
     }
 
+    /// The variable an argument names (through indices and members), its
+    /// symbol, and its memory qualifiers.
+    fn argument_memory<'e>(
+        &self,
+        argument: &'e ast::Expr,
+    ) -> Option<(&'e ast::Identifier, usize, Memory)> {
+        let root = super::resolve::root_variable(argument)?;
+        let index = self.resolution.symbol_used(root)?;
+        let memory = self
+            .resolution
+            .memory
+            .get(&index)
+            .copied()
+            .unwrap_or_default();
+        Some((root, index, memory))
+    }
+
     /// An image builtin that reads a `writeonly` image, writes a `readonly`
     /// one, or loads from an image without a format
     /// (`rules/builtins/memory_access.toml`).
@@ -1756,18 +1773,9 @@ impl Checker<'_> {
         let Some(argument) = arguments.first() else {
             return;
         };
-        let Some(root) = super::resolve::root_variable(argument) else {
+        let Some((root, index, memory)) = self.argument_memory(argument) else {
             return;
         };
-        let Some(index) = self.resolution.symbol_used(root) else {
-            return;
-        };
-        let memory = self
-            .resolution
-            .memory
-            .get(&index)
-            .copied()
-            .unwrap_or_default();
         let shown = self.renames.original(&root.0).to_owned();
         let image = match &self.resolution.symbols[index].ty {
             Ty::Opaque(name) => ImageComponent::of_type(name).is_some(),
@@ -1847,18 +1855,9 @@ impl Checker<'_> {
             let Some(Ty::Opaque(_)) = argument_types.get(position) else {
                 continue;
             };
-            let Some(root) = super::resolve::root_variable(argument) else {
+            let Some((root, _, memory)) = self.argument_memory(argument) else {
                 continue;
             };
-            let Some(index) = self.resolution.symbol_used(root) else {
-                continue;
-            };
-            let memory = self
-                .resolution
-                .memory
-                .get(&index)
-                .copied()
-                .unwrap_or_default();
             let parameter = chosen.memory.get(position).copied().unwrap_or_default();
             let dropped = memory
                 .iter()
@@ -2089,8 +2088,9 @@ impl Checker<'_> {
                     if let Ty::Named(block) = &base_ty {
                         if self
                             .resolution
-                            .readonly_members
-                            .contains(&(block.clone(), field_name.clone()))
+                            .member_memory
+                            .get(&(block.clone(), field_name.clone()))
+                            .is_some_and(|m| m.has(MemoryQualifier::ReadOnly))
                         {
                             self.problem(
                                 ProblemKind::ReadOnly,
