@@ -204,10 +204,26 @@ fn multi_word_types(enabled: &HashSet<String>) -> Vec<&'static str> {
         .collect()
 }
 
-/// The extensions a shader enables with `#extension`, and those its target
-/// turns on by itself (GL_KHR_vulkan_glsl under `--target-env vulkan`).
-fn enabled_extensions(scan: &directives::DirectiveScan, settings: &Settings) -> HashSet<String> {
+/// The extensions a shader enables with `#extension`, those its target
+/// turns on by itself (GL_KHR_vulkan_glsl under `--target-env vulkan`), and
+/// on desktop GLSL those on by default that the shader does not disable
+/// (GL_ARB_texture_rectangle).
+fn enabled_extensions(
+    scan: &directives::DirectiveScan,
+    settings: &Settings,
+    version: &ShaderVersion,
+) -> HashSet<String> {
     let mut enabled = scan.enabled_extensions();
+    if !version.is_es() {
+        let disabled = scan.disabled_extensions();
+        enabled.extend(
+            tables()
+                .extensions
+                .iter()
+                .filter(|row| row.implicit && !disabled.contains(&row.name))
+                .map(|row| row.name.clone()),
+        );
+    }
     enabled.extend(
         tables()
             .target_extensions(settings.target_env())
@@ -302,7 +318,7 @@ fn check_one(
             vec![refusal],
         );
     }
-    let enabled = enabled_extensions(&scan, settings);
+    let enabled = enabled_extensions(&scan, settings, &version);
 
     let unknown: Vec<&str> = scan
         .extensions
@@ -379,15 +395,6 @@ fn check_one(
         .unit
         .as_ref()
         .map(|unit| crate::sema::resolve::resolve(unit, &parsed.renames));
-    // Extensions such as GL_ARB_gpu_shader5 bring a later version's implicit conversions.
-    let conversions = enabled
-        .iter()
-        .filter_map(|name| tables().extension(name))
-        .filter_map(|row| row.implicit_conversions)
-        .max()
-        .map_or((version.number, version.is_es()), |from| {
-            (version.number.max(from), false)
-        });
     // Builtin overloads are judged only when no enabled extension may add overloads.
     let builtins_judged = crate::lint::names::uncatalogued_extension(&enabled).is_none();
     let target = crate::sema::builtins::Target {
@@ -401,8 +408,8 @@ fn check_one(
             unit,
             resolution,
             &parsed.renames,
-            conversions.0,
-            conversions.1,
+            version.number,
+            version.is_es(),
             builtins_judged.then_some(&target),
         ),
         _ => Default::default(),
@@ -551,7 +558,7 @@ fn debug_request<'a>(
     let mut main = SourceFile::from_bytes(&input.path, &input.bytes);
     let scan = directives::scan(0, &main.text);
     let version = resolve_version(&scan, settings);
-    let enabled = enabled_extensions(&scan, settings);
+    let enabled = enabled_extensions(&scan, settings, &version);
     let type_names = builtin_type_names(version, input.stage, &enabled, settings);
     join_type_words(&mut main.text, &multi_word_types(&enabled));
     extension_syntax(&mut main.text, &enabled);

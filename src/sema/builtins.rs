@@ -115,6 +115,22 @@ pub struct LayoutRow {
     /// or `writeonly` there.
     #[serde(default)]
     pub es_read_write: bool,
+    /// Identifiers the same qualifier must also give (`index` needs
+    /// `location`).
+    #[serde(default)]
+    pub requires: Vec<String>,
+    /// For a standalone stage layout: the identifiers the same shader may not
+    /// also declare.
+    #[serde(default)]
+    pub excludes: Vec<String>,
+    /// For a compute stage layout: what each dimension of a fixed workgroup
+    /// size must be a multiple of (x, y, z).
+    #[serde(default)]
+    pub local_size_multiple: Vec<i64>,
+    /// For a compute stage layout: what the total of a fixed workgroup size
+    /// must be a multiple of.
+    #[serde(default)]
+    pub local_size_total_multiple: Option<i64>,
     #[serde(flatten)]
     pub presence: Presence,
 }
@@ -154,7 +170,16 @@ pub struct ConstantArgumentRow {
     #[serde(default)]
     pub min: Option<i64>,
     #[serde(default)]
+    pub max: Option<i64>,
+    #[serde(default)]
     pub power_of_two: bool,
+    /// Only when the argument has one of these types (`int`, `ivec2[4]`):
+    /// an optional argument that other overloads replace by another.
+    #[serde(default)]
+    pub types: Vec<String>,
+    /// Extensions that let the argument be any expression.
+    #[serde(default)]
+    pub lifted_by: Vec<String>,
     pub spec: String,
 }
 
@@ -287,6 +312,16 @@ struct VariableFile {
     unsized_arrays: Vec<UnsizedArrayRow>,
     #[serde(rename = "sized_array", default)]
     sized_arrays: Vec<UnsizedArrayRow>,
+    #[serde(rename = "redeclared_before_use", default)]
+    redeclared_before_use: Vec<RedeclaredBeforeUseRow>,
+}
+
+/// A builtin variable whose first redeclaration must come before any use of
+/// it (`[[redeclared_before_use]]` in `rules/builtins/variables.toml`).
+#[derive(Debug, Clone, Deserialize)]
+pub struct RedeclaredBeforeUseRow {
+    pub name: String,
+    pub spec: String,
 }
 
 /// A builtin array predeclared without a size, and the builtin constant that
@@ -353,6 +388,7 @@ pub struct Builtins {
     pub structs: Vec<StructRow>,
     pub unsized_arrays: Vec<UnsizedArrayRow>,
     pub sized_arrays: Vec<UnsizedArrayRow>,
+    pub redeclared_before_use: Vec<RedeclaredBeforeUseRow>,
     pub functions: Vec<FunctionRow>,
     variables_by_name: HashMap<String, Vec<usize>>,
     functions_by_name: HashMap<String, Vec<usize>>,
@@ -427,6 +463,7 @@ pub fn builtins() -> &'static Builtins {
             structs: variables.structs,
             unsized_arrays: variables.unsized_arrays,
             sized_arrays: variables.sized_arrays,
+            redeclared_before_use: variables.redeclared_before_use,
             variables: variables.variables,
             functions: functions.functions,
             variables_by_name,
@@ -658,6 +695,15 @@ impl Builtins {
         self.layouts
             .iter()
             .find(|row| row.image_format.is_some() && row.name.eq_ignore_ascii_case(name))
+    }
+
+    /// The row of a standalone stage layout identifier (`layout(name) in;`),
+    /// matched without case as desktop GLSL does.
+    pub fn stage_layout(&self, name: &str, storage: &str) -> Option<&LayoutRow> {
+        let position = format!("{storage} default");
+        self.layouts
+            .iter()
+            .find(|row| row.name.eq_ignore_ascii_case(name) && row.positions.contains(&position))
     }
 
     /// How a builtin function touches the memory of its image argument, if it does.

@@ -22,6 +22,9 @@ pub struct NodeId(usize);
 /// default SipHash of those lookups was a twentieth of a big file's check.
 pub type NodeMap<V> = std::collections::HashMap<NodeId, V, BuildNodeHasher>;
 
+/// A set of nodes, with the same hasher as [`NodeMap`].
+pub type NodeSet = std::collections::HashSet<NodeId, BuildNodeHasher>;
+
 /// Builds [`NodeHasher`]s.
 pub type BuildNodeHasher = std::hash::BuildHasherDefault<NodeHasher>;
 

@@ -5,7 +5,7 @@
 //! match anything, so an unread table entry never produces an error.
 
 use super::builtins::{builtins, FunctionRow, Target};
-use super::types::{assignable, Base, Ty};
+use super::types::{assignable, Base, Conversions, Ty};
 
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum CallResult {
@@ -130,15 +130,14 @@ fn accepts(
     spelling: &Spelling,
     argument: &Ty,
     binding: &mut Binding,
-    number: u16,
-    es: bool,
+    conversions: Conversions,
     direction: Direction,
 ) -> Option<bool> {
     // `in` converts the argument to the parameter, `out` the parameter to the
     // argument, and `inout` both ways (GLSL 4.60 §6.1.1).
     let converts = |from: &Ty, to: &Ty| match direction {
-        Direction::In => assignable(from, to, number, es),
-        Direction::Out => assignable(to, from, number, es),
+        Direction::In => assignable(from, to, conversions),
+        Direction::Out => assignable(to, from, conversions),
         Direction::InOut => from == to,
     };
     Some(match spelling {
@@ -231,8 +230,7 @@ pub fn resolve_builtin(
     name: &str,
     arguments: &[Ty],
     target: &Target<'_>,
-    number: u16,
-    es: bool,
+    conversions: Conversions,
 ) -> CallResult {
     let rows: Vec<&FunctionRow> = builtins()
         .function_rows(name)
@@ -253,8 +251,7 @@ pub fn resolve_builtin(
                 &read(parameter),
                 argument,
                 &mut binding,
-                number,
-                es,
+                conversions,
                 direction(parameter),
             ) {
                 Some(true) => {}
@@ -291,7 +288,7 @@ pub fn resolve_builtin(
             .iter()
             .zip(arguments)
             .take_while(|(p, a)| {
-                accepts(&read(p), a, &mut binding, number, es, direction(p)) == Some(true)
+                accepts(&read(p), a, &mut binding, conversions, direction(p)) == Some(true)
             })
             .count()
     };

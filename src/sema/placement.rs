@@ -105,6 +105,9 @@ pub struct Placement {
     pub embedded_structs: Vec<(Span, bool)>,
     /// Structure or block members without a declarator (`S;`).
     pub anonymous_members: Vec<Span>,
+    /// Interface block members of an opaque type (or an array of one): the
+    /// type specifier and the opaque type's name.
+    pub opaque_block_members: Vec<(Span, String)>,
     /// Qualifiers a function parameter cannot carry: anything but `in`,
     /// `out`, `inout`, `const`, precision, memory qualifiers and `precise`.
     pub parameter_qualifiers: Vec<Span>,
@@ -364,6 +367,17 @@ impl Finder {
             }
             if field.identifiers.is_empty() {
                 self.placement.anonymous_members.push(node_span(field));
+            }
+            if block {
+                let mut ty = super::types::from_specifier(&field.ty);
+                while let super::types::Ty::Array(element, _) = ty {
+                    ty = *element;
+                }
+                if let super::types::Ty::Opaque(name) = ty {
+                    self.placement
+                        .opaque_block_members
+                        .push((node_span(&field.ty), name));
+                }
             }
         }
     }

@@ -96,6 +96,10 @@ pub struct Resolution {
     pub formats: HashMap<usize, String>,
     pub symbols: Vec<Symbol>,
     pub unresolved: Vec<Unresolved>,
+    /// Callee names (by identifier node) of calls that a user function
+    /// declared before the call covers: where such a function hides the
+    /// builtins of its name, only the user's overloads are candidates.
+    pub user_callees: crate::sema::ids::NodeSet,
     /// Every function the shader declares or defines, wherever (for "declared later" notes).
     pub functions_anywhere: HashMap<String, Span>,
     /// Every variable name declared anywhere (for suggestions).
@@ -736,7 +740,7 @@ impl Resolver<'_> {
                 match &iteration.content {
                     ast::IterationStatementData::While(condition, body) => {
                         self.condition(condition);
-                        self.scoped_statement(body);
+                        self.loop_body(body);
                     }
                     ast::IterationStatementData::DoWhile(body, condition) => {
                         self.scoped_statement(body);
@@ -756,7 +760,7 @@ impl Resolver<'_> {
                         if let Some(post) = &rest.post_expr {
                             self.expr(post);
                         }
-                        self.scoped_statement(body);
+                        self.loop_body(body);
                     }
                 }
                 self.pop();
@@ -776,7 +780,22 @@ impl Resolver<'_> {
         }
     }
 
-    /// The body of an `if`, loop or `else` is a scope of its own even without braces.
+    /// The body of a `for` or `while` loop shares the scope of the loop's
+    /// header, braces or not (GLSL 4.60 §4.2.2: "the sub-statement itself does
+    /// not introduce a new scope"; the grammar's `statement_no_new_scope` from
+    /// GLSL 1.10 and ESSL 1.00 on).
+    fn loop_body(&mut self, body: &ast::Statement) {
+        match &body.content {
+            ast::StatementData::Compound(compound) => {
+                for statement in &compound.statement_list {
+                    self.statement(statement);
+                }
+            }
+            _ => self.statement(body),
+        }
+    }
+
+    /// The body of an `if`, `do` loop or `else` is a scope of its own even without braces.
     fn scoped_statement(&mut self, statement: &ast::Statement) {
         self.push();
         self.statement(statement);
@@ -855,6 +874,9 @@ impl Resolver<'_> {
                                             | SymbolKind::Variable
                                     )
                                 );
+                                if self.lookup(&original) == Some(SymbolKind::Function) {
+                                    self.out.user_callees.insert(NodeId::of(name));
+                                }
                                 if !declared {
                                     self.out.unresolved.push(Unresolved {
                                         name: original,

@@ -99,9 +99,9 @@ pub struct ExtensionRow {
     /// `none` or `complete`; absent when glint does not catalogue its builtins.
     #[serde(default)]
     pub builtins: Option<String>,
-    /// The desktop version whose implicit conversions the extension brings.
+    /// Desktop GLSL has it on without `#extension`, unless the shader disables it.
     #[serde(default)]
-    pub implicit_conversions: Option<u16>,
+    pub implicit: bool,
     /// Enabling it brings the compatibility profile's builtins (`GL_ARB_compatibility`).
     #[serde(default)]
     pub compatibility_profile: bool,

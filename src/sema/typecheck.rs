@@ -135,6 +135,10 @@ fn run(
         returns,
         number,
         es,
+        conversions: target.map_or_else(
+            || types::Conversions::of_version(number, es),
+            types::Conversions::of,
+        ),
         problems: Vec::new(),
         return_type: None,
         constants: HashMap::new(),
@@ -285,11 +289,69 @@ pub(crate) fn fits(
     argument: &Ty,
     parameter: &Ty,
     copy: (bool, bool),
-    number: u16,
-    es: bool,
+    conversions: types::Conversions,
 ) -> bool {
-    (!copy.0 || assignable(argument, parameter, number, es))
-        && (!copy.1 || assignable(parameter, argument, number, es))
+    (!copy.0 || assignable(argument, parameter, conversions))
+        && (!copy.1 || assignable(parameter, argument, conversions))
+}
+
+/// How one argument reaches its parameter, for the best-match ranking of
+/// GLSL 4.00 §6.1.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Conversion {
+    Exact,
+    FloatToDouble,
+    IntegerToFloat,
+    IntegerToDouble,
+    Other,
+}
+
+fn conversion(from: &Ty, to: &Ty) -> Conversion {
+    if from == to {
+        return Conversion::Exact;
+    }
+    match (from.base(), to.base()) {
+        (Some(Base::Float), Some(Base::Double)) => Conversion::FloatToDouble,
+        (Some(Base::Int | Base::UInt), Some(Base::Float)) => Conversion::IntegerToFloat,
+        (Some(Base::Int | Base::UInt), Some(Base::Double)) => Conversion::IntegerToDouble,
+        _ => Conversion::Other,
+    }
+}
+
+/// GLSL 4.60 §6.1: an exact match is better than any conversion; float to
+/// double better than any other conversion; int or uint to float better than
+/// int or uint to double. Other pairs are neither better nor worse.
+fn better_conversion(a: Conversion, b: Conversion) -> bool {
+    use Conversion::*;
+    match (a, b) {
+        (Exact, other) => other != Exact,
+        (FloatToDouble, other) => !matches!(other, Exact | FloatToDouble),
+        (IntegerToFloat, IntegerToDouble) => true,
+        _ => false,
+    }
+}
+
+/// Whether `a` is a better match than `b` for the call: better for some
+/// argument and worse for none. An `in` argument converts to the parameter,
+/// an `out` parameter to the argument.
+fn better_match(a: &Signature, b: &Signature, arguments: &[Ty]) -> bool {
+    let rank = |s: &Signature, i: usize| {
+        let (argument, parameter) = (&arguments[i], &s.parameters[i]);
+        if s.directions[i].0 {
+            conversion(argument, parameter)
+        } else {
+            conversion(parameter, argument)
+        }
+    };
+    let mut some_better = false;
+    for i in 0..arguments.len() {
+        let (ra, rb) = (rank(a, i), rank(b, i));
+        if better_conversion(rb, ra) {
+            return false;
+        }
+        some_better |= better_conversion(ra, rb);
+    }
+    some_better
 }
 
 /// The user functions' overloads by name, from prototypes and definitions
@@ -345,6 +407,8 @@ struct Checker<'a> {
     returns: HashMap<String, Option<Ty>>,
     number: u16,
     es: bool,
+    /// The version's implicit conversions and overload ranking.
+    conversions: types::Conversions,
     problems: Vec<TypeProblem>,
     return_type: Option<Ty>,
     /// The constness of each `const` variable's initializer, by symbol index.
@@ -495,9 +559,6 @@ impl Checker<'_> {
             .is_none_or(|target| builtins().feature(name, target))
     }
 
-    /// "`what` in GLSL x.yz" (`what`: "… is not available") when the version lacks `feature`
-    /// (a row of `rules/language.toml`); whether it was reported.
-    #[inline(never)]
     /// Folds the layout values of a global declaration's qualifiers (the
     /// declaration's own, a block's, its members').
     fn fold_layouts(&mut self, declaration: &ast::Declaration) {
@@ -615,10 +676,7 @@ impl Checker<'_> {
             return;
         };
         let value = self.expr(expr);
-        if target.is_known()
-            && value.is_known()
-            && !assignable(&value, &target, self.number, self.es)
-        {
+        if target.is_known() && value.is_known() && !assignable(&value, &target, self.conversions) {
             self.problem(
                 ProblemKind::Mismatch,
                 node_span(expr),
@@ -976,7 +1034,7 @@ impl Checker<'_> {
                     );
                 } else if expected.is_known()
                     && ty.is_known()
-                    && !assignable(&ty, &expected, self.number, self.es)
+                    && !assignable(&ty, &expected, self.conversions)
                 {
                     self.problem(
                         ProblemKind::Mismatch,
@@ -1127,7 +1185,7 @@ impl Checker<'_> {
                 if matches!(op.content, ast::AssignmentOpData::Equal)
                     && t.is_known()
                     && v.is_known()
-                    && !assignable(&v, &t, self.number, self.es)
+                    && !assignable(&v, &t, self.conversions)
                 {
                     let note = self.conversion_note(&v, &t);
                     self.problem(
@@ -1144,7 +1202,7 @@ impl Checker<'_> {
                     let result = self.binary(expr, &binary, t.clone(), v.clone());
                     if t.is_known()
                         && result.is_known()
-                        && !assignable(&result, &t, self.number, self.es)
+                        && !assignable(&result, &t, self.conversions)
                     {
                         self.problem(
                             ProblemKind::Operands,
@@ -1287,7 +1345,7 @@ impl Checker<'_> {
                     }
                 }
                 for (argument, argument_ty) in arguments.iter().zip(argument_types) {
-                    if !assignable(argument_ty, element, self.number, self.es) {
+                    if !assignable(argument_ty, element, self.conversions) {
                         self.problem(
                             ProblemKind::Constructor,
                             node_span(argument),
@@ -1333,8 +1391,7 @@ impl Checker<'_> {
                 for ((argument, argument_ty), (member, member_ty)) in
                     arguments.iter().zip(argument_types).zip(&members)
                 {
-                    if member_ty.is_known()
-                        && !assignable(argument_ty, member_ty, self.number, self.es)
+                    if member_ty.is_known() && !assignable(argument_ty, member_ty, self.conversions)
                     {
                         self.problem(
                             ProblemKind::Constructor,
@@ -1392,9 +1449,28 @@ impl Checker<'_> {
                 _ => None,
             }
         };
-        // ARB_bindless_texture converts samplers and images to `uvec2`: opaque
-        // arguments are left to the extension rules.
-        if argument_types.iter().any(|t| matches!(t, Ty::Opaque(_))) {
+        // Opaque values are operands of indexing, member selection and
+        // parentheses only (GLSL 4.60 §4.1.7); GL_ARB_bindless_texture
+        // converts a sampler or image to a `uvec2` handle.
+        if let Some((argument, Ty::Opaque(name))) = argument_types
+            .iter()
+            .enumerate()
+            .find(|(_, t)| matches!(t, Ty::Opaque(_)))
+        {
+            let handle = matches!(ty, Ty::Vector(Base::UInt, 2))
+                && arguments.len() == 1
+                && name != "atomic_uint"
+                && self
+                    .target
+                    .is_some_and(|t| builtins().feature("opaque-handle-constructors", t));
+            if !handle {
+                self.problem(
+                    ProblemKind::Constructor,
+                    node_span(&arguments[argument]),
+                    format!("the `{ty}` constructor cannot take the opaque `{name}`"),
+                    Some("except for array indexing, structure member selection and parentheses, opaque variables are not allowed to be operands in expressions (GLSL 4.60 §4.1.7)".into()),
+                );
+            }
             return;
         }
         for (argument, argument_ty) in arguments.iter().zip(argument_types) {
@@ -1464,7 +1540,7 @@ impl Checker<'_> {
 
     /// Arguments of builtins that must be constant expressions, from
     /// `rules/builtins/constant_arguments.toml`.
-    fn constant_arguments(&mut self, original: &str, arguments: &[ast::Expr]) {
+    fn constant_arguments(&mut self, original: &str, arguments: &[ast::Expr], types: &[Ty]) {
         for row in builtins()
             .constant_arguments
             .iter()
@@ -1478,6 +1554,18 @@ impl Checker<'_> {
             let Some(argument) = index.and_then(|i| arguments.get(i)) else {
                 continue;
             };
+            if self
+                .target
+                .is_some_and(|t| row.lifted_by.iter().any(|e| t.extensions.contains(e)))
+            {
+                continue;
+            }
+            if !row.types.is_empty() {
+                let ty = index.and_then(|i| types.get(i)).map(Ty::to_string);
+                if !ty.is_some_and(|ty| row.types.contains(&ty)) {
+                    continue;
+                }
+            }
             let span = node_span(argument);
             let ordinal = index.map_or(0, |i| i + 1);
             match self.constness(argument) {
@@ -1490,11 +1578,15 @@ impl Checker<'_> {
                 Const::Value(value) => {
                     let Some(n) = value.integer() else { continue };
                     let low = row.min.is_some_and(|min| n < min);
+                    let high = row.max.is_some_and(|max| n > max);
                     let not_power = row.power_of_two && n > 0 && n & (n - 1) != 0;
-                    if low || not_power {
+                    if low || high || not_power {
                         let mut wanted = Vec::new();
-                        if let Some(min) = row.min {
-                            wanted.push(format!("at least {min}"));
+                        match (row.min, row.max) {
+                            (Some(min), Some(max)) => wanted.push(format!("from {min} to {max}")),
+                            (Some(min), None) => wanted.push(format!("at least {min}")),
+                            (None, Some(max)) => wanted.push(format!("at most {max}")),
+                            (None, None) => {}
                         }
                         if row.power_of_two {
                             wanted.push("a power of two".to_owned());
@@ -1602,7 +1694,7 @@ impl Checker<'_> {
         let argument_types: Vec<Ty> = arguments.iter().map(|a| self.expr(a)).collect();
         self.written_arguments(function, arguments);
         if let Some(name) = self.builtin_callee(function) {
-            self.constant_arguments(&name, arguments);
+            self.constant_arguments(&name, arguments, &argument_types);
             self.argument_storage(&name, arguments);
             self.image_access(&name, arguments);
         } else {
@@ -1883,7 +1975,17 @@ impl Checker<'_> {
         let resolved = self.resolution.symbol_used(name).is_some()
             || self.resolution.functions_anywhere.contains_key(&original);
         let candidates = self.signatures.get(&original)?.clone();
-        let builtin = builtins().function_rows(&original).next().is_some();
+        // A user function declared before the call hides the builtins of
+        // its name where the version says so (GLSL 1.20 and 4.60 §4.2.1:
+        // "it hides all functions declared with that name in the outer
+        // scope"); elsewhere the builtins' overloads are candidates too.
+        let named_builtin = builtins().function_rows(&original).next().is_some();
+        let hides = named_builtin
+            && self.resolution.user_callees.contains(&NodeId::of(name))
+            && self
+                .target
+                .is_some_and(|t| builtins().feature("user-functions-hide-builtins", t));
+        let builtin = named_builtin && !hides;
         let all_known = arguments.iter().all(Ty::is_known)
             && candidates
                 .iter()
@@ -1902,7 +2004,7 @@ impl Checker<'_> {
                         .iter()
                         .zip(arguments)
                         .zip(&c.directions)
-                        .all(|((p, a), copy)| fits(a, p, *copy, self.number, self.es))
+                        .all(|((p, a), copy)| fits(a, p, *copy, self.conversions))
             })
             .collect();
         match convertible.len() {
@@ -1921,12 +2023,52 @@ impl Checker<'_> {
                     ProblemKind::Overload,
                     node_span(name),
                     format!("no overload of `{original}` takes ({})", shown.join(", ")),
-                    Some(format!("declared: {}", list.join(", "))),
+                    Some(if hides {
+                        format!("declared: {}; a function declared in the shader hides every builtin `{original}`", list.join(", "))
+                    } else {
+                        format!("declared: {}", list.join(", "))
+                    }),
                 );
                 Some(Ty::Unknown)
             }
-            // Several overloads need conversions: the version's ranking decides; not modelled.
-            _ => Some(Ty::Unknown),
+            _ => {
+                let best = convertible.iter().find(|a| {
+                    self.conversions.best_match
+                        && convertible
+                            .iter()
+                            .all(|b| std::ptr::eq(**a, *b) || better_match(a, b, arguments))
+                });
+                if let Some(best) = best {
+                    return Some(best.returns.clone());
+                }
+                let list: Vec<String> = convertible
+                    .iter()
+                    .map(|c| {
+                        let parameters: Vec<String> =
+                            c.parameters.iter().map(Ty::to_string).collect();
+                        format!("`{original}({})`", parameters.join(", "))
+                    })
+                    .collect();
+                let shown: Vec<String> = arguments.iter().map(|a| format!("`{a}`")).collect();
+                let why = if self.conversions.best_match {
+                    "none of them is a better match than every other (GLSL 4.60 §6.1)"
+                } else {
+                    "when conversions are needed, only one overload may match (GLSL 1.30 §6.1)"
+                };
+                self.problem(
+                    ProblemKind::Overload,
+                    node_span(name),
+                    format!(
+                        "the call of `{original}` with ({}) is ambiguous",
+                        shown.join(", ")
+                    ),
+                    Some(format!(
+                        "{} match through implicit conversions; {why}",
+                        list.join(" and ")
+                    )),
+                );
+                Some(Ty::Unknown)
+            }
         }
     }
 
@@ -1936,13 +2078,21 @@ impl Checker<'_> {
     /// what deep expressions cost.
     #[inline(never)]
     fn ternary(&mut self, expr: &ast::Expr, a: Ty, b: Ty) -> Ty {
+        if matches!(a, Ty::Array(..)) || matches!(b, Ty::Array(..)) {
+            self.lacks(
+                "array-selection-operands",
+                ProblemKind::Operands,
+                node_span(expr),
+                "arrays as the second and third expressions of `?:` are not allowed",
+            );
+        }
         if a == b {
             a
         } else if !a.is_known() || !b.is_known() {
             Ty::Unknown
-        } else if assignable(&a, &b, self.number, self.es) {
+        } else if assignable(&a, &b, self.conversions) {
             b
-        } else if assignable(&b, &a, self.number, self.es) {
+        } else if assignable(&b, &a, self.conversions) {
             a
         } else {
             // GLSL 4.60 §5.7, ESSL 3.00 §5.7: the second and third
@@ -2172,8 +2322,7 @@ impl Checker<'_> {
             return None;
         }
         let target = self.target?;
-        match super::overloads::resolve_builtin(&original, arguments, target, self.number, self.es)
-        {
+        match super::overloads::resolve_builtin(&original, arguments, target, self.conversions) {
             super::overloads::CallResult::Matched(ty) => Some(ty),
             super::overloads::CallResult::Unknown => None,
             super::overloads::CallResult::NoMatch { candidates } => {
@@ -2216,7 +2365,7 @@ impl Checker<'_> {
                 if !known {
                     return Ty::Unknown;
                 }
-                match arithmetic(&l, &r, matches!(op, B::Mult), self.number, self.es) {
+                match arithmetic(&l, &r, matches!(op, B::Mult), self.conversions) {
                     Some(ty) => ty,
                     None => {
                         let note = if l.width().is_some()
@@ -2240,7 +2389,7 @@ impl Checker<'_> {
             B::Lt | B::Gt | B::Lte | B::Gte => {
                 if known {
                     let scalar_numbers = matches!((&l, &r), (Ty::Scalar(a), Ty::Scalar(b))
-                        if *a != Base::Bool && *b != Base::Bool && common_base(*a, *b, self.number, self.es).is_some());
+                        if *a != Base::Bool && *b != Base::Bool && common_base(*a, *b, self.conversions).is_some());
                     if !scalar_numbers {
                         let note =
                             (l.width().unwrap_or(1) > 1 || r.width().unwrap_or(1) > 1).then(|| {
@@ -2270,8 +2419,8 @@ impl Checker<'_> {
                     return Ty::Scalar(Base::Bool);
                 }
                 if known
-                    && !(assignable(&l, &r, self.number, self.es)
-                        || assignable(&r, &l, self.number, self.es))
+                    && !(assignable(&l, &r, self.conversions)
+                        || assignable(&r, &l, self.conversions))
                 {
                     return operands(self, None);
                 }
@@ -2319,7 +2468,7 @@ impl Checker<'_> {
                 let (Some(lb), Some(rb)) = (l.base(), r.base()) else {
                     return Ty::Unknown;
                 };
-                let Some(base) = common_base(lb, rb, self.number, self.es) else {
+                let Some(base) = common_base(lb, rb, self.conversions) else {
                     return operands(
                         self,
                         Some(format!("`{symbol}` needs operands of one signedness: convert one with `int()` or `uint()`")),

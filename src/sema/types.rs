@@ -249,10 +249,68 @@ pub fn from_table(spelling: &str) -> Ty {
     (0..dimensions).fold(element, |inner, _| Ty::Array(Box::new(inner), None))
 }
 
+/// The implicit conversions of a version and its extensions (GLSL 4.60
+/// §4.1.10; the `implicit-*` rows of `rules/language.toml`), and whether a
+/// call that several overloads match through conversions is settled by the
+/// best match (GLSL 4.00 §6.1) or is ambiguous.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Conversions {
+    pub int_to_float: bool,
+    pub uint_to_float: bool,
+    pub int_to_uint: bool,
+    /// int, uint and float to double.
+    pub to_double: bool,
+    pub best_match: bool,
+}
+
+impl Conversions {
+    pub fn of(target: &super::builtins::Target<'_>) -> Conversions {
+        let has = |name| super::builtins::builtins().feature(name, target);
+        Conversions {
+            int_to_float: has("implicit-int-to-float"),
+            uint_to_float: has("implicit-uint-to-float"),
+            int_to_uint: has("implicit-int-to-uint"),
+            to_double: has("implicit-double-conversions"),
+            best_match: has("overload-best-match"),
+        }
+    }
+
+    /// The conversions of a version without its extensions (for analyses
+    /// that have no target).
+    pub fn of_version(number: u16, es: bool) -> Conversions {
+        let extensions = std::collections::HashSet::new();
+        let target = super::builtins::Target {
+            version: super::version::ShaderVersion {
+                number,
+                profile: if es {
+                    super::version::Profile::Es
+                } else {
+                    super::version::Profile::Core
+                },
+                source: super::version::VersionSource::Directive,
+            },
+            stage: None,
+            extensions: &extensions,
+            arb_compatibility: false,
+        };
+        Conversions::of(&target)
+    }
+
+    /// Whether a `from` value converts implicitly to `to`.
+    pub fn implicit(self, from: Base, to: Base) -> bool {
+        match (from, to) {
+            (Base::Int, Base::Float) => self.int_to_float,
+            (Base::UInt, Base::Float) => self.uint_to_float,
+            (Base::Int, Base::UInt) => self.int_to_uint,
+            (Base::Int | Base::UInt | Base::Float, Base::Double) => self.to_double,
+            _ => false,
+        }
+    }
+}
+
 /// Whether a value of type `from` can initialise or be assigned to `to`:
-/// equal types, or an implicit conversion the version allows (none in GLSL ES
-/// and 1.10; int to float from 1.20; uint and double from 1.30 and 4.00).
-pub fn assignable(from: &Ty, to: &Ty, number: u16, es: bool) -> bool {
+/// equal types, or an implicit conversion the version allows.
+pub fn assignable(from: &Ty, to: &Ty, conversions: Conversions) -> bool {
     if from == to {
         return true;
     }
@@ -261,11 +319,11 @@ pub fn assignable(from: &Ty, to: &Ty, number: u16, es: bool) -> bool {
             a == b && (sa == sb || sa.is_none() || sb.is_none())
         }
         (Ty::Scalar(_), Ty::Scalar(_)) | (Ty::Vector(..), Ty::Vector(..)) => {
-            if from.width() != to.width() || es || number < 120 {
+            if from.width() != to.width() {
                 return false;
             }
             match (from.base(), to.base()) {
-                (Some(f), Some(t)) => implicit(f, t, number),
+                (Some(f), Some(t)) => conversions.implicit(f, t),
                 _ => false,
             }
         }
@@ -273,27 +331,17 @@ pub fn assignable(from: &Ty, to: &Ty, number: u16, es: bool) -> bool {
     }
 }
 
-fn implicit(from: Base, to: Base, number: u16) -> bool {
-    match (from, to) {
-        (Base::Int, Base::Float) => number >= 120,
-        (Base::UInt, Base::Float) => number >= 130,
-        (Base::Int, Base::UInt) => number >= 400,
-        (Base::Int | Base::UInt | Base::Float, Base::Double) => number >= 400,
-        _ => false,
-    }
-}
-
 /// The common base two numeric bases convert to, if any.
-pub fn common_base(a: Base, b: Base, number: u16, es: bool) -> Option<Base> {
+pub fn common_base(a: Base, b: Base, conversions: Conversions) -> Option<Base> {
     if a == b {
         return Some(a);
     }
-    if es || a == Base::Bool || b == Base::Bool {
+    if a == Base::Bool || b == Base::Bool {
         return None;
     }
-    if implicit(a, b, number) {
+    if conversions.implicit(a, b) {
         Some(b)
-    } else if implicit(b, a, number) {
+    } else if conversions.implicit(b, a) {
         Some(a)
     } else {
         None
@@ -302,7 +350,7 @@ pub fn common_base(a: Base, b: Base, number: u16, es: bool) -> Option<Base> {
 
 /// The result of an arithmetic operator (`+ - * /`) on two known types, or `None`
 /// when no such operator exists. `multiply` selects the linear-algebra rules of `*`.
-pub fn arithmetic(left: &Ty, right: &Ty, multiply: bool, number: u16, es: bool) -> Option<Ty> {
+pub fn arithmetic(left: &Ty, right: &Ty, multiply: bool, conversions: Conversions) -> Option<Ty> {
     match (left, right) {
         (Ty::Matrix(c, r), Ty::Matrix(c2, r2)) => {
             if multiply {
@@ -318,7 +366,7 @@ pub fn arithmetic(left: &Ty, right: &Ty, multiply: bool, number: u16, es: bool) 
             (r == n).then_some(Ty::Vector(Base::Float, *c))
         }
         (Ty::Matrix(..), Ty::Scalar(b)) | (Ty::Scalar(b), Ty::Matrix(..)) => {
-            common_base(*b, Base::Float, number, es).filter(|c| *c == Base::Float)?;
+            common_base(*b, Base::Float, conversions).filter(|c| *c == Base::Float)?;
             Some(if matches!(left, Ty::Matrix(..)) {
                 left.clone()
             } else {
@@ -329,7 +377,7 @@ pub fn arithmetic(left: &Ty, right: &Ty, multiply: bool, number: u16, es: bool) 
             if *a == Base::Bool || *b == Base::Bool {
                 return None;
             }
-            let base = common_base(*a, *b, number, es)?;
+            let base = common_base(*a, *b, conversions)?;
             match (left.width()?, right.width()?) {
                 (1, 1) => Some(Ty::Scalar(base)),
                 (1, n) | (n, 1) => Some(Ty::Vector(base, n)),

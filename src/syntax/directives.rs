@@ -104,6 +104,19 @@ impl DirectiveScan {
             .filter_map(|d| d.name.as_ref().map(|n| n.text.clone()))
             .collect()
     }
+
+    /// The extensions whose last `#extension` line says `disable`.
+    pub fn disabled_extensions(&self) -> std::collections::HashSet<String> {
+        let mut last = std::collections::HashMap::new();
+        for d in self.extensions.iter().filter(|d| !d.masked) {
+            if let (Some(name), Some(behavior)) = (&d.name, &d.behavior) {
+                last.insert(name.text.clone(), behavior.text == "disable");
+            }
+        }
+        last.into_iter()
+            .filter_map(|(name, disabled)| disabled.then_some(name))
+            .collect()
+    }
 }
 
 /// Scans `text` (file `file` of the source map).

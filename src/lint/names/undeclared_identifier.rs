@@ -9,7 +9,9 @@ declare_rule! {
     /// ## What it does
     /// Reports a name that no declaration covers: a variable used before (or
     /// without) its declaration, a typo, or a builtin variable that does not exist
-    /// in this version, profile or stage, with where it does exist.
+    /// in this version, profile or stage, with where it does exist. It also
+    /// reports a function, structure or block name used as a value
+    /// (`vec4 x = f;`): those names declare no variable.
     ///
     /// ## Why is this bad?
     /// The specification makes the use of an undeclared identifier a compile
@@ -31,7 +33,8 @@ declare_rule! {
     /// ```
     ///
     /// ## References
-    /// GLSL 4.60 §4.2.2 "Scoping" (declare before use), §7 "Built-in Variables"; GLSL 1.10 §4.2.
+    /// GLSL 4.60 §4.2.2 "Scoping" (declare before use), §5.9 (an expression's names are variables), §4.3.9
+    /// (a block name is used for nothing else), §7 "Built-in Variables"; GLSL 1.10 §4.2.
     pub static UNDECLARED_IDENTIFIER = {
         code: "GL0201",
         name: "undeclared-identifier",
@@ -63,6 +66,29 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 .entry(symbol.name.as_str())
                 .or_insert(symbol);
         }
+    }
+    for &(span, index) in &resolution.use_sites {
+        let symbol = &resolution.symbols[index];
+        let what = match symbol.kind {
+            SymbolKind::Function => "a function",
+            SymbolKind::Struct => "a structure type",
+            SymbolKind::Block => "an interface block",
+            SymbolKind::Variable | SymbolKind::Parameter => continue,
+        };
+        out.push(
+            Diagnostic::new(
+                &UNDECLARED_IDENTIFIER,
+                span,
+                format!("`{}` names {what}, not a variable", symbol.name),
+            )
+            .label(symbol.span, "declared here")
+            .note("only variables and constants are values; a function is called, a type is constructed")
+            .help(match symbol.kind {
+                SymbolKind::Function => format!("call it: `{}(...)`", symbol.name),
+                SymbolKind::Struct => format!("construct a value: `{}(...)`", symbol.name),
+                _ => "name the block's instance, or its members directly".to_string(),
+            }),
+        );
     }
     for (unresolved, reasons) in judged {
         let name = unresolved.name.as_str();

@@ -169,6 +169,48 @@ impl Judge<'_, '_> {
                 self.one(&name, value, span, position);
             }
         }
+        self.requirements(qualifier, position);
+    }
+
+    /// Identifiers that need another in the same qualifier (`requires` in
+    /// `rules/layout.toml`: `index` needs `location`).
+    fn requirements(&mut self, qualifier: &ast::TypeQualifier, position: &Position) {
+        let names: Vec<(String, crate::syntax::Span)> = layouts(qualifier)
+            .flat_map(|layout| &layout.ids)
+            .filter_map(|id| match &id.content {
+                ast::LayoutQualifierSpecData::Identifier(name, _) => Some((
+                    self.context.parse.renames.original(&name.0).to_owned(),
+                    node_span(name),
+                )),
+                ast::LayoutQualifierSpecData::Shared => None,
+            })
+            .collect();
+        for (name, span) in &names {
+            let Some(row) = builtins()
+                .layouts
+                .iter()
+                .find(|row| row.name.eq_ignore_ascii_case(name) && position.matches(row))
+            else {
+                continue;
+            };
+            for required in &row.requires {
+                if !names.iter().any(|(n, _)| n.eq_ignore_ascii_case(required)) {
+                    self.out.push(
+                        Diagnostic::new(
+                            &INVALID_LAYOUT_QUALIFIER,
+                            *span,
+                            format!("`{name}` is given without `{required}`"),
+                        )
+                        .note(format!(
+                            "on {}, `{name}` needs `{required}` in the same declaration ({})",
+                            position.describe(),
+                            row.presence.spec
+                        ))
+                        .help(format!("add `{required} = ...`, or remove `{name}`")),
+                    );
+                }
+            }
+        }
     }
 
     fn one(

@@ -11,7 +11,10 @@ declare_rule! {
     /// - a member whose type is a structure defined in place
     ///   (`struct { float f; } s;`), from GLSL 1.20 and in every GLSL ES
     ///   version (the `embedded-struct-definitions` row of
-    ///   `rules/language.toml`), and always inside an interface block.
+    ///   `rules/language.toml`), and always inside an interface block;
+    /// - an interface block member of an opaque type: a sampler or image
+    ///   (allowed by `GL_ARB_bindless_texture`, the `opaque-block-members`
+    ///   row) or an atomic counter (never).
     ///
     /// ## Why is this bad?
     /// Both are compile-time errors. GLSL 1.20 removed embedded structure
@@ -49,8 +52,9 @@ declare_rule! {
     /// structures must have a declarator"); GLSL 1.20 §4.1.8 and GLSL 4.60
     /// §4.1.8 ("Anonymous structures are not supported. Embedded structure
     /// definitions are not supported."); GLSL 4.60 §4.3.9 ("Structure
-    /// definitions cannot be nested inside a block"); ESSL 1.00 §4.1.8 and
-    /// §10.9; ESSL 3.00 §4.1.8.
+    /// definitions cannot be nested inside a block", "Opaque types are not
+    /// allowed"); GLSL 1.40 §4.3.5.1; ESSL 1.00 §4.1.8 and §10.9; ESSL 3.00
+    /// §4.1.8 and §4.3.7; ARB_shader_atomic_counters.txt; ARB_bindless_texture.txt.
     pub static INVALID_STRUCT_MEMBER = {
         code: "GL0246",
         name: "invalid-struct-member",
@@ -67,6 +71,28 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     };
     let target = crate::lint::names::target(context, &context.enabled_extensions);
     let embedded = builtins().feature("embedded-struct-definitions", &target);
+    let bindless = builtins().feature("opaque-block-members", &target);
+    for (span, name) in &placement.opaque_block_members {
+        if bindless && name != "atomic_uint" {
+            continue;
+        }
+        out.push(
+            Diagnostic::new(
+                &INVALID_STRUCT_MEMBER,
+                *span,
+                format!("an interface block member of the opaque type `{name}`"),
+            )
+            .note(if name == "atomic_uint" {
+                "atomic counters cannot be grouped into blocks".to_owned()
+            } else {
+                format!(
+                    "opaque types are not allowed in blocks in {} without `GL_ARB_bindless_texture`",
+                    crate::lint::names::spelled(context)
+                )
+            })
+            .help(format!("declare it as a `uniform {name}` outside the block")),
+        );
+    }
     for &span in &placement.anonymous_members {
         out.push(
             Diagnostic::new(&INVALID_STRUCT_MEMBER, span, "a member without a name")

@@ -10,8 +10,10 @@ declare_rule! {
     /// Reports a redeclaration that comes after the use it would change: a
     /// built-in block (`in gl_PerVertex { ... } gl_in[];`, `out gl_PerVertex
     /// { ... };`) redeclared after one of its members or its instance is used,
-    /// or redeclared twice; and an `invariant` declaration of a variable that
-    /// is already used.
+    /// or redeclared twice; `gl_FragCoord` or `gl_FragDepth` redeclared after
+    /// a use (the `[[redeclared_before_use]]` rows of
+    /// `rules/builtins/variables.toml`); and an `invariant` declaration of a
+    /// variable that is already used.
     ///
     /// ## Why is this bad?
     /// The specification makes both compile errors: a redeclaration must come
@@ -38,7 +40,9 @@ declare_rule! {
     /// ## References
     /// GLSL 4.60 §7.1.1 ("If a built-in interface block is redeclared, it must appear in the
     /// shader before any use of any member ... It is also a compile-time error to redeclare
-    /// the block more than once"); §4.8.1 (`invariant` "before any use of the variables").
+    /// the block more than once"); §4.4.1.3 and §4.4.2.3 (the first redeclarations of
+    /// `gl_FragCoord` and `gl_FragDepth` "must appear before any use"); §4.8.1 (`invariant`
+    /// "before any use of the variables").
     pub static LATE_REDECLARATION = {
         code: "GL0227",
         name: "late-redeclaration",
@@ -72,6 +76,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             .map(|u| (u.name.clone(), u.span))
     };
     let mut seen: Vec<(&'static str, Span)> = Vec::new();
+    let mut redeclared: Vec<String> = Vec::new();
     for external in &unit.0 {
         let ast::ExternalDeclarationData::Declaration(declaration) = &external.content else {
             continue;
@@ -120,6 +125,36 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                             used,
                             format!("`{name}` is used here, before the redeclaration"),
                         )
+                        .help("move the redeclaration above the first use"),
+                    );
+                }
+            }
+            ast::DeclarationData::InitDeclaratorList(list) => {
+                let Some(name) = &list.head.name else {
+                    continue;
+                };
+                let shown = renames.original(&name.0).to_owned();
+                let table = crate::sema::builtins::builtins();
+                let Some(row) = table.redeclared_before_use.iter().find(|r| r.name == shown) else {
+                    continue;
+                };
+                // Only the first redeclaration must precede the uses.
+                if redeclared.contains(&shown) {
+                    continue;
+                }
+                redeclared.push(shown.clone());
+                if let Some((_, used)) = first_use(std::slice::from_ref(&shown), at) {
+                    out.push(
+                        Diagnostic::new(
+                            &LATE_REDECLARATION,
+                            node_span(name),
+                            format!("`{shown}` is redeclared after it is used"),
+                        )
+                        .label(used, "used here first")
+                        .note(format!(
+                            "the first redeclaration must come before any use ({})",
+                            row.spec
+                        ))
                         .help("move the redeclaration above the first use"),
                     );
                 }

@@ -8,9 +8,12 @@ declare_rule! {
     /// ## What it does
     /// Reports standalone layout declarations of one shader that disagree:
     /// two primitive modes of a tessellation evaluation shader, two input or
-    /// output primitives of a geometry shader, or one setting (`vertices`,
+    /// output primitives of a geometry shader, one setting (`vertices`,
     /// `max_vertices`, `local_size_x`, a geometry shader's `invocations`...)
-/// declared with two values.
+    /// declared with two values, two settings that exclude each other
+    /// (`local_size_variable` with `local_size_x`, the two derivative groups
+    /// of `GL_NV_compute_shader_derivatives`), and a fixed workgroup size
+    /// that a derivative group cannot divide.
     ///
     /// ## Why is this bad?
     /// A stage has one patch size, one primitive and one workgroup size; the
@@ -35,7 +38,9 @@ declare_rule! {
     ///
     /// ## References
     /// GLSL 4.60 §4.4.1 and §4.4.2 (the tessellation, geometry and compute subsections: "must specify the
-    /// same", "only one of these is accepted").
+    /// same", "only one of these is accepted"); ARB_compute_variable_group_size (§4.4.1.4 edit);
+    /// GLSL_NV_compute_shader_derivatives (§4.4.1.4 edit). The exclusions and multiples are the `excludes`,
+    /// `local_size_multiple` and `local_size_total_multiple` columns of `rules/layout.toml`.
     pub static CONFLICTING_STAGE_LAYOUT = {
         code: "GL0505",
         name: "conflicting-stage-layout",
@@ -51,10 +56,15 @@ declare_rule! {
 /// such declarations must specify the same count").
 const SETTINGS: &[(Stage, &str, &[&str])] = &[(Stage::Geometry, "in", &["invocations"])];
 
+/// The setting as the table spells it (`derivative_group_quadsNV`; the
+/// layout's id is lower case) with its value.
 fn shown(l: &DefaultLayout) -> String {
+    let name = crate::sema::builtins::builtins()
+        .stage_layout(&l.id, l.storage)
+        .map_or(l.id.as_str(), |row| row.name.as_str());
     match l.value {
-        Some(v) => format!("{} = {v}", l.id),
-        None => l.id.clone(),
+        Some(v) => format!("{name} = {v}"),
+        None => name.to_string(),
     }
 }
 
@@ -113,6 +123,115 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                     .label(first.span, "declared here first")
                     .note("a stage has one primitive and one value for each of these settings")
                     .help("keep one declaration"),
+                );
+            }
+        }
+    }
+    exclusions(&layouts, out);
+    if stage == Stage::Compute {
+        workgroup_multiples(context, &layouts, out);
+    }
+}
+
+/// Settings whose rows exclude each other (`excludes` in `rules/layout.toml`),
+/// reported at the later one.
+fn exclusions(layouts: &[DefaultLayout], out: &mut Vec<Diagnostic>) {
+    let table = crate::sema::builtins::builtins();
+    for (i, later) in layouts.iter().enumerate() {
+        let earlier = layouts[..i].iter().find(|first| {
+            first.storage == later.storage
+                && [(*first, later), (later, *first)].iter().any(|(a, b)| {
+                    table.stage_layout(&a.id, a.storage).is_some_and(|row| {
+                        row.excludes.iter().any(|e| e.eq_ignore_ascii_case(&b.id))
+                    })
+                })
+        });
+        if let Some(first) = earlier {
+            out.push(
+                Diagnostic::new(
+                    &CONFLICTING_STAGE_LAYOUT,
+                    later.span,
+                    format!(
+                        "`{}` cannot be declared with `{}`",
+                        shown(later),
+                        shown(first)
+                    ),
+                )
+                .label(first.span, "declared here first")
+                .note("the specification makes declaring both in one shader a compile-time error")
+                .help("keep one of the two"),
+            );
+        }
+    }
+}
+
+/// A derivative group needs a fixed workgroup size of the row's multiples
+/// (`local_size_multiple`, `local_size_total_multiple`). An undeclared
+/// dimension is 1; a size from a specialization constant is not known here.
+fn workgroup_multiples(
+    context: &LintContext<'_>,
+    layouts: &[DefaultLayout],
+    out: &mut Vec<Diagnostic>,
+) {
+    const DIMENSIONS: [&str; 3] = ["local_size_x", "local_size_y", "local_size_z"];
+    let value = |l: &DefaultLayout| {
+        l.value.or_else(|| {
+            l.expression
+                .and_then(|id| context.folded.get(&id))
+                .and_then(|v| v.integer())
+        })
+    };
+    let mut size = [1i64; 3];
+    let mut declared = None;
+    for l in layouts.iter().filter(|l| l.storage == "in") {
+        if l.id.starts_with("local_size_") && l.id.ends_with("_id") {
+            return;
+        }
+        if let Some(d) = DIMENSIONS.iter().position(|d| *d == l.id) {
+            let Some(v) = value(l) else { return };
+            size[d] = v;
+            declared.get_or_insert(l.span);
+        }
+    }
+    let Some(size_span) = declared else { return };
+    let table = crate::sema::builtins::builtins();
+    for l in layouts.iter().filter(|l| l.storage == "in") {
+        let Some(row) = table.stage_layout(&l.id, l.storage) else {
+            continue;
+        };
+        let shown_size = format!("{} x {} x {}", size[0], size[1], size[2]);
+        for (d, multiple) in row.local_size_multiple.iter().enumerate() {
+            if *multiple > 1 && size[d] % multiple != 0 {
+                out.push(
+                    Diagnostic::new(
+                        &CONFLICTING_STAGE_LAYOUT,
+                        l.span,
+                        format!(
+                            "`{}` needs `{}` to be a multiple of {multiple}, and the workgroup is {shown_size}",
+                            row.name, DIMENSIONS[d]
+                        ),
+                    )
+                    .label(size_span, "workgroup size declared here")
+                    .note("derivatives are taken over groups of invocations that must tile the workgroup; any other size is a compile-time error")
+                    .help(format!("make `{}` a multiple of {multiple}", DIMENSIONS[d])),
+                );
+            }
+        }
+        if let Some(multiple) = row.local_size_total_multiple {
+            let total = size[0].saturating_mul(size[1]).saturating_mul(size[2]);
+            if multiple > 1 && total % multiple != 0 {
+                out.push(
+                    Diagnostic::new(
+                        &CONFLICTING_STAGE_LAYOUT,
+                        l.span,
+                        format!(
+                            "`{}` needs a workgroup whose size is a multiple of {multiple}, and it is {shown_size} = {total}",
+                            row.name
+                        ),
+                    )
+                    .label(size_span, "workgroup size declared here")
+                    .note("derivatives are taken over groups of invocations that must tile the workgroup; any other size is a compile-time error")
+                    .help(format!("make the total workgroup size a multiple of {multiple}")),
                 );
             }
         }

@@ -28,6 +28,9 @@ pub struct DefaultLayout {
     /// Lower case.
     pub id: String,
     pub value: Option<i64>,
+    /// The value's expression, when it is not a literal: its folded value is
+    /// in `LintContext::folded`.
+    pub expression: Option<crate::sema::ids::NodeId>,
     pub span: Span,
     /// Which default-layout declaration it belongs to (in file order).
     pub declaration: usize,
@@ -61,6 +64,7 @@ pub fn default_layouts(unit: &ast::TranslationUnit) -> Vec<DefaultLayout> {
                         storage,
                         id: name.0.to_ascii_lowercase(),
                         value: value.as_deref().and_then(consteval::literal_integer),
+                        expression: value.as_deref().map(crate::sema::ids::NodeId::of),
                         span: node_span(name),
                         declaration: index,
                     });
@@ -147,6 +151,8 @@ pub fn needs(stage: crate::syntax::Stage) -> &'static [Need] {
                 "local_size_x_id",
                 "local_size_y_id",
                 "local_size_z_id",
+                // GL_ARB_compute_variable_group_size: a size given at dispatch.
+                "local_size_variable",
             ],
             "workgroup size",
             "layout(local_size_x = 64) in;",

@@ -9,6 +9,10 @@ declare_rule! {
     /// conversions: a user function's declared overloads, or a builtin's overloads
     /// for this version and stage (from `rules/builtins/functions.toml`, generic
     /// families bound consistently). Lists the overloads, closest first.
+    /// It also reports a call that several user overloads match only through
+    /// conversions: an error before GLSL 4.00, and from 4.00 (or
+    /// `GL_ARB_gpu_shader5`) when none of them is the best match. From GLSL
+    /// 1.20 a user function named like a builtin hides the builtin's overloads.
     ///
     /// ## Why is this bad?
     /// A call must match one declared prototype; otherwise the compiler rejects
@@ -32,7 +36,9 @@ declare_rule! {
     /// ```
     ///
     /// ## References
-    /// GLSL 4.60 §6.1 "Function Definitions" and §6.1.1 "Function Calling Conventions"; GLSL 1.10 §6.1.
+    /// GLSL 4.60 §6.1 "Function Definitions" (best match) and §6.1.1 "Function Calling Conventions"; GLSL
+    /// 1.30 §6.1 (multiple ways to apply conversions); GLSL 4.60 §4.2.1 (hiding); GLSL 1.10 §6.1. The
+    /// conversions and the ranking are the `implicit-*` and `overload-best-match` rows of `rules/language.toml`.
     pub static NO_MATCHING_OVERLOAD = {
         code: "GL0215",
         name: "no-matching-overload",
