@@ -57,6 +57,10 @@ pub struct Redefinition {
     pub previous: Span,
     /// Two function bodies with the same parameter types.
     pub function_body: bool,
+    /// One of the two is a function and the other a variable (a conflict
+    /// only where functions share the name space of variables; a structure's
+    /// name is also its constructor's, so it always conflicts).
+    pub function_and_variable: bool,
 }
 
 #[derive(Debug, Clone, Default)]
@@ -337,6 +341,16 @@ impl Resolver<'_> {
                         span,
                         previous,
                         function_body: false,
+                        function_and_variable: matches!(
+                            (previous_kind, kind),
+                            (
+                                SymbolKind::Function,
+                                SymbolKind::Variable | SymbolKind::Parameter
+                            ) | (
+                                SymbolKind::Variable | SymbolKind::Parameter,
+                                SymbolKind::Function
+                            )
+                        ),
                     });
                 }
             }
@@ -429,6 +443,7 @@ impl Resolver<'_> {
                         span,
                         previous,
                         function_body: true,
+                        function_and_variable: false,
                     });
                 } else {
                     self.bodies.insert(key, span);

@@ -2111,6 +2111,14 @@ impl Checker<'_> {
     /// 1.20 §4.1.10): whether it did.
     #[inline(never)]
     fn hidden_callee(&mut self, name: &ast::Identifier) -> bool {
+        // GLSL 1.10 gives functions a name space of their own: a variable
+        // hides no function there.
+        if self
+            .target
+            .is_some_and(|t| !builtins().feature("shared-function-namespace", t))
+        {
+            return false;
+        }
         // A variable hides every function of its name in its
         // scope (GLSL 4.60 §4.2.1; GLSL 1.20 §4.1.10).
         // A subroutine uniform is a variable that is called:

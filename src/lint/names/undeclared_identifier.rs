@@ -67,9 +67,18 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 .or_insert(symbol);
         }
     }
+    // Where functions have a name space of their own (GLSL 1.10), a value
+    // use may resolve to a function of the same name as a variable.
+    let shared = tables.feature("shared-function-namespace", &target);
     for &(span, index) in &resolution.use_sites {
         let symbol = &resolution.symbols[index];
         let what = match symbol.kind {
+            // Unless a variable of the name exists for the use to mean.
+            SymbolKind::Function
+                if !shared && declared_anywhere.contains_key(symbol.name.as_str()) =>
+            {
+                continue
+            }
             SymbolKind::Function => "a function",
             SymbolKind::Struct => "a structure type",
             SymbolKind::Block => "an interface block",

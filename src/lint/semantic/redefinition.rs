@@ -52,7 +52,13 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let Some(resolution) = context.resolution else {
         return;
     };
+    let target = crate::lint::names::target(context, &context.enabled_extensions);
+    let shared = crate::sema::builtins::builtins().feature("shared-function-namespace", &target);
     for redefinition in &resolution.redefinitions {
+        // GLSL 1.10 gives functions a name space of their own.
+        if redefinition.function_and_variable && !shared {
+            continue;
+        }
         let name = &redefinition.name;
         let diagnostic = if redefinition.function_body {
             Diagnostic::new(&REDEFINITION, redefinition.span, format!("`{name}` is defined twice with the same parameter types"))
