@@ -819,6 +819,11 @@ fn only_checked_alone(inputs: Vec<Input>, paths: &[PathBuf], settings: &Settings
     let mut included = std::collections::HashSet::new();
     for input in &inputs {
         let text = String::from_utf8_lossy(&input.bytes);
+        // The scan finds an `#include` only where the word is written whole;
+        // this runs on one thread before the checks start.
+        if !text.contains("include") {
+            continue;
+        }
         for include in crate::syntax::directives::scan(0, &text).includes {
             let Some(name) = include.path else { continue };
             included.insert(programs::normal(&input.directory.join(&name.text)));

@@ -106,6 +106,16 @@ impl DirectiveScan {
     }
 }
 
+/// Whether the scan must look at `byte` when it comes in the middle of a
+/// line, after the first code token: line ends and continuations, comments,
+/// brackets (the nesting), and anything not ASCII (a character's width).
+fn matters_mid_line(byte: u8) -> bool {
+    matches!(
+        byte,
+        b'\n' | b'\\' | b'/' | b'(' | b'[' | b'{' | b')' | b']' | b'}'
+    ) || byte >= 0x80
+}
+
 /// Scans `text` (file `file` of the source map).
 pub fn scan(file: u32, text: &str) -> DirectiveScan {
     Scanner {
@@ -116,6 +126,7 @@ pub fn scan(file: u32, text: &str) -> DirectiveScan {
         line: 0,
         scan: DirectiveScan::default(),
         if_stack: Vec::new(),
+        masked_conditionals: 0,
         depth: 0,
     }
     .run()
@@ -131,6 +142,9 @@ struct Scanner<'a> {
     /// For each open `#if`: whether it is an `#if 0` (masked).
     /// Per open conditional: whether it is an `#if 0` region, and its line.
     if_stack: Vec<(bool, Span)>,
+    /// How many entries of `if_stack` are `#if 0` regions: `masked` is asked
+    /// for every character, and conditionals nest deep in real shaders.
+    masked_conditionals: usize,
     depth: usize,
 }
 
@@ -162,11 +176,26 @@ impl Scanner<'_> {
                 _ => {
                     at_line_start = false;
                     let start = self.position;
-                    let len = self.text[start..].chars().next().map_or(1, char::len_utf8);
+                    let len = if byte < 0x80 {
+                        1
+                    } else {
+                        self.text[start..].chars().next().map_or(1, char::len_utf8)
+                    };
                     self.position += len;
                     let masked = self.masked();
                     if !masked {
                         self.code_token(start, byte);
+                    }
+                    if masked || self.scan.first_code_token.is_some() {
+                        // Bytes that change nothing here (not at a line start:
+                        // a `#` is then an ordinary character) are skipped in one go.
+                        while self
+                            .bytes
+                            .get(self.position)
+                            .is_some_and(|&b| !matters_mid_line(b))
+                        {
+                            self.position += 1;
+                        }
                     }
                 }
             }
@@ -176,7 +205,7 @@ impl Scanner<'_> {
     }
 
     fn masked(&self) -> bool {
-        self.if_stack.iter().any(|&(m, _)| m)
+        self.masked_conditionals > 0
     }
 
     fn span(&self, start: usize, end: usize) -> Span {
@@ -427,16 +456,20 @@ impl Scanner<'_> {
             "if" | "ifdef" | "ifndef" => {
                 let is_zero = name.text == "if" && words.len() == 2 && words[1].text == "0";
                 self.if_stack.push((is_zero, span));
+                self.masked_conditionals += usize::from(is_zero);
                 return;
             }
             "else" | "elif" => {
                 if let Some(top) = self.if_stack.last_mut() {
+                    self.masked_conditionals -= usize::from(top.0);
                     top.0 = false;
                 }
                 return;
             }
             "endif" => {
-                self.if_stack.pop();
+                if let Some((was_zero, _)) = self.if_stack.pop() {
+                    self.masked_conditionals -= usize::from(was_zero);
+                }
                 return;
             }
             _ => {}

@@ -13,6 +13,8 @@ use std::cell::Cell;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
+use rustc_hash::FxHashMap;
+
 use glsl_lang::lexer::{HasLexerError, LangLexer, LangLexerIterator};
 use glsl_lang::parse::ParseContext;
 use glsl_lang::parse::ParseOptions;
@@ -105,7 +107,9 @@ pub fn estimate(files: &Reachable) -> f64 {
 
 /// [`source_tokens`] and [`estimate`] from one tokenization of the files.
 pub fn measure(files: &Reachable) -> (u64, f64) {
-    let mut macros: HashMap<String, Vec<Macro>> = HashMap::new();
+    // Words are borrowed from the texts and looked up with a cheap hash: every
+    // word of every file is looked up, and this runs before every parse.
+    let mut macros: FxHashMap<&str, Vec<Macro>> = FxHashMap::default();
     let mut code: Vec<Vec<Token>> = Vec::new();
     let mut source_tokens = 0u64;
     for text in &files.texts {
@@ -124,7 +128,7 @@ pub fn measure(files: &Reachable) -> (u64, f64) {
     }
     let mut estimator = Estimator {
         macros: &macros,
-        memo: HashMap::new(),
+        memo: FxHashMap::default(),
         stack: Vec::new(),
         depth: 0,
     };
@@ -158,19 +162,19 @@ pub fn measure(files: &Reachable) -> (u64, f64) {
     (source_tokens, total[0].unwrap_or(0.0))
 }
 
-#[derive(Debug, Clone, PartialEq)]
-enum Token {
-    Word(String),
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Token<'a> {
+    Word(&'a str),
     Other(u8),
 }
 
-struct Line {
+struct Line<'a> {
     directive: bool,
-    tokens: Vec<Token>,
+    tokens: Vec<Token<'a>>,
 }
 
 /// The logical lines of `text` (continuations joined), as tokens.
-fn lines(text: &str) -> Vec<Line> {
+fn lines(text: &str) -> Vec<Line<'_>> {
     let bytes = text.as_bytes();
     let mut out = Vec::new();
     let mut current = Line {
@@ -225,9 +229,9 @@ fn lines(text: &str) -> Vec<Line> {
                 {
                     index += 1;
                 }
-                current.tokens.push(Token::Word(
-                    String::from_utf8_lossy(&bytes[start..index]).into_owned(),
-                ));
+                // A word never ends inside a character: every byte of a
+                // multi-byte character is at least 0x80.
+                current.tokens.push(Token::Word(&text[start..index]));
             }
             _ => {
                 current.tokens.push(Token::Other(byte));
@@ -239,21 +243,21 @@ fn lines(text: &str) -> Vec<Line> {
     out
 }
 
-struct Macro {
+struct Macro<'a> {
     /// `None` for an object-like macro.
-    parameters: Option<Vec<String>>,
-    body: Vec<Token>,
+    parameters: Option<Vec<&'a str>>,
+    body: Vec<Token<'a>>,
 }
 
-fn define(line: &Line) -> Option<(String, Macro)> {
+fn define<'a>(line: &Line<'a>) -> Option<(&'a str, Macro<'a>)> {
     let mut tokens = line.tokens.iter();
-    if tokens.next() != Some(&Token::Word("define".into())) {
+    if tokens.next() != Some(&Token::Word("define")) {
         return None;
     }
-    let Some(Token::Word(name)) = tokens.next() else {
+    let Some(&Token::Word(name)) = tokens.next() else {
         return None;
     };
-    let rest: Vec<Token> = tokens.cloned().collect();
+    let rest: Vec<Token> = tokens.copied().collect();
     // Whether `(` touches the name is lost in the token list; a parameter list
     // of words and commas closed by `)` is taken as one, which can only
     // overestimate (a function-like macro never expands without a call).
@@ -267,12 +271,12 @@ fn define(line: &Line) -> Option<(String, Macro)> {
                 let parameters = list
                     .iter()
                     .filter_map(|t| match t {
-                        Token::Word(w) => Some(w.clone()),
+                        Token::Word(w) => Some(*w),
                         _ => None,
                     })
                     .collect();
                 return Some((
-                    name.clone(),
+                    name,
                     Macro {
                         parameters: Some(parameters),
                         body: rest[close + 1..].to_vec(),
@@ -282,7 +286,7 @@ fn define(line: &Line) -> Option<(String, Macro)> {
         }
     }
     Some((
-        name.clone(),
+        name,
         Macro {
             parameters: None,
             body: rest,
@@ -319,16 +323,16 @@ fn bounded(value: f64) -> f64 {
 
 const MAX_CALL_DEPTH: usize = 1000;
 
-struct Estimator<'a> {
-    macros: &'a HashMap<String, Vec<Macro>>,
+struct Estimator<'m, 'a> {
+    macros: &'m FxHashMap<&'a str, Vec<Macro<'a>>>,
     /// A macro's size over its own parameters.
-    memo: HashMap<String, Form>,
-    stack: Vec<String>,
+    memo: FxHashMap<&'a str, Form>,
+    stack: Vec<&'a str>,
     depth: usize,
 }
 
-impl Estimator<'_> {
-    fn sequence(&mut self, tokens: &[Token], parameters: &[String]) -> Form {
+impl<'a> Estimator<'_, 'a> {
+    fn sequence(&mut self, tokens: &[Token<'a>], parameters: &[&'a str]) -> Form {
         let mut form = Form::zero(parameters.len());
         if self.depth > MAX_CALL_DEPTH {
             form.constant = 1e30;
@@ -337,12 +341,12 @@ impl Estimator<'_> {
         self.depth += 1;
         let mut index = 0;
         while index < tokens.len() {
-            let Token::Word(word) = &tokens[index] else {
+            let Token::Word(word) = tokens[index] else {
                 form.constant = bounded(form.constant + 1.0);
                 index += 1;
                 continue;
             };
-            if let Some(position) = parameters.iter().position(|p| p == word) {
+            if let Some(position) = parameters.iter().position(|p| *p == word) {
                 form.per_parameter[position] = bounded(form.per_parameter[position] + 1.0);
                 index += 1;
                 continue;
@@ -350,7 +354,7 @@ impl Estimator<'_> {
             let function_like = self
                 .macros
                 .get(word)
-                .filter(|_| !self.stack.contains(word))
+                .filter(|_| !self.stack.contains(&word))
                 .map(|definitions| definitions.iter().any(|d| d.parameters.is_some()));
             match function_like {
                 None => {
@@ -385,7 +389,7 @@ impl Estimator<'_> {
         form
     }
 
-    fn macro_form(&mut self, name: &str) -> Form {
+    fn macro_form(&mut self, name: &'a str) -> Form {
         if let Some(form) = self.memo.get(name) {
             return form.clone();
         }
@@ -393,7 +397,7 @@ impl Estimator<'_> {
         let Some(definitions) = macros.get(name) else {
             return Form::zero(0);
         };
-        self.stack.push(name.to_owned());
+        self.stack.push(name);
         let mut largest: Option<Form> = None;
         for definition in definitions {
             let parameters = definition.parameters.clone().unwrap_or_default();
@@ -414,13 +418,13 @@ impl Estimator<'_> {
         }
         self.stack.pop();
         let form = largest.unwrap_or_else(|| Form::zero(0));
-        self.memo.insert(name.to_owned(), form.clone());
+        self.memo.insert(name, form.clone());
         form
     }
 }
 
 /// The arguments of a call whose `(` is at `open`, and the index after its `)`.
-fn split_arguments(tokens: &[Token], open: usize) -> (Vec<&[Token]>, usize) {
+fn split_arguments<'t, 'a>(tokens: &'t [Token<'a>], open: usize) -> (Vec<&'t [Token<'a>]>, usize) {
     let mut arguments = Vec::new();
     let mut depth = 0usize;
     let mut start = open + 1;

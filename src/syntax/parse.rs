@@ -437,9 +437,11 @@ pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
 
     let mut errors: Vec<SyntaxError> = Vec::new();
     // A file without the word `include` (and no line continuation that could
-    // split it) opens no other file: the two directive scans that follow
-    // includes are spared.
-    let may_include = main_text.contains("include") || main_text.contains('\\');
+    // split it) opens no other file, and neither does one whose directive scan
+    // finds no `#include` line: the two scans that follow includes (each
+    // scanning the main file again) are spared.
+    let may_include = (main_text.contains("include") || main_text.contains('\\'))
+        && !super::directives::scan(0, &main_text).includes.is_empty();
     let cycles = if may_include {
         super::includes::find_cycles(&main_text, &request.main_directory, &roots)
     } else {
