@@ -35,6 +35,16 @@ pub fn mask_words(text: &mut String, words: &HashSet<&str>, renames: &mut Rename
         return;
     }
     let bytes = text.as_bytes();
+    // Every identifier of the file is a candidate; the first byte and the
+    // length of the words rule most of them out before the set is hashed.
+    let mut first_bytes = [false; 256];
+    let mut lengths = 0u64;
+    for word in words {
+        if let Some(&first) = word.as_bytes().first() {
+            first_bytes[usize::from(first)] = true;
+        }
+        lengths |= 1u64 << word.len().min(63);
+    }
     let mut hits: Vec<(usize, usize)> = Vec::new();
     let mut index = 0;
     while index < bytes.len() {
@@ -46,7 +56,10 @@ pub fn mask_words(text: &mut String, words: &HashSet<&str>, renames: &mut Rename
             {
                 index += 1;
             }
-            if words.contains(&text[start..index]) {
+            if first_bytes[usize::from(byte)]
+                && lengths & (1u64 << (index - start).min(63)) != 0
+                && words.contains(&text[start..index])
+            {
                 hits.push((start, index));
             }
         } else if byte == b'"' || (byte == b'<' && in_include_line(text, index)) {
@@ -72,19 +85,29 @@ pub fn mask_words(text: &mut String, words: &HashSet<&str>, renames: &mut Rename
     if hits.is_empty() {
         return;
     }
-    let mut chosen: BTreeMap<String, String> = BTreeMap::new();
+    // Original word → its replacement, in the order the words first occur.
+    let mut chosen: Vec<(&str, String)> = Vec::new();
+    let mut replacement_index: Vec<usize> = Vec::with_capacity(hits.len());
     for &(start, end) in &hits {
-        let word = text[start..end].to_owned();
-        if !chosen.contains_key(&word) {
-            let replacement = replacement_for(&word, text, &chosen, words);
-            chosen.insert(word, replacement);
-        }
+        let word = &text[start..end];
+        let index = match chosen.iter().position(|(original, _)| *original == word) {
+            Some(index) => index,
+            None => {
+                let replacement = replacement_for(word, text, &chosen, words);
+                chosen.push((word, replacement));
+                chosen.len() - 1
+            }
+        };
+        replacement_index.push(index);
     }
     let mut out = text.as_bytes().to_vec();
-    for &(start, end) in &hits {
-        let replacement = &chosen[&text[start..end]];
-        out[start..end].copy_from_slice(replacement.as_bytes());
+    for (&(start, end), &index) in hits.iter().zip(&replacement_index) {
+        out[start..end].copy_from_slice(chosen[index].1.as_bytes());
     }
+    let chosen: Vec<(String, String)> = chosen
+        .into_iter()
+        .map(|(original, replacement)| (original.to_owned(), replacement))
+        .collect();
     *text = String::from_utf8(out).expect("ASCII replaced by ASCII");
     for (original, replacement) in chosen {
         renames.map.insert(replacement, original);
@@ -156,7 +179,7 @@ pub fn join_type_words(text: &mut String, types: &[&str]) {
 fn replacement_for(
     word: &str,
     text: &str,
-    taken: &BTreeMap<String, String>,
+    taken: &[(&str, String)],
     words: &HashSet<&str>,
 ) -> String {
     const FILL: &[u8] = b"qzjxkvQZJXKV";
@@ -171,7 +194,7 @@ fn replacement_for(
             let candidate = String::from_utf8(candidate).expect("ASCII");
             if candidate != word
                 && !text.contains(&candidate)
-                && !taken.values().any(|v| *v == candidate)
+                && !taken.iter().any(|(_, v)| *v == candidate)
                 && !words.contains(candidate.as_str())
             {
                 return candidate;
@@ -185,7 +208,7 @@ fn replacement_for(
             break;
         }
         let candidate = format!("q{}{}", &word[1..length - suffix.len()], suffix);
-        if !text.contains(&candidate) && !taken.values().any(|v| *v == candidate) {
+        if !text.contains(&candidate) && !taken.iter().any(|(_, v)| *v == candidate) {
             return candidate;
         }
     }

@@ -690,8 +690,53 @@ impl Failure {
     }
 }
 
-/// The preprocessor's starting state: the registry and the `-D` macros.
+/// The last starting state built on this thread, with what it was built from:
+/// the registry's extension names in its iteration order, and the macros.
+struct CachedState {
+    extensions: Vec<glsl_lang_pp::exts::names::ExtNameAtom>,
+    defines: Vec<(String, Option<String>)>,
+    state: glsl_lang_pp::processor::ProcessorState,
+}
+
+thread_local! {
+    static STATE: RefCell<Option<CachedState>> = const { RefCell::new(None) };
+}
+
+/// The preprocessor's starting state: the registry and the `-D` macros. It
+/// defines a macro for every extension of the registry, which cost a file as
+/// much as its directive scan: the state is kept per thread and built again
+/// only when the registry names other extensions (or the same in another
+/// order, which builds the same state) or the macros differ.
 fn processor_state(request: &ParseRequest<'_>) -> glsl_lang_pp::processor::ProcessorState {
+    STATE.with(|cache| {
+        let mut cache = cache.borrow_mut();
+        if let Some(cached) = cache.as_ref() {
+            if cached.defines == request.defines
+                && cached.extensions.len() == request.registry.all().count()
+                && cached
+                    .extensions
+                    .iter()
+                    .zip(request.registry.all())
+                    .all(|(name, spec)| name == spec.name())
+            {
+                return cached.state.clone();
+            }
+        }
+        let state = build_processor_state(request);
+        *cache = Some(CachedState {
+            extensions: request
+                .registry
+                .all()
+                .map(|spec| spec.name().clone())
+                .collect(),
+            defines: request.defines.to_vec(),
+            state: state.clone(),
+        });
+        state
+    })
+}
+
+fn build_processor_state(request: &ParseRequest<'_>) -> glsl_lang_pp::processor::ProcessorState {
     let mut state = ProcessorStateBuilder::new(request.registry);
     for (name, value) in request.defines {
         let body = value.as_deref().unwrap_or("1");
@@ -944,7 +989,7 @@ pub(super) fn resolve_error<I: glsl_lang::lexer::LangLexerIterator>(
 /// their member tokens as bit sets, built once.
 struct TokenKinds {
     /// Parser token name → bit.
-    bit: HashMap<&'static str, usize>,
+    bit: rustc_hash::FxHashMap<&'static str, usize>,
     /// Each kind, its members, and the kinds whose members include all of its own.
     kinds: Vec<(&'static str, Vec<u64>)>,
     covered_by: Vec<Vec<usize>>,
@@ -954,7 +999,7 @@ fn token_kinds() -> &'static TokenKinds {
     static KINDS: std::sync::OnceLock<TokenKinds> = std::sync::OnceLock::new();
     KINDS.get_or_init(|| {
         let descriptors = <glsl_lang::lexer::Token as lang_util::token::Token>::all_tokens();
-        let mut bit = HashMap::new();
+        let mut bit = rustc_hash::FxHashMap::default();
         for descriptor in descriptors {
             let next = bit.len();
             bit.entry(descriptor.parser_token).or_insert(next);
@@ -1003,49 +1048,60 @@ fn group_expected(expected: &[String]) -> Vec<String> {
     let table = token_kinds();
     let words = table.bit.len().div_ceil(64);
     let mut expected_bits = vec![0u64; words];
-    let mut unknown: Vec<&str> = Vec::new();
+    // Each expected name's bit, looked up once.
+    let mut bits: Vec<Option<usize>> = Vec::with_capacity(expected.len());
+    let mut leftovers: Vec<&str> = Vec::new();
     for name in expected {
-        match table.bit.get(name.as_str()) {
-            Some(&bit) => expected_bits[bit / 64] |= 1 << (bit % 64),
-            None => unknown.push(name),
+        let bit = table.bit.get(name.as_str()).copied();
+        match bit {
+            Some(bit) => expected_bits[bit / 64] |= 1 << (bit % 64),
+            None => leftovers.push(name),
         }
+        bits.push(bit);
     }
     let subset = |a: &[u64], b: &[u64]| a.iter().zip(b).all(|(a, b)| a & !b == 0);
     let mut seen = vec![0u64; words];
-    let mut chosen = Vec::new();
+    let mut chosen = vec![false; table.kinds.len()];
     for (index, (_, members)) in table.kinds.iter().enumerate() {
         if subset(members, &expected_bits) {
             for (seen, member) in seen.iter_mut().zip(members) {
                 *seen |= member;
             }
-            chosen.push(index);
+            chosen[index] = true;
         }
     }
-    let mut result: Vec<&str> = chosen
-        .iter()
-        .filter(|&&index| {
-            !table.covered_by[index]
-                .iter()
-                .any(|other| chosen.contains(other))
-        })
-        .map(|&index| table.kinds[index].0)
+    let mut result: Vec<&str> = (0..table.kinds.len())
+        .filter(|&index| chosen[index] && !table.covered_by[index].iter().any(|&o| chosen[o]))
+        .map(|index| table.kinds[index].0)
         .collect();
-    let mut leftovers: HashSet<&str> = unknown.into_iter().collect();
-    for name in expected {
-        if let Some(&bit) = table.bit.get(name.as_str()) {
+    for (name, bit) in expected.iter().zip(&bits) {
+        if let Some(bit) = *bit {
             if seen[bit / 64] & (1 << (bit % 64)) == 0 {
-                leftovers.insert(name);
+                leftovers.push(name);
             }
         }
     }
+    // The tokens no kind covers, each once.
+    leftovers.sort_unstable();
+    leftovers.dedup();
     result.extend(leftovers);
-    result.sort_unstable_by(|a, b| match (a.contains(' '), b.contains(' ')) {
-        (true, true) => a.cmp(b),
-        (true, false) => std::cmp::Ordering::Less,
-        (false, true) => std::cmp::Ordering::Greater,
-        (false, false) => a.len().cmp(&b.len()).reverse().then_with(|| a.cmp(b)),
-    });
-    result.into_iter().map(str::to_owned).collect()
+    // Names with spaces first, by name; then longer names first, by name.
+    let mut keyed: Vec<(bool, std::cmp::Reverse<usize>, &str)> = result
+        .into_iter()
+        .map(|name| {
+            let spaced = name.contains(' ');
+            (
+                !spaced,
+                std::cmp::Reverse(if spaced { 0 } else { name.len() }),
+                name,
+            )
+        })
+        .collect();
+    keyed.sort_unstable();
+    keyed
+        .into_iter()
+        .map(|(_, _, name)| name.to_owned())
+        .collect()
 }
 
 /// `subroutine vec3 shadeModel(...);` declares `shadeModel` as a type that
