@@ -86,10 +86,9 @@ pub fn source_tokens(files: &Reachable) -> u64 {
         .texts
         .iter()
         .map(|text| {
-            lines(text)
-                .iter()
-                .map(|l| l.tokens.len() as u64)
-                .sum::<u64>()
+            let mut count = 0u64;
+            for_each_line(text, |line| count += line.tokens.len() as u64);
+            count
         })
         .sum()
 }
@@ -114,16 +113,14 @@ pub fn measure(files: &Reachable) -> (u64, f64) {
     let mut source_tokens = 0u64;
     for text in &files.texts {
         let mut tokens = Vec::new();
-        for line in lines(text) {
+        for_each_line(text, |line| {
             source_tokens += line.tokens.len() as u64;
             if !line.directive {
-                tokens.extend(line.tokens);
-                continue;
-            }
-            if let Some((name, definition)) = define(&line) {
+                tokens.extend_from_slice(&line.tokens);
+            } else if let Some((name, definition)) = define(line) {
                 macros.entry(name).or_default().push(definition);
             }
-        }
+        });
         code.push(tokens);
     }
     let mut estimator = Estimator {
@@ -173,10 +170,11 @@ struct Line<'a> {
     tokens: Vec<Token<'a>>,
 }
 
-/// The logical lines of `text` (continuations joined), as tokens.
-fn lines(text: &str) -> Vec<Line<'_>> {
+/// Calls `each` with the logical lines of `text` (continuations joined), as
+/// tokens, one after the other in one reused line (a vector per line was a
+/// third of the estimate's time).
+fn for_each_line<'a>(text: &'a str, mut each: impl FnMut(&Line<'a>)) {
     let bytes = text.as_bytes();
-    let mut out = Vec::new();
     let mut current = Line {
         directive: false,
         tokens: Vec::new(),
@@ -186,13 +184,9 @@ fn lines(text: &str) -> Vec<Line<'_>> {
         let byte = bytes[index];
         match byte {
             b'\n' => {
-                out.push(std::mem::replace(
-                    &mut current,
-                    Line {
-                        directive: false,
-                        tokens: Vec::new(),
-                    },
-                ));
+                each(&current);
+                current.directive = false;
+                current.tokens.clear();
                 index += 1;
             }
             b'\\' if bytes.get(index + 1) == Some(&b'\n') => index += 2,
@@ -239,8 +233,7 @@ fn lines(text: &str) -> Vec<Line<'_>> {
             }
         }
     }
-    out.push(current);
-    out
+    each(&current);
 }
 
 struct Macro<'a> {

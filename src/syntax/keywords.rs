@@ -11,13 +11,30 @@ use std::collections::{BTreeMap, HashSet};
 /// The renames made in one text: replacement → original word.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
 pub struct Renames {
-    pub map: BTreeMap<String, String>,
+    map: BTreeMap<String, String>,
+    /// Bit `n` is set when a replacement is `n` bytes long (63 for longer):
+    /// every later layer asks for the original of almost every name it meets,
+    /// and most names have a length no replacement has.
+    lengths: u64,
 }
 
 impl Renames {
     /// The name as written in the shader.
     pub fn original<'a>(&'a self, name: &'a str) -> &'a str {
+        if self.lengths & (1u64 << name.len().min(63)) == 0 {
+            return name;
+        }
         self.map.get(name).map(String::as_str).unwrap_or(name)
+    }
+
+    /// Replacement → original word, by replacement.
+    pub fn map(&self) -> &BTreeMap<String, String> {
+        &self.map
+    }
+
+    fn insert(&mut self, replacement: String, original: String) {
+        self.lengths |= 1u64 << replacement.len().min(63);
+        self.map.insert(replacement, original);
     }
 }
 
@@ -110,7 +127,7 @@ pub fn mask_words(text: &mut String, words: &HashSet<&str>, renames: &mut Rename
         .collect();
     *text = String::from_utf8(out).expect("ASCII replaced by ASCII");
     for (original, replacement) in chosen {
-        renames.map.insert(replacement, original);
+        renames.insert(replacement, original);
     }
 }
 
@@ -230,7 +247,7 @@ mod tests {
         assert!(!text.contains("float sample "));
         assert!(text.contains("GL_ARB_sample_shading"));
         assert!(text.contains("sample2D"));
-        let replacement = renames.map.keys().next().unwrap().clone();
+        let replacement = renames.map().keys().next().unwrap().clone();
         assert_eq!(renames.original(&replacement), "sample");
     }
 

@@ -596,7 +596,7 @@ fn finish(
     // Messages name tokens as the parser saw them; show renamed words as written.
     let renames = renames.borrow().clone();
     for error in &mut errors {
-        for (replacement, original) in &renames.map {
+        for (replacement, original) in renames.map() {
             let quoted = format!("`{replacement}`");
             if error.message.contains(&quoted) {
                 error.message = error.message.replace(&quoted, &format!("`{original}`"));
