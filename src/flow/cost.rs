@@ -79,6 +79,38 @@ fn table() -> &'static CostFile {
     TABLE.get_or_init(|| serde_json::from_str(COST).expect("rules/cost.toml"))
 }
 
+/// The table's operators and functions by name, built once: `analyse` runs
+/// several times a file, and building them was a twentieth of the check of a
+/// suite of small shaders.
+type Lookups = (
+    HashMap<&'static str, (f64, Category)>,
+    HashMap<&'static str, &'static FunctionRow>,
+);
+
+fn lookups() -> (
+    &'static HashMap<&'static str, (f64, Category)>,
+    &'static HashMap<&'static str, &'static FunctionRow>,
+) {
+    static LOOKUPS: OnceLock<Lookups> = OnceLock::new();
+    let (operators, functions) = LOOKUPS.get_or_init(|| {
+        let file = table();
+        let mut operators = HashMap::new();
+        for row in &file.operators {
+            for op in &row.operators {
+                operators.insert(op.as_str(), (row.weight, Category::parse(&row.category)));
+            }
+        }
+        let mut functions = HashMap::new();
+        for row in &file.functions {
+            for name in &row.names {
+                functions.insert(name.as_str(), row);
+            }
+        }
+        (operators, functions)
+    });
+    (operators, functions)
+}
+
 /// The dearest side (in slots) of an `if` that compilers still flatten into a
 /// select (`[select]` in `rules/cost.toml`).
 pub fn select_limit() -> f64 {
@@ -308,8 +340,8 @@ struct Walker<'a> {
     at: BTreeMap<usize, f64>,
     /// Recording is off while a callee is inlined into a caller.
     recording: bool,
-    operators: HashMap<&'static str, (f64, Category)>,
-    functions: HashMap<&'static str, &'static FunctionRow>,
+    operators: &'static HashMap<&'static str, (f64, Category)>,
+    functions: &'static HashMap<&'static str, &'static FunctionRow>,
     /// Global `const` integers with literal values, for trip counts.
     constants: HashMap<String, i64>,
     /// Count every loop body once (the static cost, as an instruction count sees it).
@@ -1045,19 +1077,7 @@ pub fn analyse(
             definitions.insert(name, f);
         }
     }
-    let file = table();
-    let mut operators = HashMap::new();
-    for row in &file.operators {
-        for op in &row.operators {
-            operators.insert(op.as_str(), (row.weight, Category::parse(&row.category)));
-        }
-    }
-    let mut functions = HashMap::new();
-    for row in &file.functions {
-        for name in &row.names {
-            functions.insert(name.as_str(), row);
-        }
-    }
+    let (operators, functions) = lookups();
     let mut walker = Walker {
         renames,
         resolution,

@@ -483,9 +483,6 @@ pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
     let mut include_texts: HashMap<PathBuf, String> = HashMap::new();
     let mut seen_positions: HashSet<(usize, u32)> = HashSet::new();
     let mut attempts = 0;
-    // Built once: it defines a macro for every extension of the registry, which
-    // cost a seventh of each attempt on a suite with many syntax errors.
-    let state = processor_state(request);
 
     loop {
         let files = Rc::new(RefCell::new(Files::default()));
@@ -497,7 +494,7 @@ pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
             files: files.clone(),
             renames: renames.clone(),
         };
-        let attempt = run_parser(request, fs, &main_text, cap, state.clone(), attempts == 0);
+        let attempt = run_parser(request, fs, &main_text, cap, attempts == 0);
         let files = Rc::try_unwrap(files)
             .map(RefCell::into_inner)
             .unwrap_or_else(|shared| std::mem::take(&mut *shared.borrow_mut()));
@@ -706,7 +703,8 @@ thread_local! {
 /// defines a macro for every extension of the registry, which cost a file as
 /// much as its directive scan: the state is kept per thread and built again
 /// only when the registry names other extensions (or the same in another
-/// order, which builds the same state) or the macros differ.
+/// order, which builds the same state) or the macros differ. Each run of the
+/// preprocessor takes its own copy (it defines and undefines as it goes).
 fn processor_state(request: &ParseRequest<'_>) -> glsl_lang_pp::processor::ProcessorState {
     STATE.with(|cache| {
         let mut cache = cache.borrow_mut();
@@ -801,15 +799,14 @@ fn run_parser(
     fs: GlintFs,
     main_text: &str,
     cap: u64,
-    state: glsl_lang_pp::processor::ProcessorState,
     first: bool,
 ) -> Attempt {
     let choice = PARSER.with(std::cell::Cell::get);
     if choice == ParserChoice::GlslLang || (choice == ParserChoice::DescentThenGlslLang && !first) {
-        return run_glsl_lang(request, fs, main_text, cap, state);
+        return run_glsl_lang(request, fs, main_text, cap);
     }
     let fallback = fs.again();
-    if let Some(unit) = run_descent(request, fs, main_text, cap, state.clone()) {
+    if let Some(unit) = run_descent(request, fs, main_text, cap) {
         return Attempt::Parsed(Box::new(unit));
     }
     if choice == ParserChoice::DescentOnly {
@@ -823,7 +820,7 @@ fn run_parser(
     }
     // The files the first run read are read again, in the same order.
     *fallback.files.borrow_mut() = Files::default();
-    run_glsl_lang(request, fallback, main_text, cap, state)
+    run_glsl_lang(request, fallback, main_text, cap)
 }
 
 /// The recursive-descent parse over glsl-lang's preprocessor and lexer, as
@@ -834,7 +831,6 @@ fn run_descent(
     fs: GlintFs,
     main_text: &str,
     cap: u64,
-    state: glsl_lang_pp::processor::ProcessorState,
 ) -> Option<ast::TranslationUnit> {
     use glsl_lang::lexer::LangLexer;
 
@@ -844,7 +840,7 @@ fn run_descent(
     let preprocessed = with_final_newline(main_text);
     let file = processor
         .open_source(&preprocessed, &request.main_directory)
-        .with_state(state)
+        .with_state(processor_state(request))
         .with_registry(request.registry);
     let options = ParseOptions {
         default_version: request.default_version,
@@ -870,13 +866,7 @@ fn run_descent(
     result.ok().flatten()
 }
 
-fn run_glsl_lang(
-    request: &ParseRequest<'_>,
-    fs: GlintFs,
-    main_text: &str,
-    cap: u64,
-    state: glsl_lang_pp::processor::ProcessorState,
-) -> Attempt {
+fn run_glsl_lang(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str, cap: u64) -> Attempt {
     let include_texts: Rc<RefCell<Files>> = fs.files.clone();
     let roots = fs.roots.clone();
     let mut processor = Processor::new_with_fs(fs);
@@ -885,7 +875,7 @@ fn run_glsl_lang(
     let preprocessed = with_final_newline(main_text);
     let file = processor
         .open_source(&preprocessed, &request.main_directory)
-        .with_state(state)
+        .with_state(processor_state(request))
         .with_registry(request.registry);
     let options = ParseOptions {
         default_version: request.default_version,
