@@ -687,41 +687,53 @@ impl Failure {
     }
 }
 
-/// The last starting state built on this thread, with what it was built from:
-/// the registry's extension names in its iteration order, and the macros.
+/// A starting state built on this thread, with what it was built from: the
+/// registry's extension names in its iteration order, and the macros.
 struct CachedState {
     extensions: Vec<glsl_lang_pp::exts::names::ExtNameAtom>,
     defines: Vec<(String, Option<String>)>,
     state: glsl_lang_pp::processor::ProcessorState,
 }
 
+/// How many starting states a thread keeps: a suite mixes a few sets of
+/// macros (`GL_compatibility_profile` for some versions, a stage macro).
+const CACHED_STATES: usize = 4;
+
 thread_local! {
-    static STATE: RefCell<Option<CachedState>> = const { RefCell::new(None) };
+    /// Most recently used last.
+    static STATES: RefCell<Vec<CachedState>> = const { RefCell::new(Vec::new()) };
 }
 
 /// The preprocessor's starting state: the registry and the `-D` macros. It
 /// defines a macro for every extension of the registry, which cost a file as
-/// much as its directive scan: the state is kept per thread and built again
-/// only when the registry names other extensions (or the same in another
-/// order, which builds the same state) or the macros differ. Each run of the
-/// preprocessor takes its own copy (it defines and undefines as it goes).
+/// much as its directive scan: the states are kept per thread and built
+/// again only for a registry that names other extensions (or the same in
+/// another order, which builds the same state) or other macros. Each run of
+/// the preprocessor takes its own copy (it defines and undefines as it goes).
 fn processor_state(request: &ParseRequest<'_>) -> glsl_lang_pp::processor::ProcessorState {
-    STATE.with(|cache| {
+    STATES.with(|cache| {
         let mut cache = cache.borrow_mut();
-        if let Some(cached) = cache.as_ref() {
-            if cached.defines == request.defines
-                && cached.extensions.len() == request.registry.all().count()
+        let extension_count = request.registry.all().count();
+        let hit = cache.iter().position(|cached| {
+            cached.defines == request.defines
+                && cached.extensions.len() == extension_count
                 && cached
                     .extensions
                     .iter()
                     .zip(request.registry.all())
                     .all(|(name, spec)| name == spec.name())
-            {
-                return cached.state.clone();
-            }
+        });
+        if let Some(index) = hit {
+            let cached = cache.remove(index);
+            let state = cached.state.clone();
+            cache.push(cached);
+            return state;
         }
         let state = build_processor_state(request);
-        *cache = Some(CachedState {
+        if cache.len() == CACHED_STATES {
+            cache.remove(0);
+        }
+        cache.push(CachedState {
             extensions: request
                 .registry
                 .all()
