@@ -87,12 +87,9 @@ type Lookups = (
     HashMap<&'static str, &'static FunctionRow>,
 );
 
-fn lookups() -> (
-    &'static HashMap<&'static str, (f64, Category)>,
-    &'static HashMap<&'static str, &'static FunctionRow>,
-) {
+fn lookups() -> &'static Lookups {
     static LOOKUPS: OnceLock<Lookups> = OnceLock::new();
-    let (operators, functions) = LOOKUPS.get_or_init(|| {
+    LOOKUPS.get_or_init(|| {
         let file = table();
         let mut operators = HashMap::new();
         for row in &file.operators {
@@ -107,8 +104,7 @@ fn lookups() -> (
             }
         }
         (operators, functions)
-    });
-    (operators, functions)
+    })
 }
 
 /// The dearest side (in slots) of an `if` that compilers still flatten into a
