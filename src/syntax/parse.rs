@@ -437,9 +437,11 @@ pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
 
     let mut errors: Vec<SyntaxError> = Vec::new();
     // A file without the word `include` (and no line continuation that could
-    // split it) opens no other file: the two directive scans that follow
-    // includes are spared.
-    let may_include = main_text.contains("include") || main_text.contains('\\');
+    // split it) opens no other file, and neither does one whose directive scan
+    // finds no `#include` line: the two scans that follow includes (each
+    // scanning the main file again) are spared.
+    let may_include = (main_text.contains("include") || main_text.contains('\\'))
+        && !super::directives::scan(0, &main_text).includes.is_empty();
     let cycles = if may_include {
         super::includes::find_cycles(&main_text, &request.main_directory, &roots)
     } else {
@@ -481,9 +483,6 @@ pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
     let mut include_texts: HashMap<PathBuf, String> = HashMap::new();
     let mut seen_positions: HashSet<(usize, u32)> = HashSet::new();
     let mut attempts = 0;
-    // Built once: it defines a macro for every extension of the registry, which
-    // cost a seventh of each attempt on a suite with many syntax errors.
-    let state = processor_state(request);
 
     loop {
         let files = Rc::new(RefCell::new(Files::default()));
@@ -495,7 +494,7 @@ pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
             files: files.clone(),
             renames: renames.clone(),
         };
-        let attempt = run_parser(request, fs, &main_text, cap, state.clone(), attempts == 0);
+        let attempt = run_parser(request, fs, &main_text, cap, attempts == 0);
         let files = Rc::try_unwrap(files)
             .map(RefCell::into_inner)
             .unwrap_or_else(|shared| std::mem::take(&mut *shared.borrow_mut()));
@@ -594,7 +593,7 @@ fn finish(
     // Messages name tokens as the parser saw them; show renamed words as written.
     let renames = renames.borrow().clone();
     for error in &mut errors {
-        for (replacement, original) in &renames.map {
+        for (replacement, original) in renames.map() {
             let quoted = format!("`{replacement}`");
             if error.message.contains(&quoted) {
                 error.message = error.message.replace(&quoted, &format!("`{original}`"));
@@ -688,8 +687,66 @@ impl Failure {
     }
 }
 
-/// The preprocessor's starting state: the registry and the `-D` macros.
+/// A starting state built on this thread, with what it was built from: the
+/// registry's extension names in its iteration order, and the macros.
+struct CachedState {
+    extensions: Vec<glsl_lang_pp::exts::names::ExtNameAtom>,
+    defines: Vec<(String, Option<String>)>,
+    state: glsl_lang_pp::processor::ProcessorState,
+}
+
+/// How many starting states a thread keeps: a suite mixes a few sets of
+/// macros (`GL_compatibility_profile` for some versions, a stage macro).
+const CACHED_STATES: usize = 4;
+
+thread_local! {
+    /// Most recently used last.
+    static STATES: RefCell<Vec<CachedState>> = const { RefCell::new(Vec::new()) };
+}
+
+/// The preprocessor's starting state: the registry and the `-D` macros. It
+/// defines a macro for every extension of the registry, which cost a file as
+/// much as its directive scan: the states are kept per thread and built
+/// again only for a registry that names other extensions (or the same in
+/// another order, which builds the same state) or other macros. Each run of
+/// the preprocessor takes its own copy (it defines and undefines as it goes).
 fn processor_state(request: &ParseRequest<'_>) -> glsl_lang_pp::processor::ProcessorState {
+    STATES.with(|cache| {
+        let mut cache = cache.borrow_mut();
+        let extension_count = request.registry.all().count();
+        let hit = cache.iter().position(|cached| {
+            cached.defines == request.defines
+                && cached.extensions.len() == extension_count
+                && cached
+                    .extensions
+                    .iter()
+                    .zip(request.registry.all())
+                    .all(|(name, spec)| name == spec.name())
+        });
+        if let Some(index) = hit {
+            let cached = cache.remove(index);
+            let state = cached.state.clone();
+            cache.push(cached);
+            return state;
+        }
+        let state = build_processor_state(request);
+        if cache.len() == CACHED_STATES {
+            cache.remove(0);
+        }
+        cache.push(CachedState {
+            extensions: request
+                .registry
+                .all()
+                .map(|spec| spec.name().clone())
+                .collect(),
+            defines: request.defines.to_vec(),
+            state: state.clone(),
+        });
+        state
+    })
+}
+
+fn build_processor_state(request: &ParseRequest<'_>) -> glsl_lang_pp::processor::ProcessorState {
     let mut state = ProcessorStateBuilder::new(request.registry);
     for (name, value) in request.defines {
         let body = value.as_deref().unwrap_or("1");
@@ -754,15 +811,14 @@ fn run_parser(
     fs: GlintFs,
     main_text: &str,
     cap: u64,
-    state: glsl_lang_pp::processor::ProcessorState,
     first: bool,
 ) -> Attempt {
     let choice = PARSER.with(std::cell::Cell::get);
     if choice == ParserChoice::GlslLang || (choice == ParserChoice::DescentThenGlslLang && !first) {
-        return run_glsl_lang(request, fs, main_text, cap, state);
+        return run_glsl_lang(request, fs, main_text, cap);
     }
     let fallback = fs.again();
-    if let Some(unit) = run_descent(request, fs, main_text, cap, state.clone()) {
+    if let Some(unit) = run_descent(request, fs, main_text, cap) {
         return Attempt::Parsed(Box::new(unit));
     }
     if choice == ParserChoice::DescentOnly {
@@ -776,7 +832,7 @@ fn run_parser(
     }
     // The files the first run read are read again, in the same order.
     *fallback.files.borrow_mut() = Files::default();
-    run_glsl_lang(request, fallback, main_text, cap, state)
+    run_glsl_lang(request, fallback, main_text, cap)
 }
 
 /// The recursive-descent parse over glsl-lang's preprocessor and lexer, as
@@ -787,7 +843,6 @@ fn run_descent(
     fs: GlintFs,
     main_text: &str,
     cap: u64,
-    state: glsl_lang_pp::processor::ProcessorState,
 ) -> Option<ast::TranslationUnit> {
     use glsl_lang::lexer::LangLexer;
 
@@ -797,7 +852,7 @@ fn run_descent(
     let preprocessed = with_final_newline(main_text);
     let file = processor
         .open_source(&preprocessed, &request.main_directory)
-        .with_state(state)
+        .with_state(processor_state(request))
         .with_registry(request.registry);
     let options = ParseOptions {
         default_version: request.default_version,
@@ -823,13 +878,7 @@ fn run_descent(
     result.ok().flatten()
 }
 
-fn run_glsl_lang(
-    request: &ParseRequest<'_>,
-    fs: GlintFs,
-    main_text: &str,
-    cap: u64,
-    state: glsl_lang_pp::processor::ProcessorState,
-) -> Attempt {
+fn run_glsl_lang(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str, cap: u64) -> Attempt {
     let include_texts: Rc<RefCell<Files>> = fs.files.clone();
     let roots = fs.roots.clone();
     let mut processor = Processor::new_with_fs(fs);
@@ -838,7 +887,7 @@ fn run_glsl_lang(
     let preprocessed = with_final_newline(main_text);
     let file = processor
         .open_source(&preprocessed, &request.main_directory)
-        .with_state(state)
+        .with_state(processor_state(request))
         .with_registry(request.registry);
     let options = ParseOptions {
         default_version: request.default_version,
@@ -942,7 +991,7 @@ pub(super) fn resolve_error<I: glsl_lang::lexer::LangLexerIterator>(
 /// their member tokens as bit sets, built once.
 struct TokenKinds {
     /// Parser token name → bit.
-    bit: HashMap<&'static str, usize>,
+    bit: rustc_hash::FxHashMap<&'static str, usize>,
     /// Each kind, its members, and the kinds whose members include all of its own.
     kinds: Vec<(&'static str, Vec<u64>)>,
     covered_by: Vec<Vec<usize>>,
@@ -952,7 +1001,7 @@ fn token_kinds() -> &'static TokenKinds {
     static KINDS: std::sync::OnceLock<TokenKinds> = std::sync::OnceLock::new();
     KINDS.get_or_init(|| {
         let descriptors = <glsl_lang::lexer::Token as lang_util::token::Token>::all_tokens();
-        let mut bit = HashMap::new();
+        let mut bit = rustc_hash::FxHashMap::default();
         for descriptor in descriptors {
             let next = bit.len();
             bit.entry(descriptor.parser_token).or_insert(next);
@@ -1001,49 +1050,60 @@ fn group_expected(expected: &[String]) -> Vec<String> {
     let table = token_kinds();
     let words = table.bit.len().div_ceil(64);
     let mut expected_bits = vec![0u64; words];
-    let mut unknown: Vec<&str> = Vec::new();
+    // Each expected name's bit, looked up once.
+    let mut bits: Vec<Option<usize>> = Vec::with_capacity(expected.len());
+    let mut leftovers: Vec<&str> = Vec::new();
     for name in expected {
-        match table.bit.get(name.as_str()) {
-            Some(&bit) => expected_bits[bit / 64] |= 1 << (bit % 64),
-            None => unknown.push(name),
+        let bit = table.bit.get(name.as_str()).copied();
+        match bit {
+            Some(bit) => expected_bits[bit / 64] |= 1 << (bit % 64),
+            None => leftovers.push(name),
         }
+        bits.push(bit);
     }
     let subset = |a: &[u64], b: &[u64]| a.iter().zip(b).all(|(a, b)| a & !b == 0);
     let mut seen = vec![0u64; words];
-    let mut chosen = Vec::new();
+    let mut chosen = vec![false; table.kinds.len()];
     for (index, (_, members)) in table.kinds.iter().enumerate() {
         if subset(members, &expected_bits) {
             for (seen, member) in seen.iter_mut().zip(members) {
                 *seen |= member;
             }
-            chosen.push(index);
+            chosen[index] = true;
         }
     }
-    let mut result: Vec<&str> = chosen
-        .iter()
-        .filter(|&&index| {
-            !table.covered_by[index]
-                .iter()
-                .any(|other| chosen.contains(other))
-        })
-        .map(|&index| table.kinds[index].0)
+    let mut result: Vec<&str> = (0..table.kinds.len())
+        .filter(|&index| chosen[index] && !table.covered_by[index].iter().any(|&o| chosen[o]))
+        .map(|index| table.kinds[index].0)
         .collect();
-    let mut leftovers: HashSet<&str> = unknown.into_iter().collect();
-    for name in expected {
-        if let Some(&bit) = table.bit.get(name.as_str()) {
+    for (name, bit) in expected.iter().zip(&bits) {
+        if let Some(bit) = *bit {
             if seen[bit / 64] & (1 << (bit % 64)) == 0 {
-                leftovers.insert(name);
+                leftovers.push(name);
             }
         }
     }
+    // The tokens no kind covers, each once.
+    leftovers.sort_unstable();
+    leftovers.dedup();
     result.extend(leftovers);
-    result.sort_unstable_by(|a, b| match (a.contains(' '), b.contains(' ')) {
-        (true, true) => a.cmp(b),
-        (true, false) => std::cmp::Ordering::Less,
-        (false, true) => std::cmp::Ordering::Greater,
-        (false, false) => a.len().cmp(&b.len()).reverse().then_with(|| a.cmp(b)),
-    });
-    result.into_iter().map(str::to_owned).collect()
+    // Names with spaces first, by name; then longer names first, by name.
+    let mut keyed: Vec<(bool, std::cmp::Reverse<usize>, &str)> = result
+        .into_iter()
+        .map(|name| {
+            let spaced = name.contains(' ');
+            (
+                !spaced,
+                std::cmp::Reverse(if spaced { 0 } else { name.len() }),
+                name,
+            )
+        })
+        .collect();
+    keyed.sort_unstable();
+    keyed
+        .into_iter()
+        .map(|(_, _, name)| name.to_owned())
+        .collect()
 }
 
 /// `subroutine vec3 shadeModel(...);` declares `shadeModel` as a type that
