@@ -93,8 +93,9 @@ use super::stages::{
 use super::syntax_rules::{
     byte_order_mark::BYTE_ORDER_MARK, include_cycle::INCLUDE_CYCLE,
     include_not_found::INCLUDE_NOT_FOUND, include_outside_roots::INCLUDE_OUTSIDE_ROOTS,
-    invalid_encoding::INVALID_ENCODING, misplaced_pragma::MISPLACED_PRAGMA,
-    preprocessor_error::PREPROCESSOR_ERROR, syntax_error::SYNTAX_ERROR,
+    invalid_encoding::INVALID_ENCODING, invalid_macro_definition::INVALID_MACRO_DEFINITION,
+    misplaced_pragma::MISPLACED_PRAGMA, preprocessor_error::PREPROCESSOR_ERROR,
+    syntax_error::SYNTAX_ERROR,
 };
 use super::types::{
     argument_storage::ARGUMENT_STORAGE, constant_argument::CONSTANT_ARGUMENT,
@@ -125,6 +126,7 @@ pub static RULES: &[&Rule] = &[
     &INCLUDE_NOT_FOUND,
     &INCLUDE_OUTSIDE_ROOTS,
     &INCLUDE_CYCLE,
+    &INVALID_MACRO_DEFINITION,
     &MISPLACED_PRAGMA,
     &MISSING_VERSION,
     &VERSION_NOT_FIRST,

@@ -513,6 +513,13 @@ impl<I: HasLexerError> HasLexerError for CappedIter<I> {
     type Error = I::Error;
 }
 
+impl<I> CappedIter<I> {
+    /// The lexer's iterator, for what it collected (the active directives).
+    pub fn into_inner(self) -> I {
+        self.0
+    }
+}
+
 impl<I: LangLexerIterator> Iterator for CappedIter<I> {
     type Item = I::Item;
 

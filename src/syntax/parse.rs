@@ -83,6 +83,70 @@ pub struct ParseOutput {
     pub recovered_names: HashSet<String>,
     /// `Some(cap)` when preprocessing would pass the token cap: nothing was parsed.
     pub expansion_cap: Option<u64>,
+    /// The `#define` and `#undef` lines the preprocessor acted on (none in an
+    /// inactive `#if` region), in the order it met them; empty when the file
+    /// did not parse.
+    pub macros: Vec<MacroDirective>,
+}
+
+/// An active `#define` or `#undef`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct MacroDirective {
+    pub name: String,
+    /// The whole directive line.
+    pub span: Span,
+    pub kind: MacroDirectiveKind,
+}
+
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum MacroDirectiveKind {
+    Define {
+        /// A function-like macro's parameters.
+        parameters: Option<Vec<String>>,
+        /// The replacement list, each run of white space as one space.
+        body: String,
+    },
+    Undef,
+}
+
+/// The `#define`/`#undef` lines among a lexer's active directives.
+fn macro_directives(directives: glsl_lang::lexer::full::Directives) -> Vec<MacroDirective> {
+    use glsl_lang_pp::processor::event::DirectiveKind;
+    use glsl_lang_pp::processor::nodes::DefineKind;
+    let normalized = |text: String| text.split_whitespace().collect::<Vec<_>>().join(" ");
+    directives
+        .directives()
+        .iter()
+        .filter_map(|directive| {
+            let range = directive.text_range();
+            let span = Span::new(
+                range.source_id().number(),
+                usize::from(range.range().start()),
+                usize::from(range.range().end()),
+            );
+            let (name, kind) = match directive.kind() {
+                DirectiveKind::Define(define) => {
+                    let (parameters, body) = match define.kind() {
+                        DefineKind::Object(object) => (None, object.body().text().to_string()),
+                        DefineKind::Function(function) => (
+                            Some(function.arg_names().iter().map(|a| a.to_string()).collect()),
+                            function.body().text().to_string(),
+                        ),
+                    };
+                    (
+                        define.name().to_owned(),
+                        MacroDirectiveKind::Define {
+                            parameters,
+                            body: normalized(body),
+                        },
+                    )
+                }
+                DirectiveKind::Undef(undef) => (undef.ident.to_string(), MacroDirectiveKind::Undef),
+                _ => return None,
+            };
+            Some(MacroDirective { name, span, kind })
+        })
+        .collect()
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -510,8 +574,10 @@ pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
         };
 
         match attempt {
-            Attempt::Parsed(unit) => {
-                return finish(request, main_text, files, Some(*unit), errors, &renames);
+            Attempt::Parsed(unit, macros) => {
+                let mut output = finish(request, main_text, files, Some(*unit), errors, &renames);
+                output.macros = macros;
+                return output;
             }
             Attempt::Capped => {
                 let mut output = finish(request, main_text, files, None, errors, &renames);
@@ -612,6 +678,7 @@ fn finish(
         parsed_texts,
         recovered_names,
         expansion_cap: None,
+        macros: Vec::new(),
     }
 }
 
@@ -661,7 +728,7 @@ fn blank(text: &mut String, region: std::ops::Range<usize>) {
 }
 
 enum Attempt {
-    Parsed(Box<ast::TranslationUnit>),
+    Parsed(Box<ast::TranslationUnit>, Vec<MacroDirective>),
     /// The preprocessed tokens reached the cap (`syntax::expansion`).
     Capped,
     Failed(Failure),
@@ -818,8 +885,8 @@ fn run_parser(
         return run_glsl_lang(request, fs, main_text, cap);
     }
     let fallback = fs.again();
-    if let Some(unit) = run_descent(request, fs, main_text, cap) {
-        return Attempt::Parsed(Box::new(unit));
+    if let Some((unit, macros)) = run_descent(request, fs, main_text, cap) {
+        return Attempt::Parsed(Box::new(unit), macros);
     }
     if choice == ParserChoice::DescentOnly {
         return Attempt::Failed(Failure {
@@ -843,7 +910,7 @@ fn run_descent(
     fs: GlintFs,
     main_text: &str,
     cap: u64,
-) -> Option<ast::TranslationUnit> {
+) -> Option<(ast::TranslationUnit, Vec<MacroDirective>)> {
     use glsl_lang::lexer::LangLexer;
 
     let roots = fs.roots.clone();
@@ -869,7 +936,12 @@ fn run_descent(
             super::expansion::Capped::<glsl_lang::lexer::full::fs::Lexer<'_, '_, GlintFs>>::new(
                 file, &options,
             );
-        super::descent::parse_translation_unit(lexer.run(context.clone()), &context)
+        let mut tokens = lexer.run(context.clone());
+        let unit = super::descent::parse_translation_unit(&mut tokens, &context)?;
+        Some((
+            unit,
+            macro_directives(tokens.into_inner().into_directives()),
+        ))
     }));
     IN_PARSER.with(|flag| flag.set(false));
     if limit.hit() {
@@ -910,7 +982,12 @@ fn run_glsl_lang(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str, cap: 
         .opts(&options)
         .context(&context)
         .parse()
-        .map(|(unit, _, _)| unit)
+        .map(|(unit, _, tokens)| {
+            (
+                unit,
+                macro_directives(tokens.into_inner().into_directives()),
+            )
+        })
         .map_err(Box::new)
     }));
     IN_PARSER.with(|flag| flag.set(false));
@@ -928,7 +1005,7 @@ fn run_glsl_lang(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str, cap: 
         });
     };
     match result {
-        Ok(unit) => Attempt::Parsed(Box::new(unit)),
+        Ok((unit, macros)) => Attempt::Parsed(Box::new(unit), macros),
         Err(error) => {
             let file_id = error.current_file().map(|f| f.number()).unwrap_or(0);
             let text_of = |file: u32| -> String {
@@ -1200,7 +1277,7 @@ fn describe_failure(
                 start..start,
             ) {
                 Attempt::Failed(f) => f,
-                Attempt::Parsed(_) | Attempt::Capped => unreachable!("failure builds a failure"),
+                Attempt::Parsed(..) | Attempt::Capped => unreachable!("failure builds a failure"),
             }
         }),
         ParseErrorKind::UnrecognizedToken { token, expected } => {

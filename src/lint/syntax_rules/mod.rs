@@ -5,6 +5,7 @@ pub mod include_cycle;
 pub mod include_not_found;
 pub mod include_outside_roots;
 pub mod invalid_encoding;
+pub mod invalid_macro_definition;
 pub mod misplaced_pragma;
 pub mod preprocessor_error;
 pub mod syntax_error;
