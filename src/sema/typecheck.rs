@@ -295,6 +295,19 @@ pub(crate) fn fits(
         && (!copy.1 || assignable(parameter, argument, conversions))
 }
 
+/// Each signature as a call would spell it: `` `f(float, int)` ``.
+fn spelled_signatures<'s>(
+    name: &str,
+    signatures: impl Iterator<Item = &'s Signature>,
+) -> Vec<String> {
+    signatures
+        .map(|c| {
+            let parameters: Vec<String> = c.parameters.iter().map(Ty::to_string).collect();
+            format!("`{name}({})`", parameters.join(", "))
+        })
+        .collect()
+}
+
 /// How one argument reaches its parameter, for the best-match ranking of
 /// GLSL 4.00 §6.1.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -2011,14 +2024,7 @@ impl Checker<'_> {
             1 => Some(convertible[0].returns.clone()),
             0 => {
                 let shown: Vec<String> = arguments.iter().map(|a| format!("`{a}`")).collect();
-                let list: Vec<String> = candidates
-                    .iter()
-                    .map(|c| {
-                        let parameters: Vec<String> =
-                            c.parameters.iter().map(Ty::to_string).collect();
-                        format!("`{original}({})`", parameters.join(", "))
-                    })
-                    .collect();
+                let list = spelled_signatures(&original, candidates.iter());
                 self.problem(
                     ProblemKind::Overload,
                     node_span(name),
@@ -2041,14 +2047,7 @@ impl Checker<'_> {
                 if let Some(best) = best {
                     return Some(best.returns.clone());
                 }
-                let list: Vec<String> = convertible
-                    .iter()
-                    .map(|c| {
-                        let parameters: Vec<String> =
-                            c.parameters.iter().map(Ty::to_string).collect();
-                        format!("`{original}({})`", parameters.join(", "))
-                    })
-                    .collect();
+                let list = spelled_signatures(&original, convertible.iter().copied());
                 let shown: Vec<String> = arguments.iter().map(|a| format!("`{a}`")).collect();
                 let why = if self.conversions.best_match {
                     "none of them is a better match than every other (GLSL 4.60 §6.1)"
