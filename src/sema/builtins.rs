@@ -115,6 +115,10 @@ pub struct LayoutRow {
     /// or `writeonly` there.
     #[serde(default)]
     pub es_read_write: bool,
+    /// For a standalone stage layout: every declaration of it in one shader
+    /// gives the same value (`invocations`, `num_views`).
+    #[serde(default)]
+    pub one_value: bool,
     /// Identifiers the same qualifier must also give (`index` needs
     /// `location`).
     #[serde(default)]

@@ -389,7 +389,7 @@ impl Judge<'_, '_> {
                         format!("`{}` qualifies only a redeclaration of `{only}`", row.name),
                     )
                     .note(row.presence.spec.clone())
-                    .help(format!("write `layout({}) in vec4 {only};`", row.name)),
+                    .help(format!("put it on a redeclaration of `{only}`")),
                 );
                 return;
             }

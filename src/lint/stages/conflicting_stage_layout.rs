@@ -9,8 +9,8 @@ declare_rule! {
     /// Reports standalone layout declarations of one shader that disagree:
     /// two primitive modes of a tessellation evaluation shader, two input or
     /// output primitives of a geometry shader, one setting (`vertices`,
-    /// `max_vertices`, `local_size_x`, a geometry shader's `invocations`...)
-    /// declared with two values, two settings that exclude each other
+    /// `max_vertices`, `local_size_x`, a geometry shader's `invocations`,
+    /// `GL_OVR_multiview`'s `num_views`...) declared with two values, two settings that exclude each other
     /// (`local_size_variable` with `local_size_x`, the two derivative groups
     /// of `GL_NV_compute_shader_derivatives`), and a fixed workgroup size
     /// that a derivative group cannot divide.
@@ -39,22 +39,19 @@ declare_rule! {
     /// ## References
     /// GLSL 4.60 §4.4.1 and §4.4.2 (the tessellation, geometry and compute subsections: "must specify the
     /// same", "only one of these is accepted"); ARB_compute_variable_group_size (§4.4.1.4 edit);
-    /// GLSL_NV_compute_shader_derivatives (§4.4.1.4 edit). The exclusions and multiples are the `excludes`,
-    /// `local_size_multiple` and `local_size_total_multiple` columns of `rules/layout.toml`.
+    /// GLSL_NV_compute_shader_derivatives (§4.4.1.4 edit); OVR_multiview.txt ("all those declarations must
+    /// set num_views to the same value"). The settings with one value, the exclusions and the multiples
+    /// are the `one_value`, `excludes`, `local_size_multiple` and `local_size_total_multiple` columns of
+    /// `rules/layout.toml`.
     pub static CONFLICTING_STAGE_LAYOUT = {
         code: "GL0505",
         name: "conflicting-stage-layout",
         category: Semantic,
-        stages: Some(&[Stage::TessControl, Stage::TessEvaluation, Stage::Geometry, Stage::Compute]),
+        stages: Some(&[Stage::Vertex, Stage::TessControl, Stage::TessEvaluation, Stage::Geometry, Stage::Compute]),
         fix: None,
         check: check,
     }
 }
-
-/// Settings a stage need not declare but must declare alike wherever it
-/// does: a geometry shader's invocation count (GLSL 4.60 §4.4.1.2, "all
-/// such declarations must specify the same count").
-const SETTINGS: &[(Stage, &str, &[&str])] = &[(Stage::Geometry, "in", &["invocations"])];
 
 /// The setting as the table spells it (`derivative_group_quadsNV`; the
 /// layout's id is lower case) with its value.
@@ -92,18 +89,35 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let needed = needs(stage)
         .iter()
         .map(|(storage, words, _, _, one_of)| (storage, words, one_of));
-    let settings = SETTINGS
-        .iter()
-        .filter(|(s, _, _)| *s == stage)
-        .map(|(_, storage, words)| (storage, words, &false));
+    // Settings a stage need not declare but must declare alike wherever it
+    // does (`one_value` in `rules/layout.toml`: a geometry shader's
+    // `invocations`, `num_views`).
+    let table = crate::sema::builtins::builtins();
+    let mut settings: Vec<(&'static str, Vec<&str>)> = Vec::new();
+    for l in &layouts {
+        let one_value = table
+            .stage_layout(&l.id, l.storage)
+            .is_some_and(|row| row.one_value);
+        if one_value
+            && !settings
+                .iter()
+                .any(|(s, w)| *s == l.storage && w[0] == l.id)
+        {
+            settings.push((l.storage, vec![l.id.as_str()]));
+        }
+    }
+    let needed = needed.map(|(storage, words, one_of)| (*storage, words.to_vec(), *one_of));
+    let settings = settings
+        .into_iter()
+        .map(|(storage, words)| (storage, words, false));
     for (storage, words, one_of) in needed.chain(settings) {
         let found: Vec<&DefaultLayout> = layouts
             .iter()
-            .filter(|l| l.storage == *storage && words.contains(&l.id.as_str()))
+            .filter(|l| l.storage == storage && words.contains(&l.id.as_str()))
             .collect();
         for (i, other) in found.iter().enumerate() {
             let earlier = found[..i].iter().find(|first| {
-                if *one_of {
+                if one_of {
                     first.id != other.id
                 } else {
                     first.id == other.id && first.value != other.value
