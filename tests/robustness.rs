@@ -616,11 +616,13 @@ fn item_8_memory_stays_bounded_on_pathological_inputs() {
     let mut cases: Vec<(&str, Vec<u8>, u64)> = vec![
         ("bomb.frag", macro_bomb(30), 30),
         ("long.frag", long_name.into_bytes(), 30),
-        // FIXME(issue 15 item 8): about 85× in a debug build (5.5 MB above
-        // the baseline, counted against the 64 KiB floor): stack pages of
-        // `sema::typecheck::Checker::expr`, which recurses once per `--`
-        // (1,000 deep here; up to `limits::MAX_NESTING` in general). Fix: an
-        // explicit stack in the typer's expression walk, as `limits` has.
+        // FIXME(issue 15 item 8): about 77× in a debug build (4.9 MB above
+        // the baseline, counted against the 64 KiB floor): stack pages of the
+        // expression walks that recurse once per `--` (1,000 deep here; up to
+        // `limits::MAX_NESTING` in general). The deepest frames are
+        // `flow::cost::Walker::expr` (3.8 KB in a debug build, 5.2 KB before
+        // its call arm went out of line) and `flow::ranges::Walker::expr`.
+        // Fix: explicit stacks in those walks, as `limits` has.
         ("dec.frag", decrements.into_bytes(), 100),
         ("elf.frag", elf, 30),
         // Refused from a scan of the text before glsl-lang builds its tree

@@ -471,6 +471,80 @@ impl<'a> Walker<'a> {
         self.operator("matrix*", span, mads)
     }
 
+    /// The cost of a call or constructor. Out of line: `expr` recurses once
+    /// per nested expression, and its frame is what deep expressions cost.
+    #[inline(never)]
+    fn fun_call(
+        &mut self,
+        expr: &ast::Expr,
+        span: Span,
+        function: &ast::FunIdentifier,
+        arguments: &[ast::Expr],
+    ) -> PathCost {
+        let mut cost = PathCost::default();
+        for argument in arguments {
+            cost = cost.plus(self.expr(argument));
+        }
+        match &function.content {
+            ast::FunIdentifierData::Expr(callee) => {
+                let ast::ExprData::Variable(name) = &callee.content else {
+                    return cost;
+                };
+                let name = self.renames.original(&name.0).to_owned();
+                if let Some(definition) = self.definitions.get(&name).copied() {
+                    self.effects += 1;
+                    return cost.plus(self.call(&name, definition));
+                }
+                if let Some(row) = self.functions.get(name.as_str()).copied() {
+                    let count = if !row.per_component {
+                        1.0
+                    } else if row.components.as_deref() == Some("argument") {
+                        arguments.first().map_or(1.0, |a| components(&self.ty(a)))
+                    } else {
+                        components(&self.ty(expr))
+                    };
+                    let amount = if row.per_component {
+                        row.weight * self.issues(count)
+                    } else {
+                        row.weight
+                    };
+                    let category = Category::parse(&row.category);
+                    if !matches!(category, Category::Alu) {
+                        self.effects += 1;
+                    }
+                    return cost.plus(self.charge(span, amount, category));
+                }
+                cost
+            }
+            ast::FunIdentifierData::TypeSpecifier(_) => {
+                // A constructor converts each argument whose base
+                // type differs from the result's; the compiler folds
+                // the conversion of a literal.
+                let result = self.ty(expr);
+                let base = |t: &Ty| match t {
+                    Ty::Scalar(b) | Ty::Vector(b, _) => Some(*b),
+                    Ty::Matrix(..) => Some(Base::Float),
+                    _ => None,
+                };
+                let Some(to) = base(&result) else {
+                    return cost;
+                };
+                let count: f64 = arguments
+                    .iter()
+                    .filter(|a| !crate::sema::consteval::is_literal(a))
+                    .map(|a| self.ty(a))
+                    .filter(|t| base(t).is_some_and(|b| b != to))
+                    .map(|t| components(&t))
+                    .sum();
+                if count > 0.0 {
+                    cost.plus(self.operator("constructor", span, count.min(components(&result))))
+                } else {
+                    cost
+                }
+            }
+        }
+    }
+
     fn expr(&mut self, expr: &ast::Expr) -> PathCost {
         use ast::ExprData as E;
         let span = node_span(expr);
@@ -558,74 +632,7 @@ impl<'a> Walker<'a> {
                 inner.plus(self.operator("+", span, count))
             }
             E::Comma(a, b) => self.expr(a).plus(self.expr(b)),
-            E::FunCall(function, arguments) => {
-                let mut cost = PathCost::default();
-                for argument in arguments {
-                    cost = cost.plus(self.expr(argument));
-                }
-                match &function.content {
-                    ast::FunIdentifierData::Expr(callee) => {
-                        let ast::ExprData::Variable(name) = &callee.content else {
-                            return cost;
-                        };
-                        let name = self.renames.original(&name.0).to_owned();
-                        if let Some(definition) = self.definitions.get(&name).copied() {
-                            self.effects += 1;
-                            return cost.plus(self.call(&name, definition));
-                        }
-                        if let Some(row) = self.functions.get(name.as_str()).copied() {
-                            let count = if !row.per_component {
-                                1.0
-                            } else if row.components.as_deref() == Some("argument") {
-                                arguments.first().map_or(1.0, |a| components(&self.ty(a)))
-                            } else {
-                                components(&self.ty(expr))
-                            };
-                            let amount = if row.per_component {
-                                row.weight * self.issues(count)
-                            } else {
-                                row.weight
-                            };
-                            let category = Category::parse(&row.category);
-                            if !matches!(category, Category::Alu) {
-                                self.effects += 1;
-                            }
-                            return cost.plus(self.charge(span, amount, category));
-                        }
-                        cost
-                    }
-                    ast::FunIdentifierData::TypeSpecifier(_) => {
-                        // A constructor converts each argument whose base
-                        // type differs from the result's; the compiler folds
-                        // the conversion of a literal.
-                        let result = self.ty(expr);
-                        let base = |t: &Ty| match t {
-                            Ty::Scalar(b) | Ty::Vector(b, _) => Some(*b),
-                            Ty::Matrix(..) => Some(Base::Float),
-                            _ => None,
-                        };
-                        let Some(to) = base(&result) else {
-                            return cost;
-                        };
-                        let count: f64 = arguments
-                            .iter()
-                            .filter(|a| !crate::sema::consteval::is_literal(a))
-                            .map(|a| self.ty(a))
-                            .filter(|t| base(t).is_some_and(|b| b != to))
-                            .map(|t| components(&t))
-                            .sum();
-                        if count > 0.0 {
-                            cost.plus(self.operator(
-                                "constructor",
-                                span,
-                                count.min(components(&result)),
-                            ))
-                        } else {
-                            cost
-                        }
-                    }
-                }
-            }
+            E::FunCall(function, arguments) => self.fun_call(expr, span, function, arguments),
         }
     }
 

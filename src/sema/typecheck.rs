@@ -1117,50 +1117,7 @@ impl Checker<'_> {
                     self.check_lvalue(operand);
                 }
                 let ty = self.expr(operand);
-                match op.content {
-                    ast::UnaryOpData::Complement => {
-                        if !self.feature("integer-operators") {
-                            self.problem(
-                                ProblemKind::Operands,
-                                node_span(expr),
-                                "`~` is reserved in this version".into(),
-                                Some(
-                                    "the integer operators arrive with GLSL 1.30 and GLSL ES 3.00"
-                                        .into(),
-                                ),
-                            );
-                            return Ty::Unknown;
-                        }
-                        let integer = matches!(
-                            ty,
-                            Ty::Scalar(Base::Int | Base::UInt)
-                                | Ty::Vector(Base::Int | Base::UInt, _)
-                        );
-                        if ty.is_known() && !integer {
-                            self.problem(
-                                ProblemKind::Operands,
-                                node_span(expr),
-                                format!("`~` needs an integer operand, not a `{ty}`"),
-                                Some("GLSL 4.60 §5.9: the operand of `~` is a signed or unsigned integer or integer vector".into()),
-                            );
-                            return Ty::Unknown;
-                        }
-                        ty
-                    }
-                    ast::UnaryOpData::Not => {
-                        if ty.is_known() && ty != Ty::Scalar(Base::Bool) {
-                            self.problem(
-                                ProblemKind::Operands,
-                                node_span(expr),
-                                format!("`!` needs a `bool`, not a `{ty}`"),
-                                Some("use `not()` for boolean vectors".into()),
-                            );
-                            return Ty::Unknown;
-                        }
-                        Ty::Scalar(Base::Bool)
-                    }
-                    _ => self.arithmetic_unary(expr, &op.content, ty),
-                }
+                self.unary(expr, &op.content, ty)
             }
             ast::ExprData::PostInc(operand) | ast::ExprData::PostDec(operand) => {
                 self.check_lvalue(operand);
@@ -1182,85 +1139,9 @@ impl Checker<'_> {
                 self.ternary(expr, a, b)
             }
             ast::ExprData::Assignment(target, op, value) => {
-                if matches!(op.content, ast::AssignmentOpData::Equal) {
-                    self.mark_stored(target);
-                }
-                self.check_lvalue(target);
-                let (t, v) = (self.expr(target), self.expr(value));
-                if matches!(t, Ty::Array(..)) {
-                    self.lacks(
-                        "array-assignment-and-equality",
-                        ProblemKind::ReadOnly,
-                        node_span(target),
-                        "assignment to a whole array is not available",
-                    );
-                }
-                if matches!(op.content, ast::AssignmentOpData::Equal)
-                    && t.is_known()
-                    && v.is_known()
-                    && !assignable(&v, &t, self.conversions)
-                {
-                    let note = self.conversion_note(&v, &t);
-                    self.problem(
-                        ProblemKind::Mismatch,
-                        node_span(value),
-                        format!("cannot assign a `{v}` to a `{t}`"),
-                        note,
-                    );
-                } else if matches!(op.content, ast::AssignmentOpData::Equal) {
-                    self.lossy(&v, &t, value);
-                } else if let Some(binary) = compound_operator(&op.content) {
-                    // `a op= b` is `a = a op b` (GLSL 4.60 §5.8): the operator must
-                    // apply, and its result must be assignable to `a`.
-                    let result = self.binary(expr, &binary, t.clone(), v.clone());
-                    if t.is_known()
-                        && result.is_known()
-                        && !assignable(&result, &t, self.conversions)
-                    {
-                        self.problem(
-                            ProblemKind::Operands,
-                            node_span(expr),
-                            format!(
-                                "`{}=` of a `{v}` gives a `{result}`, which cannot be stored in a `{t}`",
-                                binary_symbol(&binary)
-                            ),
-                            None,
-                        );
-                    }
-                }
-                t
+                self.assignment(expr, target, op, value)
             }
-            ast::ExprData::Bracket(base, index) => {
-                let ty = self.expr(base);
-                self.expr(index);
-                let constant = self.constness(index).value().and_then(Value::integer);
-                let size = match &ty {
-                    Ty::Vector(_, n) => Some(*n as i64),
-                    Ty::Matrix(columns, _) => Some(*columns as i64),
-                    Ty::Array(_, Some(n)) => Some(*n as i64),
-                    _ => None,
-                };
-                if let Some(value) = constant {
-                    if value < 0 || size.is_some_and(|size| value >= size) {
-                        let range = size.map_or("indices are never negative".to_owned(), |size| {
-                            format!("`{ty}` has indices 0 to {}", size - 1)
-                        });
-                        self.problem(
-                            ProblemKind::Index,
-                            node_span(index),
-                            format!("index {value} is out of range"),
-                            Some(range),
-                        );
-                        return Ty::Unknown;
-                    }
-                }
-                match ty {
-                    Ty::Array(element, _) => *element,
-                    Ty::Vector(b, _) => Ty::Scalar(b),
-                    Ty::Matrix(_, rows) => Ty::Vector(Base::Float, rows),
-                    _ => Ty::Unknown,
-                }
-            }
+            ast::ExprData::Bracket(base, index) => self.bracket(base, index),
             ast::ExprData::Dot(base, field) => {
                 let ty = self.expr(base);
                 if let Ty::Named(block) = &ty {
@@ -1766,6 +1647,142 @@ impl Checker<'_> {
                 }
                 _ => Ty::Unknown,
             },
+        }
+    }
+
+    /// An assignment (`=`, `op=`). Out of line: `expr_inner` recurses once
+    /// per nested expression, and its frame is what deep expressions cost.
+    #[inline(never)]
+    fn assignment(
+        &mut self,
+        expr: &ast::Expr,
+        target: &ast::Expr,
+        op: &ast::AssignmentOp,
+        value: &ast::Expr,
+    ) -> Ty {
+        if matches!(op.content, ast::AssignmentOpData::Equal) {
+            self.mark_stored(target);
+        }
+        self.check_lvalue(target);
+        let (t, v) = (self.expr(target), self.expr(value));
+        if matches!(t, Ty::Array(..)) {
+            self.lacks(
+                "array-assignment-and-equality",
+                ProblemKind::ReadOnly,
+                node_span(target),
+                "assignment to a whole array is not available",
+            );
+        }
+        if matches!(op.content, ast::AssignmentOpData::Equal)
+            && t.is_known()
+            && v.is_known()
+            && !assignable(&v, &t, self.conversions)
+        {
+            let note = self.conversion_note(&v, &t);
+            self.problem(
+                ProblemKind::Mismatch,
+                node_span(value),
+                format!("cannot assign a `{v}` to a `{t}`"),
+                note,
+            );
+        } else if matches!(op.content, ast::AssignmentOpData::Equal) {
+            self.lossy(&v, &t, value);
+        } else if let Some(binary) = compound_operator(&op.content) {
+            // `a op= b` is `a = a op b` (GLSL 4.60 §5.8): the operator must
+            // apply, and its result must be assignable to `a`.
+            let result = self.binary(expr, &binary, t.clone(), v.clone());
+            if t.is_known() && result.is_known() && !assignable(&result, &t, self.conversions) {
+                self.problem(
+                    ProblemKind::Operands,
+                    node_span(expr),
+                    format!(
+                        "`{}=` of a `{v}` gives a `{result}`, which cannot be stored in a `{t}`",
+                        binary_symbol(&binary)
+                    ),
+                    None,
+                );
+            }
+        }
+        t
+    }
+
+    /// An indexing (`a[i]`). Out of line, as [`Self::assignment`].
+    #[inline(never)]
+    fn bracket(&mut self, base: &ast::Expr, index: &ast::Expr) -> Ty {
+        let ty = self.expr(base);
+        self.expr(index);
+        let constant = self.constness(index).value().and_then(Value::integer);
+        let size = match &ty {
+            Ty::Vector(_, n) => Some(*n as i64),
+            Ty::Matrix(columns, _) => Some(*columns as i64),
+            Ty::Array(_, Some(n)) => Some(*n as i64),
+            _ => None,
+        };
+        if let Some(value) = constant {
+            if value < 0 || size.is_some_and(|size| value >= size) {
+                let range = size.map_or("indices are never negative".to_owned(), |size| {
+                    format!("`{ty}` has indices 0 to {}", size - 1)
+                });
+                self.problem(
+                    ProblemKind::Index,
+                    node_span(index),
+                    format!("index {value} is out of range"),
+                    Some(range),
+                );
+                return Ty::Unknown;
+            }
+        }
+        match ty {
+            Ty::Array(element, _) => *element,
+            Ty::Vector(b, _) => Ty::Scalar(b),
+            Ty::Matrix(_, rows) => Ty::Vector(Base::Float, rows),
+            _ => Ty::Unknown,
+        }
+    }
+
+    /// The type of a prefix operator's result. Out of line, as
+    /// [`Self::assignment`].
+    #[inline(never)]
+    fn unary(&mut self, expr: &ast::Expr, op: &ast::UnaryOpData, ty: Ty) -> Ty {
+        match op {
+            ast::UnaryOpData::Complement => {
+                if !self.feature("integer-operators") {
+                    self.problem(
+                        ProblemKind::Operands,
+                        node_span(expr),
+                        "`~` is reserved in this version".into(),
+                        Some("the integer operators arrive with GLSL 1.30 and GLSL ES 3.00".into()),
+                    );
+                    return Ty::Unknown;
+                }
+                let integer = matches!(
+                    ty,
+                    Ty::Scalar(Base::Int | Base::UInt) | Ty::Vector(Base::Int | Base::UInt, _)
+                );
+                if ty.is_known() && !integer {
+                    self.problem(
+                        ProblemKind::Operands,
+                        node_span(expr),
+                        format!("`~` needs an integer operand, not a `{ty}`"),
+                        Some("GLSL 4.60 §5.9: the operand of `~` is a signed or unsigned integer or integer vector".into()),
+                    );
+                    return Ty::Unknown;
+                }
+                ty
+            }
+            ast::UnaryOpData::Not => {
+                if ty.is_known() && ty != Ty::Scalar(Base::Bool) {
+                    self.problem(
+                        ProblemKind::Operands,
+                        node_span(expr),
+                        format!("`!` needs a `bool`, not a `{ty}`"),
+                        Some("use `not()` for boolean vectors".into()),
+                    );
+                    return Ty::Unknown;
+                }
+                Ty::Scalar(Base::Bool)
+            }
+            _ => self.arithmetic_unary(expr, op, ty),
         }
     }
 
