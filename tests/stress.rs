@@ -3,6 +3,8 @@
 
 use std::process::Command;
 
+mod common;
+
 fn stress(file: &str, extra: &[&str]) -> (i32, serde_json::Value, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_glint"))
         .args([
@@ -218,14 +220,13 @@ fn every_corpus_shader_runs_or_says_why() {
                 listing.push_str(&format!("{shown}: runs\n"));
             }
             2 => {
-                let reason = stderr
-                    .trim()
-                    .split_once("`: ")
-                    .map_or(stderr.trim(), |(_, why)| why);
-                assert!(
-                    reason.starts_with("not supported by the evaluator")
-                        || reason.starts_with("the shader does not compile"),
-                    "{shown}: {stderr}"
+                let reason = common::stress_refusal(
+                    &shown,
+                    &stderr,
+                    &[
+                        "not supported by the evaluator",
+                        "the shader does not compile",
+                    ],
                 );
                 listing.push_str(&format!("{shown}: {reason}\n"));
             }

@@ -76,15 +76,10 @@ fn every_corpus_fragment_shader_matches_llvmpipe_or_says_why() {
                 listing.push_str(&format!("{shown}: within the bound\n"));
             }
             2 => {
-                // The reason, without the path (it is on the line already).
-                let reason = stderr
-                    .trim()
-                    .split_once("`: ")
-                    .map_or(stderr.trim(), |(_, why)| why);
-                assert!(
-                    reason.starts_with("not supported by")
-                        || reason.starts_with("the shader does not compile"),
-                    "{shown}: {stderr}"
+                let reason = common::stress_refusal(
+                    &shown,
+                    &stderr,
+                    &["not supported by", "the shader does not compile"],
                 );
                 listing.push_str(&format!("{shown}: {reason}\n"));
             }

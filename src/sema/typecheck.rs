@@ -139,6 +139,10 @@ fn run(
             || types::Conversions::of_version(number, es),
             types::Conversions::of,
         ),
+        user_functions_hide_builtins: target
+            .is_some_and(|t| builtins().feature("user-functions-hide-builtins", t)),
+        separate_function_names: target
+            .is_some_and(|t| !builtins().feature("shared-function-namespace", t)),
         problems: Vec::new(),
         return_type: None,
         constants: HashMap::new(),
@@ -422,6 +426,12 @@ struct Checker<'a> {
     es: bool,
     /// The version's implicit conversions and overload ranking.
     conversions: types::Conversions,
+    /// A user function hides the builtins of its name (GLSL 1.20 on; the
+    /// `user-functions-hide-builtins` row); false without a target.
+    user_functions_hide_builtins: bool,
+    /// Function names have a name space of their own (GLSL 1.10; the
+    /// `shared-function-namespace` row absent); false without a target.
+    separate_function_names: bool,
     problems: Vec<TypeProblem>,
     return_type: Option<Ty>,
     /// The constness of each `const` variable's initializer, by symbol index.
@@ -2012,9 +2022,7 @@ impl Checker<'_> {
         let named_builtin = builtins().function_rows(&original).next().is_some();
         let hides = named_builtin
             && self.resolution.user_callees.contains(&NodeId::of(name))
-            && self
-                .target
-                .is_some_and(|t| builtins().feature("user-functions-hide-builtins", t));
+            && self.user_functions_hide_builtins;
         let builtin = named_builtin && !hides;
         let all_known = arguments.iter().all(Ty::is_known)
             && candidates
@@ -2129,10 +2137,7 @@ impl Checker<'_> {
     fn hidden_callee(&mut self, name: &ast::Identifier) -> bool {
         // GLSL 1.10 gives functions a name space of their own: a variable
         // hides no function there.
-        if self
-            .target
-            .is_some_and(|t| !builtins().feature("shared-function-namespace", t))
-        {
+        if self.separate_function_names {
             return false;
         }
         // A variable hides every function of its name in its

@@ -119,3 +119,17 @@ pub fn nvim_available() -> bool {
     }
     available
 }
+
+/// Why `glint stress` (exit 2) refused a shader, from its stderr without the
+/// path; asserts that the reason is one of `allowed` (prefixes).
+pub fn stress_refusal<'a>(shown: &str, stderr: &'a str, allowed: &[&str]) -> &'a str {
+    let reason = stderr
+        .trim()
+        .split_once("`: ")
+        .map_or(stderr.trim(), |(_, why)| why);
+    assert!(
+        allowed.iter().any(|prefix| reason.starts_with(prefix)),
+        "{shown}: {stderr}"
+    );
+    reason
+}
