@@ -330,6 +330,21 @@ fn fix_applies_safe_fixes_atomically_and_refuses_broken_files() {
 }
 
 #[test]
+fn fix_never_edits_a_macro_invocation() {
+    let dir = tempfile::tempdir().unwrap();
+    let source = "#version 130\nuniform sampler2D s;\nin vec2 uv;\nout vec4 color;\n#define TEX texture2D\n#define SAMPLE(at) texture2D(s, at)\nvoid main() { color = TEX(s, uv) + SAMPLE(uv) + texture2D(s, uv); }\n";
+    std::fs::write(dir.path().join("macro.frag"), source).unwrap();
+    let (_, out, err) = glint_in(dir.path(), &["fix", "--no-config", "macro.frag"]);
+    assert!(out.contains("fixed 1 problem"), "{out}{err}");
+    // Only the call written out is fixed: `TEX` and `SAMPLE(uv)` stand for
+    // the built-in, and replacing their text would rename the invocation.
+    assert_eq!(
+        std::fs::read_to_string(dir.path().join("macro.frag")).unwrap(),
+        source.replace("+ texture2D(s, uv)", "+ texture(s, uv)")
+    );
+}
+
+#[test]
 fn migrate_diffs_by_default_and_writes_atomically() {
     let dir = tempfile::tempdir().unwrap();
     let source = common::root().join("corpus/migrate/reflection");

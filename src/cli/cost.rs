@@ -106,7 +106,7 @@ pub fn cost_of_checked(
         &types,
         &crate::flow::cost::Options {
             profile,
-            uniform: &|span| uniform.get(&span).map(|u| u.is_none()),
+            uniform: &|node| uniform.get(&node).map(|u| u.is_none()),
             loops_once,
             dead: &dead.statements,
         },
@@ -117,7 +117,7 @@ pub fn cost_of_checked(
         .iter()
         .map(|b| {
             uniform
-                .get(&b.span)
+                .get(&b.node)
                 .cloned()
                 .flatten()
                 .unwrap_or_default()

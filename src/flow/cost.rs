@@ -11,7 +11,7 @@ use std::sync::OnceLock;
 use serde::Deserialize;
 
 use crate::sema::consteval::literal_integer;
-use crate::sema::ids::NodeId;
+use crate::sema::ids::{NodeId, NodeSet};
 use crate::sema::resolve::{node_span, Resolution};
 use crate::sema::types::{Base, Ty};
 use crate::syntax::ast;
@@ -257,6 +257,7 @@ pub enum Trips {
 pub struct Branch {
     pub kind: BranchKind,
     /// The statement.
+    pub node: NodeId,
     pub span: Span,
     /// The condition (or the loop's condition).
     pub condition: Option<Span>,
@@ -313,7 +314,7 @@ struct Walker<'a> {
     renames: &'a Renames,
     resolution: &'a Resolution,
     types: &'a crate::sema::ids::NodeMap<Ty>,
-    uniform: &'a dyn Fn(Span) -> Option<bool>,
+    uniform: &'a dyn Fn(NodeId) -> Option<bool>,
     width: f64,
     definitions: HashMap<String, &'a ast::FunctionDefinition>,
     memo: HashMap<String, (PathCost, bool)>,
@@ -343,7 +344,7 @@ struct Walker<'a> {
     /// Count every loop body once (the static cost, as an instruction count sees it).
     loops_once: bool,
     /// Statements whose only effect is to assign dead locals (`sema::dead`): free.
-    dead: &'a std::collections::HashSet<Span>,
+    dead: &'a NodeSet,
 }
 
 /// The global `const int N = literal;` declarations.
@@ -719,7 +720,7 @@ impl<'a> Walker<'a> {
         use ast::StatementData as S;
         // Code that provably never contributes to a result costs nothing: the
         // compiler removes it.
-        if self.dead.contains(&node_span(statement)) {
+        if self.dead.contains(&NodeId::of(statement)) {
             return PathCost::default();
         }
         match &statement.content {
@@ -731,7 +732,7 @@ impl<'a> Walker<'a> {
             S::Compound(compound) => self.list(&compound.statement_list),
             S::Selection(selection) => {
                 let span = node_span(statement);
-                let uniform = (self.uniform)(span);
+                let uniform = (self.uniform)(NodeId::of(statement));
                 let divergent = uniform != Some(true);
                 let nested = self
                     .else_if_nested
@@ -776,6 +777,7 @@ impl<'a> Walker<'a> {
                 };
                 self.record(Branch {
                     kind: BranchKind::If,
+                    node: NodeId::of(statement),
                     span,
                     condition: Some(node_span(&*selection.cond)),
                     function: self.function.clone(),
@@ -795,7 +797,7 @@ impl<'a> Walker<'a> {
             }
             S::Switch(switch) => {
                 let span = node_span(statement);
-                let uniform = (self.uniform)(span);
+                let uniform = (self.uniform)(NodeId::of(statement));
                 let divergent = uniform != Some(true);
                 let nested = self.divergent_depth > 0;
                 let head = self.expr(&switch.head);
@@ -832,6 +834,7 @@ impl<'a> Walker<'a> {
                     .unwrap_or_default();
                 self.record(Branch {
                     kind: BranchKind::Switch,
+                    node: NodeId::of(statement),
                     span,
                     condition: Some(node_span(&*switch.head)),
                     function: self.function.clone(),
@@ -871,7 +874,7 @@ impl<'a> Walker<'a> {
         iteration: &ast::IterationStatement,
     ) -> PathCost {
         let span = node_span(statement);
-        let uniform = (self.uniform)(span);
+        let uniform = (self.uniform)(NodeId::of(statement));
         let nested = self.divergent_depth > 0;
         let (init, condition, post, body, trips) = match &iteration.content {
             ast::IterationStatementData::For(init, rest, body) => {
@@ -920,6 +923,7 @@ impl<'a> Walker<'a> {
         let total = init.plus(each.times(n));
         self.record(Branch {
             kind: BranchKind::Loop,
+            node: NodeId::of(statement),
             span,
             condition: condition.map(node_span),
             function: self.function.clone(),
@@ -1044,16 +1048,16 @@ fn trip_count(
 #[derive(Clone, Copy)]
 pub struct Options<'a> {
     pub profile: &'a Profile,
-    /// For a branch or loop statement's span, whether its condition is uniform.
-    pub uniform: &'a dyn Fn(Span) -> Option<bool>,
+    /// For a branch or loop statement, whether its condition is uniform.
+    pub uniform: &'a dyn Fn(NodeId) -> Option<bool>,
     /// Count every loop body once (the static cost).
     pub loops_once: bool,
     /// Statements that only compute dead values (`sema::dead`): free.
-    pub dead: &'a std::collections::HashSet<Span>,
+    pub dead: &'a NodeSet,
 }
 
 /// Costs every function of a shader for a profile; `uniform` says, for a
-/// branch or loop statement's span, whether its condition is uniform;
+/// branch or loop statement, whether its condition is uniform;
 /// `loops_once` counts every loop body once (the static cost); statements in
 /// `dead` (those that only compute dead values) cost nothing.
 pub fn analyse(

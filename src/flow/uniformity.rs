@@ -31,6 +31,7 @@ use std::collections::{BTreeMap, HashMap, HashSet};
 
 use super::tables::{uniformity_tables, OperationKind};
 use crate::sema::builtins::builtins;
+use crate::sema::ids::{NodeId, Recorded};
 use crate::sema::resolve::{node_span, root_variable, Resolution, SymbolKind};
 use crate::syntax::ast;
 use crate::syntax::keywords::Renames;
@@ -96,6 +97,8 @@ pub struct Operation {
 /// What is known at one statement (for `glint debug uniformity`).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct StatementFact {
+    /// The statement.
+    pub node: NodeId,
     pub span: Span,
     pub function: String,
     /// Why control flow is non-uniform when the statement runs; `None`: uniform.
@@ -257,8 +260,8 @@ pub fn analyse_with_calls(
         globals: HashMap::new(),
         summaries: HashMap::new(),
         analysis: Analysis::default(),
-        operations: BTreeMap::new(),
-        statements: statements.then(BTreeMap::new),
+        operations: Recorded::default(),
+        statements: statements.then(Recorded::default),
         source_causes: HashMap::new(),
         budget: STATEMENT_BUDGET,
         read_only: HashSet::new(),
@@ -296,10 +299,12 @@ pub fn analyse_with_calls(
     }
     let parameters = parameter_causes(&mut shared);
     let mut analysis = shared.analysis;
-    analysis.operations = shared.operations.into_values().collect();
+    analysis.operations = shared
+        .operations
+        .into_sorted(|op| (op.span, op.inner.as_ref().map(|(at, _)| *at)));
     analysis.statements = shared
         .statements
-        .map(|s| s.into_values().collect())
+        .map(|s| s.into_sorted(|fact| fact.span))
         .unwrap_or_default();
     for fact in &mut analysis.statements {
         let Some(causes) = parameters.get(&fact.function) else {
@@ -465,6 +470,8 @@ struct PendingOperation {
     name: String,
     /// The built-in call, and the function it is in.
     inner: (Span, String),
+    /// The built-in call.
+    inner_node: NodeId,
     control: Value,
     /// The condition through which `control` depends on parameters.
     condition: Option<Span>,
@@ -514,9 +521,10 @@ struct Shared<'a> {
     globals: HashMap<usize, CauseId>,
     summaries: HashMap<String, Summary>,
     analysis: Analysis,
-    /// Keyed by (where reported, the inner call): later walks overwrite earlier ones.
-    operations: BTreeMap<(Span, Option<Span>), Operation>,
-    statements: Option<BTreeMap<Span, StatementFact>>,
+    /// Keyed by (the call where reported, the inner built-in call): later
+    /// walks overwrite earlier ones.
+    operations: Recorded<(NodeId, Option<NodeId>), Operation>,
+    statements: Option<Recorded<NodeId, StatementFact>>,
     /// One source cause per variable or built-in name.
     source_causes: HashMap<String, CauseId>,
     /// `readonly` buffer variables: no invocation of the shader writes them.
@@ -837,12 +845,13 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
         })
     }
 
-    fn record(&mut self, span: Span, control: Value, values: Vec<(String, Value)>) {
+    fn record(&mut self, node: NodeId, span: Span, control: Value, values: Vec<(String, Value)>) {
         let function = self.function.clone();
         if let Some(statements) = &mut self.shared.statements {
             statements.insert(
-                span,
+                node,
                 StatementFact {
+                    node,
                     span,
                     function,
                     control: control.cause,
@@ -861,6 +870,7 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
             return;
         }
         self.shared.budget -= 1;
+        let node = NodeId::of(statement);
         let span = node_span(statement);
         let control = self.effective(state);
         let facts = self.shared.statements.is_some();
@@ -882,19 +892,19 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
                     }
                 }
                 if facts {
-                    self.record(span, control, written);
+                    self.record(node, span, control, written);
                 }
             }
             ast::StatementData::Declaration(declaration) => {
                 let written = self.declaration(declaration, state);
                 if facts {
-                    self.record(span, control, written);
+                    self.record(node, span, control, written);
                 }
             }
             ast::StatementData::Selection(selection) => {
                 let condition = self.expr(&selection.cond, state);
                 if facts {
-                    self.record(span, control, vec![("condition".into(), condition)]);
+                    self.record(node, span, control, vec![("condition".into(), condition)]);
                 }
                 let saved = self.control;
                 self.control = self.under(node_span(&selection.cond), condition);
@@ -915,7 +925,7 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
             ast::StatementData::Switch(switch) => {
                 let head = self.expr(&switch.head, state);
                 if facts {
-                    self.record(span, control, vec![("selector".into(), head)]);
+                    self.record(node, span, control, vec![("selector".into(), head)]);
                 }
                 let saved = self.control;
                 let saved_broken = state.broken;
@@ -938,7 +948,7 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
             }
             ast::StatementData::CaseLabel(_) => {}
             ast::StatementData::Iteration(iteration) => {
-                self.iteration(span, control, iteration, state)
+                self.iteration(node, span, control, iteration, state)
             }
             ast::StatementData::Jump(jump) => {
                 let keyword = match &jump.content {
@@ -960,7 +970,7 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
                     ast::JumpStatementData::Continue => "continue",
                 };
                 if facts {
-                    self.record(span, control, Vec::new());
+                    self.record(node, span, control, Vec::new());
                 }
                 if !control.is_uniform() {
                     let exit = Value {
@@ -982,6 +992,7 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
 
     fn iteration(
         &mut self,
+        node: NodeId,
         span: Span,
         control: Value,
         iteration: &ast::IterationStatement,
@@ -1033,7 +1044,7 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
             self.control = self.under(condition_span, looping);
             if self.shared.statements.is_some() {
                 let value = condition.unwrap_or_default();
-                self.record(span, control, vec![("condition".into(), value)]);
+                self.record(node, span, control, vec![("condition".into(), value)]);
             }
             let body = match &iteration.content {
                 ast::IterationStatementData::While(_, body)
@@ -1383,6 +1394,7 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
         arguments: &[ast::Expr],
         state: &mut State,
     ) -> Value {
+        let node = NodeId::of(expr);
         let span = node_span(expr);
         let values: Vec<Value> = arguments.iter().map(|a| self.expr(a, state)).collect();
         let joined = values.iter().fold(Value::UNIFORM, |a, b| a.join(*b));
@@ -1395,7 +1407,7 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
             },
         };
         if let Some(summary) = self.shared.summaries.get(&name).cloned() {
-            return self.user_call(span, &name, &summary, arguments, &values, state);
+            return self.user_call(expr, &name, &summary, arguments, &values, state);
         }
         let kind = uniformity_tables()
             .operation(&name)
@@ -1406,10 +1418,11 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
                 kind,
                 name: name.clone(),
                 inner: (span, self.function.clone()),
+                inner_node: node,
                 control,
                 condition: None,
             };
-            self.settle(span, None, None, pending);
+            self.settle((node, None), span, None, None, pending);
         }
         if let Some(row) = uniformity_tables().source(&name) {
             let cause = self.shared.cause(
@@ -1451,6 +1464,7 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
     /// `main`. Elsewhere it waits for the callers.
     fn settle(
         &mut self,
+        key: (NodeId, Option<NodeId>),
         span: Span,
         inner: Option<(Span, String)>,
         callee: Option<&str>,
@@ -1468,7 +1482,6 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
                 .map(|(at, _)| *at);
         }
         if control.cause.is_some() || (control.params == 0 && self.function == "main") {
-            let key = (span, inner.as_ref().map(|(at, _)| *at));
             let operation = Operation {
                 kind: pending.kind,
                 name: pending.name,
@@ -1516,13 +1529,15 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
 
     fn user_call(
         &mut self,
-        span: Span,
+        call: &ast::Expr,
         function: &str,
         summary: &Summary,
         arguments: &[ast::Expr],
         values: &[Value],
         state: &mut State,
     ) -> Value {
+        let node = NodeId::of(call);
+        let span = node_span(call);
         let result_kind: fn(&str) -> CauseKind = |f| CauseKind::Result {
             function: f.to_owned(),
         };
@@ -1554,6 +1569,7 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
             let at_call = control.join(inside);
             let inner = Some(pending.inner.clone());
             self.settle(
+                (node, Some(pending.inner_node)),
                 span,
                 inner,
                 Some(function),

@@ -15,9 +15,8 @@ use super::settings::Settings;
 /// The cost model of a shader and the uniformity of its branches.
 pub struct Costing {
     pub cost: crate::flow::cost::ShaderCost,
-    /// By branch statement span: `None` uniform, or the cause chain.
-    pub uniformity:
-        std::collections::HashMap<crate::syntax::Span, Option<Vec<(crate::syntax::Span, String)>>>,
+    /// By branch statement: `None` uniform, or the cause chain.
+    pub uniformity: crate::sema::ids::NodeMap<Option<Vec<(crate::syntax::Span, String)>>>,
 }
 
 pub struct LintContext<'a> {
@@ -223,7 +222,7 @@ impl LintContext<'_> {
                     self.expression_types,
                     &crate::flow::cost::Options {
                         profile,
-                        uniform: &|span| uniformity.get(&span).map(Option::is_none),
+                        uniform: &|node| uniformity.get(&node).map(Option::is_none),
                         loops_once: false,
                         dead: &dead.statements,
                     },

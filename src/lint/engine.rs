@@ -16,7 +16,7 @@ use crate::sema::tables::tables;
 use crate::sema::version::{parse_version_spec, Profile, ShaderVersion, VersionSource};
 use crate::syntax::directives::{self, DirectiveScan};
 use crate::syntax::keywords::join_type_words;
-use crate::syntax::parse::{parse, ParseRequest};
+use crate::syntax::parse::{parse, MacroDirective, ParseRequest};
 use crate::syntax::stage::StageSource;
 use crate::syntax::{SourceFile, SourceMap, Stage};
 
@@ -453,6 +453,7 @@ fn check_one(
             }
         }
     }
+    mark_expansions(&mut found, &parsed.macros, &sources);
     file_report(
         input,
         settings,
@@ -463,6 +464,52 @@ fn check_one(
         stage_macro,
         found,
     )
+}
+
+/// Says where a diagnostic's span is a macro invocation: the code it is
+/// about is the macro's replacement, which the source under the span does not
+/// show. A fix that would edit an invocation is withdrawn, since it would
+/// rewrite the call of the macro rather than the code it expands to.
+fn mark_expansions(found: &mut [Diagnostic], macros: &[MacroDirective], sources: &SourceMap) {
+    if macros.is_empty() {
+        return;
+    }
+    let expansions = crate::syntax::macros::Expansions::new(macros, sources);
+    for diagnostic in found {
+        if let Some(expansion) = expansions.at(diagnostic.span) {
+            let definition = expansion.definition;
+            let file = sources.get(definition.span.file);
+            let line = file.line_col(definition.span.start as usize).line;
+            let place = if definition.span.file == diagnostic.span.file {
+                format!("line {line}")
+            } else {
+                let name = file.path.file_name().unwrap_or(file.path.as_os_str());
+                format!("line {line} of {}", name.to_string_lossy())
+            };
+            diagnostic.notes.push(format!(
+                "in the expansion of `{}` (defined at {place})",
+                definition.name
+            ));
+            // The directive without the line break that ends it.
+            let line_text = sources.text(definition.span);
+            let mut span = definition.span;
+            span.end -= (line_text.len() - line_text.trim_end().len()) as u32;
+            diagnostic.labels.push(super::diagnostic::Label {
+                span,
+                message: format!("`{}` is defined here", definition.name),
+            });
+        }
+        let edits_expansion = diagnostic
+            .fix
+            .as_ref()
+            .is_some_and(|fix| fix.edits.iter().any(|edit| expansions.overlaps(edit.span)));
+        if edits_expansion {
+            diagnostic.fix = None;
+            diagnostic
+                .notes
+                .push("no fix is offered: it would edit a macro invocation".to_owned());
+        }
+    }
 }
 
 /// A shader's report from what its rules found: the verdict (before selection

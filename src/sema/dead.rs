@@ -9,7 +9,8 @@ use std::collections::{BTreeSet, HashMap, HashSet};
 
 use glsl_lang::visitor::{Host, Visit, Visitor};
 
-use super::resolve::{node_span, root_variable, Resolution, SymbolKind};
+use super::ids::{NodeId, NodeSet};
+use super::resolve::{root_variable, Resolution, SymbolKind};
 use crate::syntax::keywords::Renames;
 use crate::syntax::{ast, Span};
 
@@ -28,8 +29,8 @@ pub struct DeadValue {
 #[derive(Debug, Clone, Default)]
 pub struct DeadValues {
     pub values: Vec<DeadValue>,
-    /// Statements whose only effect is to assign dead locals (by span).
-    pub statements: HashSet<Span>,
+    /// Statements whose only effect is to assign dead locals.
+    pub statements: NodeSet,
 }
 
 struct Graph<'a> {
@@ -41,8 +42,8 @@ struct Graph<'a> {
     roots: HashSet<usize>,
     /// Built-ins each local reads directly.
     builtins: HashMap<usize, BTreeSet<String>>,
-    /// Locals each "pure" statement assigns, by the statement's span.
-    pure_statements: Vec<(Span, Vec<usize>)>,
+    /// Locals each "pure" statement assigns, by statement.
+    pure_statements: Vec<(NodeId, Vec<usize>)>,
 }
 
 /// Locals and built-ins an expression reads.
@@ -139,7 +140,7 @@ impl Graph<'_> {
                     let (_, _, calls) = self.reads(&**value);
                     if !calls {
                         self.pure_statements
-                            .push((node_span(statement), vec![local]));
+                            .push((NodeId::of(statement), vec![local]));
                     }
                 }
             }
@@ -188,7 +189,7 @@ impl Graph<'_> {
             assigned.push(local);
         }
         if let (Some(statement), true, false) = (statement, pure, assigned.is_empty()) {
-            self.pure_statements.push((node_span(statement), assigned));
+            self.pure_statements.push((NodeId::of(statement), assigned));
         }
     }
 
@@ -345,7 +346,7 @@ pub fn analyse(
         .pure_statements
         .iter()
         .filter(|(_, assigned)| all_dead(assigned))
-        .map(|(span, _)| *span)
+        .map(|(node, _)| *node)
         .collect();
     DeadValues { values, statements }
 }

@@ -56,3 +56,44 @@ impl NodeId {
         NodeId(node as *const Node<T> as usize)
     }
 }
+
+/// Facts recorded by node while an analysis walks (and may walk again: a
+/// loop's body until a fixed point), where a later record of a node replaces
+/// the earlier one. Two nodes never share an entry, even where a macro gives
+/// them one span.
+#[derive(Debug, Clone)]
+pub struct Recorded<K, V> {
+    index: std::collections::HashMap<K, usize, BuildNodeHasher>,
+    items: Vec<V>,
+}
+
+impl<K, V> Default for Recorded<K, V> {
+    fn default() -> Self {
+        Recorded {
+            index: Default::default(),
+            items: Vec::new(),
+        }
+    }
+}
+
+impl<K: std::hash::Hash + Eq, V> Recorded<K, V> {
+    /// Records `value` for `key`, replacing what an earlier walk recorded.
+    pub fn insert(&mut self, key: K, value: V) {
+        match self.index.entry(key) {
+            std::collections::hash_map::Entry::Occupied(slot) => self.items[*slot.get()] = value,
+            std::collections::hash_map::Entry::Vacant(slot) => {
+                slot.insert(self.items.len());
+                self.items.push(value);
+            }
+        }
+    }
+
+    /// The facts in the order of `position` (a source position), those of
+    /// one position in the order they were first recorded: the walk's order,
+    /// which is the source order of the expanded tokens.
+    pub fn into_sorted<P: Ord>(self, position: impl Fn(&V) -> P) -> Vec<V> {
+        let mut items = self.items;
+        items.sort_by_key(|item| position(item));
+        items
+    }
+}

@@ -8,6 +8,7 @@ pub mod expansion;
 pub mod extension_syntax;
 pub mod includes;
 pub mod keywords;
+pub mod macros;
 pub mod parse;
 pub mod source;
 pub mod stage;

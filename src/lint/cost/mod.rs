@@ -15,7 +15,7 @@ pub fn chain_of(
 ) -> Vec<(Span, String)> {
     costing
         .uniformity
-        .get(&branch.span)
+        .get(&branch.node)
         .cloned()
         .flatten()
         .unwrap_or_default()

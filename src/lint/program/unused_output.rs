@@ -107,7 +107,7 @@ fn shader_cost(shader: &ProgramShader) -> Option<crate::flow::cost::ShaderCost> 
         shader.version.is_es(),
     );
     let profile = crate::flow::cost::profiles().first()?;
-    let dead = std::collections::HashSet::new();
+    let dead = crate::sema::ids::NodeSet::default();
     Some(crate::flow::cost::analyse(
         &shader.unit,
         &shader.resolution,
