@@ -12,6 +12,7 @@ use serde::Deserialize;
 
 use crate::sema::consteval::literal_integer;
 use crate::sema::ids::{NodeId, NodeSet};
+use crate::sema::qualifiers::Storage;
 use crate::sema::resolve::{node_span, Resolution};
 use crate::sema::types::{Base, Ty};
 use crate::syntax::ast;
@@ -424,7 +425,7 @@ impl<'a> Walker<'a> {
         match self.resolution.symbol_used(root).as_ref() {
             Some(index) => matches!(
                 self.resolution.storage.get(index).copied(),
-                Some("out" | "buffer" | "shared" | "varying")
+                Some(Storage::Out | Storage::Buffer | Storage::Shared | Storage::Varying)
             ),
             None => self.renames.original(&root.0).starts_with("gl_"),
         }
@@ -455,7 +456,7 @@ impl<'a> Walker<'a> {
             .is_some_and(|index| {
                 matches!(
                     self.resolution.storage.get(&index).copied(),
-                    Some("buffer" | "shared")
+                    Some(Storage::Buffer | Storage::Shared)
                 )
             })
     }
@@ -558,7 +559,7 @@ impl<'a> Walker<'a> {
                         let row = table()
                             .accesses
                             .iter()
-                            .find(|r| r.storage.iter().any(|s| s == storage));
+                            .find(|r| r.storage.iter().any(|s| s == storage.keyword()));
                         match row {
                             Some(row) => {
                                 self.charge(span, row.weight, Category::parse(&row.category))

@@ -16,6 +16,7 @@ use std::collections::HashMap;
 use crate::flow::ranges::GivenRange;
 use crate::sema::ids::NodeId;
 use crate::sema::numeric::numeric_tables;
+use crate::sema::qualifiers::Storage;
 use crate::sema::resolve::{node_span, root_variable, Resolution};
 use crate::sema::types::{Base, Ty};
 use crate::syntax::ast;
@@ -460,7 +461,8 @@ impl<'a> Evaluator<'a> {
             .iter()
             .enumerate()
             .filter(|(index, symbol)| {
-                symbol.depth == 0 && resolution.storage.get(index).copied() == Some("uniform")
+                symbol.depth == 0
+                    && resolution.storage.get(index).copied() == Some(Storage::Uniform)
             })
             .filter_map(|(_, symbol)| match &symbol.ty {
                 Ty::Opaque(ty) => Some((symbol.name.clone(), ty.clone())),
@@ -863,7 +865,10 @@ impl<'a> Program<'a> {
                 continue;
             }
             let storage = self.resolution.storage.get(&index).copied();
-            if !matches!(storage, Some("in" | "uniform" | "varying" | "attribute")) {
+            if !matches!(
+                storage,
+                Some(Storage::In | Storage::Uniform | Storage::Varying | Storage::Attribute)
+            ) {
                 continue;
             }
             if matches!(symbol.ty, Ty::Opaque(_)) {
@@ -895,7 +900,7 @@ impl<'a> Program<'a> {
                     fixed: None,
                     integer: matches!(ty.base(), Some(Base::Int | Base::UInt | Base::Bool)),
                     ty: ty.to_string(),
-                    storage: storage.unwrap_or("").to_owned(),
+                    storage: storage.map_or("", Storage::keyword).to_owned(),
                     interpolation: self.interpolation.get(&index).copied(),
                     root: symbol.name.clone(),
                     offset,
@@ -1007,7 +1012,9 @@ impl<'a> Program<'a> {
     fn outputs(&self) -> Result<Vec<(String, usize, Option<usize>)>, Unsupported> {
         let mut outputs = Vec::new();
         for (index, symbol) in self.resolution.symbols.iter().enumerate() {
-            if symbol.depth == 0 && self.resolution.storage.get(&index).copied() == Some("out") {
+            if symbol.depth == 0
+                && self.resolution.storage.get(&index).copied() == Some(Storage::Out)
+            {
                 let width = numeric_width(&symbol.ty).ok_or_else(|| {
                     Unsupported(format!(
                         "the output `{}` of type `{}`",

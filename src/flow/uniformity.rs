@@ -32,6 +32,7 @@ use std::collections::{BTreeMap, HashMap, HashSet};
 use super::tables::{uniformity_tables, OperationKind};
 use crate::sema::builtins::builtins;
 use crate::sema::ids::{NodeId, Recorded};
+use crate::sema::qualifiers::Storage;
 use crate::sema::resolve::{node_span, root_variable, Resolution, SymbolKind};
 use crate::syntax::ast;
 use crate::syntax::keywords::Renames;
@@ -607,7 +608,7 @@ impl Shared<'_> {
             return Value::UNIFORM;
         }
         match resolution.storage.get(&index).copied() {
-            Some("in" | "varying" | "attribute") => Value {
+            Some(Storage::In | Storage::Varying | Storage::Attribute) => Value {
                 cause: Some(self.source(
                     format!("#{index}"),
                     declared.span,
@@ -618,19 +619,19 @@ impl Shared<'_> {
                 params: 0,
             },
             // What no invocation writes reads the same for all at a uniform index.
-            Some("buffer") if self.read_only.contains(&index) => Value::UNIFORM,
-            Some(storage @ ("buffer" | "shared")) => Value {
+            Some(Storage::Buffer) if self.read_only.contains(&index) => Value::UNIFORM,
+            Some(storage @ (Storage::Buffer | Storage::Shared)) => Value {
                 cause: Some(self.source(
                     format!("#{index}"),
                     declared.span,
                     CauseKind::Memory {
                         name: declared.name.clone(),
-                        storage,
+                        storage: storage.keyword(),
                     },
                 )),
                 params: 0,
             },
-            Some("uniform" | "const") => Value::UNIFORM,
+            Some(Storage::Uniform | Storage::Const) => Value::UNIFORM,
             _ => Value {
                 cause: self.globals.get(&index).copied(),
                 params: 0,

@@ -13,6 +13,7 @@ use super::analysis::{self, Analysis, Ranges};
 use super::position;
 use crate::lint::diagnostic::Applicability;
 use crate::sema::builtins::{builtins, Lookup, Missing, Presence, Target};
+use crate::sema::qualifiers::Storage;
 use crate::sema::resolve::{Symbol, SymbolKind as GlslSymbol};
 use crate::syntax::Span;
 
@@ -392,12 +393,12 @@ pub fn document_symbols(analysis: &Analysis) -> Vec<DocumentSymbol> {
             GlslSymbol::Function => SymbolKind::FUNCTION,
             GlslSymbol::Struct => SymbolKind::STRUCT,
             GlslSymbol::Block => SymbolKind::INTERFACE,
-            _ if storage == Some("const") => SymbolKind::CONSTANT,
+            _ if storage == Some(Storage::Const) => SymbolKind::CONSTANT,
             _ => SymbolKind::VARIABLE,
         };
         let range = ranges.range(symbol.span);
         let detail = [
-            storage.map(str::to_owned),
+            storage.map(|s| s.keyword().to_owned()),
             symbol.ty.is_known().then(|| symbol.ty.to_string()),
         ]
         .into_iter()

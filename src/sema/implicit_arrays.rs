@@ -18,6 +18,7 @@ use super::consteval;
 use super::ids::NodeId;
 use super::resolve::{node_span, Resolution};
 use super::types::Ty;
+use crate::sema::qualifiers::Storage;
 use crate::syntax::{ast, Span};
 
 /// How an array without a size is used where it needs one.
@@ -217,7 +218,14 @@ impl Walk<'_> {
         let storage = self.resolution.storage.get(&symbol).copied();
         let sized_elsewhere = matches!(
             storage,
-            Some("in" | "out" | "buffer" | "varying" | "attribute" | "shared")
+            Some(
+                Storage::In
+                    | Storage::Out
+                    | Storage::Buffer
+                    | Storage::Varying
+                    | Storage::Attribute
+                    | Storage::Shared
+            )
         );
         let declared = &self.resolution.symbols[symbol].ty;
         let size = literal_size(array).or_else(|| {

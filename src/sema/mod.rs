@@ -15,6 +15,7 @@ pub mod memory;
 pub mod numeric;
 pub mod overloads;
 pub mod placement;
+pub mod qualifiers;
 pub mod registry;
 pub mod resolve;
 pub mod suggest;

@@ -7,6 +7,7 @@ use std::collections::{HashMap, HashSet};
 
 use super::ids::NodeId;
 use super::memory::{self, Memory};
+use super::qualifiers::{Interpolation, Storage};
 use super::types::{self, Ty};
 use crate::syntax::ast;
 use crate::syntax::keywords::Renames;
@@ -68,10 +69,16 @@ pub struct Resolution {
     pub redefinitions: Vec<Redefinition>,
     /// Symbols that cannot be written, by index, with the qualifier that says so.
     pub read_only: HashMap<usize, &'static str>,
-    /// The storage qualifier of each global variable that has one, by index:
-    /// `in`, `out`, `uniform`, `buffer`, `shared`, `const`, `attribute`, `varying`
-    /// (block members take their block's).
-    pub storage: HashMap<usize, &'static str>,
+    /// The storage qualifier of each variable or parameter that has one, by
+    /// index (block members take their block's).
+    pub storage: HashMap<usize, Storage>,
+    /// The interpolation qualifier of each variable that has one, by index (an
+    /// anonymous block's members take their own or else the block's; a named
+    /// block's instance has the block's).
+    pub interpolation: HashMap<usize, Interpolation>,
+    /// The interpolation qualifier a named block's member declares itself, by
+    /// (block, member).
+    pub member_interpolation: HashMap<(String, String), Interpolation>,
     /// Globals qualified `patch`, by index.
     pub patch: HashSet<usize>,
     /// Parameters of function definitions (not of prototypes), by index.
@@ -189,29 +196,6 @@ fn span_of<T: lang_util::NodeContent>(node: &lang_util::node::Node<T>) -> Span {
         ),
         None => Span::new(0, 0, 0),
     }
-}
-
-/// The storage qualifier of a declaration, if any.
-fn storage_word(qualifier: Option<&ast::TypeQualifier>) -> Option<&'static str> {
-    use ast::StorageQualifierData as S;
-    qualifier?
-        .qualifiers
-        .iter()
-        .find_map(|spec| match &spec.content {
-            ast::TypeQualifierSpecData::Storage(storage) => match storage.content {
-                S::Const => Some("const"),
-                S::In => Some("in"),
-                S::Out => Some("out"),
-                S::InOut => Some("inout"),
-                S::Uniform => Some("uniform"),
-                S::Buffer => Some("buffer"),
-                S::Shared => Some("shared"),
-                S::Attribute => Some("attribute"),
-                S::Varying => Some("varying"),
-                _ => None,
-            },
-            _ => None,
-        })
 }
 
 /// The qualifier that makes a declared variable read-only, if any.
@@ -374,8 +358,11 @@ impl Resolver<'_> {
     /// Records the storage qualifier of the symbol declared last.
     fn mark_storage(&mut self, qualifier: Option<&ast::TypeQualifier>) {
         let index = self.out.symbols.len() - 1;
-        if let Some(word) = storage_word(qualifier) {
-            self.out.storage.insert(index, word);
+        if let Some(storage) = Storage::of(qualifier) {
+            self.out.storage.insert(index, storage);
+        }
+        if let Some(interpolation) = Interpolation::of(qualifier) {
+            self.out.interpolation.insert(index, interpolation);
         }
         let patch = qualifier.is_some_and(|q| {
             q.qualifiers.iter().any(|spec| {
@@ -580,6 +567,14 @@ impl Resolver<'_> {
                             );
                         }
                     }
+                    if let Some(interpolation) = Interpolation::of(field.qualifier.as_ref()) {
+                        for identifier in &field.identifiers {
+                            self.out.member_interpolation.insert(
+                                (block_name.clone(), self.original(&identifier.ident.0)),
+                                interpolation,
+                            );
+                        }
+                    }
                 }
                 match &block.identifier {
                     Some(instance) => {
@@ -614,6 +609,11 @@ impl Resolver<'_> {
                                     ty.clone(),
                                 );
                                 self.mark_storage(Some(&block.qualifier));
+                                if let Some(own) = Interpolation::of(field.qualifier.as_ref()) {
+                                    self.out
+                                        .interpolation
+                                        .insert(self.out.symbols.len() - 1, own);
+                                }
                                 self.mark_memory(&[
                                     Some(&block.qualifier),
                                     field.qualifier.as_ref(),

@@ -1556,10 +1556,10 @@ impl Checker<'_> {
                 continue; // a builtin variable or an unresolved name: not judged
             };
             let storage = self.resolution.storage.get(&index).copied();
-            let ok = storage.is_some_and(|s| row.storage.iter().any(|w| w == s));
+            let ok = storage.is_some_and(|s| row.storage.iter().any(|w| w == s.keyword()));
             if !ok {
                 let what = storage.map_or("has no storage qualifier".to_owned(), |s| {
-                    format!("is a `{s}` variable")
+                    format!("is a `{}` variable", s.keyword())
                 });
                 self.problem_at(
                     ProblemKind::ArgumentStorage,
@@ -1838,7 +1838,8 @@ impl Checker<'_> {
         let Some(index) = self.resolution.symbol_used(name) else {
             return;
         };
-        let buffer = self.resolution.storage.get(&index).copied() == Some("buffer");
+        let buffer = self.resolution.storage.get(&index).copied()
+            == Some(crate::sema::qualifiers::Storage::Buffer);
         let writeonly = self
             .resolution
             .memory
@@ -2315,7 +2316,7 @@ impl Checker<'_> {
                                     == Some(crate::syntax::Stage::Fragment);
                                 (fragment
                                     && self.resolution.storage.get(index).copied()
-                                        == Some("varying"))
+                                        == Some(crate::sema::qualifiers::Storage::Varying))
                                 .then(|| "a stage input (a fragment shader's `varying`)".to_owned())
                             }),
                         None => {

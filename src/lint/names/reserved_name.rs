@@ -159,7 +159,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 if here.is_empty() || !symbol.ty.is_known() || in_builtin_block {
                     continue;
                 }
-                let storage = resolution.storage.get(&index).copied().unwrap_or("");
+                let storage = resolution.storage.get(&index).map_or("", |s| s.keyword());
                 let storage = normalised(storage, context.stage);
                 let declared = symbol.ty.to_string();
                 let matches = here

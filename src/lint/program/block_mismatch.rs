@@ -2,6 +2,7 @@ use crate::declare_rule;
 use crate::link::interface::{Block, BlockStorage, Member};
 use crate::lint::diagnostic::Diagnostic;
 use crate::lint::program::{same_type, ProgramContext, ProgramShader};
+use crate::sema::qualifiers::Storage;
 use crate::sema::resolve::SymbolKind;
 use crate::sema::tables::tables;
 use crate::sema::types::Ty;
@@ -307,7 +308,7 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
             } else {
                 BlockStorage::In
             };
-            let other = if outputs { "in" } else { "out" };
+            let other = if outputs { Storage::In } else { Storage::Out };
             for x in context.of_stage(a) {
                 for block in x.interface.blocks.iter().filter(|k| {
                     k.storage == storage && k.instance.is_none() && !k.name.starts_with("gl_")
@@ -357,7 +358,7 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
                     s.depth == 0
                         && s.kind == SymbolKind::Variable
                         && s.name == member.name
-                        && b.resolution.storage.get(i) == Some(&"uniform")
+                        && b.resolution.storage.get(i) == Some(&Storage::Uniform)
                         && b.global(*i).is_some()
                 });
                 let Some((_, symbol)) = clash else {

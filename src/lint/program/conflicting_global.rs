@@ -2,6 +2,7 @@ use crate::declare_rule;
 use crate::lint::diagnostic::Diagnostic;
 use crate::lint::program::{same_type, ProgramContext, ProgramShader};
 use crate::sema::consteval::Value;
+use crate::sema::qualifiers::Storage;
 use crate::sema::tables::tables;
 use crate::sema::types::Ty;
 
@@ -94,7 +95,7 @@ fn overlapping_locations(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>
     for shader in context.shaders {
         for (index, storage) in shader.globals() {
             let symbol = &shader.resolution.symbols[index];
-            if storage != "uniform" || symbol.name.starts_with("gl_") {
+            if storage != Storage::Uniform || symbol.name.starts_with("gl_") {
                 continue;
             }
             let Some(location) = shader.global(index).and_then(|g| g.qualifiers.location) else {
@@ -146,7 +147,7 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
                         && symbol.kind == crate::sema::resolve::SymbolKind::Variable
                         && !symbol.name.starts_with("gl_")
                 })
-                .map(move |(i, _)| (s, i, r.storage.get(&i).copied().unwrap_or("")))
+                .map(move |(i, _)| (s, i, r.storage.get(&i).copied()))
         })
         .collect();
     // Same-named globals side by side (a stable sort keeps their order).
@@ -165,7 +166,7 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
             if a.file == b.file || a_storage != b_storage {
                 continue;
             }
-            let uniform = *a_storage == "uniform";
+            let uniform = *a_storage == Some(Storage::Uniform);
             let same_stage = a.stage == b.stage;
             // GLSL ES states the rule for every declared uniform; desktop GLSL
             // for the statically used ones.

@@ -27,6 +27,7 @@ pub mod unused_library_function;
 pub mod unused_output;
 pub mod unused_uniform;
 
+use crate::sema::qualifiers::Storage;
 use std::collections::{BTreeMap, BTreeSet, HashSet};
 use std::path::PathBuf;
 
@@ -123,16 +124,16 @@ impl ProgramShader {
     }
 
     /// Global variables with a storage qualifier: (symbol index, storage).
-    pub fn globals(&self) -> Vec<(usize, &'static str)> {
+    pub fn globals(&self) -> Vec<(usize, Storage)> {
         let r = &self.resolution;
-        let mut found: Vec<(usize, &'static str)> = r
+        let mut found: Vec<(usize, Storage)> = r
             .symbols
             .iter()
             .enumerate()
             .filter(|(_, s)| s.depth == 0 && s.kind == SymbolKind::Variable)
             .filter_map(|(i, _)| r.storage.get(&i).map(|storage| (i, *storage)))
             .collect();
-        found.sort_unstable();
+        found.sort_unstable_by_key(|(index, _)| *index);
         found
     }
 }
@@ -233,10 +234,10 @@ impl<'a> ProgramContext<'a> {
                     continue;
                 }
                 let is = match storage {
-                    "out" => outputs,
-                    "in" | "attribute" => !outputs,
+                    Storage::Out => outputs,
+                    Storage::In | Storage::Attribute => !outputs,
                     // `varying` is the vertex stage's output and the fragment stage's input.
-                    "varying" => match stage {
+                    Storage::Varying => match stage {
                         Stage::Vertex => outputs,
                         Stage::Fragment => !outputs,
                         _ => outputs != matches!(symbol.ty, Ty::Array(..)),

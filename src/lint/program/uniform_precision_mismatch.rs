@@ -2,6 +2,7 @@ use crate::declare_rule;
 use crate::link::interface::Precision;
 use crate::lint::diagnostic::Diagnostic;
 use crate::lint::program::{same_type, ProgramContext, ProgramShader};
+use crate::sema::qualifiers::Storage;
 use crate::sema::resolve::SymbolKind;
 use crate::sema::tables::tables;
 use crate::sema::types::Ty;
@@ -109,7 +110,7 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
                 .filter(|(i, symbol)| {
                     symbol.depth == 0
                         && symbol.kind == SymbolKind::Variable
-                        && s.resolution.storage.get(i) == Some(&"uniform")
+                        && s.resolution.storage.get(i) == Some(&Storage::Uniform)
                         && s.global(*i).is_some()
                 })
                 .map(move |(i, _)| (s, i))

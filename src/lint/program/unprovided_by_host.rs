@@ -1,6 +1,7 @@
 use crate::declare_rule;
 use crate::lint::diagnostic::Diagnostic;
 use crate::lint::program::{is_block_member, ProgramContext};
+use crate::sema::qualifiers::Storage;
 use crate::syntax::Stage;
 
 declare_rule! {
@@ -62,10 +63,10 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
                 continue;
             }
             let (provided, what) = match storage {
-                "uniform" if !is_block_member(&shader.resolution, &symbol.name) => {
+                Storage::Uniform if !is_block_member(&shader.resolution, &symbol.name) => {
                     (host.uniforms.as_ref(), "uniform")
                 }
-                "in" | "attribute" if shader.stage == Stage::Vertex => {
+                Storage::In | Storage::Attribute if shader.stage == Stage::Vertex => {
                     (host.attributes.as_ref(), "attribute")
                 }
                 _ => continue,

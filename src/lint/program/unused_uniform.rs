@@ -1,6 +1,7 @@
 use crate::declare_rule;
 use crate::lint::diagnostic::Diagnostic;
 use crate::lint::program::ProgramContext;
+use crate::sema::qualifiers::Storage;
 use crate::sema::resolve::SymbolKind;
 use crate::sema::types::Ty;
 
@@ -60,7 +61,7 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
         .flat_map(|s| {
             s.globals()
                 .into_iter()
-                .filter(move |(i, storage)| *storage == "uniform" && s.used.contains(i))
+                .filter(move |(i, storage)| *storage == Storage::Uniform && s.used.contains(i))
                 .map(move |(i, _)| s.resolution.symbols[i].name.as_str())
         })
         .collect();
@@ -81,7 +82,7 @@ fn check(context: &ProgramContext<'_>, out: &mut Vec<Diagnostic>) {
             .collect();
         for (index, storage) in shader.globals() {
             let symbol = &shader.resolution.symbols[index];
-            if storage != "uniform"
+            if storage != Storage::Uniform
                 || symbol.kind != SymbolKind::Variable
                 || symbol.name.starts_with("gl_")
                 || members.contains(symbol.name.as_str())

@@ -3,6 +3,7 @@ use glsl_lang::visitor::{Host, Visit, Visitor};
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
+use crate::sema::qualifiers::Storage;
 use crate::sema::resolve::{node_span, root_variable, Resolution};
 use crate::syntax::keywords::Renames;
 use crate::syntax::{ast, Span, Stage};
@@ -78,7 +79,7 @@ impl Finder<'_> {
         let span = node_span(name);
         if let Some(index) = self.resolution.symbol_used(name) {
             let symbol = &self.resolution.symbols[index];
-            if symbol.depth == 0 && self.resolution.storage.get(&index) == Some(&"out") {
+            if symbol.depth == 0 && self.resolution.storage.get(&index) == Some(&Storage::Out) {
                 self.writes.user.get_or_insert((span, symbol.name.clone()));
             }
             return;

@@ -2,6 +2,7 @@ use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
 use crate::sema::effects::{closure, effects, main_body, touches};
+use crate::sema::qualifiers::Storage;
 use crate::sema::resolve::node_span;
 use crate::syntax::Stage;
 
@@ -79,7 +80,13 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         .symbols
         .iter()
         .enumerate()
-        .filter(|(i, s)| s.depth == 0 && resolution.storage.get(i).is_some_and(|st| *st == "out"))
+        .filter(|(i, s)| {
+            s.depth == 0
+                && resolution
+                    .storage
+                    .get(i)
+                    .is_some_and(|st| *st == Storage::Out)
+        })
         .map(|(_, s)| s.name.clone())
         .chain(
             [

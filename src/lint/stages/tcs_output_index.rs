@@ -3,6 +3,7 @@ use glsl_lang::visitor::{Host, Visit, Visitor};
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
+use crate::sema::qualifiers::Storage;
 use crate::sema::resolve::{node_span, Resolution};
 use crate::syntax::keywords::Renames;
 use crate::syntax::{ast, Span, Stage};
@@ -69,7 +70,8 @@ impl Finder<'_> {
         }
         let index = self.resolution.symbol_used(name)?;
         let symbol = &self.resolution.symbols[index];
-        let output = symbol.depth == 0 && self.resolution.storage.get(&index) == Some(&"out");
+        let output =
+            symbol.depth == 0 && self.resolution.storage.get(&index) == Some(&Storage::Out);
         let arrayed = matches!(symbol.ty, crate::sema::types::Ty::Array(..));
         // `patch out` arrays are shared by the patch, not per vertex.
         (output && arrayed && !self.resolution.patch.contains(&index)).then_some(shown)

@@ -2,6 +2,7 @@ use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
 use crate::sema::effects::{closure, main_body, touches};
+use crate::sema::qualifiers::Storage;
 use crate::sema::resolve::node_span;
 use crate::syntax::Stage;
 
@@ -75,7 +76,12 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             resolution
                 .patch
                 .iter()
-                .filter(|i| resolution.storage.get(i).is_some_and(|s| *s == "out"))
+                .filter(|i| {
+                    resolution
+                        .storage
+                        .get(i)
+                        .is_some_and(|s| *s == Storage::Out)
+                })
                 .map(|i| resolution.symbols[*i].name.clone()),
         );
     }

@@ -2,6 +2,7 @@ use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
 use crate::sema::effects::{closure, touches, Closure};
+use crate::sema::qualifiers::Storage;
 use crate::sema::resolve::node_span;
 use crate::syntax::keywords::Renames;
 use crate::syntax::{ast, Span, Stage};
@@ -93,7 +94,7 @@ fn same_everywhere(expr: &ast::Expr, resolution: &crate::sema::resolve::Resoluti
                         .resolution
                         .symbol_used(name)
                         .and_then(|i| self.resolution.storage.get(&i).copied());
-                    let fixed = matches!(storage, Some("uniform" | "const"))
+                    let fixed = matches!(storage, Some(Storage::Uniform | Storage::Const))
                         || (storage.is_none() && name.0.starts_with("gl_Max"));
                     self.varying |= !fixed;
                 }
@@ -187,7 +188,12 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         resolution
             .patch
             .iter()
-            .filter(|i| resolution.storage.get(i).is_some_and(|s| *s == "out"))
+            .filter(|i| {
+                resolution
+                    .storage
+                    .get(i)
+                    .is_some_and(|s| *s == Storage::Out)
+            })
             .map(|i| resolution.symbols[*i].name.clone()),
     );
     let functions = closure(unit, renames);

@@ -1,0 +1,116 @@
+//! Qualifiers as the semantic model records them: enums, never keywords as
+//! strings. The words are for messages (`keyword`) and for matching the
+//! tables under `rules/`, whose rows name qualifiers as the language spells
+//! them.
+
+use crate::syntax::ast;
+
+/// A variable's storage qualifier (GLSL 4.60 §4.3), parameter directions
+/// included.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Storage {
+    Const,
+    In,
+    Out,
+    InOut,
+    Uniform,
+    Buffer,
+    Shared,
+    Attribute,
+    Varying,
+}
+
+impl Storage {
+    /// The first storage qualifier of a qualifier list, if any.
+    pub fn of(qualifier: Option<&ast::TypeQualifier>) -> Option<Storage> {
+        use ast::StorageQualifierData as S;
+        qualifier?
+            .qualifiers
+            .iter()
+            .find_map(|spec| match &spec.content {
+                ast::TypeQualifierSpecData::Storage(storage) => Some(match storage.content {
+                    S::Const => Storage::Const,
+                    S::In => Storage::In,
+                    S::Out => Storage::Out,
+                    S::InOut => Storage::InOut,
+                    S::Uniform => Storage::Uniform,
+                    S::Buffer => Storage::Buffer,
+                    S::Shared => Storage::Shared,
+                    S::Attribute => Storage::Attribute,
+                    S::Varying => Storage::Varying,
+                    _ => return None,
+                }),
+                _ => None,
+            })
+    }
+
+    /// The keyword, as written in source and in the tables.
+    pub fn keyword(self) -> &'static str {
+        match self {
+            Storage::Const => "const",
+            Storage::In => "in",
+            Storage::Out => "out",
+            Storage::InOut => "inout",
+            Storage::Uniform => "uniform",
+            Storage::Buffer => "buffer",
+            Storage::Shared => "shared",
+            Storage::Attribute => "attribute",
+            Storage::Varying => "varying",
+        }
+    }
+
+    /// Whether it brings values into the stage (`in`, `attribute`, and
+    /// `varying` in a fragment shader).
+    pub fn is_input(self, fragment: bool) -> bool {
+        matches!(self, Storage::In | Storage::Attribute) || (fragment && self == Storage::Varying)
+    }
+
+    /// Whether it sends values out of the stage (`out`, and `varying`
+    /// outside a fragment shader).
+    pub fn is_output(self, fragment: bool) -> bool {
+        self == Storage::Out || (!fragment && self == Storage::Varying)
+    }
+}
+
+/// An interpolation qualifier (GLSL 4.60 §4.5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Interpolation {
+    Smooth,
+    Flat,
+    NoPerspective,
+}
+
+impl Interpolation {
+    /// The interpolation qualifier of a qualifier list, if any.
+    pub fn of(qualifier: Option<&ast::TypeQualifier>) -> Option<Interpolation> {
+        qualifier?
+            .qualifiers
+            .iter()
+            .find_map(|spec| match &spec.content {
+                ast::TypeQualifierSpecData::Interpolation(interpolation) => {
+                    Some(match interpolation.content {
+                        ast::InterpolationQualifierData::Smooth => Interpolation::Smooth,
+                        ast::InterpolationQualifierData::Flat => Interpolation::Flat,
+                        ast::InterpolationQualifierData::NoPerspective => {
+                            Interpolation::NoPerspective
+                        }
+                    })
+                }
+                _ => None,
+            })
+    }
+
+    pub fn keyword(self) -> &'static str {
+        match self {
+            Interpolation::Smooth => "smooth",
+            Interpolation::Flat => "flat",
+            Interpolation::NoPerspective => "noperspective",
+        }
+    }
+}
+
+impl std::fmt::Display for Storage {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.keyword())
+    }
+}
