@@ -73,9 +73,8 @@ impl<'a> Expansions<'a> {
     fn latest(&self, name: &str, span: Span) -> Option<&'a MacroDirective> {
         let named = || self.directives.iter().filter(|d| d.name == name);
         named()
-            .filter(|d| d.span.file == span.file && d.span.end <= span.start)
-            .last()
-            .or_else(|| named().filter(|d| d.span.file != span.file).last())
+            .rfind(|d| d.span.file == span.file && d.span.end <= span.start)
+            .or_else(|| named().rfind(|d| d.span.file != span.file))
     }
 
     /// Whether `span` overlaps an expansion: a fix that edits it would

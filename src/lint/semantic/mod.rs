@@ -20,6 +20,7 @@ pub mod local_storage_qualifier;
 pub mod location_aliasing;
 pub mod main_signature;
 pub mod missing_default_precision;
+pub mod missing_flat;
 pub mod missing_sampler_precision;
 pub mod opaque_storage;
 mod order;

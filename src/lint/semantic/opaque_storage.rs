@@ -1,6 +1,7 @@
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
+use crate::sema::qualifiers::Storage;
 use crate::sema::resolve::{node_span, Resolution, SymbolKind};
 use crate::sema::types::Ty;
 use crate::syntax::ast;
@@ -17,7 +18,9 @@ declare_rule! {
     /// Opaque values are handles the implementation binds from the API; a
     /// shader cannot create, copy into or return them. The specification makes
     /// these declarations compile errors. GL_ARB_bindless_texture lifts the
-    /// restriction, so nothing is reported where it is enabled.
+    /// restriction for samplers and images (the `opaque-variables` row of
+    /// `rules/language.toml`), except that they still cannot be fragment
+    /// shader outputs; `atomic_uint` stays restricted.
     ///
     /// ## Example
     /// ```glsl
@@ -43,7 +46,9 @@ declare_rule! {
     /// ## References
     /// GLSL 1.10 §4.1.7 "Samplers" ("can only be declared as function parameters
     /// or uniform variables"); GLSL 4.60 §4.1.7 "Opaque Types" (not l-values, not
-    /// `out`/`inout` parameters); ESSL 3.00 §4.1.7; ARB_bindless_texture.txt.
+    /// `out`/`inout` parameters); ESSL 3.00 §4.1.7; ARB_bindless_texture.txt
+    /// (§4.3.6 edit: "samplers and images are not allowed as fragment shader
+    /// outputs").
     pub static OPAQUE_STORAGE = {
         code: "GL0233",
         name: "opaque-storage",
@@ -72,13 +77,10 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let (Some(unit), Some(resolution)) = (&context.parse.unit, context.resolution) else {
         return;
     };
-    if context
-        .enabled_extensions
-        .iter()
-        .any(|e| e == "GL_ARB_bindless_texture" || e == "GL_NV_bindless_texture")
-    {
-        return;
-    }
+    let target = crate::lint::names::target(context, &context.enabled_extensions);
+    let handles = crate::sema::builtins::builtins().feature("opaque-variables", &target);
+    // Under bindless texture, samplers and images are values like any other.
+    let lifted = |opaque: &str| handles && opaque != "atomic_uint";
     for (index, symbol) in resolution.symbols.iter().enumerate() {
         if symbol.kind != SymbolKind::Variable {
             continue;
@@ -87,6 +89,23 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             continue;
         };
         let storage = resolution.storage.get(&index).copied();
+        if lifted(&opaque) {
+            let fragment_output = context.stage == Some(crate::syntax::Stage::Fragment)
+                && symbol.depth == 0
+                && storage == Some(Storage::Out);
+            if fragment_output {
+                out.push(
+                    Diagnostic::new(
+                        &OPAQUE_STORAGE,
+                        symbol.span,
+                        format!("`{}` holds a `{opaque}` but is a fragment output", symbol.name),
+                    )
+                    .note("bindless texture lets samplers and images be shader inputs and outputs, but never fragment shader outputs (ARB_bindless_texture §4.3.6)")
+                    .help("write the handle out as a `uvec2`, or pass it to a later stage from another one"),
+                );
+            }
+            continue;
+        }
         let (message, help) = if symbol.depth > 0 {
             (
                 format!(
@@ -95,7 +114,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 ),
                 "use the uniform itself, or pass it to a function as an `in` parameter".to_owned(),
             )
-        } else if storage != Some("uniform") {
+        } else if storage != Some(Storage::Uniform) {
             (
                 format!("`{}` holds a `{opaque}` but is not `uniform`", symbol.name),
                 "declare it `uniform`".to_owned(),
@@ -133,7 +152,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             if let Some(array) = array {
                 ty = crate::sema::types::with_array(ty, array);
             }
-            if let Some(opaque) = opaque_in(&ty, resolution, 0) {
+            if let Some(opaque) = opaque_in(&ty, resolution, 0).filter(|o| !lifted(o)) {
                 out.push(
                     Diagnostic::new(
                         &OPAQUE_STORAGE,
