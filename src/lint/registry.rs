@@ -25,8 +25,8 @@ use super::meta::{
     unused_suppression::UNUSED_SUPPRESSION,
 };
 use super::names::{
-    reserved_name::RESERVED_NAME, undeclared_function::UNDECLARED_FUNCTION,
-    undeclared_identifier::UNDECLARED_IDENTIFIER,
+    reserved_name::RESERVED_NAME, type_not_available::TYPE_NOT_AVAILABLE,
+    undeclared_function::UNDECLARED_FUNCTION, undeclared_identifier::UNDECLARED_IDENTIFIER,
 };
 use super::numeric::{
     atan_zero_zero::ATAN_ZERO_ZERO, catastrophic_cancellation::CATASTROPHIC_CANCELLATION,
@@ -142,6 +142,7 @@ pub static RULES: &[&Rule] = &[
     &NEEDLESS_EXTENSION,
     &EXTENSION_WARN_USE,
     &UNDECLARED_IDENTIFIER,
+    &TYPE_NOT_AVAILABLE,
     &UNDECLARED_FUNCTION,
     &REDEFINITION,
     &FUNCTION_REDECLARATION,

@@ -617,6 +617,27 @@ impl Builtins {
         lookup(rows, target)
     }
 
+    /// Whether builtin type `name` exists for the target; `Unknown` for a
+    /// name the types table does not list.
+    pub fn type_lookup(&self, name: &str, target: &Target<'_>) -> Lookup {
+        lookup(
+            self.types
+                .iter()
+                .filter(|row| row.name == name)
+                .map(|row| &row.presence),
+            target,
+        )
+    }
+
+    /// The extensions that bring builtin type `name`.
+    pub fn type_extensions(&self, name: &str) -> impl Iterator<Item = String> + '_ {
+        let name = name.to_owned();
+        self.types
+            .iter()
+            .filter(move |row| row.name == name)
+            .flat_map(|row| row.presence.extensions.iter().cloned())
+    }
+
     pub fn function(&self, name: &str, target: &Target<'_>) -> Lookup {
         let rows = self
             .functions_by_name

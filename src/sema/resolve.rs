@@ -115,6 +115,17 @@ pub struct Resolution {
     pub functions_anywhere: HashMap<String, Span>,
     /// Every variable name declared anywhere (for suggestions).
     pub names_anywhere: HashSet<String>,
+    /// Every use of a builtin type (declarations, parameters, return types,
+    /// members, constructors), in tree order.
+    pub builtin_types: Vec<TypeUse>,
+}
+
+/// A use of a builtin type: the type specifier and the type's name.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct TypeUse {
+    pub node: NodeId,
+    pub span: Span,
+    pub name: String,
 }
 
 impl Resolution {
@@ -656,6 +667,32 @@ impl Resolver<'_> {
     }
 
     fn type_specifier(&mut self, specifier: &ast::TypeSpecifier) {
+        let builtin = match &specifier.ty.content {
+            ast::TypeSpecifierNonArrayData::Struct(_) => None,
+            // A name the tables know that no user structure declares.
+            ast::TypeSpecifierNonArrayData::TypeName(name) => {
+                let declared = self.lookup(&name.0).is_some();
+                (!declared).then(|| name.0.to_string())
+            }
+            _ => {
+                let mut text = String::new();
+                let mut state = glsl_lang::transpiler::glsl::FormattingState::default();
+                glsl_lang::transpiler::glsl::show_type_specifier_non_array(
+                    &mut text,
+                    &specifier.ty,
+                    &mut state,
+                )
+                .ok()
+                .map(|_| text)
+            }
+        };
+        if let Some(name) = builtin {
+            self.out.builtin_types.push(TypeUse {
+                node: NodeId::of(&specifier.ty),
+                span: node_span(&specifier.ty),
+                name,
+            });
+        }
         if let ast::TypeSpecifierNonArrayData::Struct(structure) = &specifier.ty.content {
             for field in &structure.fields {
                 self.type_specifier(&field.ty);

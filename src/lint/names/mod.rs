@@ -2,6 +2,7 @@
 //! builtins that exist, but not in this version, profile or stage.
 
 pub mod reserved_name;
+pub mod type_not_available;
 pub mod undeclared_function;
 pub mod undeclared_identifier;
 
