@@ -677,6 +677,20 @@ impl Visitor for Finder {
 
     fn visit_struct_specifier(&mut self, specifier: &ast::StructSpecifier) -> Visit {
         self.members(&specifier.fields, false);
+        // An image member (bindless texture puts images in structures) is an
+        // image variable of every value of the structure: the format rules
+        // apply to it. Its memory qualifiers are judged with the member's
+        // other qualifiers.
+        for field in &specifier.fields {
+            let mut ty = super::types::from_specifier(&field.ty);
+            while let super::types::Ty::Array(element, _) = ty {
+                ty = *element;
+            }
+            let image = matches!(&ty, super::types::Ty::Opaque(name) if ImageComponent::of_type(name).is_some());
+            if image || super::memory::format_of(field.qualifier.as_ref()).is_some() {
+                self.memory_facts(field.qualifier.as_ref(), &field.ty, false, true);
+            }
+        }
         for field in &specifier.fields {
             let Some(qualifier) = &field.qualifier else {
                 continue;

@@ -8,6 +8,7 @@ pub mod block_mismatch;
 pub mod builtin_varying_not_written;
 pub mod conflicting_global;
 pub mod duplicate_function;
+pub mod fragment_output_locations;
 pub mod incompatible_versions;
 pub mod interface_type_mismatch;
 pub mod interpolation_mismatch;
