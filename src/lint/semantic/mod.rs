@@ -8,6 +8,7 @@ pub mod fragment_output_mix;
 pub mod function_redeclaration;
 pub mod image_format;
 pub mod invalid_component;
+pub mod invalid_interface_type;
 pub mod invalid_invariant;
 pub mod invalid_layout_qualifier;
 pub mod invalid_qualifier_use;
