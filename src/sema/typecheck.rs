@@ -143,6 +143,8 @@ fn run(
             .is_some_and(|t| builtins().feature("user-functions-hide-builtins", t)),
         separate_function_names: target
             .is_some_and(|t| !builtins().feature("shared-function-namespace", t)),
+        final_label_needs_statement: target
+            .is_some_and(|t| builtins().feature("switch-final-label-statement", t)),
         problems: Vec::new(),
         return_type: None,
         constants: HashMap::new(),
@@ -429,6 +431,8 @@ struct Checker<'a> {
     /// A user function hides the builtins of its name (GLSL 1.20 on; the
     /// `user-functions-hide-builtins` row); false without a target.
     user_functions_hide_builtins: bool,
+    /// A `switch` must have a statement after its last label.
+    final_label_needs_statement: bool,
     /// Function names have a name space of their own (GLSL 1.10; the
     /// `shared-function-namespace` row absent); false without a target.
     separate_function_names: bool,
@@ -995,6 +999,20 @@ impl Checker<'_> {
                         }
                     }
                     self.statement(statement);
+                }
+                let last_is_label = switch
+                    .body
+                    .last()
+                    .is_some_and(|s| matches!(s.content, ast::StatementData::CaseLabel(_)));
+                if self.final_label_needs_statement && last_is_label {
+                    if let Some(last) = switch.body.last() {
+                        self.problem(
+                            ProblemKind::Switch,
+                            node_span(last),
+                            "the last label of this `switch` is followed by no statement".into(),
+                            Some("a label must be followed by a statement before the end of its `switch`; a lone `break;` will do".into()),
+                        );
+                    }
                 }
             }
             ast::StatementData::Iteration(iteration) => match &iteration.content {

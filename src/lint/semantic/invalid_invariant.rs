@@ -63,7 +63,13 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             .help("move the `invariant` declaration out of the function, before any use of the variable"),
         );
     }
+    let target = crate::lint::names::target(context, &context.enabled_extensions);
+    let inputs = !crate::sema::builtins::builtins().feature("invariant-inputs", &target);
     for &(span, storage) in &placement.invariant_globals {
+        // Before GLSL 4.20 (and in GLSL ES 1.00) a later stage's input may
+        // be declared invariant to match its producer; a vertex input never.
+        let input = matches!(storage, StorageKind::In | StorageKind::Varying)
+            && (inputs || context.stage == Some(Stage::Vertex));
         let input_of_vertex = storage == StorageKind::In && context.stage == Some(Stage::Vertex);
         let never = matches!(
             storage,
@@ -74,11 +80,16 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 | StorageKind::Const
                 | StorageKind::None
         );
-        if !(never || input_of_vertex) {
+        let varying_output =
+            storage == StorageKind::Varying && context.stage != Some(Stage::Fragment);
+        if !(never || input_of_vertex || (input && !varying_output)) {
             continue;
         }
         let what = match storage {
-            StorageKind::In => "a vertex shader input (`in`)".to_owned(),
+            StorageKind::In if input_of_vertex => "a vertex shader input (`in`)".to_owned(),
+            StorageKind::In | StorageKind::Varying => {
+                format!("the input (`{}`)", storage.keyword().unwrap_or("in"))
+            }
             _ => storage
                 .variable_phrase()
                 .unwrap_or_else(|| "a variable that is not a shader output".to_owned()),

@@ -6,11 +6,15 @@ use crate::sema::typecheck::ProblemKind;
 declare_rule! {
     /// ## What it does
     /// Reports a `switch` whose expression is not an `int` or `uint` scalar, a
-    /// `case` value that appears twice, and a second `default` label.
+    /// `case` value that appears twice, a second `default` label, and a last
+    /// label with no statement after it (GLSL 1.30–4.30, 4.60 and GLSL ES:
+    /// the `switch-final-label-statement` rows of `rules/language.toml`;
+    /// GLSL 4.40 and 4.50 dropped that rule).
     ///
     /// ## Why is this bad?
     /// The specification makes each of these a compile error: the selector must
-    /// be an integer scalar, and every label must be unique.
+    /// be an integer scalar, every label must be unique, and a label must lead
+    /// to a statement.
     ///
     /// ## Example
     /// ```glsl
@@ -39,7 +43,10 @@ declare_rule! {
     /// ```
     ///
     /// ## References
-    /// GLSL 4.60 §6.2 "Selection" (`switch`: integer scalar; labels unique); GLSL 1.30 §6.2.
+    /// GLSL 4.60 §6.2 "Selection" (`switch`: integer scalar; labels unique; "it
+    /// is a compile-time error to have no statement between a label and the
+    /// end of the switch statement"); GLSL 1.30 §6.2; GLSL 4.40 changes (bug
+    /// 11856).
     pub static INVALID_SWITCH = {
         code: "GL0218",
         name: "invalid-switch",
@@ -56,6 +63,6 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         out,
         &INVALID_SWITCH,
         ProblemKind::Switch,
-        "switch on an `int` or `uint`, and give every label its own value",
+        "switch on an `int` or `uint`, give every label its own value, and follow the last label with a statement",
     );
 }
