@@ -77,6 +77,9 @@ pub struct Placement {
     /// Global declarations with an initializer and a storage qualifier: the
     /// initializer, the storage, and whether it is the null initializer `{}`.
     pub initialized_storage: Vec<(Span, StorageKind, bool)>,
+    /// `const` variables declared without an initializer (global or local):
+    /// the declarator's name.
+    pub uninitialized_consts: Vec<Span>,
     /// `precision` statements whose type is not `int`, `float` or opaque:
     /// the type.
     pub precision_types: Vec<Span>,
@@ -800,6 +803,21 @@ impl Visitor for Finder {
                 if let Some(qualifier) = &list.head.ty.qualifier {
                     self.qualified(qualifier, &list.head.ty.ty);
                     let storage = storage_of(qualifier).map(|(_, s)| s);
+                    if storage == Some(StorageKind::Const) {
+                        let head = list
+                            .head
+                            .name
+                            .as_ref()
+                            .filter(|_| list.head.initializer.is_none());
+                        let tail = list
+                            .tail
+                            .iter()
+                            .filter(|t| t.initializer.is_none())
+                            .map(|t| &t.ident.ident);
+                        for name in head.into_iter().chain(tail) {
+                            self.placement.uninitialized_consts.push(node_span(name));
+                        }
+                    }
                     if let (Some(storage), 0) = (storage, self.depth) {
                         let initializers = list
                             .head

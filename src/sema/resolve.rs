@@ -120,12 +120,15 @@ pub struct Resolution {
     pub builtin_types: Vec<TypeUse>,
 }
 
-/// A use of a builtin type: the type specifier and the type's name.
+/// A use of a builtin type: the type specifier (or the literal of the type)
+/// and the type's name.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct TypeUse {
     pub node: NodeId,
     pub span: Span,
     pub name: String,
+    /// A literal of the type (`1u`), not its name.
+    pub literal: bool,
 }
 
 impl Resolution {
@@ -691,6 +694,7 @@ impl Resolver<'_> {
                 node: NodeId::of(&specifier.ty),
                 span: node_span(&specifier.ty),
                 name,
+                literal: false,
             });
         }
         if let ast::TypeSpecifierNonArrayData::Struct(structure) = &specifier.ty.content {
@@ -870,6 +874,20 @@ impl Resolver<'_> {
         let mut current = expr;
         loop {
             match &current.content {
+                ast::ExprData::UIntConst(_) | ast::ExprData::DoubleConst(_) => {
+                    // An unsigned or double literal exists where its type does.
+                    let name = match current.content {
+                        ast::ExprData::UIntConst(_) => "uint",
+                        _ => "double",
+                    };
+                    self.out.builtin_types.push(TypeUse {
+                        node: NodeId::of(current),
+                        span: node_span(current),
+                        name: name.to_owned(),
+                        literal: true,
+                    });
+                    return;
+                }
                 ast::ExprData::Variable(name) => {
                     let original = self.original(&name.0);
                     if let Some((_, index)) = self.lookup_index(&original) {
@@ -885,10 +903,8 @@ impl Resolver<'_> {
                     return;
                 }
                 ast::ExprData::IntConst(_)
-                | ast::ExprData::UIntConst(_)
                 | ast::ExprData::BoolConst(_)
-                | ast::ExprData::FloatConst(_)
-                | ast::ExprData::DoubleConst(_) => return,
+                | ast::ExprData::FloatConst(_) => return,
                 ast::ExprData::Unary(_, operand)
                 | ast::ExprData::PostInc(operand)
                 | ast::ExprData::PostDec(operand)

@@ -128,6 +128,11 @@ pub struct WordRow {
     pub es: Option<u16>,
     #[serde(default)]
     pub es_until: Option<u16>,
+    /// Reserved at first, a keyword from this version on.
+    #[serde(default)]
+    pub desktop_keyword_from: Option<u16>,
+    #[serde(default)]
+    pub es_keyword_from: Option<u16>,
     #[serde(default = "yes")]
     pub glsl_lang: bool,
     pub spec: String,
@@ -138,6 +143,17 @@ fn yes() -> bool {
 }
 
 impl WordRow {
+    /// Whether the word is reserved at `version` but not (yet) a keyword:
+    /// using it is an error there.
+    pub fn only_reserved_at(&self, number: u16, es: bool) -> bool {
+        let keyword_from = if es {
+            self.es_keyword_from
+        } else {
+            self.desktop_keyword_from
+        };
+        self.reserved_at(number, es) && keyword_from.is_some_and(|from| number < from)
+    }
+
     /// Whether the word is a keyword or a reserved word at `version`.
     pub fn reserved_at(&self, number: u16, es: bool) -> bool {
         let (from, until) = if es {
@@ -272,6 +288,11 @@ impl Tables {
         static EMPTY: OnceLock<HashSet<&'static str>> = OnceLock::new();
         all.get(&(number, es))
             .unwrap_or_else(|| EMPTY.get_or_init(HashSet::new))
+    }
+
+    /// The row of a keyword or reserved word.
+    pub fn word(&self, text: &str) -> Option<&WordRow> {
+        self.words.iter().find(|w| w.text == text)
     }
 
     /// Names closest to `name` among the known extensions, for suggestions.

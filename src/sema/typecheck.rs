@@ -145,6 +145,7 @@ fn run(
             .is_some_and(|t| !builtins().feature("shared-function-namespace", t)),
         final_label_needs_statement: target
             .is_some_and(|t| builtins().feature("switch-final-label-statement", t)),
+        opaque_values: target.is_some_and(|t| builtins().feature("opaque-variables", t)),
         problems: Vec::new(),
         return_type: None,
         constants: HashMap::new(),
@@ -433,6 +434,8 @@ struct Checker<'a> {
     user_functions_hide_builtins: bool,
     /// A `switch` must have a statement after its last label.
     final_label_needs_statement: bool,
+    /// Samplers and images are values (bindless texture).
+    opaque_values: bool,
     /// Function names have a name space of their own (GLSL 1.10; the
     /// `shared-function-namespace` row absent); false without a target.
     separate_function_names: bool,
@@ -950,6 +953,24 @@ impl Checker<'_> {
                 }
             }
             ast::StatementData::Switch(switch) => {
+                let reserved = crate::sema::tables::tables()
+                    .word("switch")
+                    .filter(|row| row.only_reserved_at(self.number, self.es));
+                if let Some(row) = reserved {
+                    let from = if self.es {
+                        row.es_keyword_from
+                            .map(|n| format!("GLSL ES {}.{:02}", n / 100, n % 100))
+                    } else {
+                        row.desktop_keyword_from
+                            .map(|n| format!("GLSL {}.{:02}", n / 100, n % 100))
+                    };
+                    self.problem(
+                        ProblemKind::Switch,
+                        node_span(statement),
+                        "`switch` is a reserved word in this version, not a statement".into(),
+                        from.map(|from| format!("`switch` statements arrive with {from}")),
+                    );
+                }
                 let head = self.expr(&switch.head);
                 let integer = matches!(head, Ty::Scalar(Base::Int | Base::UInt));
                 if head.is_known() && !integer {
@@ -2395,6 +2416,21 @@ impl Checker<'_> {
         }
     }
 
+    /// Whether a type is, or holds, an opaque type (through arrays and the
+    /// shader's structures).
+    fn holds_opaque(&self, ty: &Ty, depth: usize) -> bool {
+        match ty {
+            Ty::Opaque(_) => true,
+            Ty::Array(element, _) => self.holds_opaque(element, depth),
+            Ty::Named(name) if depth < 16 => {
+                self.resolution.members.get(name).is_some_and(|members| {
+                    members.iter().any(|(_, m)| self.holds_opaque(m, depth + 1))
+                })
+            }
+            _ => false,
+        }
+    }
+
     fn binary(&mut self, expr: &ast::Expr, op: &ast::BinaryOpData, l: Ty, r: Ty) -> Ty {
         use ast::BinaryOpData as B;
         let symbol = binary_symbol(op);
@@ -2456,6 +2492,12 @@ impl Checker<'_> {
                 Ty::Scalar(Base::Bool)
             }
             B::Equal | B::NonEqual => {
+                if !self.opaque_values && (self.holds_opaque(&l, 0) || self.holds_opaque(&r, 0)) {
+                    return operands(
+                        self,
+                        Some("opaque values (samplers, images, atomic counters) and structures or arrays holding them are not operands of any operator".into()),
+                    );
+                }
                 if (matches!(l, Ty::Array(..)) || matches!(r, Ty::Array(..)))
                     && self.lacks(
                         "array-assignment-and-equality",

@@ -11,7 +11,8 @@ declare_rule! {
     /// `samplerBuffer` in GLSL ES before 3.20 without `GL_OES_texture_buffer`
     /// or `GL_EXT_texture_buffer`, `sampler2DRect` in GLSL ES. Every place a
     /// type is named counts: declarations, parameters, return types,
-    /// structure and block members, and constructors.
+    /// structure and block members, and constructors; an unsigned or double
+    /// literal (`1u`, `1.0lf`) counts as a use of its type.
     ///
     /// The facts come from `rules/builtins/types.toml`, each row citing the
     /// specification's §4.1 or the extension that adds the type.
@@ -78,13 +79,24 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             continue;
         }
         reported.insert(used.name.as_str());
-        out.push(super::not_available(
+        let mut diagnostic = super::not_available(
             &TYPE_NOT_AVAILABLE,
             used.span,
             &used.name,
             &reasons,
             context,
             tables.type_extensions(&used.name),
-        ));
+        );
+        if used.literal {
+            let written = context.parse.sources.text(used.span).to_owned();
+            diagnostic.message = format!(
+                "the literal `{written}` needs `{}`, which {}",
+                used.name,
+                diagnostic
+                    .message
+                    .trim_start_matches(&format!("`{}` ", used.name))
+            );
+        }
+        out.push(diagnostic);
     }
 }

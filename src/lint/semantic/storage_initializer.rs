@@ -11,12 +11,15 @@ declare_rule! {
     /// `varying`), an output, a `buffer` or `shared` variable, and a
     /// `uniform` where the version has no uniform initializers (GLSL 1.10 and
     /// every GLSL ES; the `uniform-initializers` row of `rules/language.toml`).
+    /// It also reports the opposite: a `const` variable declared without an
+    /// initializer.
     ///
     /// ## Why is this bad?
     /// Inputs are set by the previous stage, outputs are written by the
     /// shader, uniforms by the API: the specification rejects an initializer
     /// on them (uniform initializers arrive with GLSL 1.20 and set the value
-    /// at link time).
+    /// at link time). A `const` variable can get its value nowhere but its
+    /// declaration, so it must be initialised there (GLSL 4.60 §4.3.2).
     ///
     /// ## Example
     /// ```glsl
@@ -39,7 +42,9 @@ declare_rule! {
     /// ## References
     /// GLSL 1.20 §4.3.5 "Uniform" (initializers, set at link time); GLSL 4.60 §4.3
     /// and §4.3.4-4.3.6; ESSL 1.00 §4.3 ("Uniforms, attributes and varyings may not
-    /// have initializers"); ESSL 3.00 §4.3 and errors S0050-S0052.
+    /// have initializers"); ESSL 3.00 §4.3 and errors S0050-S0052; GLSL 1.10 §4.3.2
+    /// and GLSL 4.60 §4.3.2 "Constant Qualifier" (a `const` variable must be
+    /// initialized in its declaration).
     pub static STORAGE_INITIALIZER = {
         code: "GL0242",
         name: "storage-initializer",
@@ -58,6 +63,17 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let uniforms = builtins().feature("uniform-initializers", &target);
     // GL_EXT_null_initializer: `{}` zero-fills `shared` variables too.
     let null_initializers = builtins().feature("null-initializer", &target);
+    for &span in &placement.uninitialized_consts {
+        out.push(
+            Diagnostic::new(
+                &STORAGE_INITIALIZER,
+                span,
+                "a `const` variable without an initializer",
+            )
+            .note("a `const` variable gets its value only from its declaration, so it must have an initializer")
+            .help("give it its value in the declaration, or drop `const`"),
+        );
+    }
     for &(span, storage, null) in &placement.initialized_storage {
         let forbidden = match storage {
             StorageKind::Shared if null && null_initializers => false,

@@ -8,7 +8,9 @@ declare_rule! {
     /// Reports an operator applied to operand types it has no form for: vectors of
     /// different sizes, a matrix and a vector whose sizes do not match, a relational
     /// operator on vectors, a logical operator on non-`bool`s, a bitwise operator on
-    /// floats, or mixed types GLSL ES will not convert.
+    /// floats, mixed types GLSL ES will not convert, or `==`/`!=` on opaque
+    /// values (samplers, images, atomic counters) or structures and arrays that
+    /// hold them (GLSL 4.60 §4.1.7: opaque variables are not operands).
     ///
     /// ## Why is this bad?
     /// The specification defines each operator for certain operand types only;

@@ -9,7 +9,8 @@ declare_rule! {
     /// `case` value that appears twice, a second `default` label, and a last
     /// label with no statement after it (GLSL 1.30–4.30, 4.60 and GLSL ES:
     /// the `switch-final-label-statement` rows of `rules/language.toml`;
-    /// GLSL 4.40 and 4.50 dropped that rule).
+    /// GLSL 4.40 and 4.50 dropped that rule), and a `switch` where the word is
+    /// only reserved (GLSL 1.10, 1.20 and ESSL 1.00; `rules/keywords.toml`).
     ///
     /// ## Why is this bad?
     /// The specification makes each of these a compile error: the selector must
