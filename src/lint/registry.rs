@@ -106,8 +106,8 @@ use super::types::{
     invalid_operands::INVALID_OPERANDS, invalid_switch::INVALID_SWITCH,
     lossy_conversion::LOSSY_CONVERSION, memory_access::MEMORY_ACCESS,
     no_matching_overload::NO_MATCHING_OVERLOAD, non_constant_initializer::NON_CONSTANT_INITIALIZER,
-    read_only_assignment::READ_ONLY_ASSIGNMENT, type_mismatch::TYPE_MISMATCH,
-    unsized_array_use::UNSIZED_ARRAY_USE,
+    opaque_array_index::OPAQUE_ARRAY_INDEX, read_only_assignment::READ_ONLY_ASSIGNMENT,
+    type_mismatch::TYPE_MISMATCH, unsized_array_use::UNSIZED_ARRAY_USE,
 };
 use super::uniformity::{
     divergent_emit::DIVERGENT_EMIT, divergent_patch_write::DIVERGENT_PATCH_WRITE,
@@ -187,6 +187,7 @@ pub static RULES: &[&Rule] = &[
     &RECURSION,
     &READ_ONLY_ASSIGNMENT,
     &INVALID_SWITCH,
+    &OPAQUE_ARRAY_INDEX,
     &MISSING_SAMPLER_PRECISION,
     &NON_CONSTANT_INITIALIZER,
     &INVALID_LAYOUT_QUALIFIER,

@@ -26,6 +26,9 @@ pub enum ProblemKind {
     Member,
     /// A constant index outside a vector, matrix or sized array.
     Index,
+    /// An array of samplers or images indexed by a non-constant expression
+    /// where the version allows only constant indices.
+    OpaqueIndex,
     /// An array declared with a size that is not positive.
     ArraySize,
     /// A call no declared overload of a user function accepts.
@@ -146,6 +149,9 @@ fn run(
         final_label_needs_statement: target
             .is_some_and(|t| builtins().feature("switch-final-label-statement", t)),
         opaque_values: target.is_some_and(|t| builtins().feature("opaque-variables", t)),
+        // Without a target (tests of the typer alone) nothing is reported.
+        dynamic_opaque_indexing: target
+            .is_none_or(|t| builtins().feature("dynamic-opaque-indexing", t)),
         problems: Vec::new(),
         return_type: None,
         constants: HashMap::new(),
@@ -436,6 +442,9 @@ struct Checker<'a> {
     final_label_needs_statement: bool,
     /// Samplers and images are values (bindless texture).
     opaque_values: bool,
+    /// Arrays of samplers and images may be indexed by non-constant
+    /// (dynamically uniform) expressions.
+    dynamic_opaque_indexing: bool,
     /// Function names have a name space of their own (GLSL 1.10; the
     /// `shared-function-namespace` row absent); false without a target.
     separate_function_names: bool,
@@ -1760,7 +1769,22 @@ impl Checker<'_> {
     fn bracket(&mut self, base: &ast::Expr, index: &ast::Expr) -> Ty {
         let ty = self.expr(base);
         self.expr(index);
-        let constant = self.constness(index).value().and_then(Value::integer);
+        let constness = self.constness(index);
+        if let (Ty::Array(element, _), consteval::Const::NotConstant { span, why }) =
+            (&ty, &constness)
+        {
+            let opaque = matches!(&**element, Ty::Opaque(name) if name != "atomic_uint");
+            if opaque && !self.dynamic_opaque_indexing {
+                self.problems.push(TypeProblem {
+                    kind: ProblemKind::OpaqueIndex,
+                    span: node_span(index),
+                    message: format!("an array of `{element}` indexed by a non-constant expression"),
+                    note: Some("in this version arrays of samplers and images may only be indexed by constant integral expressions".into()),
+                    label: Some((*span, why.clone())),
+                });
+            }
+        }
+        let constant = constness.value().and_then(Value::integer);
         let size = match &ty {
             Ty::Vector(_, n) => Some(*n as i64),
             Ty::Matrix(columns, _) => Some(*columns as i64),
@@ -2245,7 +2269,7 @@ impl Checker<'_> {
     fn written_arguments(&mut self, function: &ast::FunIdentifier, arguments: &[ast::Expr]) {
         let written = self.argument_directions(function, arguments.len(), |(_, writes)| writes);
         for (argument, writes) in arguments.iter().zip(written) {
-            if writes && matches!(argument.content, ast::ExprData::Variable(_)) {
+            if writes {
                 self.check_lvalue(argument);
             }
         }
@@ -2377,7 +2401,24 @@ impl Checker<'_> {
                     }
                     return;
                 }
-                _ => return,
+                other => {
+                    let what = match other {
+                        ast::ExprData::IntConst(_)
+                        | ast::ExprData::UIntConst(_)
+                        | ast::ExprData::BoolConst(_)
+                        | ast::ExprData::FloatConst(_)
+                        | ast::ExprData::DoubleConst(_) => "a literal",
+                        ast::ExprData::FunCall(..) => "the result of a call or constructor",
+                        _ => "the result of an operator",
+                    };
+                    self.problem(
+                        ProblemKind::ReadOnly,
+                        node_span(current),
+                        format!("cannot assign to {what}: it is not an l-value"),
+                        Some("only variables, their elements, members and swizzles can be written, and passed to `out` and `inout` parameters".into()),
+                    );
+                    return;
+                }
             }
         }
     }

@@ -12,6 +12,7 @@ pub mod lossy_conversion;
 pub mod memory_access;
 pub mod no_matching_overload;
 pub mod non_constant_initializer;
+pub mod opaque_array_index;
 pub mod read_only_assignment;
 pub mod type_mismatch;
 pub mod unsized_array_use;

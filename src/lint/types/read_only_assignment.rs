@@ -7,8 +7,10 @@ declare_rule! {
     /// ## What it does
     /// Reports a write (`=`, a compound assignment, `++`, `--`) to something that
     /// cannot be written: a `const`, a `uniform`, a stage input or `attribute`, a
-    /// builtin input such as `gl_FragCoord`, a `const` parameter, or a swizzle
-    /// that names a component twice (`v.xx = ...`).
+    /// builtin input such as `gl_FragCoord`, a `const` parameter, a swizzle
+    /// that names a component twice (`v.xx = ...`), or what is no variable at
+    /// all: a literal, an operator's or a call's result. Passing any of these
+    /// to an `out` or `inout` parameter counts as a write.
     ///
     /// ## Why is this bad?
     /// These are not l-values; the specification makes writing them a compile error.
