@@ -89,30 +89,48 @@ impl Shape {
     }
 }
 
-fn is_structure(ty: &Ty, resolution: &Resolution) -> bool {
-    matches!(ty, Ty::Named(name) if resolution.members.contains_key(name))
+/// The shader's structure types (`Resolution::members` also holds interface
+/// blocks, which are no structures: an array of blocks is an interface).
+struct Structures<'a> {
+    names: std::collections::HashSet<&'a str>,
+    resolution: &'a Resolution,
 }
 
-/// The first forbidden shape of a stage-to-stage input or output.
-fn varying_shape(ty: &Ty, resolution: &Resolution) -> Option<Shape> {
-    match ty {
-        Ty::Array(element, _) if is_structure(element, resolution) => {
-            Some(Shape::ArrayOfStructures)
-        }
-        Ty::Named(name) => resolution
-            .members
-            .get(name)?
+impl<'a> Structures<'a> {
+    fn of(resolution: &'a Resolution) -> Structures<'a> {
+        let names = resolution
+            .symbols
             .iter()
-            .find_map(|(_, member)| {
-                if matches!(member, Ty::Array(..)) {
-                    Some(Shape::StructureWithArray)
-                } else if is_structure(member, resolution) {
-                    Some(Shape::StructureWithStructure)
-                } else {
-                    None
-                }
-            }),
-        _ => None,
+            .filter(|s| s.kind == SymbolKind::Struct)
+            .map(|s| s.name.as_str())
+            .collect();
+        Structures { names, resolution }
+    }
+
+    fn is_structure(&self, ty: &Ty) -> bool {
+        matches!(ty, Ty::Named(name) if self.names.contains(name.as_str()))
+    }
+
+    /// The first forbidden shape of a stage-to-stage input or output.
+    fn varying_shape(&self, ty: &Ty) -> Option<Shape> {
+        match ty {
+            Ty::Array(element, _) if self.is_structure(element) => Some(Shape::ArrayOfStructures),
+            Ty::Named(name) if self.is_structure(ty) => self
+                .resolution
+                .members
+                .get(name)?
+                .iter()
+                .find_map(|(_, member)| {
+                    if matches!(member, Ty::Array(..)) {
+                        Some(Shape::StructureWithArray)
+                    } else if self.is_structure(member) {
+                        Some(Shape::StructureWithStructure)
+                    } else {
+                        None
+                    }
+                }),
+            _ => None,
+        }
     }
 }
 
@@ -136,6 +154,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let varyings = builtins().feature("es-varying-shapes", &target);
     let outputs = builtins().feature("es-fragment-output-shapes", &target);
     let fragment = stage == Stage::Fragment;
+    let structures = Structures::of(resolution);
     for (index, symbol) in resolution.symbols.iter().enumerate() {
         if symbol.kind != SymbolKind::Variable || symbol.depth > 0 {
             continue;
@@ -168,7 +187,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             )
         } else if (input || output) && varyings {
             (
-                varying_shape(ty, resolution),
+                structures.varying_shape(ty),
                 if output { "stage output" } else { "stage input" },
                 "stage inputs and outputs cannot be, or hold, an array of structures, a structure holding an array, or a structure holding a structure",
             )
