@@ -149,6 +149,7 @@ fn run(
         final_label_needs_statement: target
             .is_some_and(|t| builtins().feature("switch-final-label-statement", t)),
         opaque_values: target.is_some_and(|t| builtins().feature("opaque-variables", t)),
+        reported_increment: None,
         // Without a target (tests of the typer alone) nothing is reported.
         dynamic_opaque_indexing: target
             .is_none_or(|t| builtins().feature("dynamic-opaque-indexing", t)),
@@ -442,6 +443,8 @@ struct Checker<'a> {
     final_label_needs_statement: bool,
     /// Samplers and images are values (bindless texture).
     opaque_values: bool,
+    /// The `++`/`--` inside a chain already reported as no l-value.
+    reported_increment: Option<NodeId>,
     /// Arrays of samplers and images may be indexed by non-constant
     /// (dynamically uniform) expressions.
     dynamic_opaque_indexing: bool,
@@ -1172,13 +1175,13 @@ impl Checker<'_> {
             ast::ExprData::DoubleConst(_) => Ty::Scalar(Base::Double),
             ast::ExprData::Unary(op, operand) => {
                 if matches!(op.content, ast::UnaryOpData::Inc | ast::UnaryOpData::Dec) {
-                    self.check_lvalue(operand);
+                    self.increment_target(expr, operand);
                 }
                 let ty = self.expr(operand);
                 self.unary(expr, &op.content, ty)
             }
             ast::ExprData::PostInc(operand) | ast::ExprData::PostDec(operand) => {
-                self.check_lvalue(operand);
+                self.increment_target(expr, operand);
                 let ty = self.expr(operand);
                 let op = if matches!(expr.content, ast::ExprData::PostInc(_)) {
                     ast::UnaryOpData::Inc
@@ -2316,6 +2319,25 @@ impl Checker<'_> {
                     })
                     .collect()
             }
+        }
+    }
+
+    /// Checks the operand of `++`/`--`. A chain of them (`----x`) is reported
+    /// once, at the outermost: each inner result is no l-value either, and a
+    /// problem for each would grow with the nesting.
+    fn increment_target(&mut self, expr: &ast::Expr, operand: &ast::Expr) {
+        let nested = matches!(
+            &operand.content,
+            ast::ExprData::PostInc(_) | ast::ExprData::PostDec(_)
+        ) || matches!(&operand.content, ast::ExprData::Unary(op, _)
+            if matches!(op.content, ast::UnaryOpData::Inc | ast::UnaryOpData::Dec));
+        if self.reported_increment == Some(NodeId::of(expr)) {
+            self.reported_increment = nested.then(|| NodeId::of(operand));
+            return;
+        }
+        self.check_lvalue(operand);
+        if nested {
+            self.reported_increment = Some(NodeId::of(operand));
         }
     }
 
