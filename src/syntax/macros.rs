@@ -85,6 +85,9 @@ impl<'a> Expansions<'a> {
         }
         let text = &self.sources.get(span.file).text;
         let (start, end) = (span.start as usize, (span.end as usize).min(text.len()));
+        if !text.is_char_boundary(start) {
+            return false;
+        }
         // Every identifier the edit touches, and the one it starts inside.
         let mut from = start;
         while from > 0 && text[..from].ends_with(is_identifier_char) {
