@@ -132,6 +132,25 @@ pub struct TypeUse {
 }
 
 impl Resolution {
+    /// The opaque type a type is or holds, if any: through arrays and the
+    /// shader's structures and blocks (sixteen levels deep at most).
+    pub fn opaque_in(&self, ty: &Ty) -> Option<String> {
+        self.opaque_within(ty, 0)
+    }
+
+    fn opaque_within(&self, ty: &Ty, depth: usize) -> Option<String> {
+        match ty {
+            Ty::Opaque(name) => Some(name.clone()),
+            Ty::Array(element, _) => self.opaque_within(element, depth),
+            Ty::Named(name) if depth < 16 => self
+                .members
+                .get(name)?
+                .iter()
+                .find_map(|(_, member)| self.opaque_within(member, depth + 1)),
+            _ => None,
+        }
+    }
+
     /// The symbol a variable use refers to, when the shader declares it.
     pub fn symbol_used<T: lang_util::NodeContent>(
         &self,

@@ -2479,21 +2479,6 @@ impl Checker<'_> {
         }
     }
 
-    /// Whether a type is, or holds, an opaque type (through arrays and the
-    /// shader's structures).
-    fn holds_opaque(&self, ty: &Ty, depth: usize) -> bool {
-        match ty {
-            Ty::Opaque(_) => true,
-            Ty::Array(element, _) => self.holds_opaque(element, depth),
-            Ty::Named(name) if depth < 16 => {
-                self.resolution.members.get(name).is_some_and(|members| {
-                    members.iter().any(|(_, m)| self.holds_opaque(m, depth + 1))
-                })
-            }
-            _ => false,
-        }
-    }
-
     fn binary(&mut self, expr: &ast::Expr, op: &ast::BinaryOpData, l: Ty, r: Ty) -> Ty {
         use ast::BinaryOpData as B;
         let symbol = binary_symbol(op);
@@ -2555,7 +2540,10 @@ impl Checker<'_> {
                 Ty::Scalar(Base::Bool)
             }
             B::Equal | B::NonEqual => {
-                if !self.opaque_values && (self.holds_opaque(&l, 0) || self.holds_opaque(&r, 0)) {
+                if !self.opaque_values
+                    && (self.resolution.opaque_in(&l).is_some()
+                        || self.resolution.opaque_in(&r).is_some())
+                {
                     return operands(
                         self,
                         Some("opaque values (samplers, images, atomic counters) and structures or arrays holding them are not operands of any operator".into()),

@@ -2,8 +2,7 @@ use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
 use crate::sema::qualifiers::Storage;
-use crate::sema::resolve::{node_span, Resolution, SymbolKind};
-use crate::sema::types::Ty;
+use crate::sema::resolve::{node_span, SymbolKind};
 use crate::syntax::ast;
 
 declare_rule! {
@@ -59,20 +58,6 @@ declare_rule! {
     }
 }
 
-/// The opaque type a type holds, if any (through arrays and the shader's structures).
-fn opaque_in(ty: &Ty, resolution: &Resolution, depth: usize) -> Option<String> {
-    match ty {
-        Ty::Opaque(name) => Some(name.clone()),
-        Ty::Array(element, _) => opaque_in(element, resolution, depth),
-        Ty::Named(name) if depth < 16 => resolution
-            .members
-            .get(name)?
-            .iter()
-            .find_map(|(_, member)| opaque_in(member, resolution, depth + 1)),
-        _ => None,
-    }
-}
-
 fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let (Some(unit), Some(resolution)) = (&context.parse.unit, context.resolution) else {
         return;
@@ -85,7 +70,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         if symbol.kind != SymbolKind::Variable {
             continue;
         }
-        let Some(opaque) = opaque_in(&symbol.ty, resolution, 0) else {
+        let Some(opaque) = resolution.opaque_in(&symbol.ty) else {
             continue;
         };
         let storage = resolution.storage.get(&index).copied();
@@ -152,7 +137,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             if let Some(array) = array {
                 ty = crate::sema::types::with_array(ty, array);
             }
-            if let Some(opaque) = opaque_in(&ty, resolution, 0).filter(|o| !lifted(o)) {
+            if let Some(opaque) = resolution.opaque_in(&ty).filter(|o| !lifted(o)) {
                 out.push(
                     Diagnostic::new(
                         &OPAQUE_STORAGE,
