@@ -66,10 +66,11 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let extensions = &context.enabled_extensions;
     let target = super::target(context, extensions);
     let tables = builtins();
-    // One report per type name: the first place it is used.
-    let mut reported = std::collections::HashSet::new();
+    // Each type name is judged once, at the first place it is used: a shader
+    // names `vec4` hundreds of times, and the table is looked up by scan.
+    let mut judged = std::collections::HashSet::new();
     for used in &resolution.builtin_types {
-        if reported.contains(used.name.as_str()) {
+        if !judged.insert(used.name.as_str()) {
             continue;
         }
         let Lookup::Unavailable(reasons) = tables.type_lookup(&used.name, &target) else {
@@ -78,7 +79,6 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         if super::extension_may_provide(Some(&reasons), extensions) {
             continue;
         }
-        reported.insert(used.name.as_str());
         let mut diagnostic = super::not_available(
             &TYPE_NOT_AVAILABLE,
             used.span,
