@@ -99,6 +99,7 @@ pub fn cost_of_checked(
     let analysis = crate::flow::uniformity::analyse(unit, &resolution, &parsed.renames, true);
     let uniform = crate::flow::branch_uniformity(unit, &analysis);
     let dead = crate::sema::dead::analyse(unit, &resolution, &parsed.renames);
+    let calls = crate::sema::calls::call_graph(unit, &parsed.renames);
     let cost = crate::flow::cost::analyse(
         unit,
         &resolution,
@@ -109,6 +110,7 @@ pub fn cost_of_checked(
             uniform: &|node| uniform.get(&node).map(|u| u.is_none()),
             loops_once,
             dead: &dead.statements,
+            calls: &calls,
         },
     );
     let source = first.sources.main().clone();

@@ -5,7 +5,7 @@
 //! of every branch that may diverge, the worse side of every uniform one).
 //! Produces data; the rules and `glint cost` report it.
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::{BTreeMap, HashMap, HashSet};
 use std::sync::OnceLock;
 
 use serde::Deserialize;
@@ -320,7 +320,7 @@ struct Walker<'a> {
     definitions: HashMap<String, &'a ast::FunctionDefinition>,
     memo: HashMap<String, (PathCost, bool)>,
     /// The functions being costed (a recursion guard).
-    active: Vec<String>,
+    active: HashSet<String>,
     function: String,
     multiplier: f64,
     divergent_depth: usize,
@@ -644,18 +644,65 @@ impl<'a> Walker<'a> {
             self.unknown_trips |= unknown;
             return cost;
         }
-        if self.active.iter().any(|a| a == name) {
+        if self.active.contains(name) {
             return PathCost::default();
         }
+        self.evaluate(name, definition)
+    }
+
+    /// Costs the functions `root` reaches, each after the functions it calls
+    /// (a depth-first walk of the call graph with its own stack), so that
+    /// `call` finds every callee costed: a chain of a thousand calls is a
+    /// loop here, not a thousand nested walks. A call back into a function
+    /// on the stack (recursion, itself an error) costs nothing, as in `call`.
+    fn callees_first(&mut self, root: &str, calls: &crate::sema::calls::CallGraph) {
+        if self.memo.contains_key(root) {
+            return;
+        }
+        let mut stack: Vec<(&str, usize)> = vec![(root, 0)];
+        self.active.clear();
+        self.active.insert(root.to_owned());
+        while let Some(&(name, next)) = stack.last() {
+            let edges = calls.get(name).map_or(&[][..], Vec::as_slice);
+            if let Some((callee, _)) = edges.get(next) {
+                if let Some(top) = stack.last_mut() {
+                    top.1 += 1;
+                }
+                let callee = callee.as_str();
+                if !self.memo.contains_key(callee)
+                    && self.definitions.contains_key(callee)
+                    && self.active.insert(callee.to_owned())
+                {
+                    stack.push((callee, 0));
+                }
+                continue;
+            }
+            stack.pop();
+            if name == root {
+                // The caller's own walk (in `analyse`) records its branches.
+                break;
+            }
+            // The functions still on the stack are its callers.
+            self.active.remove(name);
+            if let Some(definition) = self.definitions.get(name).copied() {
+                self.evaluate(name, definition);
+            }
+        }
+        self.active.clear();
+    }
+
+    /// Costs a user function's body once, as a callee (nothing recorded), and
+    /// keeps the result for every later call.
+    fn evaluate(&mut self, name: &str, definition: &'a ast::FunctionDefinition) -> PathCost {
         let saved = (
             std::mem::replace(&mut self.function, name.to_owned()),
             std::mem::replace(&mut self.multiplier, 1.0),
             std::mem::replace(&mut self.unknown_trips, false),
             std::mem::replace(&mut self.recording, false),
         );
-        self.active.push(name.to_owned());
+        self.active.insert(name.to_owned());
         let cost = self.list(&definition.statement.statement_list);
-        self.active.pop();
+        self.active.remove(name);
         let unknown = self.unknown_trips;
         self.memo.insert(name.to_owned(), (cost, unknown));
         (
@@ -1055,6 +1102,9 @@ pub struct Options<'a> {
     pub loops_once: bool,
     /// Statements that only compute dead values (`sema::dead`): free.
     pub dead: &'a NodeSet,
+    /// The shader's call graph (`sema::calls`): callees are costed before
+    /// their callers, so no walk recurses from a call into its callee.
+    pub calls: &'a crate::sema::calls::CallGraph,
 }
 
 /// Costs every function of a shader for a profile; `uniform` says, for a
@@ -1073,6 +1123,7 @@ pub fn analyse(
         uniform,
         loops_once,
         dead,
+        calls,
     } = *options;
     let mut definitions = HashMap::new();
     let mut order = Vec::new();
@@ -1094,7 +1145,7 @@ pub fn analyse(
         width: f64::from(profile.width.max(1)),
         definitions,
         memo: HashMap::new(),
-        active: Vec::new(),
+        active: HashSet::new(),
         function: String::new(),
         multiplier: 1.0,
         divergent_depth: 0,
@@ -1114,11 +1165,12 @@ pub fn analyse(
     let mut costs = Vec::new();
     for (name, span) in &order {
         let definition = walker.definitions[name];
+        walker.callees_first(name, calls);
         walker.function = name.clone();
         walker.multiplier = 1.0;
         walker.unknown_trips = false;
         walker.recording = true;
-        walker.active = vec![name.clone()];
+        walker.active = HashSet::from([name.clone()]);
         let cost = walker.list(&definition.statement.statement_list);
         costs.push(FunctionCost {
             name: name.clone(),

@@ -215,6 +215,7 @@ impl LintContext<'_> {
                     .or_else(|| crate::flow::cost::profiles().first())?;
                 let uniformity = crate::flow::branch_uniformity(unit, self.uniformity()?);
                 let dead = self.dead()?;
+                let calls = self.call_graph()?;
                 let cost = crate::flow::cost::analyse(
                     unit,
                     resolution,
@@ -225,6 +226,7 @@ impl LintContext<'_> {
                         uniform: &|node| uniformity.get(&node).map(Option::is_none),
                         loops_once: false,
                         dead: &dead.statements,
+                        calls,
                     },
                 );
                 Some(Costing { cost, uniformity })

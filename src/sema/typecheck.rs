@@ -153,6 +153,7 @@ fn run(
         // Without a target (tests of the typer alone) nothing is reported.
         dynamic_opaque_indexing: target
             .is_none_or(|t| builtins().feature("dynamic-opaque-indexing", t)),
+        scalar_swizzle: target.is_none_or(|t| builtins().feature("scalar-swizzle", t)),
         problems: Vec::new(),
         return_type: None,
         constants: HashMap::new(),
@@ -448,6 +449,9 @@ struct Checker<'a> {
     /// Arrays of samplers and images may be indexed by non-constant
     /// (dynamically uniform) expressions.
     dynamic_opaque_indexing: bool,
+    /// Whether component selection applies to scalars (`f.xx`), GLSL 4.20's
+    /// addition (the `scalar-swizzle` row).
+    scalar_swizzle: bool,
     /// Function names have a name space of their own (GLSL 1.10; the
     /// `shared-function-namespace` row absent); false without a target.
     separate_function_names: bool,
@@ -593,6 +597,34 @@ impl Checker<'_> {
                 }
                 result
             }
+        }
+    }
+
+    /// Why the target lacks the `rules/language.toml` feature `name`, said of
+    /// `what`: the version that brings it and the extensions that do.
+    fn missing_note(&self, name: &str, what: &str) -> String {
+        let Some(target) = self.target else {
+            return format!("{what} are not available here");
+        };
+        let (reasons, mut extensions) = builtins().feature_missing(name, target);
+        extensions.sort();
+        extensions.dedup();
+        let family = if self.es { " es" } else { "" };
+        let from = reasons.iter().find_map(|r| match r {
+            super::builtins::Missing::TooOld { from } => Some(*from),
+            _ => None,
+        });
+        let mut ways: Vec<String> = from
+            .map(|v| format!("`#version {v}{family}`"))
+            .into_iter()
+            .collect();
+        if !self.es {
+            ways.extend(extensions.iter().map(|e| format!("`#extension {e} : enable`")));
+        }
+        if ways.is_empty() {
+            format!("{what} are not part of {}", if self.es { "ESSL" } else { "this version" })
+        } else {
+            format!("{what} need {}", ways.join(" or "))
         }
     }
 
@@ -1222,6 +1254,27 @@ impl Checker<'_> {
                             Ty::Unknown
                         }
                     },
+                    Ty::Scalar(b) if self.scalar_swizzle => match swizzle(*b, 1, &field_name) {
+                        Ok(result) => result,
+                        Err(why) => {
+                            self.problem(
+                                ProblemKind::Member,
+                                node_span(field),
+                                format!("`.{field_name}` is not a swizzle of `{ty}`"),
+                                Some(why),
+                            );
+                            Ty::Unknown
+                        }
+                    },
+                    Ty::Scalar(_) => {
+                        self.problem(
+                            ProblemKind::Member,
+                            node_span(field),
+                            format!("`.{field_name}` selects components of a scalar `{ty}`"),
+                            Some(self.missing_note("scalar-swizzle", "swizzles of scalars")),
+                        );
+                        Ty::Unknown
+                    }
                     Ty::Opaque(name) => {
                         self.problem(
                             ProblemKind::Member,

@@ -108,6 +108,7 @@ fn shader_cost(shader: &ProgramShader) -> Option<crate::flow::cost::ShaderCost> 
     );
     let profile = crate::flow::cost::profiles().first()?;
     let dead = crate::sema::ids::NodeSet::default();
+    let calls = crate::sema::calls::call_graph(&shader.unit, &shader.renames);
     Some(crate::flow::cost::analyse(
         &shader.unit,
         &shader.resolution,
@@ -118,6 +119,7 @@ fn shader_cost(shader: &ProgramShader) -> Option<crate::flow::cost::ShaderCost> 
             uniform: &|_| None,
             loops_once: false,
             dead: &dead,
+            calls: &calls,
         },
     ))
 }

@@ -7,7 +7,9 @@ declare_rule! {
     /// ## What it does
     /// Reports a swizzle that selects components a vector does not have (`.z` of a
     /// `vec2`), mixes component sets (`.xg`), or has more than four components,
-    /// and a member a struct or block does not declare.
+    /// a swizzle of a scalar (`f.xx`) where the version has none (before GLSL
+    /// 4.20 without `GL_ARB_shading_language_420pack`, and in every ESSL
+    /// version), and a member a struct or block does not declare.
     ///
     /// ## Why is this bad?
     /// The specification makes each of these a compile error.
@@ -29,7 +31,8 @@ declare_rule! {
     /// ```
     ///
     /// ## References
-    /// GLSL 4.60 §5.5 "Vector and Scalar Components and Length" and §5.7 "Structure and Array Operations".
+    /// GLSL 4.60 §5.5 "Vector and Scalar Components and Length" and §5.7 "Structure and Array Operations";
+    /// GLSL 4.20 §1.2.1 ("Allow swizzle operations on scalars"); ESSL 3.20 §5.5.
     pub static INVALID_MEMBER = {
         code: "GL0212",
         name: "invalid-member",
