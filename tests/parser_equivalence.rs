@@ -41,7 +41,10 @@ fn difference(path: &std::path::Path, settings: &Settings) -> Option<String> {
         stage: None,
     };
     let reference = with_parser(ParserChoice::GlslLang, || parse_output(&input, settings));
-    let descent = with_parser(ParserChoice::DescentOnly, || parse_output(&input, settings));
+    let (descent, beyond) = with_parser(ParserChoice::DescentOnly, || {
+        let output = parse_output(&input, settings);
+        (output, glint::syntax::descent::went_beyond_glsl_lang())
+    });
     let (reference_tree, reference_errors) = outcome(&reference);
     let (descent_tree, descent_errors) = outcome(&descent);
     if reference.errors.is_empty() {
@@ -67,8 +70,10 @@ fn difference(path: &std::path::Path, settings: &Settings) -> Option<String> {
         return None;
     }
     // glsl-lang met an error (or an error came before the parse): the descent
-    // parser must not build a tree with fewer errors.
+    // parser must not build a tree with fewer errors, unless it took a piece
+    // of GLSL's grammar that glsl-lang's lacks.
     if descent.unit.is_some()
+        && !beyond
         && (descent_errors != reference_errors || descent_tree != reference_tree)
     {
         return Some(format!(

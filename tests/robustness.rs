@@ -628,16 +628,16 @@ fn item_8_memory_stays_bounded_on_pathological_inputs() {
         // Refused from a scan of the text before glsl-lang builds its tree
         // (`limits::longest_operator_chain`); 97× before that.
         ("sum.vert", sum_of_terms(300_000), 30),
-        // FIXME(issue 15 item 8): about 280× today (17 MB above the baseline
-        // for 60 KB, debug build). Measured with heaptrack: the heap peaks at
-        // 7.5 MB, of which glsl-lang's tree and parser take about 4.6 MB
-        // (some 70 bytes a source byte for many small functions, before any
-        // analysis); the other ~10 MB are stack pages, touched by
-        // `flow::cost::Walker::call`, which recurses into each callee, one
-        // level per call along the 1,000-function chain. Fix: cost functions
-        // callee-first in the call graph's order (no recursion), then a
-        // tree lighter than glsl-lang's for what the passes keep.
-        ("cycle.frag", mutual_recursion(1_000), 450),
+        // FIXME(issue 15 item 8): about 96× in a debug build (6 MB above the
+        // baseline, counted against the 64 KiB floor), from 280× before the
+        // cost model stopped recursing from each call into its callee (it
+        // now costs callees first, along the call graph, with its own
+        // stack). What is left is heap: glsl-lang's tree alone is about 30
+        // bytes a source byte for many small functions (measured with
+        // heaptrack on 10,000 of them), and resolution and uniformity add as
+        // much again. 30× needs a tree lighter than glsl-lang's for what the
+        // passes keep.
+        ("cycle.frag", mutual_recursion(1_000), 150),
     ];
     let diamond = include_diamond(20);
     for level in 0..=20 {

@@ -90,6 +90,10 @@ pub struct Resolution {
     /// Every resolved use with where it is written, in tree order: for position
     /// queries (an editor's hover and go-to-definition), never for facts.
     pub use_sites: Vec<(Span, usize)>,
+    /// Type names (in a declaration or a constructor) whose innermost
+    /// declaration in scope is a variable or parameter of an inner scope that
+    /// hides the structure (GLSL 4.60 §4.2.2), with that symbol.
+    pub hidden_types: Vec<(Span, usize)>,
     /// (earlier, later) symbol indices of an array declared without a size and
     /// declared again in the same scope (GLSL 4.60 §4.1.9).
     pub redeclared_arrays: Vec<(usize, usize)>,
@@ -693,8 +697,14 @@ impl Resolver<'_> {
             ast::TypeSpecifierNonArrayData::Struct(_) => None,
             // A name the tables know that no user structure declares.
             ast::TypeSpecifierNonArrayData::TypeName(name) => {
-                let declared = self.lookup(&name.0).is_some();
-                (!declared).then(|| name.0.to_string())
+                let found = self.lookup_index(&name.0);
+                if let Some((kind, index)) = found {
+                    // A function of the name may be a subroutine type.
+                    if matches!(kind, SymbolKind::Variable | SymbolKind::Parameter) {
+                        self.out.hidden_types.push((node_span(name), index));
+                    }
+                }
+                found.is_none().then(|| name.0.to_string())
             }
             _ => {
                 let mut text = String::new();

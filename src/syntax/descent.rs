@@ -3,8 +3,14 @@
 //! glsl-lang's lexer, node for node and span for span, several times faster than
 //! glsl-lang's LALR parser and with far less memory.
 //!
-//! It accepts exactly the language of glsl-lang 0.8.1's grammar
-//! (`parser.lalrpop`), and reproduces that parser's side effects on the shared
+//! It accepts the language of glsl-lang 0.8.1's grammar (`parser.lalrpop`)
+//! plus three things of GLSL's own grammar that glsl-lang lacks, each built
+//! from glsl-lang's node types: `invariant a, b;` (one `Invariant` declaration
+//! per name), `invariant` among the other qualifiers in any place
+//! (`single_type_qualifier`; the order is judged by `invalid-qualifier-use`),
+//! and a structure's name used as a name where a type cannot stand (a member,
+//! variable or parameter that hides it: `struct S { vec4 S; }`, `foo foo;`,
+//! `s.S`, `Name = …`). It reproduces that parser's side effects on the shared
 //! `ParseContext` at the same token: a struct's name becomes a type name, and a
 //! function prototype's name goes to the type-table policy, after the token that
 //! follows the construct has been lexed (the LALR parser reduces only with its
@@ -26,6 +32,23 @@ use lang_util::position::LexerPosition;
 /// whose stack does not grow with nesting. Real shaders stay far below.
 pub const MAX_DEPTH: usize = 1_000;
 
+thread_local! {
+    /// Whether the last parse on this thread built a construct of GLSL's
+    /// grammar that glsl-lang's lacks (see the module header): the
+    /// equivalence test's licence for a file glsl-lang rejects.
+    static BEYOND_GLSL_LANG: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Whether the last [`parse_translation_unit`] on this thread took one of
+/// the constructs of GLSL's grammar that glsl-lang's parser lacks.
+pub fn went_beyond_glsl_lang() -> bool {
+    BEYOND_GLSL_LANG.with(std::cell::Cell::get)
+}
+
+fn beyond_glsl_lang() {
+    BEYOND_GLSL_LANG.with(|flag| flag.set(true));
+}
+
 /// The parser gave up; glsl-lang's parser decides.
 #[derive(Debug)]
 pub struct GiveUp;
@@ -42,6 +65,7 @@ pub fn parse_translation_unit<I, E>(
 where
     I: Iterator<Item = Result<Item, E>>,
 {
+    BEYOND_GLSL_LANG.with(|flag| flag.set(false));
     let mut parser = Parser {
         tokens,
         context,
@@ -71,6 +95,10 @@ struct Parser<'c, I> {
 enum DeclarationOrDefinition {
     Declaration(ast::Declaration),
     Definition(ast::FunctionDefinition),
+    /// `invariant a, b, c;`: one `Invariant` declaration per name, each
+    /// spanning the whole list (glsl-lang's tree has one name per
+    /// declaration). Only at file scope, where `invariant` may stand.
+    Invariants(Vec<ast::Declaration>),
 }
 
 /// `items` without spare capacity: a vector grown by pushes keeps room for
@@ -479,16 +507,38 @@ where
         result
     }
 
+    /// A name. A struct's name is lexed as a type name everywhere after its
+    /// declaration, but GLSL lets a variable, member or parameter of an inner
+    /// scope take it (`foo foo;`, `struct S { vec4 S; }`, `s.S`): where only a
+    /// name can stand, a type name is one.
     fn identifier(&mut self) -> R<ast::Identifier> {
         let start = self.start()?;
         match self.bump()? {
             (_, Token::Identifier(name), _) => self.node(ast::IdentifierData(name), start),
+            (_, Token::TypeName(name), _) if self.context.is_type_name(&name) => {
+                beyond_glsl_lang();
+                self.node(ast::IdentifierData(name), start)
+            }
             _ => Err(GiveUp),
         }
     }
 
+    /// Whether the lookahead is a user structure's name (an extension's
+    /// builtin type, `float16_t`, is lexed as a type name too, and names
+    /// nothing else).
+    fn at_struct_name(&mut self) -> R<bool> {
+        let context = self.context;
+        Ok(matches!(self.peek()?, Some(Token::TypeName(name)) if context.is_type_name(name)))
+    }
+
     fn at_identifier(&mut self) -> R<bool> {
         Ok(matches!(self.peek()?, Some(Token::Identifier(_))))
+    }
+
+    /// Whether a declarator's name follows (after a type, where a type name
+    /// can only be a name).
+    fn at_declarator_name(&mut self) -> R<bool> {
+        Ok(self.at_identifier()? || self.at_struct_name()?)
     }
 
     // ---- translation unit and declarations ----
@@ -507,6 +557,13 @@ where
                 DeclarationOrDefinition::Definition(definition) => {
                     ast::ExternalDeclarationData::FunctionDefinition(definition)
                 }
+                DeclarationOrDefinition::Invariants(list) => {
+                    for declaration in list {
+                        let external = ast::ExternalDeclarationData::Declaration(declaration);
+                        declarations.push(self.node(external, start)?);
+                    }
+                    continue;
+                }
             };
             declarations.push(self.node(declaration, start)?);
         }
@@ -516,7 +573,9 @@ where
     fn declaration(&mut self) -> R<ast::Declaration> {
         match self.declaration_or_definition(false)? {
             DeclarationOrDefinition::Declaration(declaration) => Ok(declaration),
-            DeclarationOrDefinition::Definition(_) => Err(GiveUp),
+            DeclarationOrDefinition::Definition(_) | DeclarationOrDefinition::Invariants(_) => {
+                Err(GiveUp)
+            }
         }
     }
 
@@ -533,10 +592,20 @@ where
         }
         if *token == Token::Invariant && matches!(self.peek_second()?, Some(Token::Identifier(_))) {
             self.bump()?;
-            let name = self.identifier()?;
+            let mut names = vec![self.identifier()?];
+            while self.eat(&Token::Comma)? {
+                names.push(self.identifier()?);
+            }
             self.expect(&Token::Semicolon)?;
-            let declaration = self.node(ast::DeclarationData::Invariant(name), start)?;
-            return Ok(DeclarationOrDefinition::Declaration(declaration));
+            let mut declarations = names
+                .into_iter()
+                .map(|name| self.node(ast::DeclarationData::Invariant(name), start))
+                .collect::<R<Vec<_>>>()?;
+            if declarations.len() == 1 {
+                return Ok(DeclarationOrDefinition::Declaration(declarations.remove(0)));
+            }
+            beyond_glsl_lang();
+            return Ok(DeclarationOrDefinition::Invariants(declarations));
         }
         let token = self.peek()?.ok_or(GiveUp)?;
         let qualifier = if is_qualifier_start(token) {
@@ -598,7 +667,7 @@ where
         full: ast::FullySpecifiedType,
         allow_definition: bool,
     ) -> R<DeclarationOrDefinition> {
-        let head = if self.at_identifier()? {
+        let head = if self.at_declarator_name()? {
             let name = self.identifier()?;
             if self.at(&Token::LeftParen)? {
                 let prototype = self.prototype_rest(start, full, name)?;
@@ -710,7 +779,7 @@ where
         };
         let type_start = self.start()?;
         let ty = self.type_specifier()?;
-        if self.at_identifier()? {
+        if self.at_declarator_name()? {
             let ident = self.arrayed_identifier()?;
             let declarator = self.node(
                 ast::FunctionParameterDeclaratorData { ty, ident },
@@ -794,11 +863,6 @@ where
     fn type_qualifier(&mut self) -> R<ast::TypeQualifier> {
         let start = self.start()?;
         let mut qualifiers = Vec::new();
-        if self.at(&Token::Invariant)? {
-            self.bump()?;
-            qualifiers.push(self.node(ast::TypeQualifierSpecData::Invariant, start)?);
-        }
-        let first = qualifiers.len();
         loop {
             let spec_start = self.start()?;
             let token = self.peek()?.ok_or(GiveUp)?;
@@ -834,13 +898,28 @@ where
             } else if *token == Token::Precise {
                 self.bump()?;
                 ast::TypeQualifierSpecData::Precise
+            } else if *token == Token::Invariant {
+                // GLSL's grammar takes `invariant` among the other qualifiers
+                // (`single_type_qualifier`); where the order is strict,
+                // `invalid-qualifier-use` judges it.
+                self.bump()?;
+                if !qualifiers.is_empty() {
+                    beyond_glsl_lang();
+                }
+                ast::TypeQualifierSpecData::Invariant
             } else {
                 break;
             };
             qualifiers.push(self.node(spec, spec_start)?);
         }
-        if qualifiers.len() == first {
+        if qualifiers.is_empty() {
             return Err(GiveUp);
+        }
+        if let [only] = qualifiers.as_slice() {
+            // glsl-lang's grammar wants another qualifier after `invariant`.
+            if only.content == ast::TypeQualifierSpecData::Invariant {
+                beyond_glsl_lang();
+            }
         }
         self.node(
             ast::TypeQualifierData {
@@ -946,7 +1025,7 @@ where
         };
         let ty = self.type_specifier()?;
         let mut identifiers = Vec::new();
-        if self.at_identifier()? {
+        if self.at_declarator_name()? {
             identifiers.push(self.arrayed_identifier()?);
         }
         while self.eat(&Token::Comma)? {
@@ -988,8 +1067,14 @@ where
     fn statement_inner(&mut self) -> R<ast::Statement> {
         use ast::StatementData as S;
         let start = self.start()?;
+        let hidden_type_name = self.at_struct_name()? && self.type_name_starts_expression()?;
         let token = self.peek()?.ok_or(GiveUp)?;
         let statement = match token {
+            Token::TypeName(_) if hidden_type_name => {
+                let expr = self.expr()?;
+                self.expect(&Token::Semicolon)?;
+                S::Expression(self.node(ast::ExprStatementData(Some(expr)), start)?)
+            }
             Token::LeftBrace => {
                 return Ok(self.compound_statement()?.map_spanned(S::Compound));
             }
@@ -1130,7 +1215,9 @@ where
                         DeclarationOrDefinition::Declaration(declaration) => {
                             S::Declaration(declaration)
                         }
-                        DeclarationOrDefinition::Definition(_) => return Err(GiveUp),
+                        DeclarationOrDefinition::Definition(_) | DeclarationOrDefinition::Invariants(_) => {
+                            return Err(GiveUp)
+                        }
                     }
                 }
             }
@@ -1145,6 +1232,23 @@ where
             }
         };
         self.node(statement, start)
+    }
+
+    /// Whether a statement that starts with a type name is an expression: the
+    /// name is a variable that hides the struct (`Name = …;`, `Name.x += …;`)
+    /// when what follows can follow no type (a declarator's name, `[`, `(`
+    /// and `;` can).
+    fn type_name_starts_expression(&mut self) -> R<bool> {
+        Ok(!matches!(
+            self.peek_second()?,
+            None | Some(
+                Token::Identifier(_)
+                    | Token::TypeName(_)
+                    | Token::LeftBracket
+                    | Token::LeftParen
+                    | Token::Semicolon
+            )
+        ))
     }
 
     fn for_init(&mut self) -> R<ast::ForInitStatement> {
@@ -1174,7 +1278,9 @@ where
                     DeclarationOrDefinition::Declaration(declaration) => {
                         F::Declaration(Box::new(declaration))
                     }
-                    DeclarationOrDefinition::Definition(_) => return Err(GiveUp),
+                    DeclarationOrDefinition::Definition(_) | DeclarationOrDefinition::Invariants(_) => {
+                            return Err(GiveUp)
+                        }
                 }
             }
         } else {
@@ -1340,6 +1446,11 @@ where
     fn primary(&mut self, start: LexerPosition) -> R<ast::Expr> {
         use ast::ExprData as X;
         let token = self.peek()?.ok_or(GiveUp)?;
+        if matches!(token, Token::TypeName(_)) && self.at_struct_name()? && !self.type_name_is_type()? {
+            let name = self.identifier()?;
+            return self.node(ast::ExprData::Variable(name), start);
+        }
+        let token = self.peek()?.ok_or(GiveUp)?;
         if is_type_start(token) {
             let ty = self.type_specifier()?;
             let callee = self.node(ast::FunIdentifierData::TypeSpecifier(Box::new(ty)), start)?;
@@ -1396,6 +1507,16 @@ where
     }
 
     /// `( arguments )` after a callee: `(void)` is no argument.
+    /// Whether the type name ahead is used as a type in an expression: a
+    /// constructor (`S(…)`, `S[2](…)`). Otherwise it names a variable that
+    /// hides the struct (`vec4 Name; … = Name;`).
+    fn type_name_is_type(&mut self) -> R<bool> {
+        Ok(matches!(
+            self.peek_second()?,
+            Some(Token::LeftParen | Token::LeftBracket)
+        ))
+    }
+
     fn call(&mut self, start: LexerPosition, callee: ast::FunIdentifier) -> R<ast::Expr> {
         self.expect(&Token::LeftParen)?;
         let mut arguments = Vec::new();

@@ -11,7 +11,8 @@ declare_rule! {
     /// without) its declaration, a typo, or a builtin variable that does not exist
     /// in this version, profile or stage, with where it does exist. It also
     /// reports a function, structure or block name used as a value
-    /// (`vec4 x = f;`): those names declare no variable.
+    /// (`vec4 x = f;`): those names declare no variable; and a structure's
+    /// name used as a type where a variable of an inner scope hides it.
     ///
     /// ## Why is this bad?
     /// The specification makes the use of an undeclared identifier a compile
@@ -97,6 +98,24 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 SymbolKind::Struct => format!("construct a value: `{}(...)`", symbol.name),
                 _ => "name the block's instance, or its members directly".to_string(),
             }),
+        );
+    }
+    for &(span, index) in &resolution.hidden_types {
+        let symbol = &resolution.symbols[index];
+        let what = if symbol.kind == SymbolKind::Parameter {
+            "a parameter"
+        } else {
+            "a variable"
+        };
+        out.push(
+            Diagnostic::new(
+                &UNDECLARED_IDENTIFIER,
+                span,
+                format!("`{}` names {what} here, not a type", symbol.name),
+            )
+            .label(symbol.span, "declared here, hiding the structure")
+            .note("a declaration hides every earlier declaration of its name, a structure's too, for the rest of its scope")
+            .help("rename the variable, or use the structure outside its scope"),
         );
     }
     for (unresolved, reasons) in judged {
