@@ -130,6 +130,17 @@ fn arrays_structs_and_matrix_built_ins_agree_with_the_driver() {
 }
 
 #[test]
+fn block_and_array_inputs_reach_the_driver_leaf_by_leaf() {
+    if !common::gl_available() {
+        return;
+    }
+    let path = common::root().join("tests/data/stress/aggregate_inputs.frag");
+    let (code, report, stderr) = cross_check(&path, &["--ulps", "0"]);
+    assert_eq!(code, 0, "{report} {stderr}");
+    assert_eq!(report["compared"], 256, "{report}");
+}
+
+#[test]
 fn texture_lookups_see_the_texel_glint_binds() {
     if !common::gl_available() {
         return;

@@ -103,24 +103,44 @@ fn ulps(glint: f64, driver: f64) -> f64 {
 }
 
 /// Renders the fragment shader with the evaluator's inputs and compares.
+/// Why a shader is not compared with the driver: something the evaluator
+/// cannot run (met only while running the samples), or something the driver
+/// cross-check cannot set up or read.
+enum Refusal {
+    Evaluator(String),
+    Driver(String),
+}
+
+impl std::fmt::Display for Refusal {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Refusal::Evaluator(why) => write!(f, "not supported by the evaluator: {why}"),
+            Refusal::Driver(why) => write!(f, "not supported by the driver cross-check: {why}"),
+        }
+    }
+}
+
 fn cross_check_gl(
     evaluator: &crate::flow::stress::Evaluator<'_>,
+    resolution: &crate::sema::resolve::Resolution,
     text: &str,
     version: crate::sema::version::ShaderVersion,
     samples: usize,
     seed: u64,
     bound: f64,
-) -> Result<CrossCheck, String> {
+) -> Result<CrossCheck, Refusal> {
     use crate::sema::version::Profile;
     if version.is_es() {
-        return Err("GLSL ES (the driver cross-check uses a desktop GL context)".into());
+        return Err(Refusal::Driver(
+            "GLSL ES (the driver cross-check uses a desktop GL context)".into(),
+        ));
     }
     let outputs = evaluator.outputs();
     let [(output, width)] = outputs.as_slice() else {
-        return Err(format!(
+        return Err(Refusal::Driver(format!(
             "{} outputs (the driver cross-check reads one colour attachment)",
             outputs.len()
-        ));
+        )));
     };
     let legacy = version.number < 130;
     let version_line = text
@@ -170,17 +190,29 @@ fn cross_check_gl(
                 continue;
             }
         }
+        if input.aggregate && matches!(input.storage.as_str(), "in" | "varying") {
+            // The generated vertex shader declares the same block or array as
+            // an output, and writes each leaf from a uniform of its own.
+            if !declared_roots.contains(&input.root.as_str()) {
+                declared_roots.push(&input.root);
+                vertex.push_str(&aggregate_output(resolution, &input.root, legacy)?);
+            }
+            let uniform = input_uniform(&input.name);
+            vertex.push_str(&format!("uniform {} {uniform};\n", input.ty));
+            body.push_str(&format!("    {} = {uniform};\n", input.name));
+            continue;
+        }
         if input.aggregate && input.storage != "uniform" {
-            return Err(format!(
+            return Err(Refusal::Driver(format!(
                 "the input `{}`, part of an array or struct (the driver cross-check passes on scalars, vectors and matrices)",
                 input.root
-            ));
+            )));
         }
         if input.ty.starts_with("mat") {
-            return Err(format!(
+            return Err(Refusal::Driver(format!(
                 "the matrix input `{}` (the driver cross-check sets vectors and scalars)",
                 input.name
-            ));
+            )));
         }
         match input.storage.as_str() {
             "uniform" => {}
@@ -200,10 +232,10 @@ fn cross_check_gl(
             }
             "builtin" if matches!(input.name.as_str(), "gl_FragCoord" | "gl_FrontFacing") => {}
             _ => {
-                return Err(format!(
+                return Err(Refusal::Driver(format!(
                     "the input `{}` (the driver cross-check sets uniforms, inputs, `gl_FragCoord` and `gl_FrontFacing`)",
                     input.name
-                ))
+                )))
             }
         }
     }
@@ -239,9 +271,9 @@ fn cross_check_gl(
             "samplerCube" => "Cube",
             "sampler2DRect" => "Rect",
             _ => {
-                return Err(format!(
+                return Err(Refusal::Driver(format!(
                     "the sampler `{name}` of type `{ty}` (the driver cross-check binds 1D, 2D, 3D, cube and rectangle textures of unorm texels)"
-                ))
+                )))
             }
         };
         textures.push((name, target.to_owned()));
@@ -278,7 +310,11 @@ fn cross_check_gl(
                 (name.clone(), value)
             })
             .collect();
-        expected.push(evaluator.run_f32(values, &bound).map_err(|u| u.0)?);
+        expected.push(
+            evaluator
+                .run_f32(values, &bound)
+                .map_err(|u| Refusal::Evaluator(u.0))?,
+        );
     }
     let job = crate::oracle::gl::RenderJob {
         core: version.number >= 140 && version.profile != Profile::Compatibility,
@@ -295,7 +331,7 @@ fn cross_check_gl(
                     .filter_map(|(input, value)| {
                         let name = match input.storage.as_str() {
                             "uniform" => input.name.clone(),
-                            "in" | "varying" => format!("glint_in_{}", input.name),
+                            "in" | "varying" => input_uniform(&input.name),
                             "builtin" if declared_roots.contains(&input.root.as_str()) => {
                                 format!("glint_in_{}", input.name)
                             }
@@ -310,7 +346,7 @@ fn cross_check_gl(
         texels,
     };
     let (info, pixels) = crate::oracle::gl::render(&job, &crate::oracle::OracleOptions::default())
-        .map_err(|why| format!("the driver: {why}"))?;
+        .map_err(|why| Refusal::Driver(format!("the driver: {why}")))?;
     let mut check = CrossCheck {
         renderer: info.renderer,
         samples,
@@ -358,12 +394,93 @@ fn cross_check_gl(
         }
     }
     if check.compared == 0 && check.discard_mismatch == 0 && check.undefined > 0 {
-        return Err("every sample calls a built-in where its result is undefined".into());
+        return Err(Refusal::Driver(
+            "every sample calls a built-in where its result is undefined".into(),
+        ));
     }
     if check.compared == 0 && check.discard_mismatch == 0 {
-        return Err("every sample was discarded: nothing to compare".into());
+        return Err(Refusal::Driver(
+            "every sample was discarded: nothing to compare".into(),
+        ));
     }
     Ok(check)
+}
+
+/// The uniform that carries a fragment input's leaf (`fragmentIn.normal`,
+/// `weights[1]`) into the generated vertex shader.
+fn input_uniform(leaf: &str) -> String {
+    format!("glint_in_{}", leaf.replace(['.', '[', ']'], "_"))
+}
+
+/// The output declaration, for the generated vertex shader, that matches the
+/// fragment input `root`: an interface block (same block name, members,
+/// member types and interpolation) or an array of scalars or vectors.
+fn aggregate_output(
+    resolution: &crate::sema::resolve::Resolution,
+    root: &str,
+    legacy: bool,
+) -> Result<String, Refusal> {
+    use crate::sema::resolve::SymbolKind;
+    use crate::sema::types::{Base, Ty};
+    let refused = |what: &str| {
+        Refusal::Driver(format!(
+            "the input `{root}`, {what} (the driver cross-check passes on blocks and arrays of scalars and vectors)"
+        ))
+    };
+    let (index, symbol) = resolution
+        .symbols
+        .iter()
+        .enumerate()
+        .find(|(_, s)| s.depth == 0 && s.name == root && s.kind == SymbolKind::Variable)
+        .ok_or_else(|| refused("not found"))?;
+    let basic = |ty: &Ty| matches!(ty, Ty::Scalar(_) | Ty::Vector(..));
+    let interpolation =
+        |qualifier: Option<&crate::sema::qualifiers::Interpolation>, ty: &Ty| match qualifier {
+            Some(q) => format!("{} ", q.keyword()),
+            None if matches!(ty.base(), Some(Base::Int | Base::UInt)) => "flat ".to_owned(),
+            None => String::new(),
+        };
+    let declarator = |name: &str, ty: &Ty| match ty {
+        Ty::Array(element, Some(n)) if basic(element) => Some(format!("{element} {name}[{n}]")),
+        ty if basic(ty) => Some(format!("{ty} {name}")),
+        _ => None,
+    };
+    let outer = interpolation(resolution.interpolation.get(&index), &symbol.ty);
+    let out = if legacy { "varying" } else { "out" };
+    match &symbol.ty {
+        Ty::Named(block)
+            if resolution
+                .symbols
+                .iter()
+                .any(|s| s.kind == SymbolKind::Block && s.name == *block) =>
+        {
+            let members = resolution
+                .members
+                .get(block)
+                .ok_or_else(|| refused("a block glint has no members for"))?;
+            let mut text = format!("{outer}{out} {block} {{\n");
+            for (member, ty) in members {
+                let declared = declarator(member, ty)
+                    .ok_or_else(|| refused("a block with a struct or matrix member"))?;
+                let qualifier = interpolation(
+                    resolution
+                        .member_interpolation
+                        .get(&(block.clone(), member.clone())),
+                    ty,
+                );
+                text.push_str(&format!("    {qualifier}{declared};\n"));
+            }
+            text.push_str(&format!("}} {root};\n"));
+            Ok(text)
+        }
+        Ty::Array(element, Some(_)) if basic(element) => {
+            let declared = declarator(root, &symbol.ty).ok_or_else(|| refused("an array"))?;
+            let element_flat = interpolation(resolution.interpolation.get(&index), element);
+            Ok(format!("{element_flat}{out} {declared};\n"))
+        }
+        Ty::Named(_) => Err(refused("a struct")),
+        _ => Err(refused("part of an array or struct")),
+    }
 }
 
 /// `c=0.25;v=1,2,3` (or several `--input`s) as named values.
@@ -519,6 +636,7 @@ pub fn run(args: StressArgs) -> Result<ExitCode, ToolError> {
             .map_err(|u| format!("not supported by the evaluator: {}", u.0))?;
             return cross_check_gl(
                 &evaluator,
+                &resolution,
                 &parsed.sources.main().text,
                 first.version,
                 args.samples,
@@ -526,7 +644,7 @@ pub fn run(args: StressArgs) -> Result<ExitCode, ToolError> {
                 args.ulps,
             )
             .map(Checked::Driver)
-            .map_err(|why| format!("not supported by the driver cross-check: {why}"));
+            .map_err(|refusal| refusal.to_string());
         }
         let line_of = |span: crate::syntax::Span| {
             parsed

@@ -619,10 +619,17 @@ impl Checker<'_> {
             .into_iter()
             .collect();
         if !self.es {
-            ways.extend(extensions.iter().map(|e| format!("`#extension {e} : enable`")));
+            ways.extend(
+                extensions
+                    .iter()
+                    .map(|e| format!("`#extension {e} : enable`")),
+            );
         }
         if ways.is_empty() {
-            format!("{what} are not part of {}", if self.es { "ESSL" } else { "this version" })
+            format!(
+                "{what} are not part of {}",
+                if self.es { "ESSL" } else { "this version" }
+            )
         } else {
             format!("{what} need {}", ways.join(" or "))
         }

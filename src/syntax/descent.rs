@@ -1215,9 +1215,8 @@ where
                         DeclarationOrDefinition::Declaration(declaration) => {
                             S::Declaration(declaration)
                         }
-                        DeclarationOrDefinition::Definition(_) | DeclarationOrDefinition::Invariants(_) => {
-                            return Err(GiveUp)
-                        }
+                        DeclarationOrDefinition::Definition(_)
+                        | DeclarationOrDefinition::Invariants(_) => return Err(GiveUp),
                     }
                 }
             }
@@ -1278,9 +1277,8 @@ where
                     DeclarationOrDefinition::Declaration(declaration) => {
                         F::Declaration(Box::new(declaration))
                     }
-                    DeclarationOrDefinition::Definition(_) | DeclarationOrDefinition::Invariants(_) => {
-                            return Err(GiveUp)
-                        }
+                    DeclarationOrDefinition::Definition(_)
+                    | DeclarationOrDefinition::Invariants(_) => return Err(GiveUp),
                 }
             }
         } else {
@@ -1446,7 +1444,10 @@ where
     fn primary(&mut self, start: LexerPosition) -> R<ast::Expr> {
         use ast::ExprData as X;
         let token = self.peek()?.ok_or(GiveUp)?;
-        if matches!(token, Token::TypeName(_)) && self.at_struct_name()? && !self.type_name_is_type()? {
+        if matches!(token, Token::TypeName(_))
+            && self.at_struct_name()?
+            && !self.type_name_is_type()?
+        {
             let name = self.identifier()?;
             return self.node(ast::ExprData::Variable(name), start);
         }
