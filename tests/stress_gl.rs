@@ -92,7 +92,7 @@ fn every_corpus_fragment_shader_matches_llvmpipe_or_says_why() {
     );
     // Texture lookups (one bound texel per sampler) and the compatibility
     // profile's fragment inputs are checked too.
-    assert!(compared >= 25, "{listing}");
+    assert!(compared >= 27, "{listing}");
     assert!(worst <= 384.0, "{worst}");
     insta::assert_snapshot!(listing);
 }
@@ -135,6 +135,18 @@ fn block_and_array_inputs_reach_the_driver_leaf_by_leaf() {
         return;
     }
     let path = common::root().join("tests/data/stress/aggregate_inputs.frag");
+    let (code, report, stderr) = cross_check(&path, &["--ulps", "0"]);
+    assert_eq!(code, 0, "{report} {stderr}");
+    assert_eq!(report["compared"], 256, "{report}");
+}
+
+#[test]
+fn a_written_frag_depth_is_read_from_the_depth_attachment() {
+    if !common::gl_available() {
+        return;
+    }
+    // Some samples write depths outside [0, 1]: both sides clamp them.
+    let path = common::root().join("tests/data/stress/frag_depth.frag");
     let (code, report, stderr) = cross_check(&path, &["--ulps", "0"]);
     assert_eq!(code, 0, "{report} {stderr}");
     assert_eq!(report["compared"], 256, "{report}");

@@ -136,12 +136,29 @@ fn cross_check_gl(
         ));
     }
     let outputs = evaluator.outputs();
-    let [(output, width)] = outputs.as_slice() else {
+    // Where each output's components start in the evaluator's results.
+    let mut offsets = Vec::new();
+    let mut offset = 0;
+    for (_, width) in &outputs {
+        offsets.push(offset);
+        offset += width;
+    }
+    // `gl_FragDepth` is read from the depth attachment, the colour output
+    // from the one colour attachment.
+    let depth_at = outputs
+        .iter()
+        .position(|(name, _)| name == "gl_FragDepth")
+        .map(|index| offsets[index]);
+    let colours: Vec<usize> = (0..outputs.len())
+        .filter(|&index| outputs[index].0 != "gl_FragDepth")
+        .collect();
+    let [colour] = colours.as_slice() else {
         return Err(Refusal::Driver(format!(
-            "{} outputs (the driver cross-check reads one colour attachment)",
-            outputs.len()
+            "{} colour outputs (the driver cross-check reads one colour attachment, and the depth)",
+            colours.len()
         )));
     };
+    let ((output, width), colour_at) = (&outputs[*colour], offsets[*colour]);
     let legacy = version.number < 130;
     let version_line = text
         .lines()
@@ -365,15 +382,27 @@ fn cross_check_gl(
         }
         let Some((glint, _)) = glint else {
             // The driver must have discarded it too: the pixel keeps the clear colour.
-            if !pixel.iter().all(|v| v.is_nan()) {
+            if !pixel[..4].iter().all(|v| v.is_nan()) {
                 check.above += 1;
                 check.discard_mismatch += 1;
             }
             continue;
         };
         check.compared += 1;
-        for component in 0..*width {
-            let (g, d) = (glint[component], f64::from(pixel[component]));
+        // The depth attachment holds depths in [0, 1]: a written
+        // `gl_FragDepth` is clamped to the depth range.
+        let depth = depth_at.map(|at| (glint[at].clamp(0.0, 1.0), pixel[4]));
+        let colour_components = (0..*width).map(|component| {
+            let name = if *width == 1 {
+                output.clone()
+            } else {
+                format!("{output}.{}", ["x", "y", "z", "w"][component])
+            };
+            (name, glint[colour_at + component], pixel[component])
+        });
+        let depth_component = depth.map(|(g, d)| ("gl_FragDepth".to_owned(), g, d));
+        for (name, g, d) in colour_components.chain(depth_component) {
+            let d = f64::from(d);
             if g.is_nan() && !d.is_nan() {
                 check.nan_in_glint_only += 1;
                 continue;
@@ -384,11 +413,6 @@ fn cross_check_gl(
             }
             if check.worst.is_none() || distance > check.max_ulps {
                 check.max_ulps = distance;
-                let name = if *width == 1 {
-                    output.clone()
-                } else {
-                    format!("{output}.{}", ["x", "y", "z", "w"][component])
-                };
                 check.worst = Some((name, index, g, d));
             }
         }

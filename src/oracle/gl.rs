@@ -243,7 +243,8 @@ fn run_child(
 
 /// A fragment shader rendered sample by sample for `glint stress
 /// --cross-check gl`: sample `i` is drawn (a triangle that covers the
-/// viewport) into pixel `(i % width, i / width)` of an RGBA32F framebuffer,
+/// viewport) into pixel `(i % width, i / width)` of an RGBA32F framebuffer
+/// with a 32-bit float depth attachment (the depth test passes always),
 /// with its own uniforms; `vertex` passes the fragment shader's inputs on
 /// from uniforms.
 #[derive(Debug, Clone)]
@@ -267,7 +268,7 @@ pub struct RenderJob {
 pub fn render(
     job: &RenderJob,
     options: &OracleOptions,
-) -> Result<(DriverInfo, Vec<[f32; 4]>), String> {
+) -> Result<(DriverInfo, Vec<Pixel>), String> {
     let scratch = super::process::private_dir()
         .map_err(|e| format!("cannot make a private folder for the GL child: {e}"))?;
     let request_path = scratch.path().join("request");
@@ -288,7 +289,7 @@ pub fn render(
     .map_err(|e| e.to_string())?;
     let mut input = finished.stdout.as_bytes();
     let mut info = DriverInfo::default();
-    let mut pixels = vec![[f32::NAN; 4]; job.samples.len()];
+    let mut pixels = vec![[f32::NAN; 5]; job.samples.len()];
     let mut seen = 0;
     while let (Some(key), Some(index), Some(payload)) = (
         unframe(&mut input),
@@ -308,8 +309,8 @@ pub fn render(
                     .ok_or("the GL child sent a bad pixel index")?;
                 let values: Vec<f32> = payload.split(' ').filter_map(|v| v.parse().ok()).collect();
                 match (pixels.get_mut(index), values.as_slice()) {
-                    (Some(pixel), [a, b, c, d]) => {
-                        *pixel = [*a, *b, *c, *d];
+                    (Some(pixel), [a, b, c, d, depth]) => {
+                        *pixel = [*a, *b, *c, *d, *depth];
                         seen += 1;
                     }
                     _ => return Err("the GL child sent a bad pixel".into()),
@@ -333,6 +334,11 @@ pub fn render(
 }
 
 const RENDER: &[u8] = b"render";
+
+/// A rendered pixel: the colour attachment's RGBA, then the depth
+/// attachment's value (the fragment's depth, or what it wrote to
+/// `gl_FragDepth`).
+pub type Pixel = [f32; 5];
 
 fn encode_render(job: &RenderJob) -> Vec<u8> {
     let mut out = Vec::new();
@@ -1050,7 +1056,7 @@ mod driver {
             width: usize,
             (textures, texels): Textures<'_>,
             samples: &[Vec<(String, bool, Vec<f32>)>],
-        ) -> Result<Vec<[f32; 4]>, String> {
+        ) -> Result<Vec<super::Pixel>, String> {
             let width = width.max(1);
             let height = samples.len().div_ceil(width).max(1);
             self.with_context(core, |gl| {
@@ -1122,10 +1128,31 @@ mod driver {
                         Some(texture),
                         0,
                     );
+                    let depth = gl.create_texture()?;
+                    gl.bind_texture(glow::TEXTURE_2D, Some(depth));
+                    gl.tex_image_2d(
+                        glow::TEXTURE_2D,
+                        0,
+                        glow::DEPTH_COMPONENT32F as i32,
+                        width as i32,
+                        height as i32,
+                        0,
+                        glow::DEPTH_COMPONENT,
+                        glow::FLOAT,
+                        glow::PixelUnpackData::Slice(None),
+                    );
+                    gl.framebuffer_texture_2d(
+                        glow::FRAMEBUFFER,
+                        glow::DEPTH_ATTACHMENT,
+                        glow::TEXTURE_2D,
+                        Some(depth),
+                        0,
+                    );
                     let cleanup = |gl: &glow::Context| {
                         gl.bind_framebuffer(glow::FRAMEBUFFER, None);
                         gl.delete_framebuffer(framebuffer);
                         gl.delete_texture(texture);
+                        gl.delete_texture(depth);
                         gl.delete_program(program);
                     };
                     if gl.check_framebuffer_status(glow::FRAMEBUFFER) != glow::FRAMEBUFFER_COMPLETE
@@ -1134,7 +1161,11 @@ mod driver {
                         return Err("the driver has no RGBA32F framebuffer".into());
                     }
                     gl.clear_color(f32::NAN, f32::NAN, f32::NAN, f32::NAN);
-                    gl.clear(glow::COLOR_BUFFER_BIT);
+                    gl.clear_depth_f64(1.0);
+                    gl.enable(glow::DEPTH_TEST);
+                    gl.depth_func(glow::ALWAYS);
+                    gl.depth_mask(true);
+                    gl.clear(glow::COLOR_BUFFER_BIT | glow::DEPTH_BUFFER_BIT);
                     let array = gl.create_vertex_array()?;
                     gl.bind_vertex_array(Some(array));
                     let buffer = gl.create_buffer()?;
@@ -1269,6 +1300,17 @@ mod driver {
                         glow::FLOAT,
                         glow::PixelPackData::Slice(Some(&mut bytes)),
                     );
+                    let mut depth_bytes = vec![0u8; width * height * 4];
+                    gl.read_pixels(
+                        0,
+                        0,
+                        width as i32,
+                        height as i32,
+                        glow::DEPTH_COMPONENT,
+                        glow::FLOAT,
+                        glow::PixelPackData::Slice(Some(&mut depth_bytes)),
+                    );
+                    gl.disable(glow::DEPTH_TEST);
                     gl.delete_buffer(buffer);
                     gl.delete_vertex_array(array);
                     for (_, texture) in bound {
@@ -1280,10 +1322,14 @@ mod driver {
                         .chunks_exact(4)
                         .map(|b| f32::from_ne_bytes([b[0], b[1], b[2], b[3]]))
                         .collect();
+                    let depths = depth_bytes
+                        .chunks_exact(4)
+                        .map(|b| f32::from_ne_bytes([b[0], b[1], b[2], b[3]]));
                     Ok(floats
                         .chunks_exact(4)
+                        .zip(depths)
                         .take(samples.len())
-                        .map(|p| [p[0], p[1], p[2], p[3]])
+                        .map(|(p, depth)| [p[0], p[1], p[2], p[3], depth])
                         .collect())
                 }
             })?
