@@ -92,7 +92,7 @@ fn every_corpus_fragment_shader_matches_llvmpipe_or_says_why() {
     );
     // Texture lookups (one bound texel per sampler) and the compatibility
     // profile's fragment inputs are checked too.
-    assert!(compared >= 27, "{listing}");
+    assert!(compared >= 29, "{listing}");
     assert!(worst <= 384.0, "{worst}");
     insta::assert_snapshot!(listing);
 }
@@ -147,6 +147,17 @@ fn a_written_frag_depth_is_read_from_the_depth_attachment() {
     }
     // Some samples write depths outside [0, 1]: both sides clamp them.
     let path = common::root().join("tests/data/stress/frag_depth.frag");
+    let (code, report, stderr) = cross_check(&path, &["--ulps", "0"]);
+    assert_eq!(code, 0, "{report} {stderr}");
+    assert_eq!(report["compared"], 256, "{report}");
+}
+
+#[test]
+fn point_coordinates_are_drawn_as_points_where_the_sample_says() {
+    if !common::gl_available() {
+        return;
+    }
+    let path = common::root().join("tests/data/stress/point_coord.frag");
     let (code, report, stderr) = cross_check(&path, &["--ulps", "0"]);
     assert_eq!(code, 0, "{report} {stderr}");
     assert_eq!(report["compared"], 256, "{report}");

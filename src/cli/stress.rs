@@ -247,7 +247,11 @@ fn cross_check_gl(
                 ));
                 body.push_str(&format!("    {0} = glint_in_{0};\n", input.name));
             }
-            "builtin" if matches!(input.name.as_str(), "gl_FragCoord" | "gl_FrontFacing") => {}
+            "builtin"
+                if matches!(
+                    input.name.as_str(),
+                    "gl_FragCoord" | "gl_FrontFacing" | "gl_PointCoord"
+                ) => {}
             _ => {
                 return Err(Refusal::Driver(format!(
                     "the input `{}` (the driver cross-check sets uniforms, inputs, `gl_FragCoord` and `gl_FrontFacing`)",
@@ -256,17 +260,40 @@ fn cross_check_gl(
             }
         }
     }
+    // A shader that reads `gl_PointCoord` is drawn as one point a pixel wide
+    // per sample, placed so that the pixel's centre falls at the sample's
+    // point coordinate.
+    let points = evaluator.inputs.iter().any(|i| i.name == "gl_PointCoord");
+    let position = if points {
+        vertex.push_str("uniform vec2 glint_point;\n");
+        "glint_point"
+    } else {
+        "glint_corner"
+    };
     vertex.push_str(&format!(
-        "void main() {{\n{body}    gl_Position = vec4(glint_corner, 0.0, 1.0);\n}}\n"
+        "void main() {{\n{body}    gl_Position = vec4({position}, 0.0, 1.0);\n}}\n"
     ));
     let samples = samples.clamp(1, CROSS_CHECK_SAMPLES);
     let mut drawn = evaluator.draw(samples, seed);
+    let mut point_positions = vec![[0.0; 2]; drawn.len()];
     // The driver gives these: pixel centres, the depth of z = 0, a
-    // counter-clockwise (front-facing) triangle.
+    // counter-clockwise (front-facing) triangle or a point (front-facing).
     for (index, values) in drawn.iter_mut().enumerate() {
         let (x, y) = (index % CROSS_CHECK_WIDTH, index / CROSS_CHECK_WIDTH);
         for (input, value) in evaluator.inputs.iter().zip(values.iter_mut()) {
             match input.name.as_str() {
+                "gl_PointCoord" => {
+                    // A multiple of 1/64 inside the point, so that the point's
+                    // position and the driver's arithmetic on it are exact:
+                    // s = 0.5 + (pixel centre - point centre).x and, with the
+                    // default upper-left origin, t = 0.5 - (…).y; the 1 x 1
+                    // viewport maps NDC (1 - 2s, 2t - 1) to that centre.
+                    for v in value.iter_mut() {
+                        *v = (*v * 64.0).round().clamp(4.0, 60.0) / 64.0;
+                    }
+                    let (s, t) = (value[0], value.get(1).copied().unwrap_or(0.5));
+                    point_positions[index] = [1.0 - 2.0 * s, 2.0 * t - 1.0];
+                }
                 "gl_FragCoord" => {
                     let centre = [x as f64 + 0.5, y as f64 + 0.5, 0.5, 1.0];
                     for (k, v) in value.iter_mut().enumerate() {
@@ -335,12 +362,15 @@ fn cross_check_gl(
     }
     let job = crate::oracle::gl::RenderJob {
         core: version.number >= 140 && version.profile != Profile::Compatibility,
+        points,
         vertex,
         fragment: text.to_owned(),
         width: CROSS_CHECK_WIDTH,
         samples: drawn
             .iter()
-            .map(|values| {
+            .zip(&point_positions)
+            .map(|(values, point)| {
+                let position = points.then(|| ("glint_point".to_owned(), false, point.to_vec()));
                 evaluator
                     .inputs
                     .iter()
@@ -356,6 +386,7 @@ fn cross_check_gl(
                         };
                         Some((name, input.integer, value.clone()))
                     })
+                    .chain(position)
                     .collect()
             })
             .collect(),

@@ -250,6 +250,9 @@ fn run_child(
 #[derive(Debug, Clone)]
 pub struct RenderJob {
     pub core: bool,
+    /// Draw each sample as a point one pixel wide at the uniform
+    /// `glint_point` (NDC of the 1 x 1 viewport), not as a triangle.
+    pub points: bool,
     pub vertex: String,
     pub fragment: String,
     pub width: usize,
@@ -344,6 +347,7 @@ fn encode_render(job: &RenderJob) -> Vec<u8> {
     let mut out = Vec::new();
     frame(&mut out, RENDER);
     frame(&mut out, if job.core { b"core" } else { b"compatibility" });
+    frame(&mut out, if job.points { b"points" } else { b"triangles" });
     frame(&mut out, job.vertex.as_bytes());
     frame(&mut out, job.fragment.as_bytes());
     frame(&mut out, job.width.to_string().as_bytes());
@@ -377,6 +381,7 @@ fn encode_render(job: &RenderJob) -> Vec<u8> {
 /// A decoded render request (the child's side).
 struct RequestedRender {
     core: bool,
+    points: bool,
     vertex: String,
     fragment: String,
     width: usize,
@@ -398,6 +403,7 @@ fn decode_render(mut input: &[u8]) -> Result<RequestedRender, String> {
         return Err(bad());
     }
     let core = unframe(&mut input).ok_or_else(bad)? == b"core";
+    let points = unframe(&mut input).ok_or_else(bad)? == b"points";
     let vertex = text(unframe(&mut input).ok_or_else(bad)?);
     let fragment = text(unframe(&mut input).ok_or_else(bad)?);
     let width = number(unframe(&mut input).ok_or_else(bad)?)?;
@@ -442,6 +448,7 @@ fn decode_render(mut input: &[u8]) -> Result<RequestedRender, String> {
     }
     Ok(RequestedRender {
         core,
+        points,
         vertex,
         fragment,
         width,
@@ -781,7 +788,7 @@ pub fn child_main(request: &Path) -> i32 {
     if render {
         match decode_render(&bytes).and_then(|job| {
             driver.render(
-                job.core,
+                (job.core, job.points),
                 &job.vertex,
                 &job.fragment,
                 job.width,
@@ -1050,7 +1057,7 @@ mod driver {
         /// reads the pixels back.
         pub fn render(
             &self,
-            core: bool,
+            (core, points): (bool, bool),
             vertex: &str,
             fragment: &str,
             width: usize,
@@ -1176,6 +1183,11 @@ mod driver {
                     gl.enable_vertex_attrib_array(0);
                     gl.vertex_attrib_pointer_f32(0, 2, glow::FLOAT, false, 0, 0);
                     gl.use_program(Some(program));
+                    if points && !core {
+                        // A compatibility context defines `gl_PointCoord`
+                        // only for point sprites (GL_POINT_SPRITE).
+                        gl.enable(0x8861);
+                    }
                     // Units from 1: unit 0 keeps the framebuffer's texture.
                     let mut bound = Vec::new();
                     for (unit, (name, target)) in textures.iter().enumerate() {
@@ -1288,7 +1300,11 @@ mod driver {
                                 }
                             }
                         }
-                        gl.draw_arrays(glow::TRIANGLES, 0, 3);
+                        if points {
+                            gl.draw_arrays(glow::POINTS, 0, 1);
+                        } else {
+                            gl.draw_arrays(glow::TRIANGLES, 0, 3);
+                        }
                     }
                     let mut bytes = vec![0u8; width * height * 16];
                     gl.read_pixels(
