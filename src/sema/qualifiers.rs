@@ -70,6 +70,34 @@ impl Storage {
     pub fn is_output(self, fragment: bool) -> bool {
         self == Storage::Out || (!fragment && self == Storage::Varying)
     }
+
+    /// Whether a variable of this storage in `stage` is an array with one
+    /// element per vertex (its outer dimension is the input primitive's or
+    /// the output patch's vertex count, not part of its type as matched or
+    /// counted): tessellation control inputs and outputs, tessellation
+    /// evaluation and geometry inputs, none of them `patch` (GLSL 4.60 §4.3.4
+    /// and §4.3.6).
+    pub fn is_per_vertex(self, stage: crate::syntax::Stage, patch: bool) -> bool {
+        per_vertex_interface(stage, self.is_input(false), self.is_output(false), patch)
+    }
+}
+
+/// Whether an input (or output) of `stage` is an array with one element per
+/// vertex: see [`Storage::is_per_vertex`]. For declarations read before
+/// their storage is one word (`varying in` of GL_EXT_geometry_shader4).
+pub fn per_vertex_interface(
+    stage: crate::syntax::Stage,
+    input: bool,
+    output: bool,
+    patch: bool,
+) -> bool {
+    use crate::syntax::Stage;
+    !patch
+        && match stage {
+            Stage::TessControl => input || output,
+            Stage::TessEvaluation | Stage::Geometry => input,
+            _ => false,
+        }
 }
 
 /// An interpolation qualifier (GLSL 4.60 §4.5).

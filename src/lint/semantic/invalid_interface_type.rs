@@ -164,15 +164,9 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         };
         let input = storage.is_input(fragment) && stage != Stage::Vertex;
         let output = storage.is_output(fragment);
-        let patch = resolution.patch.contains(&index);
         // The outer array of a tessellation or geometry interface is one
         // element per vertex.
-        let per_vertex = !patch
-            && match stage {
-                Stage::TessControl => input || output,
-                Stage::TessEvaluation | Stage::Geometry => input,
-                _ => false,
-            };
+        let per_vertex = storage.is_per_vertex(stage, resolution.patch.contains(&index));
         let mut ty = &symbol.ty;
         if per_vertex {
             if let Ty::Array(element, _) = ty {

@@ -2,6 +2,7 @@ use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
 use crate::sema::consteval;
+use crate::sema::qualifiers::Storage;
 use crate::sema::resolve::node_span;
 use crate::sema::types::{self, Base, Ty};
 use crate::syntax::{ast, Span, Stage};
@@ -185,12 +186,8 @@ fn slotted(
         ty = types::with_array(ty, array);
     }
     // The per-vertex outer array of tessellation and geometry interfaces is not counted.
-    let per_vertex = !patch
-        && match stage {
-            Stage::TessControl => true,
-            Stage::TessEvaluation | Stage::Geometry => !output,
-            _ => false,
-        };
+    let storage = if output { Storage::Out } else { Storage::In };
+    let per_vertex = storage.is_per_vertex(stage, patch);
     if per_vertex {
         ty = match ty {
             Ty::Array(element, _) => *element,

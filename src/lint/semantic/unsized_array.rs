@@ -96,11 +96,9 @@ fn per_vertex(qualifier: Option<&ast::TypeQualifier>, stage: Option<Stage>) -> b
     let input = storage(|s| matches!(s, S::In | S::Varying));
     let output = storage(|s| matches!(s, S::Out));
     match stage {
-        Some(Stage::TessControl) => input || output,
-        Some(Stage::TessEvaluation | Stage::Geometry) => input,
+        Some(stage) => crate::sema::qualifiers::per_vertex_interface(stage, input, output, false),
         // Unknown stage: do not judge interface arrays.
         None => input || output,
-        _ => false,
     }
 }
 
