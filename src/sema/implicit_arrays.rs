@@ -344,7 +344,9 @@ impl Walk<'_> {
             fn visit_expr(&mut self, expr: &ast::Expr) -> Visit {
                 if let ast::ExprData::Variable(name) = &expr.content {
                     if let Some(symbol) = self.resolution.symbol_used(name) {
-                        if self.resolution.read_only.get(&symbol) != Some(&"const") {
+                        if self.resolution.read_only.get(&symbol)
+                            != Some(&crate::sema::qualifiers::ReadOnly::Const)
+                        {
                             self.found = true;
                         }
                     }

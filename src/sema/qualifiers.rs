@@ -100,6 +100,31 @@ pub fn per_vertex_interface(
         }
 }
 
+/// Why a variable cannot be written: the qualifier that makes it read-only.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum ReadOnly {
+    Const,
+    Uniform,
+    /// `in` (a stage input).
+    In,
+    Attribute,
+    /// The memory qualifier `readonly`.
+    ReadOnlyMemory,
+}
+
+impl ReadOnly {
+    /// The keyword, as written in source.
+    pub fn keyword(self) -> &'static str {
+        match self {
+            ReadOnly::Const => "const",
+            ReadOnly::Uniform => "uniform",
+            ReadOnly::In => "in",
+            ReadOnly::Attribute => "attribute",
+            ReadOnly::ReadOnlyMemory => "readonly",
+        }
+    }
+}
+
 /// An interpolation qualifier (GLSL 4.60 §4.5).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Interpolation {

@@ -7,7 +7,7 @@ use std::collections::{HashMap, HashSet};
 
 use super::ids::NodeId;
 use super::memory::{self, Memory};
-use super::qualifiers::{Interpolation, Storage};
+use super::qualifiers::{Interpolation, ReadOnly, Storage};
 use super::types::{self, Ty};
 use crate::syntax::ast;
 use crate::syntax::keywords::Renames;
@@ -68,7 +68,7 @@ pub struct Redefinition {
 pub struct Resolution {
     pub redefinitions: Vec<Redefinition>,
     /// Symbols that cannot be written, by index, with the qualifier that says so.
-    pub read_only: HashMap<usize, &'static str>,
+    pub read_only: HashMap<usize, ReadOnly>,
     /// The storage qualifier of each variable or parameter that has one, by
     /// index (block members take their block's).
     pub storage: HashMap<usize, Storage>,
@@ -236,17 +236,17 @@ fn span_of<T: lang_util::NodeContent>(node: &lang_util::node::Node<T>) -> Span {
 }
 
 /// The qualifier that makes a declared variable read-only, if any.
-fn read_only_reason(qualifier: Option<&ast::TypeQualifier>) -> Option<&'static str> {
+fn read_only_reason(qualifier: Option<&ast::TypeQualifier>) -> Option<ReadOnly> {
     qualifier?
         .qualifiers
         .iter()
         .find_map(|spec| match &spec.content {
             ast::TypeQualifierSpecData::Storage(storage) => match storage.content {
-                ast::StorageQualifierData::Const => Some("const"),
-                ast::StorageQualifierData::Uniform => Some("uniform"),
-                ast::StorageQualifierData::In => Some("in"),
-                ast::StorageQualifierData::Attribute => Some("attribute"),
-                ast::StorageQualifierData::ReadOnly => Some("readonly"),
+                ast::StorageQualifierData::Const => Some(ReadOnly::Const),
+                ast::StorageQualifierData::Uniform => Some(ReadOnly::Uniform),
+                ast::StorageQualifierData::In => Some(ReadOnly::In),
+                ast::StorageQualifierData::Attribute => Some(ReadOnly::Attribute),
+                ast::StorageQualifierData::ReadOnly => Some(ReadOnly::ReadOnlyMemory),
                 _ => None,
             },
             _ => None,
@@ -429,7 +429,7 @@ impl Resolver<'_> {
     }
 
     /// Marks the symbol declared last as read-only.
-    fn mark_read_only(&mut self, reason: &'static str) {
+    fn mark_read_only(&mut self, reason: ReadOnly) {
         let index = self.out.symbols.len() - 1;
         self.out.read_only.insert(index, reason);
     }
@@ -511,8 +511,8 @@ impl Resolver<'_> {
                         &parameter.content
                     {
                         self.mark_memory(&[Some(qualifier)]);
-                        if read_only_reason(Some(qualifier)) == Some("const") {
-                            self.mark_read_only("const");
+                        if read_only_reason(Some(qualifier)) == Some(ReadOnly::Const) {
+                            self.mark_read_only(ReadOnly::Const);
                         }
                     }
                 }

@@ -10,6 +10,7 @@ use super::builtins::builtins;
 use super::consteval::{self, Const, Value};
 use super::ids::NodeId;
 use super::memory::{ImageComponent, Memory, MemoryQualifier};
+use super::qualifiers::ReadOnly;
 use super::resolve::{node_span, Resolution, SymbolKind};
 use super::types::{self, arithmetic, assignable, common_base, swizzle, Base, Ty};
 use crate::syntax::ast;
@@ -493,12 +494,12 @@ impl consteval::Env for Checker<'_> {
                     "`{shown}` is a function parameter, never a constant expression (even when `const`)"
                 ),
                 SymbolKind::Variable => match self.resolution.read_only.get(&index) {
-                    Some(&"const") => return Const::Unknown,
+                    Some(ReadOnly::Const) => return Const::Unknown,
                     Some(qualifier) => {
-                        let what = match *qualifier {
-                            "uniform" => "a uniform",
-                            "in" => "a stage input",
-                            "attribute" => "a vertex attribute",
+                        let what = match qualifier {
+                            ReadOnly::Uniform => "a uniform",
+                            ReadOnly::In => "a stage input",
+                            ReadOnly::Attribute => "a vertex attribute",
                             _ => "a read-only variable",
                         };
                         format!("`{shown}` is {what}, not a constant")
@@ -2451,9 +2452,9 @@ impl Checker<'_> {
                             .resolution
                             .read_only
                             .get(index)
-                            .map(|r| match *r {
-                                "in" | "attribute" => "a stage input".to_owned(),
-                                other => format!("`{other}`"),
+                            .map(|r| match r {
+                                ReadOnly::In | ReadOnly::Attribute => "a stage input".to_owned(),
+                                other => format!("`{}`", other.keyword()),
                             })
                             .or_else(|| {
                                 // A fragment shader's `varying` is its input.
