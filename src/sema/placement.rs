@@ -11,50 +11,9 @@
 use glsl_lang::visitor::{Host, Visit, Visitor};
 
 use super::memory::{ImageComponent, Memory, MemoryQualifier};
+use super::qualifiers::Storage;
 use super::resolve::node_span;
 use crate::syntax::{ast, Span};
-
-/// The storage qualifier of a declaration.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum StorageKind {
-    Out,
-    In,
-    Varying,
-    Attribute,
-    Uniform,
-    Buffer,
-    Shared,
-    Const,
-    /// No storage qualifier: a plain global.
-    None,
-}
-
-impl StorageKind {
-    pub fn keyword(self) -> Option<&'static str> {
-        Some(match self {
-            StorageKind::Out => "out",
-            StorageKind::In => "in",
-            StorageKind::Varying => "varying",
-            StorageKind::Attribute => "attribute",
-            StorageKind::Uniform => "uniform",
-            StorageKind::Buffer => "buffer",
-            StorageKind::Shared => "shared",
-            StorageKind::Const => "const",
-            StorageKind::None => return None,
-        })
-    }
-
-    /// "a `uniform` variable", "an `out` variable"; `None` without a keyword.
-    pub fn variable_phrase(self) -> Option<String> {
-        let keyword = self.keyword()?;
-        let article = if matches!(keyword, "attribute" | "in" | "out") {
-            "an"
-        } else {
-            "a"
-        };
-        Some(format!("{article} `{keyword}` variable"))
-    }
-}
 
 #[derive(Debug, Clone, Default)]
 pub struct Placement {
@@ -64,7 +23,7 @@ pub struct Placement {
     pub local_invariants: Vec<Span>,
     /// Global declarations with the `invariant` qualifier: the qualifier, and
     /// the declaration's storage.
-    pub invariant_globals: Vec<(Span, StorageKind)>,
+    pub invariant_globals: Vec<(Span, Option<Storage>)>,
     /// The body of every function definition.
     pub bodies: Vec<Span>,
     /// Qualifiers other than precision on a function's return type.
@@ -76,7 +35,7 @@ pub struct Placement {
     pub void_variables: Vec<Span>,
     /// Global declarations with an initializer and a storage qualifier: the
     /// initializer, the storage, and whether it is the null initializer `{}`.
-    pub initialized_storage: Vec<(Span, StorageKind, bool)>,
+    pub initialized_storage: Vec<(Span, Storage, bool)>,
     /// `const` variables declared without an initializer (global or local):
     /// the declarator's name.
     pub uninitialized_consts: Vec<Span>,
@@ -122,13 +81,13 @@ pub struct Placement {
     pub misplaced_memory: Vec<(Span, MemoryQualifier)>,
     /// The qualifiers of interface block members that can disagree with their
     /// block: the qualifier, the block's storage, and what the qualifier is.
-    pub block_member_qualifiers: Vec<(Span, StorageKind, MemberQualifier)>,
+    pub block_member_qualifiers: Vec<(Span, Option<Storage>, MemberQualifier)>,
 }
 
 /// A block member's qualifier that only some blocks allow.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum MemberQualifier {
-    Storage(StorageKind),
+    Storage(Storage),
     Interpolation,
     Auxiliary,
 }
@@ -138,7 +97,7 @@ pub enum MemberQualifier {
 pub struct Qualified {
     /// Inside a function body.
     pub local: bool,
-    pub storage: StorageKind,
+    pub storage: Option<Storage>,
     /// Whether the storage is `inout` (a global `inout` is not a storage the
     /// grammar gives globals).
     pub inout: bool,
@@ -321,40 +280,21 @@ struct Finder {
     depth: usize,
 }
 
-fn invariant_of(qualifier: &ast::TypeQualifier) -> Option<(Span, StorageKind)> {
+fn invariant_of(qualifier: &ast::TypeQualifier) -> Option<(Span, Option<Storage>)> {
     let invariant = qualifier
         .qualifiers
         .iter()
         .find(|q| matches!(q.content, ast::TypeQualifierSpecData::Invariant))?;
-    let storage = storage_of(qualifier).map_or(StorageKind::None, |(_, s)| s);
+    let storage = storage_of(qualifier).map(|(_, s)| s);
     Some((node_span(invariant), storage))
 }
 
 /// The storage qualifier of a declaration, with its span.
-fn storage_of(qualifier: &ast::TypeQualifier) -> Option<(Span, StorageKind)> {
+fn storage_of(qualifier: &ast::TypeQualifier) -> Option<(Span, Storage)> {
     qualifier
         .qualifiers
         .iter()
-        .find_map(|q| storage_kind(q).map(|kind| (node_span(q), kind)))
-}
-
-/// The storage a qualifier gives; `None` for `centroid`, `patch`, `sample`,
-/// memory qualifiers and every other kind of qualifier.
-fn storage_kind(spec: &ast::TypeQualifierSpec) -> Option<StorageKind> {
-    let ast::TypeQualifierSpecData::Storage(storage) = &spec.content else {
-        return None;
-    };
-    Some(match storage.content {
-        ast::StorageQualifierData::Out => StorageKind::Out,
-        ast::StorageQualifierData::In => StorageKind::In,
-        ast::StorageQualifierData::Varying => StorageKind::Varying,
-        ast::StorageQualifierData::Attribute => StorageKind::Attribute,
-        ast::StorageQualifierData::Uniform => StorageKind::Uniform,
-        ast::StorageQualifierData::Buffer => StorageKind::Buffer,
-        ast::StorageQualifierData::Shared => StorageKind::Shared,
-        ast::StorageQualifierData::Const => StorageKind::Const,
-        _ => return None,
-    })
+        .find_map(|q| Storage::of_spec(q).map(|kind| (node_span(q), kind)))
 }
 
 impl Finder {
@@ -429,7 +369,7 @@ impl Finder {
         use ast::TypeSpecifierNonArrayData as T;
         let mut facts = Qualified {
             local: self.depth > 0,
-            storage: StorageKind::None,
+            storage: None,
             inout: false,
             interpolation: None,
             precision: None,
@@ -467,13 +407,13 @@ impl Finder {
             }),
         };
         if let Some((_, storage)) = storage_of(qualifier) {
-            facts.storage = storage;
+            facts.storage = Some(storage);
         }
         self.memory_facts(
             Some(qualifier),
             ty,
             false,
-            facts.storage == StorageKind::Buffer,
+            facts.storage == Some(Storage::Buffer),
         );
         for spec in &qualifier.qualifiers {
             match &spec.content {
@@ -722,8 +662,8 @@ impl Visitor for Finder {
             self.declarator(0, &identifier.ident, identifier.array_spec.as_ref());
         }
         self.members(&block.fields, true);
-        let block_storage = storage_of(&block.qualifier).map_or(StorageKind::None, |(_, s)| s);
-        let buffer = block_storage == StorageKind::Buffer;
+        let block_storage = storage_of(&block.qualifier).map(|(_, s)| s);
+        let buffer = block_storage == Some(Storage::Buffer);
         if !buffer {
             for spec in &block.qualifier.qualifiers {
                 if let Some(q) = MemoryQualifier::of_spec(spec) {
@@ -744,7 +684,7 @@ impl Visitor for Finder {
                     ast::TypeQualifierSpecData::Interpolation(_) => MemberQualifier::Interpolation,
                     ast::TypeQualifierSpecData::Storage(storage) => match storage.content {
                         S::Centroid | S::Sample | S::Patch => MemberQualifier::Auxiliary,
-                        _ => match storage_kind(spec) {
+                        _ => match Storage::of_spec(spec) {
                             Some(kind) => MemberQualifier::Storage(kind),
                             None => continue,
                         },
@@ -803,7 +743,7 @@ impl Visitor for Finder {
                 if let Some(qualifier) = &list.head.ty.qualifier {
                     self.qualified(qualifier, &list.head.ty.ty);
                     let storage = storage_of(qualifier).map(|(_, s)| s);
-                    if storage == Some(StorageKind::Const) {
+                    if storage == Some(Storage::Const) {
                         let head = list
                             .head
                             .name

@@ -23,25 +23,39 @@ pub enum Storage {
 impl Storage {
     /// The first storage qualifier of a qualifier list, if any.
     pub fn of(qualifier: Option<&ast::TypeQualifier>) -> Option<Storage> {
+        qualifier?.qualifiers.iter().find_map(Storage::of_spec)
+    }
+
+    /// The storage a single qualifier gives; `None` for `centroid`, `patch`,
+    /// `sample`, memory qualifiers and every other kind of qualifier.
+    pub fn of_spec(spec: &ast::TypeQualifierSpec) -> Option<Storage> {
         use ast::StorageQualifierData as S;
-        qualifier?
-            .qualifiers
-            .iter()
-            .find_map(|spec| match &spec.content {
-                ast::TypeQualifierSpecData::Storage(storage) => Some(match storage.content {
-                    S::Const => Storage::Const,
-                    S::In => Storage::In,
-                    S::Out => Storage::Out,
-                    S::InOut => Storage::InOut,
-                    S::Uniform => Storage::Uniform,
-                    S::Buffer => Storage::Buffer,
-                    S::Shared => Storage::Shared,
-                    S::Attribute => Storage::Attribute,
-                    S::Varying => Storage::Varying,
-                    _ => return None,
-                }),
-                _ => None,
-            })
+        let ast::TypeQualifierSpecData::Storage(storage) = &spec.content else {
+            return None;
+        };
+        Some(match storage.content {
+            S::Const => Storage::Const,
+            S::In => Storage::In,
+            S::Out => Storage::Out,
+            S::InOut => Storage::InOut,
+            S::Uniform => Storage::Uniform,
+            S::Buffer => Storage::Buffer,
+            S::Shared => Storage::Shared,
+            S::Attribute => Storage::Attribute,
+            S::Varying => Storage::Varying,
+            _ => return None,
+        })
+    }
+
+    /// "a `uniform` variable", "an `out` variable".
+    pub fn variable_phrase(self) -> String {
+        let keyword = self.keyword();
+        let article = if matches!(keyword, "attribute" | "in" | "inout" | "out") {
+            "an"
+        } else {
+            "a"
+        };
+        format!("{article} `{keyword}` variable")
     }
 
     /// The keyword, as written in source and in the tables.

@@ -1,7 +1,7 @@
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
-use crate::sema::placement::StorageKind;
+use crate::sema::qualifiers::Storage;
 use crate::syntax::Stage;
 
 declare_rule! {
@@ -68,30 +68,33 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     for &(span, storage) in &placement.invariant_globals {
         // Before GLSL 4.20 (and in GLSL ES 1.00) a later stage's input may
         // be declared invariant to match its producer; a vertex input never.
-        let input = matches!(storage, StorageKind::In | StorageKind::Varying)
+        let input = matches!(storage, Some(Storage::In) | Some(Storage::Varying))
             && (inputs || context.stage == Some(Stage::Vertex));
-        let input_of_vertex = storage == StorageKind::In && context.stage == Some(Stage::Vertex);
+        let input_of_vertex = storage == Some(Storage::In) && context.stage == Some(Stage::Vertex);
         let never = matches!(
             storage,
-            StorageKind::Uniform
-                | StorageKind::Attribute
-                | StorageKind::Buffer
-                | StorageKind::Shared
-                | StorageKind::Const
-                | StorageKind::None
+            Some(Storage::Uniform)
+                | Some(Storage::Attribute)
+                | Some(Storage::Buffer)
+                | Some(Storage::Shared)
+                | Some(Storage::Const)
+                | None
         );
         let varying_output =
-            storage == StorageKind::Varying && context.stage != Some(Stage::Fragment);
+            storage == Some(Storage::Varying) && context.stage != Some(Stage::Fragment);
         if !(never || input_of_vertex || (input && !varying_output)) {
             continue;
         }
         let what = match storage {
-            StorageKind::In if input_of_vertex => "a vertex shader input (`in`)".to_owned(),
-            StorageKind::In | StorageKind::Varying => {
-                format!("the input (`{}`)", storage.keyword().unwrap_or("in"))
+            Some(Storage::In) if input_of_vertex => "a vertex shader input (`in`)".to_owned(),
+            Some(Storage::In) | Some(Storage::Varying) => {
+                format!(
+                    "the input (`{}`)",
+                    storage.map(Storage::keyword).unwrap_or("in")
+                )
             }
             _ => storage
-                .variable_phrase()
+                .map(Storage::variable_phrase)
                 .unwrap_or_else(|| "a variable that is not a shader output".to_owned()),
         };
         out.push(

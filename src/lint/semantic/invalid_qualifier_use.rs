@@ -2,7 +2,8 @@ use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
 use crate::sema::builtins::builtins;
-use crate::sema::placement::{MemberQualifier, QualifierKind, StorageKind, TypeKind};
+use crate::sema::placement::{MemberQualifier, QualifierKind, TypeKind};
+use crate::sema::qualifiers::Storage;
 use crate::syntax::Stage;
 
 declare_rule! {
@@ -142,15 +143,15 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     }
     for &(span, block, what) in &placement.block_member_qualifiers {
         let word = text(span);
-        let Some(block_word) = block.keyword() else {
+        let Some(block_word) = block.map(Storage::keyword) else {
             continue;
         };
         let note = match what {
-            MemberQualifier::Storage(storage) if storage != block => {
+            MemberQualifier::Storage(storage) if Some(storage) != block => {
                 format!("a member's storage is its block's: `{block_word}`, written again or left out")
             }
             MemberQualifier::Interpolation | MemberQualifier::Auxiliary
-                if matches!(block, StorageKind::Uniform | StorageKind::Buffer) =>
+                if matches!(block, Some(Storage::Uniform) | Some(Storage::Buffer)) =>
             {
                 "interpolation and auxiliary storage qualifiers apply to the members of input and output blocks".to_owned()
             }
@@ -195,14 +196,14 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 _ if facts.local => None,
                 // `patch` on a vertex input or a fragment output is the stage
                 // rules' to judge.
-                (StorageKind::In, Some(Stage::Vertex)) if word != "patch" => {
+                (Some(Storage::In), Some(Stage::Vertex)) if word != "patch" => {
                     Some("a vertex shader input".to_owned())
                 }
-                (StorageKind::Out, Some(Stage::Fragment)) if word != "patch" => {
+                (Some(Storage::Out), Some(Stage::Fragment)) if word != "patch" => {
                     Some("a fragment shader output".to_owned())
                 }
-                (StorageKind::In | StorageKind::Out | StorageKind::Varying, _) => None,
-                (storage, _) => Some(match storage.keyword() {
+                (Some(Storage::In) | Some(Storage::Out) | Some(Storage::Varying), _) => None,
+                (storage, _) => Some(match storage.map(Storage::keyword) {
                     Some(keyword) => format!("a `{keyword}` declaration"),
                     None => "a declaration without `in` or `out`".to_owned(),
                 }),
@@ -219,15 +220,15 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             let word = text(span);
             let problem = match facts.storage {
                 _ if facts.local => Some("a local variable".to_owned()),
-                StorageKind::In if context.stage == Some(Stage::Vertex) => {
+                Some(Storage::In) if context.stage == Some(Stage::Vertex) => {
                     Some("a vertex shader input".to_owned())
                 }
-                StorageKind::Out if context.stage == Some(Stage::Fragment) => {
+                Some(Storage::Out) if context.stage == Some(Stage::Fragment) => {
                     Some("a fragment shader output".to_owned())
                 }
-                StorageKind::In | StorageKind::Out => None,
-                StorageKind::Varying if varying_interpolation => None,
-                storage => Some(match storage.keyword() {
+                Some(Storage::In) | Some(Storage::Out) => None,
+                Some(Storage::Varying) if varying_interpolation => None,
+                storage => Some(match storage.map(Storage::keyword) {
                     Some(keyword) => format!("a `{keyword}` declaration"),
                     None => "a declaration without `in` or `out`".to_owned(),
                 }),
@@ -261,7 +262,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                 );
             }
         }
-        if facts.storage == StorageKind::Buffer && !facts.local {
+        if facts.storage == Some(Storage::Buffer) && !facts.local {
             out.push(
                 Diagnostic::new(
                     &INVALID_QUALIFIER_USE,
@@ -280,7 +281,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             TypeKind::Opaque => false,
         };
         if context.settings.vulkan
-            && facts.storage == StorageKind::Uniform
+            && facts.storage == Some(Storage::Uniform)
             && !facts.local
             && value_type
         {
@@ -303,10 +304,10 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
         }
         if !facts.local && is_struct(&facts.kind) {
             let fragment_output =
-                facts.storage == StorageKind::Out && context.stage == Some(Stage::Fragment);
-            let interface = matches!(facts.storage, StorageKind::Varying)
-                || (facts.storage == StorageKind::Out && context.stage != Some(Stage::Fragment))
-                || (facts.storage == StorageKind::In
+                facts.storage == Some(Storage::Out) && context.stage == Some(Stage::Fragment);
+            let interface = matches!(facts.storage, Some(Storage::Varying))
+                || (facts.storage == Some(Storage::Out) && context.stage != Some(Stage::Fragment))
+                || (facts.storage == Some(Storage::In)
                     && !matches!(context.stage, Some(Stage::Vertex) | None));
             if fragment_output {
                 out.push(

@@ -2,7 +2,7 @@ use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
 use crate::sema::builtins::builtins;
-use crate::sema::placement::StorageKind;
+use crate::sema::qualifiers::Storage;
 
 declare_rule! {
     /// ## What it does
@@ -76,21 +76,21 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     }
     for &(span, storage, null) in &placement.initialized_storage {
         let forbidden = match storage {
-            StorageKind::Shared if null && null_initializers => false,
-            StorageKind::Uniform => !uniforms,
-            StorageKind::In
-            | StorageKind::Out
-            | StorageKind::Varying
-            | StorageKind::Attribute
-            | StorageKind::Buffer
-            | StorageKind::Shared => true,
-            StorageKind::Const | StorageKind::None => false,
+            Storage::Shared if null && null_initializers => false,
+            Storage::Uniform => !uniforms,
+            Storage::In
+            | Storage::Out
+            | Storage::Varying
+            | Storage::Attribute
+            | Storage::Buffer
+            | Storage::Shared => true,
+            Storage::Const | Storage::InOut => false,
         };
         if !forbidden {
             continue;
         }
-        let keyword = storage.keyword().unwrap_or("");
-        let note = if storage == StorageKind::Uniform {
+        let keyword = storage.keyword();
+        let note = if storage == Storage::Uniform {
             format!(
                 "{} has no uniform initializers; the API sets a uniform's value",
                 crate::lint::names::spelled(context)
@@ -102,10 +102,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             Diagnostic::new(
                 &STORAGE_INITIALIZER,
                 span,
-                format!(
-                    "an initializer on {}",
-                    storage.variable_phrase().unwrap_or_default()
-                ),
+                format!("an initializer on {}", storage.variable_phrase()),
             )
             .note(note)
             .help("remove the initializer and set the value where it comes from"),
