@@ -1,6 +1,7 @@
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
+use crate::sema::builtins::builtins;
 use crate::sema::consteval;
 use crate::sema::qualifiers::Storage;
 use crate::sema::resolve::node_span;
@@ -14,7 +15,9 @@ declare_rule! {
     /// location (component aliasing), or they share a location with different
     /// numeric types (floating-point or integer, 32 or 64 bits), different
     /// auxiliary storage (`patch`, `centroid`, `sample`) or different
-    /// interpolation (`flat`, `smooth`, `noperspective`).
+    /// interpolation (`flat`, `smooth`, `noperspective`). It judges GLSL 4.30
+    /// and later and ESSL, where a compiler may reject the shader; before 4.30
+    /// an overlap fails only the link, and `link-location-overlap` reports it.
     ///
     /// Locations and components are counted as the specification says: a
     /// scalar or vector takes one location (a `dvec3` or `dvec4` two, except
@@ -209,6 +212,22 @@ fn slotted(
 }
 
 fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
+    let target = crate::lint::names::target(context, &context.enabled_extensions);
+    // Before GLSL 4.30 an overlap fails the link, not the compile
+    // (`link-location-overlap`).
+    if builtins().feature("location-overlap-compile-error", &target) {
+        overlaps(context, &LOCATION_ALIASING, out);
+    }
+}
+
+/// Reports the global inputs and outputs of the shader whose locations
+/// overlap, as `rule`'s diagnostics (this rule's where the version lets a
+/// compiler reject them, `link-location-overlap`'s where only the link fails).
+pub(crate) fn overlaps(
+    context: &LintContext<'_>,
+    rule: &'static crate::lint::rule::Rule,
+    out: &mut Vec<Diagnostic>,
+) {
     let (Some(unit), Some(stage)) = (&context.parse.unit, context.stage) else {
         return;
     };
@@ -287,7 +306,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             };
             if let Some((message, note)) = why {
                 out.push(
-                    Diagnostic::new(&LOCATION_ALIASING, this.span, message)
+                    Diagnostic::new(rule, this.span, message)
                         .label(other.span, format!("`{}` is declared here", other.name))
                         .note(note)
                         .help("give it a location (or components) of its own, or make the aliases agree in type and qualifiers"),

@@ -16,6 +16,7 @@ pub mod invalid_struct_member;
 pub mod invalid_vertex_input;
 pub mod jump_outside_loop;
 pub mod late_redeclaration;
+pub mod link_location_overlap;
 pub mod local_function_declaration;
 pub mod local_storage_qualifier;
 pub mod location_aliasing;
