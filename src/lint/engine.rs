@@ -152,6 +152,42 @@ pub fn resolve_version(scan: &DirectiveScan, settings: &Settings) -> ShaderVersi
     }
 }
 
+/// The scan with the well-formed `#extension` lines that the preprocessor did
+/// not act on (those in an inactive `#if`/`#ifdef` region) masked, as the
+/// scan itself masks `#if 0` regions: a directive in code the preprocessor
+/// skips has no effect, and is no error (GLSL 4.60 §3.3). Malformed lines,
+/// which the parser never sees, and files that did not parse keep the scan's
+/// own judgement.
+fn without_inactive_extensions(
+    mut scan: DirectiveScan,
+    active: Option<&[crate::syntax::Span]>,
+    main: &SourceFile,
+) -> DirectiveScan {
+    let Some(active) = active else {
+        return scan;
+    };
+    let line = |offset: u32| main.line_col(offset as usize).line;
+    let active_lines: HashSet<u32> = active
+        .iter()
+        .filter(|span| span.file == 0)
+        .map(|span| line(span.start))
+        .collect();
+    for directive in &mut scan.extensions {
+        let well_formed = directive.has_colon
+            && directive.behavior.as_ref().is_some_and(|b| {
+                matches!(b.text.as_str(), "require" | "enable" | "warn" | "disable")
+            })
+            && directive.name.as_ref().is_some_and(|n| n.text != "all");
+        if well_formed
+            && directive.span.file == 0
+            && !active_lines.contains(&line(directive.span.start))
+        {
+            directive.masked = true;
+        }
+    }
+    scan
+}
+
 /// Directive lines the rules report themselves; the parser is spared them, so
 /// that each problem is reported once.
 fn lines_rules_report(
@@ -371,6 +407,7 @@ fn check_one(
         max_expansion: settings.max_expansion,
     };
     let mut parsed = parse(&request);
+    let scan = without_inactive_extensions(scan, parsed.active_extensions.as_deref(), &main);
     // The parse saw the blanked text; show the user's.
     let mut sources = SourceMap::new(main);
     for file in parsed.sources.files().iter().skip(1) {

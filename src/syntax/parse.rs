@@ -87,6 +87,15 @@ pub struct ParseOutput {
     /// inactive `#if` region), in the order it met them; empty when the file
     /// did not parse.
     pub macros: Vec<MacroDirective>,
+    /// Where the `#extension` lines the preprocessor acted on start (none in
+    /// an inactive `#if` region); `None` when the file did not parse.
+    pub active_extensions: Option<Vec<Span>>,
+}
+
+/// The directives a parse's preprocessor acted on.
+struct ActiveDirectives {
+    macros: Vec<MacroDirective>,
+    extensions: Vec<Span>,
 }
 
 /// An active `#define` or `#undef`.
@@ -109,12 +118,26 @@ pub enum MacroDirectiveKind {
     Undef,
 }
 
-/// The `#define`/`#undef` lines among a lexer's active directives.
-fn macro_directives(directives: glsl_lang::lexer::full::Directives) -> Vec<MacroDirective> {
+/// The `#define`/`#undef` and `#extension` lines among a lexer's active
+/// directives.
+fn macro_directives(directives: glsl_lang::lexer::full::Directives) -> ActiveDirectives {
     use glsl_lang_pp::processor::event::DirectiveKind;
     use glsl_lang_pp::processor::nodes::DefineKind;
     let normalized = |text: String| text.split_whitespace().collect::<Vec<_>>().join(" ");
-    directives
+    let extensions = directives
+        .directives()
+        .iter()
+        .filter(|directive| matches!(directive.kind(), DirectiveKind::Extension(_)))
+        .map(|directive| {
+            let range = directive.text_range();
+            Span::new(
+                range.source_id().number(),
+                usize::from(range.range().start()),
+                usize::from(range.range().end()),
+            )
+        })
+        .collect();
+    let macros = directives
         .directives()
         .iter()
         .filter_map(|directive| {
@@ -146,7 +169,8 @@ fn macro_directives(directives: glsl_lang::lexer::full::Directives) -> Vec<Macro
             };
             Some(MacroDirective { name, span, kind })
         })
-        .collect()
+        .collect();
+    ActiveDirectives { macros, extensions }
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -574,9 +598,10 @@ pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
         };
 
         match attempt {
-            Attempt::Parsed(unit, macros) => {
+            Attempt::Parsed(unit, active) => {
                 let mut output = finish(request, main_text, files, Some(*unit), errors, &renames);
-                output.macros = macros;
+                output.macros = active.macros;
+                output.active_extensions = Some(active.extensions);
                 return output;
             }
             Attempt::Capped => {
@@ -679,6 +704,7 @@ fn finish(
         recovered_names,
         expansion_cap: None,
         macros: Vec::new(),
+        active_extensions: None,
     }
 }
 
@@ -728,7 +754,7 @@ fn blank(text: &mut String, region: std::ops::Range<usize>) {
 }
 
 enum Attempt {
-    Parsed(Box<ast::TranslationUnit>, Vec<MacroDirective>),
+    Parsed(Box<ast::TranslationUnit>, ActiveDirectives),
     /// The preprocessed tokens reached the cap (`syntax::expansion`).
     Capped,
     Failed(Failure),
@@ -910,7 +936,7 @@ fn run_descent(
     fs: GlintFs,
     main_text: &str,
     cap: u64,
-) -> Option<(ast::TranslationUnit, Vec<MacroDirective>)> {
+) -> Option<(ast::TranslationUnit, ActiveDirectives)> {
     use glsl_lang::lexer::LangLexer;
 
     let roots = fs.roots.clone();
