@@ -187,7 +187,7 @@ fn piglit_labelled_suite() {
 }
 
 /// libretro's shipped shaders (`../shared/corpus-libretro`), macro-heavy and
-/// presumed valid: no file may get an error that is not listed (and justified
+/// presumed valid: no file may get an error (of the compile or the link) that is not listed (and justified
 /// in `docs/accuracy.md`).
 #[test]
 fn libretro_shaders_have_no_new_errors() {
@@ -206,11 +206,19 @@ fn libretro_shaders_have_no_new_errors() {
         files += 1;
         let reports =
             common::with_big_stack(move || common::check_file(&path, &Settings::default()));
-        if reports.iter().any(|r| r.verdict == Verdict::Reject) {
+        // A link error (`recursion` on overloads that forward to one
+        // another, once) is as false as a compile error here.
+        let error = reports.iter().any(|r| {
+            r.verdict == Verdict::Reject
+                || r.diagnostics
+                    .iter()
+                    .any(|d| d.severity == glint::lint::diagnostic::Severity::Error)
+        });
+        if error {
             rejected.push((relative, glint::report::render_short(&reports)));
         }
     }
-    eprintln!("libretro: {} of {files} files rejected", rejected.len());
+    eprintln!("libretro: {} of {files} files with errors", rejected.len());
     assert_eq!(files, 847);
     for (file, output) in &rejected {
         assert!(

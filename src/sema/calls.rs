@@ -48,6 +48,121 @@ pub fn call_graph(unit: &ast::TranslationUnit, renames: &Renames) -> CallGraph {
     graph
 }
 
+/// The call graph with each overload its own node, `name(float, vec2)`, for
+/// finding cycles: a call goes to the overload whose parameter types are the
+/// arguments' types (`types`, the typer's), or else to the only overload of
+/// its name with that many parameters. A call glint cannot pin to one
+/// overload adds no edge: an overload that calls another of its name
+/// (`blur(t, uv)` forwarding to `blur(t, uv, sigma)`) is no recursion.
+pub fn overload_call_graph(
+    unit: &ast::TranslationUnit,
+    renames: &Renames,
+    types: &crate::sema::ids::NodeMap<super::types::Ty>,
+) -> CallGraph {
+    use super::types::{self as ty, Ty};
+    let parameters = |prototype: &ast::FunctionPrototype| -> Vec<Ty> {
+        prototype
+            .parameters
+            .iter()
+            .map(|parameter| match &parameter.content {
+                ast::FunctionParameterDeclarationData::Named(_, declarator) => {
+                    let base = ty::from_specifier(&declarator.ty);
+                    match &declarator.ident.array_spec {
+                        Some(array) => ty::with_array(base, array),
+                        None => base,
+                    }
+                }
+                ast::FunctionParameterDeclarationData::Unnamed(_, specifier) => {
+                    ty::from_specifier(specifier)
+                }
+            })
+            .filter(|t| *t != Ty::Void)
+            .collect()
+    };
+    let key = |name: &str, parameters: &[Ty]| {
+        let shown: Vec<String> = parameters.iter().map(Ty::to_string).collect();
+        format!("{name}({})", shown.join(", "))
+    };
+    let mut overloads: BTreeMap<String, Vec<(String, Vec<Ty>)>> = BTreeMap::new();
+    let mut definitions = Vec::new();
+    for external in &unit.0 {
+        if let ast::ExternalDeclarationData::FunctionDefinition(definition) = &external.content {
+            let name = renames.original(&definition.prototype.name.0).to_owned();
+            let types = parameters(&definition.prototype);
+            let this = key(&name, &types);
+            let known = overloads.entry(name).or_default();
+            if !known.iter().any(|(k, _)| *k == this) {
+                known.push((this.clone(), types));
+            }
+            definitions.push((this, definition));
+        }
+    }
+    let mut graph = CallGraph::new();
+    for (this, definition) in definitions {
+        let mut collector = OverloadCalls {
+            renames,
+            overloads: &overloads,
+            types,
+            found: Vec::new(),
+        };
+        definition.statement.visit(&mut collector);
+        graph.entry(this).or_default().extend(collector.found);
+    }
+    graph
+}
+
+/// Collects the calls of a function body to the shader's own overloads.
+struct OverloadCalls<'a> {
+    renames: &'a Renames,
+    overloads: &'a BTreeMap<String, Vec<(String, Vec<super::types::Ty>)>>,
+    types: &'a crate::sema::ids::NodeMap<super::types::Ty>,
+    found: Vec<(String, Span)>,
+}
+
+impl Visitor for OverloadCalls<'_> {
+    fn visit_expr(&mut self, expr: &ast::Expr) -> Visit {
+        let ast::ExprData::FunCall(function, arguments) = &expr.content else {
+            return Visit::Children;
+        };
+        let ast::FunIdentifierData::Expr(callee) = &function.content else {
+            return Visit::Children;
+        };
+        let ast::ExprData::Variable(name) = &callee.content else {
+            return Visit::Children;
+        };
+        let Some(candidates) = self.overloads.get(self.renames.original(&name.0)) else {
+            return Visit::Children;
+        };
+        let argument_types: Vec<super::types::Ty> = arguments
+            .iter()
+            .map(|a| {
+                self.types
+                    .get(&crate::sema::ids::NodeId::of(a))
+                    .cloned()
+                    .unwrap_or(super::types::Ty::Unknown)
+            })
+            .collect();
+        let exact: Vec<&String> = candidates
+            .iter()
+            .filter(|(_, p)| *p == argument_types)
+            .map(|(k, _)| k)
+            .collect();
+        let same_arity: Vec<&String> = candidates
+            .iter()
+            .filter(|(_, p)| p.len() == arguments.len())
+            .map(|(k, _)| k)
+            .collect();
+        let target = match (exact.as_slice(), same_arity.as_slice()) {
+            ([one], _) | ([], [one]) => Some((*one).clone()),
+            _ => None,
+        };
+        if let Some(target) = target {
+            self.found.push((target, node_span(name)));
+        }
+        Visit::Children
+    }
+}
+
 /// Collects the calls of a function body to the shader's own functions.
 struct Calls<'a> {
     renames: &'a Renames,
