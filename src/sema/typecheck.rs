@@ -162,18 +162,21 @@ fn run(
         folded: HashMap::new(),
         stored: HashSet::new(),
         memory_reported: HashSet::new(),
+        declared_overloads: HashSet::new(),
     };
     for external in &unit.0 {
         match &external.content {
             ast::ExternalDeclarationData::Declaration(declaration) => {
                 if let ast::DeclarationData::FunctionPrototype(prototype) = &declaration.content {
                     checker.written_array_parameters(prototype);
+                    checker.declare_overload(prototype);
                 }
                 checker.fold_layouts(declaration);
                 checker.declaration(declaration)
             }
             ast::ExternalDeclarationData::FunctionDefinition(definition) => {
                 checker.written_array_parameters(&definition.prototype);
+                checker.declare_overload(&definition.prototype);
                 if let Some(qualifier) = &definition.prototype.ty.qualifier {
                     checker.fold_layout(qualifier);
                 }
@@ -388,6 +391,20 @@ fn better_match(a: &Signature, b: &Signature, arguments: &[Ty]) -> bool {
 fn signatures(unit: &ast::TranslationUnit, renames: &Renames) -> HashMap<String, Vec<Signature>> {
     let mut out: HashMap<String, Vec<Signature>> = HashMap::new();
     for prototype in super::resolve::function_prototypes(unit) {
+        let signature = signature_of(prototype);
+        let entry = out
+            .entry(renames.original(&prototype.name.0).to_owned())
+            .or_default();
+        if !entry.iter().any(|s| s.parameters == signature.parameters) {
+            entry.push(signature);
+        }
+    }
+    out
+}
+
+/// The overload a prototype (or a definition's) declares.
+fn signature_of(prototype: &ast::FunctionPrototype) -> Signature {
+    {
         let mut parameters = Vec::new();
         let mut directions = Vec::new();
         let mut memory = Vec::new();
@@ -412,25 +429,23 @@ fn signatures(unit: &ast::TranslationUnit, renames: &Renames) -> HashMap<String,
             directions.push(direction(qualifier));
             memory.push(Memory::of(qualifier));
         }
-        let signature = Signature {
+        Signature {
             parameters,
             directions,
             memory,
             returns: types::from_specifier(&prototype.ty.ty),
-        };
-        let entry = out
-            .entry(renames.original(&prototype.name.0).to_owned())
-            .or_default();
-        if !entry.iter().any(|s| s.parameters == signature.parameters) {
-            entry.push(signature);
         }
     }
-    out
 }
 
 struct Checker<'a> {
     target: Option<&'a super::builtins::Target<'a>>,
     signatures: HashMap<String, Vec<Signature>>,
+    /// The overloads declared so far in the walk, by name and parameter
+    /// types: a call may use only those (GLSL 4.60 §6.1, "All functions must
+    /// be either declared with a prototype or defined with a body before they
+    /// are called").
+    declared_overloads: HashSet<(String, Vec<Ty>)>,
     resolution: &'a Resolution,
     renames: &'a Renames,
     returns: HashMap<String, Option<Ty>>,
@@ -2138,11 +2153,28 @@ impl Checker<'_> {
         }
     }
 
+    fn declare_overload(&mut self, prototype: &ast::FunctionPrototype) {
+        let name = self.renames.original(&prototype.name.0).to_owned();
+        self.declared_overloads
+            .insert((name, signature_of(prototype).parameters));
+    }
+
     fn user_call(&mut self, name: &ast::Identifier, arguments: &[Ty]) -> Option<Ty> {
         let original = self.renames.original(&name.0).to_owned();
         let resolved = self.resolution.symbol_used(name).is_some()
             || self.resolution.functions_anywhere.contains_key(&original);
-        let candidates = self.signatures.get(&original)?.clone();
+        let all = self.signatures.get(&original)?.clone();
+        // Only the overloads declared before the call are candidates; those
+        // declared later are named in the note.
+        let (candidates, later): (Vec<Signature>, Vec<Signature>) =
+            all.into_iter().partition(|s| {
+                self.declared_overloads
+                    .contains(&(original.clone(), s.parameters.clone()))
+            });
+        if candidates.is_empty() {
+            // Resolution reports a name with no overload declared before.
+            return None;
+        }
         // A user function declared before the call hides the builtins of
         // its name where the version says so (GLSL 1.20 and 4.60 §4.2.1:
         // "it hides all functions declared with that name in the outer
@@ -2178,15 +2210,34 @@ impl Checker<'_> {
             0 => {
                 let shown: Vec<String> = arguments.iter().map(|a| format!("`{a}`")).collect();
                 let list = spelled_signatures(&original, candidates.iter());
+                let mut note = if hides {
+                    format!("declared: {}; a function declared in the shader hides every builtin `{original}`", list.join(", "))
+                } else {
+                    format!("declared: {}", list.join(", "))
+                };
+                let after: Vec<&Signature> = later
+                    .iter()
+                    .filter(|c| {
+                        c.parameters.len() == arguments.len()
+                            && c.parameters
+                                .iter()
+                                .zip(arguments)
+                                .zip(&c.directions)
+                                .all(|((p, a), copy)| fits(a, p, *copy, self.conversions))
+                    })
+                    .collect();
+                if !after.is_empty() {
+                    let list = spelled_signatures(&original, after.into_iter());
+                    note.push_str(&format!(
+                        "; {} is declared only after this call, and a function must be declared before it is called",
+                        list.join(", ")
+                    ));
+                }
                 self.problem(
                     ProblemKind::Overload,
                     node_span(name),
                     format!("no overload of `{original}` takes ({})", shown.join(", ")),
-                    Some(if hides {
-                        format!("declared: {}; a function declared in the shader hides every builtin `{original}`", list.join(", "))
-                    } else {
-                        format!("declared: {}", list.join(", "))
-                    }),
+                    Some(note),
                 );
                 Some(Ty::Unknown)
             }
