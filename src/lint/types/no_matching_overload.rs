@@ -6,7 +6,7 @@ use crate::sema::typecheck::ProblemKind;
 declare_rule! {
     /// ## What it does
     /// Reports a call that no overload accepts, even with the version's implicit
-    /// conversions: a user function's declared overloads, or a builtin's overloads
+    /// conversions: a user function's overloads declared before the call, or a builtin's overloads
     /// for this version and stage (from `rules/builtins/functions.toml`, generic
     /// families bound consistently). Lists the overloads, closest first.
     /// It also reports a call that several user overloads match only through
