@@ -2194,17 +2194,17 @@ impl Checker<'_> {
         if let Some(exact) = candidates.iter().find(|c| c.parameters == arguments) {
             return Some(exact.returns.clone());
         }
-        let convertible: Vec<&Signature> = candidates
-            .iter()
-            .filter(|c| {
-                c.parameters.len() == arguments.len()
-                    && c.parameters
-                        .iter()
-                        .zip(arguments)
-                        .zip(&c.directions)
-                        .all(|((p, a), copy)| fits(a, p, *copy, self.conversions))
-            })
-            .collect();
+        // Whether an overload takes the arguments through implicit conversions.
+        let conversions = self.conversions;
+        let takes = |c: &&Signature| {
+            c.parameters.len() == arguments.len()
+                && c.parameters
+                    .iter()
+                    .zip(arguments)
+                    .zip(&c.directions)
+                    .all(|((p, a), copy)| fits(a, p, *copy, conversions))
+        };
+        let convertible: Vec<&Signature> = candidates.iter().filter(takes).collect();
         match convertible.len() {
             1 => Some(convertible[0].returns.clone()),
             0 => {
@@ -2215,17 +2215,7 @@ impl Checker<'_> {
                 } else {
                     format!("declared: {}", list.join(", "))
                 };
-                let after: Vec<&Signature> = later
-                    .iter()
-                    .filter(|c| {
-                        c.parameters.len() == arguments.len()
-                            && c.parameters
-                                .iter()
-                                .zip(arguments)
-                                .zip(&c.directions)
-                                .all(|((p, a), copy)| fits(a, p, *copy, self.conversions))
-                    })
-                    .collect();
+                let after: Vec<&Signature> = later.iter().filter(takes).collect();
                 if !after.is_empty() {
                     let list = spelled_signatures(&original, after.into_iter());
                     note.push_str(&format!(
