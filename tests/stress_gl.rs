@@ -129,38 +129,35 @@ fn arrays_structs_and_matrix_built_ins_agree_with_the_driver() {
     assert!(report["compared"].as_u64().unwrap() >= 250, "{report}");
 }
 
+/// Every one of the 256 samples of `tests/data/stress/FILE` is compared, and
+/// agrees with the driver to the bit.
+fn agrees_to_the_bit(file: &str) {
+    let path = common::root().join("tests/data/stress").join(file);
+    let (code, report, stderr) = cross_check(&path, &["--ulps", "0"]);
+    assert_eq!(code, 0, "{file}: {report} {stderr}");
+    assert_eq!(report["compared"], 256, "{file}: {report}");
+}
+
 #[test]
 fn block_and_array_inputs_reach_the_driver_leaf_by_leaf() {
-    if !common::gl_available() {
-        return;
+    if common::gl_available() {
+        agrees_to_the_bit("aggregate_inputs.frag");
     }
-    let path = common::root().join("tests/data/stress/aggregate_inputs.frag");
-    let (code, report, stderr) = cross_check(&path, &["--ulps", "0"]);
-    assert_eq!(code, 0, "{report} {stderr}");
-    assert_eq!(report["compared"], 256, "{report}");
 }
 
 #[test]
 fn a_written_frag_depth_is_read_from_the_depth_attachment() {
-    if !common::gl_available() {
-        return;
-    }
     // Some samples write depths outside [0, 1]: both sides clamp them.
-    let path = common::root().join("tests/data/stress/frag_depth.frag");
-    let (code, report, stderr) = cross_check(&path, &["--ulps", "0"]);
-    assert_eq!(code, 0, "{report} {stderr}");
-    assert_eq!(report["compared"], 256, "{report}");
+    if common::gl_available() {
+        agrees_to_the_bit("frag_depth.frag");
+    }
 }
 
 #[test]
 fn point_coordinates_are_drawn_as_points_where_the_sample_says() {
-    if !common::gl_available() {
-        return;
+    if common::gl_available() {
+        agrees_to_the_bit("point_coord.frag");
     }
-    let path = common::root().join("tests/data/stress/point_coord.frag");
-    let (code, report, stderr) = cross_check(&path, &["--ulps", "0"]);
-    assert_eq!(code, 0, "{report} {stderr}");
-    assert_eq!(report["compared"], 256, "{report}");
 }
 
 #[test]

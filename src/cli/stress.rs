@@ -500,7 +500,8 @@ fn aggregate_output(
         ty if basic(ty) => Some(format!("{ty} {name}")),
         _ => None,
     };
-    let outer = interpolation(resolution.interpolation.get(&index), &symbol.ty);
+    // The qualifier written on the declaration; a block's members add their own.
+    let written = resolution.interpolation.get(&index);
     let out = if legacy { "varying" } else { "out" };
     match &symbol.ty {
         Ty::Named(block)
@@ -513,6 +514,7 @@ fn aggregate_output(
                 .members
                 .get(block)
                 .ok_or_else(|| refused("a block glint has no members for"))?;
+            let outer = interpolation(written, &symbol.ty);
             let mut text = format!("{outer}{out} {block} {{\n");
             for (member, ty) in members {
                 let declared = declarator(member, ty)
@@ -530,8 +532,9 @@ fn aggregate_output(
         }
         Ty::Array(element, Some(_)) if basic(element) => {
             let declared = declarator(root, &symbol.ty).ok_or_else(|| refused("an array"))?;
-            let element_flat = interpolation(resolution.interpolation.get(&index), element);
-            Ok(format!("{element_flat}{out} {declared};\n"))
+            // An integer array is `flat` even when nothing is written.
+            let qualifier = interpolation(written, element);
+            Ok(format!("{qualifier}{out} {declared};\n"))
         }
         Ty::Named(_) => Err(refused("a struct")),
         _ => Err(refused("part of an array or struct")),

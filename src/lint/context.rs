@@ -52,6 +52,9 @@ pub struct LintContext<'a> {
     pub cost: std::cell::OnceCell<Option<Costing>>,
     /// The static call graph, computed on first use ([`Self::call_graph`]).
     pub calls: std::cell::OnceCell<Option<crate::sema::calls::CallGraph>>,
+    /// The call graph between overloads, computed on first use
+    /// ([`Self::overload_call_graph`]).
+    pub overload_calls: std::cell::OnceCell<Option<crate::sema::calls::CallGraph>>,
     /// Dead values, computed on first use (`dead-value` and the cost model).
     pub dead: std::cell::OnceCell<Option<crate::sema::dead::DeadValues>>,
     /// Declarations out of place (`sema::placement`), computed on first use.
@@ -140,6 +143,22 @@ impl LintContext<'_> {
             .get_or_init(|| {
                 let unit = self.parse.unit.as_ref()?;
                 Some(crate::sema::calls::call_graph(unit, &self.parse.renames))
+            })
+            .as_ref()
+    }
+
+    /// Calls between the shader's overloads, each pinned to one by the
+    /// typer's argument types (`sema::calls::overload_call_graph`), computed
+    /// once; `None` without a tree.
+    pub fn overload_call_graph(&self) -> Option<&crate::sema::calls::CallGraph> {
+        self.overload_calls
+            .get_or_init(|| {
+                let unit = self.parse.unit.as_ref()?;
+                Some(crate::sema::calls::overload_call_graph(
+                    unit,
+                    &self.parse.renames,
+                    self.expression_types,
+                ))
             })
             .as_ref()
     }

@@ -152,12 +152,12 @@ pub fn resolve_version(scan: &DirectiveScan, settings: &Settings) -> ShaderVersi
     }
 }
 
-/// The scan with the well-formed `#extension` lines that the preprocessor did
+/// The scan with the `#extension` lines handed to the preprocessor that it did
 /// not act on (those in an inactive `#if`/`#ifdef` region) masked, as the
 /// scan itself masks `#if 0` regions: a directive in code the preprocessor
-/// skips has no effect, and is no error (GLSL 4.60 §3.3). Malformed lines,
-/// which the parser never sees, and files that did not parse keep the scan's
-/// own judgement.
+/// skips has no effect, and is no error (GLSL 4.60 §3.3). The lines blanked
+/// before the parse (`lines_rules_report`), and files that did not parse,
+/// keep the scan's own judgement.
 fn without_inactive_extensions(
     mut scan: DirectiveScan,
     active: Option<&[crate::syntax::Span]>,
@@ -173,12 +173,7 @@ fn without_inactive_extensions(
         .map(|span| line(span.start))
         .collect();
     for directive in &mut scan.extensions {
-        let well_formed = directive.has_colon
-            && directive.behavior.as_ref().is_some_and(|b| {
-                matches!(b.text.as_str(), "require" | "enable" | "warn" | "disable")
-            })
-            && directive.name.as_ref().is_some_and(|n| n.text != "all");
-        if well_formed
+        if directive.reaches_the_preprocessor()
             && directive.span.file == 0
             && !active_lines.contains(&line(directive.span.start))
         {
@@ -211,16 +206,7 @@ fn lines_rules_report(
     }
     ranges.extend(scan.repeated_versions.iter().map(|s| s.range()));
     for extension in &scan.extensions {
-        let behavior_ok = extension
-            .behavior
-            .as_ref()
-            .is_some_and(|b| matches!(b.text.as_str(), "require" | "enable" | "warn" | "disable"));
-        let all_enabled = extension.name.as_ref().is_some_and(|n| n.text == "all")
-            && extension
-                .behavior
-                .as_ref()
-                .is_some_and(|b| matches!(b.text.as_str(), "require" | "enable"));
-        if !extension.masked && (!(extension.has_colon && behavior_ok) || all_enabled) {
+        if !extension.masked && !extension.reaches_the_preprocessor() {
             ranges.push(extension.span.range());
         }
     }
@@ -465,6 +451,7 @@ fn check_one(
         interface_layout: std::cell::OnceCell::new(),
         implicit_arrays: std::cell::OnceCell::new(),
         calls: std::cell::OnceCell::new(),
+        overload_calls: std::cell::OnceCell::new(),
         ranges: std::cell::OnceCell::new(),
         resolution: resolution.as_ref(),
         path: &input.path,

@@ -1113,48 +1113,38 @@ mod driver {
                             log.trim()
                         ));
                     }
-                    let texture = gl.create_texture()?;
-                    gl.bind_texture(glow::TEXTURE_2D, Some(texture));
-                    gl.tex_image_2d(
-                        glow::TEXTURE_2D,
-                        0,
-                        glow::RGBA32F as i32,
-                        width as i32,
-                        height as i32,
-                        0,
-                        glow::RGBA,
-                        glow::FLOAT,
-                        glow::PixelUnpackData::Slice(None),
-                    );
+                    // A float texture of the framebuffer's size, attached at `attachment`.
+                    let attached = |internal: u32, format: u32, attachment: u32| {
+                        let texture = gl.create_texture()?;
+                        gl.bind_texture(glow::TEXTURE_2D, Some(texture));
+                        gl.tex_image_2d(
+                            glow::TEXTURE_2D,
+                            0,
+                            internal as i32,
+                            width as i32,
+                            height as i32,
+                            0,
+                            format,
+                            glow::FLOAT,
+                            glow::PixelUnpackData::Slice(None),
+                        );
+                        gl.framebuffer_texture_2d(
+                            glow::FRAMEBUFFER,
+                            attachment,
+                            glow::TEXTURE_2D,
+                            Some(texture),
+                            0,
+                        );
+                        Ok::<_, String>(texture)
+                    };
                     let framebuffer = gl.create_framebuffer()?;
                     gl.bind_framebuffer(glow::FRAMEBUFFER, Some(framebuffer));
-                    gl.framebuffer_texture_2d(
-                        glow::FRAMEBUFFER,
-                        glow::COLOR_ATTACHMENT0,
-                        glow::TEXTURE_2D,
-                        Some(texture),
-                        0,
-                    );
-                    let depth = gl.create_texture()?;
-                    gl.bind_texture(glow::TEXTURE_2D, Some(depth));
-                    gl.tex_image_2d(
-                        glow::TEXTURE_2D,
-                        0,
-                        glow::DEPTH_COMPONENT32F as i32,
-                        width as i32,
-                        height as i32,
-                        0,
+                    let texture = attached(glow::RGBA32F, glow::RGBA, glow::COLOR_ATTACHMENT0)?;
+                    let depth = attached(
+                        glow::DEPTH_COMPONENT32F,
                         glow::DEPTH_COMPONENT,
-                        glow::FLOAT,
-                        glow::PixelUnpackData::Slice(None),
-                    );
-                    gl.framebuffer_texture_2d(
-                        glow::FRAMEBUFFER,
                         glow::DEPTH_ATTACHMENT,
-                        glow::TEXTURE_2D,
-                        Some(depth),
-                        0,
-                    );
+                    )?;
                     let cleanup = |gl: &glow::Context| {
                         gl.bind_framebuffer(glow::FRAMEBUFFER, None);
                         gl.delete_framebuffer(framebuffer);

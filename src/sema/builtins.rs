@@ -487,6 +487,15 @@ pub struct Target<'a> {
     pub arb_compatibility: bool,
 }
 
+/// What brings a missing `rules/language.toml` feature (`feature_remedy`).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct FeatureRemedy {
+    /// The first version of the target's family with the feature.
+    pub from: Option<u16>,
+    /// The extensions of the target's family that add it.
+    pub extensions: Vec<String>,
+}
+
 /// Why a builtin is not available; the rules turn this into notes.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Missing {
@@ -756,6 +765,33 @@ impl Builtins {
         match lookup(rows.iter().map(|r| &r.presence), target) {
             Lookup::Unavailable(reasons) => (reasons, extensions),
             _ => (Vec::new(), extensions),
+        }
+    }
+
+    /// What brings the feature `name` to a target that lacks it: the first
+    /// version of the target's family that has it, and the extensions of
+    /// that family that add it (sorted; an ES-only extension does not help a
+    /// desktop shader, nor a desktop one an ES shader).
+    pub fn feature_remedy(&self, name: &str, target: &Target<'_>) -> FeatureRemedy {
+        let (reasons, mut extensions) = self.feature_missing(name, target);
+        let es = target.version.is_es();
+        extensions.retain(|e| {
+            tables().extension(e).is_some_and(|row| {
+                if es {
+                    row.es_only || row.es_core_in.is_some()
+                } else {
+                    !row.es_only
+                }
+            })
+        });
+        extensions.sort();
+        extensions.dedup();
+        FeatureRemedy {
+            from: reasons.iter().find_map(|r| match r {
+                Missing::TooOld { from } => Some(*from),
+                _ => None,
+            }),
+            extensions,
         }
     }
 

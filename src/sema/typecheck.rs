@@ -622,25 +622,19 @@ impl Checker<'_> {
         let Some(target) = self.target else {
             return format!("{what} are not available here");
         };
-        let (reasons, mut extensions) = builtins().feature_missing(name, target);
-        extensions.sort();
-        extensions.dedup();
+        let remedy = builtins().feature_remedy(name, target);
         let family = if self.es { " es" } else { "" };
-        let from = reasons.iter().find_map(|r| match r {
-            super::builtins::Missing::TooOld { from } => Some(*from),
-            _ => None,
-        });
-        let mut ways: Vec<String> = from
+        let mut ways: Vec<String> = remedy
+            .from
             .map(|v| format!("`#version {v}{family}`"))
             .into_iter()
             .collect();
-        if !self.es {
-            ways.extend(
-                extensions
-                    .iter()
-                    .map(|e| format!("`#extension {e} : enable`")),
-            );
-        }
+        ways.extend(
+            remedy
+                .extensions
+                .iter()
+                .map(|e| format!("`#extension {e} : enable`")),
+        );
         if ways.is_empty() {
             format!(
                 "{what} are not part of {}",
@@ -1265,30 +1259,26 @@ impl Checker<'_> {
                 }
                 let field_name = self.renames.original(&field.0).to_owned();
                 match &ty {
-                    Ty::Vector(b, n) => match swizzle(*b, *n, &field_name) {
-                        Ok(result) => result,
-                        Err(why) => {
-                            self.problem(
-                                ProblemKind::Member,
-                                node_span(field),
-                                format!("`.{field_name}` is not a swizzle of `{ty}`"),
-                                Some(why),
-                            );
-                            Ty::Unknown
+                    Ty::Vector(b, _) | Ty::Scalar(b)
+                        if matches!(ty, Ty::Vector(..)) || self.scalar_swizzle =>
+                    {
+                        let width = match ty {
+                            Ty::Vector(_, n) => n,
+                            _ => 1,
+                        };
+                        match swizzle(*b, width, &field_name) {
+                            Ok(result) => result,
+                            Err(why) => {
+                                self.problem(
+                                    ProblemKind::Member,
+                                    node_span(field),
+                                    format!("`.{field_name}` is not a swizzle of `{ty}`"),
+                                    Some(why),
+                                );
+                                Ty::Unknown
+                            }
                         }
-                    },
-                    Ty::Scalar(b) if self.scalar_swizzle => match swizzle(*b, 1, &field_name) {
-                        Ok(result) => result,
-                        Err(why) => {
-                            self.problem(
-                                ProblemKind::Member,
-                                node_span(field),
-                                format!("`.{field_name}` is not a swizzle of `{ty}`"),
-                                Some(why),
-                            );
-                            Ty::Unknown
-                        }
-                    },
+                    }
                     Ty::Scalar(_) => {
                         self.problem(
                             ProblemKind::Member,

@@ -61,6 +61,19 @@ pub struct ExtensionDirective {
     pub after_code: bool,
 }
 
+impl ExtensionDirective {
+    /// Whether the line is handed on to the preprocessor: a name, `:` and a
+    /// behaviour it knows, and not `all : require`/`all : enable`. The other
+    /// lines are blanked before the parse, and their rules report them.
+    pub fn reaches_the_preprocessor(&self) -> bool {
+        let behavior = self.behavior.as_ref().map(|b| b.text.as_str());
+        let behavior_ok = matches!(behavior, Some("require" | "enable" | "warn" | "disable"));
+        let all_enabled = self.name.as_ref().is_some_and(|n| n.text == "all")
+            && matches!(behavior, Some("require" | "enable"));
+        self.has_colon && behavior_ok && !all_enabled
+    }
+}
+
 #[derive(Debug, Clone)]
 pub struct IncludeDirective {
     pub span: Span,

@@ -1,7 +1,7 @@
 use crate::declare_rule;
 use crate::lint::context::LintContext;
 use crate::lint::diagnostic::Diagnostic;
-use crate::sema::builtins::{builtins, Missing};
+use crate::sema::builtins::builtins;
 
 declare_rule! {
     /// ## What it does
@@ -49,32 +49,17 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     if builtins().feature("arrays-of-arrays", &target) {
         return;
     }
-    let (reasons, mut extensions) = builtins().feature_missing("arrays-of-arrays", &target);
-    extensions.sort();
-    extensions.dedup();
+    let remedy = builtins().feature_remedy("arrays-of-arrays", &target);
     let es = context.version.is_es();
-    let from = reasons.iter().find_map(|r| match r {
-        Missing::TooOld { from } => Some(*from),
-        _ => None,
-    });
-    let mut ways: Vec<String> = from
+    let mut ways: Vec<String> = remedy
+        .from
         .map(|v| format!("use `#version {v}{}` or later", if es { " es" } else { "" }))
         .into_iter()
         .collect();
     ways.extend(
-        extensions
+        remedy
+            .extensions
             .iter()
-            .filter(|e| {
-                let row = crate::sema::tables::tables().extension(e);
-                // An extension of the other family does not help.
-                row.is_some_and(|r| {
-                    if es {
-                        r.es_only || r.es_core_in.is_some()
-                    } else {
-                        !r.es_only
-                    }
-                })
-            })
             .map(|e| format!("add `#extension {e} : enable`")),
     );
     let Some(placement) = context.placement() else {

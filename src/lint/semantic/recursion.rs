@@ -47,16 +47,11 @@ declare_rule! {
 }
 
 fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
-    let Some(unit) = &context.parse.unit else {
-        return;
-    };
     // Overloads are nodes of their own: `f(vec2)` calling `f(vec2, float)`
     // is no cycle.
-    let graph = crate::sema::calls::overload_call_graph(
-        unit,
-        &context.parse.renames,
-        context.expression_types,
-    );
+    let Some(graph) = context.overload_call_graph() else {
+        return;
+    };
     // `f(float)` is shown as `f` unless the shader overloads `f`.
     let name_of = |key: &str| key.split_once('(').map_or(key, |(name, _)| name).to_owned();
     let overloaded = |name: &str| graph.keys().filter(|k| name_of(k) == name).count() > 1;
@@ -68,7 +63,7 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
             name
         }
     };
-    for mut recursion in recursions(&graph) {
+    for mut recursion in recursions(graph) {
         recursion.cycle = recursion.cycle.iter().map(shown).collect();
         let first = &recursion.cycle[0];
         let message = if recursion.cycle.len() == 2 {
