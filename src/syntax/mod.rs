@@ -10,6 +10,7 @@ pub mod includes;
 pub mod keywords;
 pub mod macros;
 pub mod parse;
+mod replay;
 pub mod source;
 pub mod stage;
 

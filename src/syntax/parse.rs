@@ -93,8 +93,9 @@ pub struct ParseOutput {
 }
 
 /// The directives a parse's preprocessor acted on.
-struct ActiveDirectives {
-    macros: Vec<MacroDirective>,
+#[derive(Default)]
+pub(super) struct ActiveDirectives {
+    pub(super) macros: Vec<MacroDirective>,
     extensions: Vec<Span>,
 }
 
@@ -173,8 +174,8 @@ fn macro_directives(directives: glsl_lang::lexer::full::Directives) -> ActiveDir
     ActiveDirectives { macros, extensions }
 }
 
-#[derive(Debug, thiserror::Error)]
-enum IncludeError {
+#[derive(Debug, Clone, thiserror::Error)]
+pub(super) enum IncludeError {
     #[error("cannot find `{0}`")]
     NotFound(String),
     #[error("`{0}` is outside every include root")]
@@ -185,7 +186,7 @@ enum IncludeError {
 
 /// Files seen by the preprocessor, shared between the processor and the recovery loop.
 #[derive(Default)]
-struct Files {
+pub(super) struct Files {
     /// Canonical path → index in `order`.
     by_path: HashMap<PathBuf, usize>,
     /// For each file id above 0, in the order the processor read them.
@@ -571,21 +572,39 @@ pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
     let mut include_texts: HashMap<PathBuf, String> = HashMap::new();
     let mut seen_positions: HashSet<(usize, u32)> = HashSet::new();
     let mut attempts = 0;
+    // The token stream recorded after the first failure (`syntax::replay`):
+    // later attempts parse it instead of preprocessing the text again.
+    let mut recording: Option<super::replay::Recording> = None;
 
     loop {
-        let files = Rc::new(RefCell::new(Files::default()));
-        let fs = GlintFs {
-            roots: roots.clone(),
-            allow_outside: request.allow_include_outside_roots,
-            masked_words: masked.clone(),
-            overrides: include_texts.clone(),
-            files: files.clone(),
-            renames: renames.clone(),
+        let (attempt, mut files) = match recording.as_mut() {
+            Some(record) => {
+                let attempt = replay_attempt(request, record, &main_text);
+                (attempt, std::mem::take(&mut record.files))
+            }
+            None => {
+                let files = Rc::new(RefCell::new(Files::default()));
+                let fs = GlintFs {
+                    roots: roots.clone(),
+                    allow_outside: request.allow_include_outside_roots,
+                    masked_words: masked.clone(),
+                    overrides: include_texts.clone(),
+                    files: files.clone(),
+                    renames: renames.clone(),
+                };
+                let attempt = match run_parser(request, fs, &main_text, cap, attempts == 0) {
+                    Run::Recorded(record) => {
+                        recording = Some(*record);
+                        continue;
+                    }
+                    Run::Attempt(attempt) => attempt,
+                };
+                let files = Rc::try_unwrap(files)
+                    .map(RefCell::into_inner)
+                    .unwrap_or_else(|shared| std::mem::take(&mut *shared.borrow_mut()));
+                (attempt, files)
+            }
         };
-        let attempt = run_parser(request, fs, &main_text, cap, attempts == 0);
-        let files = Rc::try_unwrap(files)
-            .map(RefCell::into_inner)
-            .unwrap_or_else(|shared| std::mem::take(&mut *shared.borrow_mut()));
 
         // File ids: 0 is the main file; the processor numbers includes in the order it
         // first parses them, which is the order of `read` calls.
@@ -643,17 +662,33 @@ pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
                         return finish(request, main_text, files, None, errors, &renames);
                     }
                 }
+                // The recorded stream goes on only where blanking the text
+                // would change nothing but the failing statement's tokens.
+                let replayed = recording
+                    .take()
+                    .filter(|_| failure.kind == SyntaxErrorKind::Syntax);
+                recording = replayed.and_then(|mut record| {
+                    let text = match file_index(file_id) {
+                        None => main_text.as_str(),
+                        Some(index) => files.order.get(index)?.parse_text.as_str(),
+                    };
+                    record
+                        .blank(file_id, text, region.clone())
+                        .then_some(record)
+                });
                 match file_index(file_id) {
                     None => blank(&mut main_text, region),
                     Some(index) => {
-                        if let Some(file) = files.order.get(index) {
-                            let mut text = file.parse_text.clone();
-                            blank(&mut text, region);
-                            include_texts.insert(file.canonical.clone(), text);
+                        if let Some(file) = files.order.get_mut(index) {
+                            blank(&mut file.parse_text, region);
+                            include_texts.insert(file.canonical.clone(), file.parse_text.clone());
                         } else {
                             return finish(request, main_text, files, None, errors, &renames);
                         }
                     }
+                }
+                if let Some(record) = recording.as_mut() {
+                    record.files = std::mem::take(&mut files);
                 }
             }
         }
@@ -854,9 +889,14 @@ fn build_processor_state(request: &ParseRequest<'_>) -> glsl_lang_pp::processor:
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ParserChoice {
     /// glint's recursive-descent parser (`syntax::descent`); on any syntax error
-    /// glsl-lang's parser runs again over the same input, so that errors and
-    /// recovery are glsl-lang's.
+    /// glsl-lang's parser runs again over the same tokens, so that errors and
+    /// recovery are glsl-lang's, and recovery parses the recorded token
+    /// stream again (`syntax::replay`).
     DescentThenGlslLang,
+    /// As `DescentThenGlslLang`, but every attempt of recovery preprocesses
+    /// the blanked text again and runs glsl-lang's parser on it: the
+    /// reference the replay is tested against.
+    DescentThenGlslLangFromText,
     /// glsl-lang's LALR parser only.
     GlslLang,
     /// The recursive-descent parser only: where it gives up, the attempt fails
@@ -896,36 +936,160 @@ impl GlintFs {
     }
 }
 
-/// One attempt. `first` is false once an attempt failed: the descent parser,
-/// which would stop at an error again and make glsl-lang's parser preprocess
-/// the file a second time, is then left out.
+/// What [`run_parser`] did: an attempt, or, where the descent parser gave
+/// up, a recording of the token stream for the attempts of recovery.
+enum Run {
+    Attempt(Attempt),
+    Recorded(Box<super::replay::Recording>),
+}
+
+/// One attempt from the text. `first` is false once an attempt failed: the
+/// descent parser would stop at an error again, so the token stream is
+/// recorded at once.
 fn run_parser(
     request: &ParseRequest<'_>,
     fs: GlintFs,
     main_text: &str,
     cap: u64,
     first: bool,
-) -> Attempt {
+) -> Run {
     let choice = PARSER.with(std::cell::Cell::get);
-    if choice == ParserChoice::GlslLang || (choice == ParserChoice::DescentThenGlslLang && !first) {
-        return run_glsl_lang(request, fs, main_text, cap);
+    if choice == ParserChoice::GlslLang {
+        return Run::Attempt(run_glsl_lang(request, fs, main_text, cap));
+    }
+    if choice == ParserChoice::DescentThenGlslLangFromText && !first {
+        return Run::Attempt(run_glsl_lang(request, fs, main_text, cap));
     }
     let fallback = fs.again();
-    if let Some((unit, macros)) = run_descent(request, fs, main_text, cap) {
-        return Attempt::Parsed(Box::new(unit), macros);
+    if first || choice == ParserChoice::DescentOnly {
+        if let Some((unit, macros)) = run_descent(request, fs, main_text, cap) {
+            return Run::Attempt(Attempt::Parsed(Box::new(unit), macros));
+        }
     }
     if choice == ParserChoice::DescentOnly {
-        return Attempt::Failed(Failure {
+        return Run::Attempt(Attempt::Failed(Failure {
             kind: SyntaxErrorKind::UnexpectedEnd,
             span: Span::new(0, 0, 0),
             message: "the recursive-descent parser gave up".into(),
             notes: Vec::new(),
             blank: 0..0,
-        });
+        }));
     }
     // The files the first run read are read again, in the same order.
     *fallback.files.borrow_mut() = Files::default();
-    run_glsl_lang(request, fallback, main_text, cap)
+    if choice == ParserChoice::DescentThenGlslLangFromText {
+        return Run::Attempt(run_glsl_lang(request, fallback, main_text, cap));
+    }
+    let again = fallback.again();
+    match record_stream(request, fallback, main_text, cap) {
+        Recorded::Stream(record) => Run::Recorded(record),
+        Recorded::Capped => Run::Attempt(Attempt::Capped),
+        Recorded::Panicked => {
+            *again.files.borrow_mut() = Files::default();
+            Run::Attempt(run_glsl_lang(request, again, main_text, cap))
+        }
+    }
+}
+
+enum Recorded {
+    Stream(Box<super::replay::Recording>),
+    Capped,
+    /// glsl-lang-pp panicked (see [`run_glsl_lang`]): its parser's run
+    /// reports that.
+    Panicked,
+}
+
+/// Preprocesses and lexes the text to the end, recording what the lexer hands out.
+fn record_stream(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str, cap: u64) -> Recorded {
+    use glsl_lang::lexer::LangLexer;
+
+    let files = fs.files.clone();
+    let roots = fs.roots.clone();
+    let mut processor = Processor::new_with_fs(fs);
+    processor.system_paths_mut().extend(roots);
+    let preprocessed = with_final_newline(main_text);
+    let file = processor
+        .open_source(&preprocessed, &request.main_directory)
+        .with_state(processor_state(request))
+        .with_registry(request.registry);
+    let options = ParseOptions {
+        default_version: request.default_version,
+        ..ParseOptions::default()
+    };
+    let limit = super::expansion::limit_stream(cap);
+    IN_PARSER.with(|flag| flag.set(true));
+    // A context that learns no type name (nothing parses): the replay reads
+    // every name again through the parse's own.
+    let context = glsl_lang::parse::ParseContext::default();
+    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        let lexer =
+            super::expansion::Capped::<glsl_lang::lexer::full::fs::Lexer<'_, '_, GlintFs>>::new(
+                file, &options,
+            );
+        let mut tokens = lexer.run(context);
+        let mut record = super::replay::record(&mut tokens, request.defines);
+        record.set_directives(macro_directives(tokens.into_inner().into_directives()));
+        record
+    }));
+    IN_PARSER.with(|flag| flag.set(false));
+    if limit.hit() {
+        return Recorded::Capped;
+    }
+    match result {
+        Ok(mut record) => {
+            record.files = std::mem::take(&mut *files.borrow_mut());
+            Recorded::Stream(Box::new(record))
+        }
+        Err(_) => Recorded::Panicked,
+    }
+}
+
+static REPLAYED: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+/// How many attempts of recovery this process ran over a recorded stream
+/// (for the test that compares them with recovery from the text).
+pub fn replayed_attempts() -> usize {
+    REPLAYED.load(std::sync::atomic::Ordering::Relaxed)
+}
+
+/// One attempt of recovery over the recorded stream.
+fn replay_attempt(
+    request: &ParseRequest<'_>,
+    record: &mut super::replay::Recording,
+    main_text: &str,
+) -> Attempt {
+    let options = ParseOptions {
+        default_version: request.default_version,
+        ..ParseOptions::default()
+    };
+    let context = glsl_lang::parse::ParseContext::new_with_policy(SubroutineTypes::scan(main_text));
+    for name in &request.type_names {
+        context.add_type_name(ast::IdentifierData::from(name.as_str()).into());
+    }
+    REPLAYED.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    IN_PARSER.with(|flag| flag.set(true));
+    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        record.attempt(&context, &options)
+    }));
+    IN_PARSER.with(|flag| flag.set(false));
+    match result {
+        Ok(Ok(unit)) => {
+            Attempt::Parsed(Box::new(unit), record.directives.take().unwrap_or_default())
+        }
+        Ok(Err(error)) => {
+            let file_id = error.current_file().map(|f| f.number()).unwrap_or(0);
+            let text = match file_id {
+                0 => main_text,
+                file => record
+                    .files
+                    .order
+                    .get(file as usize - 1)
+                    .map_or("", |f| f.parse_text.as_str()),
+            };
+            describe_failure(*error, file_id, text)
+        }
+        Err(_) => end_of_file_failure(main_text),
+    }
 }
 
 /// The recursive-descent parse over glsl-lang's preprocessor and lexer, as
@@ -1021,14 +1185,7 @@ fn run_glsl_lang(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str, cap: 
         return Attempt::Capped;
     }
     let Ok(result) = result else {
-        let end = previous_token_end(main_text, main_text.len());
-        return Attempt::Failed(Failure {
-            kind: SyntaxErrorKind::UnexpectedEnd,
-            span: Span::new(0, end, end),
-            message: "unexpected end of file".into(),
-            notes: vec!["the file ends inside a macro call or a construct".into()],
-            blank: end..end,
-        });
+        return end_of_file_failure(main_text);
     };
     match result {
         Ok((unit, macros)) => Attempt::Parsed(Box::new(unit), macros),
@@ -1052,6 +1209,18 @@ fn run_glsl_lang(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str, cap: 
     }
 }
 
+/// What a panic of glsl-lang-pp means: the file ended inside a macro call.
+fn end_of_file_failure(main_text: &str) -> Attempt {
+    let end = previous_token_end(main_text, main_text.len());
+    Attempt::Failed(Failure {
+        kind: SyntaxErrorKind::UnexpectedEnd,
+        span: Span::new(0, end, end),
+        message: "unexpected end of file".into(),
+        notes: vec!["the file ends inside a macro call or a construct".into()],
+        blank: end..end,
+    })
+}
+
 /// The parser's error in lang-util's form, as the lexer's own `resolve_err`
 /// gives it, but with the expected-token list grouped by [`group_expected`]
 /// instead of lang-util's conversion, which rebuilds its token tables and
@@ -1061,32 +1230,39 @@ fn run_glsl_lang(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str, cap: 
 /// back grouped.
 pub(super) fn resolve_error<I: glsl_lang::lexer::LangLexerIterator>(
     inner: &I,
-    error: lalrpop_util::ParseError<
-        lang_util::position::LexerPosition,
-        glsl_lang::lexer::Token,
-        I::Error,
-    >,
+    error: RawError<I::Error>,
 ) -> lang_util::error::ParseError<I::Error> {
+    resolve_error_with(error, |raw| inner.resolve_err(raw))
+}
+
+type RawError<E> =
+    lalrpop_util::ParseError<lang_util::position::LexerPosition, glsl_lang::lexer::Token, E>;
+
+/// [`resolve_error`] with the lexer's own resolution given as `resolve`.
+pub(super) fn resolve_error_with<E: lang_util::error::LexicalError>(
+    error: RawError<E>,
+    resolve: impl Fn(RawError<E>) -> lang_util::error::ParseError<E>,
+) -> lang_util::error::ParseError<E> {
     use lalrpop_util::ParseError as Raw;
     match error {
-        Raw::UnrecognizedToken { token, expected } => inner
-            .resolve_err(Raw::ExtraToken { token })
-            .map(|kind| match kind {
+        Raw::UnrecognizedToken { token, expected } => {
+            resolve(Raw::ExtraToken { token }).map(|kind| match kind {
                 ParseErrorKind::ExtraToken { token } => ParseErrorKind::UnrecognizedToken {
                     token,
                     expected: group_expected(&expected),
                 },
                 other => other,
-            }),
-        Raw::UnrecognizedEof { location, expected } => inner
-            .resolve_err(Raw::InvalidToken { location })
-            .map(|kind| match kind {
+            })
+        }
+        Raw::UnrecognizedEof { location, expected } => {
+            resolve(Raw::InvalidToken { location }).map(|kind| match kind {
                 ParseErrorKind::InvalidToken => ParseErrorKind::UnrecognizedEof {
                     expected: group_expected(&expected),
                 },
                 other => other,
-            }),
-        other => inner.resolve_err(other),
+            })
+        }
+        other => resolve(other),
     }
 }
 
@@ -1261,7 +1437,7 @@ thread_local! {
     pub static IN_PARSER: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
 }
 
-type LexError = glsl_lang::lexer::full::LexicalError<IncludeError>;
+pub(super) type LexError = glsl_lang::lexer::full::LexicalError<IncludeError>;
 
 fn describe_failure(
     error: lang_util::error::ParseError<LexError>,
@@ -1603,6 +1779,14 @@ fn expected_message(
     let expected = clean_expected(expected);
     let has = |token: &str| expected.iter().any(|e| e == token);
     let found_text = found.map(|f| format!(" before `{f}`")).unwrap_or_default();
+    // At the end of the file a `;` is always welcome inside a block (an empty
+    // statement); where a `}` could stand, the block is what is unfinished.
+    if found.is_none() && has("}") {
+        return Some("expected `}` before the end of the file".into());
+    }
+    if found.is_none() && has(")") {
+        return Some("expected `)` before the end of the file".into());
+    }
     if has(";") && has(",") && has("=") {
         return Some("expected `;` after the declaration".into());
     }
@@ -1614,6 +1798,10 @@ fn expected_message(
     }
     if has(")") && expected.len() <= 4 {
         return Some(format!("expected `)`{found_text}"));
+    }
+    // The file ends where an operand must come (after an operator, `(` or `=`).
+    if found.is_none() && has("identifier") && has("literal") {
+        return Some("expected an expression before the end of the file".into());
     }
     if found.is_none() && brace_depth(text, offset) > 0 {
         return Some("expected `}` before the end of the file".into());
