@@ -962,8 +962,11 @@ fn run_parser(
     }
     let fallback = fs.again();
     if first || choice == ParserChoice::DescentOnly {
-        if let Some((unit, macros)) = run_descent(request, fs, main_text, cap) {
-            return Run::Attempt(Attempt::Parsed(Box::new(unit), macros));
+        let keep = choice == ParserChoice::DescentThenGlslLang;
+        match run_descent(request, fs, main_text, cap, keep) {
+            Descent::Parsed(unit, macros) => return Run::Attempt(Attempt::Parsed(unit, macros)),
+            Descent::Recorded(record) => return Run::Recorded(record),
+            Descent::GaveUp => {}
         }
     }
     if choice == ParserChoice::DescentOnly {
@@ -1026,8 +1029,8 @@ fn record_stream(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str, cap: 
             super::expansion::Capped::<glsl_lang::lexer::full::fs::Lexer<'_, '_, GlintFs>>::new(
                 file, &options,
             );
-        let mut tokens = lexer.run(context);
-        let mut record = super::replay::record(&mut tokens, request.defines);
+        let mut tokens = lexer.run(context.clone());
+        let mut record = super::replay::record(Vec::new(), &mut tokens, &context, request.defines);
         record.set_directives(macro_directives(tokens.into_inner().into_directives()));
         record
     }));
@@ -1092,17 +1095,30 @@ fn replay_attempt(
     }
 }
 
+/// What [`run_descent`] did.
+enum Descent {
+    Parsed(Box<ast::TranslationUnit>, ActiveDirectives),
+    /// It gave up, and the stream it read is recorded to the end.
+    Recorded(Box<super::replay::Recording>),
+    /// It gave up (a syntax or lexical error, the token cap, a panic of the
+    /// preprocessor, deep nesting) with no recording.
+    GaveUp,
+}
+
 /// The recursive-descent parse over glsl-lang's preprocessor and lexer, as
-/// [`run_glsl_lang`] sets them up; `None` when it gives up (a syntax or lexical
-/// error, the token cap, a panic of the preprocessor, deep nesting).
+/// [`run_glsl_lang`] sets them up. With `keep`, the tokens it reads are kept
+/// ([`super::replay::Tee`]), and where it gives up the rest of the stream is
+/// recorded too, for recovery.
 fn run_descent(
     request: &ParseRequest<'_>,
     fs: GlintFs,
     main_text: &str,
     cap: u64,
-) -> Option<(ast::TranslationUnit, ActiveDirectives)> {
+    keep: bool,
+) -> Descent {
     use glsl_lang::lexer::LangLexer;
 
+    let files = fs.files.clone();
     let roots = fs.roots.clone();
     let mut processor = Processor::new_with_fs(fs);
     processor.system_paths_mut().extend(roots);
@@ -1127,17 +1143,41 @@ fn run_descent(
                 file, &options,
             );
         let mut tokens = lexer.run(context.clone());
-        let unit = super::descent::parse_translation_unit(&mut tokens, &context)?;
-        Some((
-            unit,
-            macro_directives(tokens.into_inner().into_directives()),
-        ))
+        if !keep {
+            return match super::descent::parse_translation_unit(&mut tokens, &context) {
+                Some(unit) => Descent::Parsed(
+                    Box::new(unit),
+                    macro_directives(tokens.into_inner().into_directives()),
+                ),
+                None => Descent::GaveUp,
+            };
+        }
+        let mut tee = super::replay::Tee::new(&mut tokens, context.clone());
+        if let Some(unit) = super::descent::parse_translation_unit(&mut tee, &context) {
+            return Descent::Parsed(
+                Box::new(unit),
+                macro_directives(tokens.into_inner().into_directives()),
+            );
+        }
+        let Some(kept) = tee.into_kept() else {
+            return Descent::GaveUp;
+        };
+        let mut record = super::replay::record(kept, &mut tokens, &context, request.defines);
+        record.set_directives(macro_directives(tokens.into_inner().into_directives()));
+        Descent::Recorded(Box::new(record))
     }));
     IN_PARSER.with(|flag| flag.set(false));
     if limit.hit() {
-        return None;
+        return Descent::GaveUp;
     }
-    result.ok().flatten()
+    match result {
+        Ok(Descent::Recorded(mut record)) => {
+            record.files = std::mem::take(&mut *files.borrow_mut());
+            Descent::Recorded(record)
+        }
+        Ok(other) => other,
+        Err(_) => Descent::GaveUp,
+    }
 }
 
 fn run_glsl_lang(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str, cap: u64) -> Attempt {

@@ -3,19 +3,22 @@
 //!
 //! Recovery blanks the statement around each syntax error and parses again
 //! (`parse::parse`). Preprocessing and lexing cost about seven times the parse
-//! itself, so a file with syntax errors runs the preprocessor once more, to
-//! the end, and records every token and lexical error it hands out
-//! ([`record`]); each later attempt parses that record ([`Recording::attempt`]),
-//! with the blanked statements' tokens left out ([`Recording::blank`]).
+//! itself, so each later attempt parses a recording of the first attempt's
+//! token stream ([`Recording::attempt`]), with the blanked statements' tokens
+//! left out ([`Recording::blank`]). The descent parser's first attempt keeps
+//! a copy of every token and lexical error it reads ([`Tee`]) and, where it
+//! gives up, the rest of the stream is read and kept too ([`record`]); a file
+//! whose stream is too long for the copy runs the preprocessor once more.
 //!
 //! A replay hands the parser what the lexer would have handed it for the
 //! blanked text, because it repeats the lexer's two dealings with the parse
 //! context at the same token: a name is read as a type name or an identifier
 //! when the parser asks for it (struct declarations add type names as the
-//! parse goes), and braces open and close the context's scopes. The
-//! recording itself is lexed with a context that knows no type name, so the
-//! only type names in it are the preprocessor's own (an enabled extension's
-//! types), which do not depend on the context.
+//! parse goes), and braces open and close the context's scopes. The copy
+//! keeps each name the first attempt's context made a type name as the
+//! identifier the text has; the only type names in it are the
+//! preprocessor's own (an enabled extension's types), which do not depend
+//! on the context.
 //!
 //! Blanking a region of the text changes nothing but the tokens that start
 //! inside it when the region holds no directive and no line continuation, no
@@ -45,7 +48,7 @@ enum Entry {
     Error(LexError),
 }
 
-struct Item {
+pub(super) struct Item {
     /// The file and byte offset the item starts at: blanking goes by them.
     file: u32,
     start: u32,
@@ -66,41 +69,99 @@ pub(super) struct Recording {
     macro_names: HashSet<String>,
 }
 
-/// Records every item `tokens` yields, to the end.
-pub(super) fn record<I>(tokens: &mut I, defines: &[(String, Option<String>)]) -> Recording
+/// Records every item `tokens` yields, to the end, after the `items` a
+/// [`Tee`] kept of the same stream; `context` is the one the lexer reads
+/// names through.
+pub(super) fn record<I>(
+    mut items: Vec<Item>,
+    tokens: &mut I,
+    context: &ParseContext,
+    defines: &[(String, Option<String>)],
+) -> Recording
 where
     I: Iterator<Item = Result<(LexerPosition, Token, LexerPosition), LexError>>,
 {
-    let mut items = Vec::new();
-    for item in tokens {
-        let (file, start, entry) = match item {
-            Ok((start, token, end)) => (
-                start.source_id.number(),
-                u32::from(start.offset),
-                Entry::Token(start, token, end),
-            ),
-            Err(error) => {
-                let (at, _) = lang_util::error::LexicalError::location(&error);
-                (
-                    at.source_id.number(),
-                    u32::from(at.offset),
-                    Entry::Error(error),
-                )
-            }
-        };
-        items.push(Item {
-            file,
-            start,
-            live: true,
-            entry,
-        });
-    }
+    items.extend(tokens.map(|output| item(as_lexed(&output, context))));
     items.shrink_to_fit();
     Recording {
         items,
         files: Files::default(),
         directives: None,
         macro_names: defines.iter().map(|(name, _)| name.clone()).collect(),
+    }
+}
+
+fn item(output: Result<(LexerPosition, Token, LexerPosition), LexError>) -> Item {
+    let (file, start, entry) = match output {
+        Ok((start, token, end)) => (
+            start.source_id.number(),
+            u32::from(start.offset),
+            Entry::Token(start, token, end),
+        ),
+        Err(error) => {
+            let (at, _) = lang_util::error::LexicalError::location(&error);
+            (
+                at.source_id.number(),
+                u32::from(at.offset),
+                Entry::Error(error),
+            )
+        }
+    };
+    Item {
+        file,
+        start,
+        live: true,
+        entry,
+    }
+}
+
+/// How many items a [`Tee`] keeps before it gives up keeping (about 4 MB):
+/// a file that big records its stream in a run of its own if it fails.
+const TEE_ITEMS: usize = 1 << 16;
+
+/// Hands a parser the items of `inner` and keeps a copy of each, so that a
+/// parse that gives up can be replayed without preprocessing the file again.
+/// A name the parse's context made a type name is kept as the identifier the
+/// lexer read (the replay reads it again); the preprocessor's own type names
+/// stay type names.
+pub(super) struct Tee<'a, I> {
+    inner: &'a mut I,
+    context: ParseContext,
+    /// `None` once more than [`TEE_ITEMS`] came.
+    kept: Option<Vec<Item>>,
+}
+
+impl<'a, I> Tee<'a, I> {
+    pub(super) fn new(inner: &'a mut I, context: ParseContext) -> Self {
+        Tee {
+            inner,
+            context,
+            kept: Some(Vec::new()),
+        }
+    }
+
+    /// What was kept, unless there was too much.
+    pub(super) fn into_kept(self) -> Option<Vec<Item>> {
+        self.kept
+    }
+}
+
+impl<I> Iterator for Tee<'_, I>
+where
+    I: Iterator<Item = Result<(LexerPosition, Token, LexerPosition), LexError>>,
+{
+    type Item = Result<(LexerPosition, Token, LexerPosition), LexError>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        let output = self.inner.next()?;
+        if let Some(kept) = &mut self.kept {
+            if kept.len() >= TEE_ITEMS {
+                self.kept = None;
+            } else {
+                kept.push(item(as_lexed(&output, &self.context)));
+            }
+        }
+        Some(output)
     }
 }
 
@@ -369,6 +430,23 @@ fn call_end(bytes: &[u8], from: usize, limit: usize) -> Option<usize> {
         }
     }
     None
+}
+
+/// A copy of a lexer's item as the lexer read it from the text: a name that
+/// `context` (the one the lexer reads names through) makes a type name is
+/// the identifier it was (a replay reads it again through its own); the
+/// preprocessor's own type names, which `context` does not hold, stay.
+fn as_lexed(
+    output: &Result<(LexerPosition, Token, LexerPosition), LexError>,
+    context: &ParseContext,
+) -> Result<(LexerPosition, Token, LexerPosition), LexError> {
+    match output {
+        Ok((start, Token::TypeName(name), end)) if context.is_type_name(name) => {
+            Ok((*start, Token::Identifier(name.clone()), *end))
+        }
+        Ok((start, token, end)) => Ok((*start, token.clone(), *end)),
+        Err(error) => Err(copy_error(error)),
+    }
 }
 
 /// The same error again (glsl-lang's lexical errors are not `Clone`).
