@@ -81,7 +81,7 @@ pub(super) fn record<I>(
 where
     I: Iterator<Item = Result<(LexerPosition, Token, LexerPosition), LexError>>,
 {
-    items.extend(tokens.map(|output| item(as_lexed(&output, context))));
+    items.extend(tokens.map(|output| as_lexed(&output, context)));
     items.shrink_to_fit();
     Recording {
         items,
@@ -158,7 +158,7 @@ where
             if kept.len() >= TEE_ITEMS {
                 self.kept = None;
             } else {
-                kept.push(item(as_lexed(&output, &self.context)));
+                kept.push(as_lexed(&output, &self.context));
             }
         }
         Some(output)
@@ -439,14 +439,14 @@ fn call_end(bytes: &[u8], from: usize, limit: usize) -> Option<usize> {
 fn as_lexed(
     output: &Result<(LexerPosition, Token, LexerPosition), LexError>,
     context: &ParseContext,
-) -> Result<(LexerPosition, Token, LexerPosition), LexError> {
-    match output {
+) -> Item {
+    item(match output {
         Ok((start, Token::TypeName(name), end)) if context.is_type_name(name) => {
             Ok((*start, Token::Identifier(name.clone()), *end))
         }
         Ok((start, token, end)) => Ok((*start, token.clone(), *end)),
         Err(error) => Err(copy_error(error)),
-    }
+    })
 }
 
 /// The same error again (glsl-lang's lexical errors are not `Clone`).
