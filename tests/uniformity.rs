@@ -299,12 +299,16 @@ fn builtin_inputs_follow_the_table() {
         };
         let (parsed, resolution) = glint::lint::engine::analysis(&input, &Settings::default())
             .unwrap_or_else(|| panic!("{} does not parse:\n{text}", row.name));
-        let analysis = glint::flow::uniformity::analyse(
-            parsed.unit.as_ref().unwrap(),
+        let unit = parsed.unit.as_ref().unwrap();
+        let types = glint::sema::typecheck::expression_types(
+            unit,
             &resolution,
             &parsed.renames,
-            true,
+            460,
+            false,
         );
+        let analysis =
+            glint::flow::uniformity::analyse(unit, &resolution, &parsed.renames, true, &types);
         let fact = analysis
             .statements
             .iter()

@@ -96,7 +96,8 @@ pub fn cost_of_checked(
         first.version.number,
         first.version.is_es(),
     );
-    let analysis = crate::flow::uniformity::analyse(unit, &resolution, &parsed.renames, true);
+    let analysis =
+        crate::flow::uniformity::analyse(unit, &resolution, &parsed.renames, true, &types);
     let uniform = crate::flow::branch_uniformity(unit, &analysis);
     let dead = crate::sema::dead::analyse(unit, &resolution, &parsed.renames);
     let calls = crate::sema::calls::call_graph(unit, &parsed.renames);

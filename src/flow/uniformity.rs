@@ -232,19 +232,32 @@ pub fn analyse(
     resolution: &Resolution,
     renames: &Renames,
     statements: bool,
+    types: &crate::sema::ids::NodeMap<crate::sema::types::Ty>,
 ) -> Analysis {
     let graph = crate::sema::calls::call_graph(unit, renames);
-    analyse_with_calls(unit, resolution, renames, statements, &graph)
+    let targets = crate::sema::calls::call_targets(unit, renames, types);
+    analyse_with_calls(
+        unit,
+        resolution,
+        renames,
+        statements,
+        &graph,
+        Some(&targets),
+    )
 }
 
 /// [`analyse`] with the shader's call graph (`sema::calls::call_graph`)
-/// computed already: the lint context builds it once for every rule.
+/// and the definition each call goes to (`sema::calls::call_targets`)
+/// computed already: the lint context builds them once for every rule. A
+/// call `targets` pins to one overload sees that overload's summary; any
+/// other call of a name the shader defines sees the union of its overloads'.
 pub fn analyse_with_calls(
     unit: &ast::TranslationUnit,
     resolution: &Resolution,
     renames: &Renames,
     statements: bool,
     graph: &crate::sema::calls::CallGraph,
+    targets: Option<&crate::sema::ids::NodeMap<usize>>,
 ) -> Analysis {
     let definitions: Vec<&ast::FunctionDefinition> = unit
         .0
@@ -260,6 +273,8 @@ pub fn analyse_with_calls(
         renames,
         globals: HashMap::new(),
         summaries: HashMap::new(),
+        by_definition: vec![None; definitions.len()],
+        targets,
         analysis: Analysis::default(),
         operations: Recorded::default(),
         statements: statements.then(Recorded::default),
@@ -281,9 +296,11 @@ pub fn analyse_with_calls(
     for _round in 0..8 {
         let before: HashSet<usize> = shared.globals.keys().copied().collect();
         shared.summaries.clear();
+        shared.by_definition.iter_mut().for_each(|s| *s = None);
         shared.arguments.clear();
         for &index in &order {
             let summary = FunctionAnalyser::run(&mut shared, definitions[index]);
+            shared.by_definition[index] = Some(summary.clone());
             shared
                 .summaries
                 .entry(summary.name.clone())
@@ -520,7 +537,13 @@ struct Shared<'a> {
     renames: &'a Renames,
     /// Private globals some function writes a non-uniform value to.
     globals: HashMap<usize, CauseId>,
+    /// Each name's overloads' summaries, joined (`Summary::merge`).
     summaries: HashMap<String, Summary>,
+    /// Each function definition's own summary, by its index among the
+    /// unit's definitions (`None` until it is analysed in this round).
+    by_definition: Vec<Option<Summary>>,
+    /// The definition each pinned call goes to (`sema::calls::call_targets`).
+    targets: Option<&'a crate::sema::ids::NodeMap<usize>>,
     analysis: Analysis,
     /// Keyed by (the call where reported, the inner built-in call): later
     /// walks overwrite earlier ones.
@@ -1407,7 +1430,14 @@ impl<'s, 'a> FunctionAnalyser<'s, 'a> {
                 _ => return Value::UNIFORM,
             },
         };
-        if let Some(summary) = self.shared.summaries.get(&name).cloned() {
+        // The overload the call goes to, where it is pinned to one and
+        // analysed already; else every overload of the name.
+        let own = self
+            .shared
+            .targets
+            .and_then(|targets| targets.get(&node))
+            .and_then(|&index| self.shared.by_definition.get(index)?.as_ref());
+        if let Some(summary) = own.or_else(|| self.shared.summaries.get(&name)).cloned() {
             return self.user_call(expr, &name, &summary, arguments, &values, state);
         }
         let kind = uniformity_tables()

@@ -55,6 +55,9 @@ pub struct LintContext<'a> {
     /// The call graph between overloads, computed on first use
     /// ([`Self::overload_call_graph`]).
     pub overload_calls: std::cell::OnceCell<Option<crate::sema::calls::CallGraph>>,
+    /// The definition each call of the shader's own functions goes to,
+    /// computed on first use ([`Self::call_targets`]).
+    pub call_targets: std::cell::OnceCell<Option<crate::sema::ids::NodeMap<usize>>>,
     /// Dead values, computed on first use (`dead-value` and the cost model).
     pub dead: std::cell::OnceCell<Option<crate::sema::dead::DeadValues>>,
     /// Declarations out of place (`sema::placement`), computed on first use.
@@ -118,6 +121,7 @@ impl LintContext<'_> {
                     &self.parse.renames,
                     true,
                     self.call_graph()?,
+                    self.call_targets(),
                 ))
             })
             .as_ref()
@@ -155,6 +159,22 @@ impl LintContext<'_> {
             .get_or_init(|| {
                 let unit = self.parse.unit.as_ref()?;
                 Some(crate::sema::calls::overload_call_graph(
+                    unit,
+                    &self.parse.renames,
+                    self.expression_types,
+                ))
+            })
+            .as_ref()
+    }
+
+    /// The function definition each call of the shader's own functions goes
+    /// to, by call node (`sema::calls::call_targets`), computed once; `None`
+    /// without a tree.
+    pub fn call_targets(&self) -> Option<&crate::sema::ids::NodeMap<usize>> {
+        self.call_targets
+            .get_or_init(|| {
+                let unit = self.parse.unit.as_ref()?;
+                Some(crate::sema::calls::call_targets(
                     unit,
                     &self.parse.renames,
                     self.expression_types,

@@ -452,6 +452,7 @@ fn check_one(
         implicit_arrays: std::cell::OnceCell::new(),
         calls: std::cell::OnceCell::new(),
         overload_calls: std::cell::OnceCell::new(),
+        call_targets: std::cell::OnceCell::new(),
         ranges: std::cell::OnceCell::new(),
         resolution: resolution.as_ref(),
         path: &input.path,
@@ -805,7 +806,19 @@ pub fn debug_uniformity(input: &Input, settings: &Settings, dot: bool) -> String
     let Some(unit) = &parsed.unit else {
         return "no analysis: the file did not parse without errors\n".to_owned();
     };
-    let result = crate::flow::uniformity::analyse(unit, &resolution, &parsed.renames, true);
+    // The version the check reads, for the typer that pins overloaded calls.
+    let version = check_source(input, settings)
+        .first()
+        .map(|report| (report.version.number, report.version.is_es()))
+        .unwrap_or((110, false));
+    let types = crate::sema::typecheck::expression_types(
+        unit,
+        &resolution,
+        &parsed.renames,
+        version.0,
+        version.1,
+    );
+    let result = crate::flow::uniformity::analyse(unit, &resolution, &parsed.renames, true, &types);
     let line_col = |span: crate::syntax::Span| {
         let at = parsed.sources.get(span.file).line_col(span.start as usize);
         (at.line, at.column)

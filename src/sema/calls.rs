@@ -59,6 +59,57 @@ pub fn overload_call_graph(
     renames: &Renames,
     types: &crate::sema::ids::NodeMap<super::types::Ty>,
 ) -> CallGraph {
+    let pinned = pinned_calls(unit, renames, types);
+    let mut by_caller: Vec<Vec<(String, Span)>> = vec![Vec::new(); pinned.signatures.len()];
+    for call in &pinned.calls {
+        by_caller[call.caller].push((pinned.signatures[call.callee].clone(), call.at));
+    }
+    let mut graph = CallGraph::new();
+    for (signature, calls) in pinned.signatures.into_iter().zip(by_caller) {
+        graph.entry(signature).or_default().extend(calls);
+    }
+    graph
+}
+
+/// The function definition each call of the shader's own functions goes
+/// to, by the call expression's node: the index among the unit's function
+/// definitions in source order, pinned as [`overload_call_graph`] pins it
+/// (the first definition of that overload). A call that cannot be pinned to
+/// one overload has no entry.
+pub fn call_targets(
+    unit: &ast::TranslationUnit,
+    renames: &Renames,
+    types: &crate::sema::ids::NodeMap<super::types::Ty>,
+) -> crate::sema::ids::NodeMap<usize> {
+    pinned_calls(unit, renames, types)
+        .calls
+        .into_iter()
+        .map(|call| (call.node, call.callee))
+        .collect()
+}
+
+/// The unit's function definitions by overload, and the calls pinned to one.
+struct Pinned {
+    /// Each definition's overload, `name(float, vec2)`, in source order.
+    signatures: Vec<String>,
+    calls: Vec<PinnedCall>,
+}
+
+struct PinnedCall {
+    /// Indices into `Pinned::signatures`: the calling definition, and the
+    /// first definition of the overload called.
+    caller: usize,
+    callee: usize,
+    node: crate::sema::ids::NodeId,
+    /// The callee's name at the call.
+    at: Span,
+}
+
+fn pinned_calls(
+    unit: &ast::TranslationUnit,
+    renames: &Renames,
+    types: &crate::sema::ids::NodeMap<super::types::Ty>,
+) -> Pinned {
     use super::types::{self as ty, Ty};
     let parameters = |prototype: &ast::FunctionPrototype| -> Vec<Ty> {
         prototype
@@ -83,40 +134,44 @@ pub fn overload_call_graph(
         let shown: Vec<String> = parameters.iter().map(Ty::to_string).collect();
         format!("{name}({})", shown.join(", "))
     };
-    let mut overloads: BTreeMap<String, Vec<(String, Vec<Ty>)>> = BTreeMap::new();
+    // Each name's overloads: their parameter types and first definition.
+    let mut overloads: BTreeMap<String, Vec<(Vec<Ty>, usize)>> = BTreeMap::new();
+    let mut signatures = Vec::new();
     let mut definitions = Vec::new();
     for external in &unit.0 {
         if let ast::ExternalDeclarationData::FunctionDefinition(definition) = &external.content {
             let name = renames.original(&definition.prototype.name.0).to_owned();
             let types = parameters(&definition.prototype);
-            let this = key(&name, &types);
+            signatures.push(key(&name, &types));
+            let index = definitions.len();
             let known = overloads.entry(name).or_default();
-            if !known.iter().any(|(k, _)| *k == this) {
-                known.push((this.clone(), types));
+            if !known.iter().any(|(p, _)| *p == types) {
+                known.push((types, index));
             }
-            definitions.push((this, definition));
+            definitions.push(definition);
         }
     }
-    let mut graph = CallGraph::new();
-    for (this, definition) in definitions {
+    let mut calls = Vec::new();
+    for (caller, definition) in definitions.into_iter().enumerate() {
         let mut collector = OverloadCalls {
             renames,
             overloads: &overloads,
             types,
-            found: Vec::new(),
+            caller,
+            found: &mut calls,
         };
         definition.statement.visit(&mut collector);
-        graph.entry(this).or_default().extend(collector.found);
     }
-    graph
+    Pinned { signatures, calls }
 }
 
 /// Collects the calls of a function body to the shader's own overloads.
 struct OverloadCalls<'a> {
     renames: &'a Renames,
-    overloads: &'a BTreeMap<String, Vec<(String, Vec<super::types::Ty>)>>,
+    overloads: &'a BTreeMap<String, Vec<(Vec<super::types::Ty>, usize)>>,
     types: &'a crate::sema::ids::NodeMap<super::types::Ty>,
-    found: Vec<(String, Span)>,
+    caller: usize,
+    found: &'a mut Vec<PinnedCall>,
 }
 
 impl Visitor for OverloadCalls<'_> {
@@ -142,22 +197,23 @@ impl Visitor for OverloadCalls<'_> {
                     .unwrap_or(super::types::Ty::Unknown)
             })
             .collect();
-        let exact: Vec<&String> = candidates
+        let exact: Vec<usize> = candidates
             .iter()
-            .filter(|(_, p)| *p == argument_types)
-            .map(|(k, _)| k)
+            .filter(|(p, _)| *p == argument_types)
+            .map(|(_, index)| *index)
             .collect();
-        let same_arity: Vec<&String> = candidates
+        let same_arity: Vec<usize> = candidates
             .iter()
-            .filter(|(_, p)| p.len() == arguments.len())
-            .map(|(k, _)| k)
+            .filter(|(p, _)| p.len() == arguments.len())
+            .map(|(_, index)| *index)
             .collect();
-        let target = match (exact.as_slice(), same_arity.as_slice()) {
-            ([one], _) | ([], [one]) => Some((*one).clone()),
-            _ => None,
-        };
-        if let Some(target) = target {
-            self.found.push((target, node_span(name)));
+        if let ([one], _) | ([], [one]) = (exact.as_slice(), same_arity.as_slice()) {
+            self.found.push(PinnedCall {
+                caller: self.caller,
+                callee: *one,
+                node: crate::sema::ids::NodeId::of(expr),
+                at: node_span(name),
+            });
         }
         Visit::Children
     }
