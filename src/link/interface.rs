@@ -228,6 +228,9 @@ fn precision_class(ty: &Ty) -> Option<String> {
 struct Walker<'a> {
     renames: &'a Renames,
     resolution: &'a Resolution,
+    /// The `Invariant` declarations that are `precise x;`, which need not
+    /// match between stages (GLSL 4.60 §4.9).
+    precise: &'a crate::sema::ids::NodeSet,
     /// Default precisions in effect, by precision class (GLSL ES only).
     defaults: Option<HashMap<String, Precision>>,
     out: Interface,
@@ -238,6 +241,7 @@ pub fn interface(
     unit: &ast::TranslationUnit,
     renames: &Renames,
     resolution: &Resolution,
+    precise: &crate::sema::ids::NodeSet,
     stage: Stage,
     es: bool,
 ) -> Interface {
@@ -252,6 +256,7 @@ pub fn interface(
     let mut walker = Walker {
         renames,
         resolution,
+        precise,
         defaults,
         out: Interface::default(),
     };
@@ -277,6 +282,10 @@ impl Walker<'_> {
                     defaults.insert(class, Precision::of(&precision.content));
                 }
             }
+            ast::DeclarationData::Invariant(_)
+                if self
+                    .precise
+                    .contains(&crate::sema::ids::NodeId::of(declaration)) => {}
             ast::DeclarationData::Invariant(identifier) => {
                 // `invariant x;` names a global declared before it (GLSL ES 1.00
                 // §4.6.1), which this walk, in declaration order, has already met.

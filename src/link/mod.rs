@@ -133,6 +133,7 @@ pub fn link_program(program: &Program, settings: &Settings) -> LinkReport {
             unit,
             parsed.renames,
             resolution,
+            &parsed.precise_redeclarations,
         ));
     }
     let sources = sources.unwrap_or_else(|| SourceMap::new(SourceFile::from_bytes("", b"")));

@@ -62,6 +62,8 @@ pub struct LintContext<'a> {
     pub dead: std::cell::OnceCell<Option<crate::sema::dead::DeadValues>>,
     /// Declarations out of place (`sema::placement`), computed on first use.
     pub placement: std::cell::OnceCell<Option<crate::sema::placement::Placement>>,
+    /// `precise_redeclarations()`.
+    pub precise_redeclarations: std::cell::OnceCell<crate::sema::ids::NodeSet>,
     /// Component and transform feedback layouts (`sema::interface_layout`),
     /// computed on first use.
     pub interface_layout: std::cell::OnceCell<Option<Vec<crate::sema::interface_layout::Finding>>>,
@@ -201,13 +203,29 @@ impl LintContext<'_> {
             .as_ref()
     }
 
+    /// The `Invariant` declarations of the tree that are `precise x;`
+    /// redeclarations (`sema::qualifiers::precise_redeclarations`), computed once.
+    pub fn precise_redeclarations(&self) -> &crate::sema::ids::NodeSet {
+        self.precise_redeclarations
+            .get_or_init(|| match &self.parse.unit {
+                Some(unit) => crate::sema::qualifiers::precise_redeclarations(
+                    unit,
+                    &self.parse.precise_redeclarations,
+                ),
+                None => Default::default(),
+            })
+    }
+
     /// Where declarations stand (`sema::placement`), computed once; `None`
     /// when there is no tree.
     pub fn placement(&self) -> Option<&crate::sema::placement::Placement> {
         self.placement
             .get_or_init(|| {
                 let unit = self.parse.unit.as_ref()?;
-                Some(crate::sema::placement::analyse(unit))
+                Some(crate::sema::placement::analyse(
+                    unit,
+                    self.precise_redeclarations(),
+                ))
             })
             .as_ref()
     }

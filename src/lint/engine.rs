@@ -448,6 +448,7 @@ fn check_one(
         cost: std::cell::OnceCell::new(),
         dead: std::cell::OnceCell::new(),
         placement: std::cell::OnceCell::new(),
+        precise_redeclarations: std::cell::OnceCell::new(),
         interface_layout: std::cell::OnceCell::new(),
         implicit_arrays: std::cell::OnceCell::new(),
         calls: std::cell::OnceCell::new(),

@@ -10,6 +10,7 @@
 
 use glsl_lang::visitor::{Host, Visit, Visitor};
 
+use super::ids::{NodeId, NodeSet};
 use super::memory::{ImageComponent, Memory, MemoryQualifier};
 use super::qualifiers::Storage;
 use super::resolve::node_span;
@@ -265,19 +266,24 @@ pub enum TypeKind {
     Other,
 }
 
-pub fn analyse(unit: &ast::TranslationUnit) -> Placement {
+/// `precise` names the `Invariant` declarations that are `precise x;`
+/// redeclarations (`qualifiers::precise_redeclarations`), which may stand in
+/// a function body.
+pub fn analyse(unit: &ast::TranslationUnit, precise: &NodeSet) -> Placement {
     let mut finder = Finder {
         placement: Placement::default(),
         depth: 0,
+        precise,
     };
     unit.visit(&mut finder);
     finder.placement
 }
 
-struct Finder {
+struct Finder<'a> {
     placement: Placement,
     /// Function bodies entered.
     depth: usize,
+    precise: &'a NodeSet,
 }
 
 fn invariant_of(qualifier: &ast::TypeQualifier) -> Option<(Span, Option<Storage>)> {
@@ -297,7 +303,7 @@ fn storage_of(qualifier: &ast::TypeQualifier) -> Option<(Span, Storage)> {
         .find_map(|q| Storage::of_spec(q).map(|kind| (node_span(q), kind)))
 }
 
-impl Finder {
+impl Finder<'_> {
     fn members(&mut self, fields: &[ast::StructFieldSpecifier], block: bool) {
         for field in fields {
             if matches!(
@@ -541,7 +547,7 @@ fn dimensions(array: Option<&ast::ArraySpecifier>) -> usize {
     array.map_or(0, |a| a.dimensions.len())
 }
 
-impl Finder {
+impl Finder<'_> {
     /// A declarator of a type with `type_dimensions` array dimensions: an
     /// array of arrays when the two together have more than one. A type with
     /// several dimensions is reported once, as a type.
@@ -557,7 +563,7 @@ impl Finder {
     }
 }
 
-impl Visitor for Finder {
+impl Visitor for Finder<'_> {
     fn visit_type_qualifier(&mut self, qualifier: &ast::TypeQualifier) -> Visit {
         let mut layouts = qualifier
             .qualifiers
@@ -723,11 +729,10 @@ impl Visitor for Finder {
                 }
                 return Visit::Children;
             }
-            ast::DeclarationData::Invariant(name) => {
-                if self.depth > 0 {
+            ast::DeclarationData::Invariant(_) => {
+                if self.depth > 0 && !self.precise.contains(&NodeId::of(declaration)) {
                     self.placement.local_invariants.push(node_span(declaration));
                 }
-                let _ = name;
                 return Visit::Children;
             }
             ast::DeclarationData::InitDeclaratorList(list) => {

@@ -181,3 +181,41 @@ impl std::fmt::Display for Storage {
         f.write_str(self.keyword())
     }
 }
+
+/// The `Invariant` declarations of `unit` that are `precise x;` (GLSL 4.00
+/// §4.7: `precise` applied to a built-in or previously declared variable),
+/// from the parse's ordinals (`ParseOutput::precise_redeclarations`).
+pub fn precise_redeclarations(
+    unit: &ast::TranslationUnit,
+    ordinals: &[u32],
+) -> crate::sema::ids::NodeSet {
+    use glsl_lang::visitor::{Host, Visit, Visitor};
+    struct Count<'a> {
+        ordinals: &'a [u32],
+        seen: u32,
+        found: crate::sema::ids::NodeSet,
+    }
+    impl Visitor for Count<'_> {
+        fn visit_declaration(&mut self, declaration: &ast::Declaration) -> Visit {
+            if let ast::DeclarationData::Invariant(_) = declaration.content {
+                if self.ordinals.contains(&self.seen) {
+                    self.found.insert(crate::sema::ids::NodeId::of(declaration));
+                }
+                self.seen += 1;
+            }
+            Visit::Children
+        }
+        fn visit_expr(&mut self, _: &ast::Expr) -> Visit {
+            Visit::Parent
+        }
+    }
+    let mut count = Count {
+        ordinals,
+        seen: 0,
+        found: Default::default(),
+    };
+    if !ordinals.is_empty() {
+        unit.visit(&mut count);
+    }
+    count.found
+}

@@ -667,7 +667,19 @@ impl Resolver<'_> {
                 self.out.members.entry(block_name).or_insert(members);
             }
             ast::DeclarationData::TypeOnly(qualifier) => self.layout_values(qualifier),
-            ast::DeclarationData::Invariant(_) => {}
+            // `invariant x;` and `precise x;` qualify a built-in or previously
+            // declared variable (GLSL 4.60 §4.8.1, §4.9): a name no declaration
+            // covers goes to the unresolved, the built-ins among them included.
+            ast::DeclarationData::Invariant(name) => {
+                let original = self.original(&name.0);
+                if self.lookup_index(&original).is_none() {
+                    self.out.unresolved.push(Unresolved {
+                        name: original,
+                        span: span_of(name),
+                        kind: UseKind::Variable,
+                    });
+                }
+            }
         }
     }
 

@@ -4,9 +4,11 @@
 //! glsl-lang's LALR parser and with far less memory.
 //!
 //! It accepts the language of glsl-lang 0.8.1's grammar (`parser.lalrpop`)
-//! plus three things of GLSL's own grammar that glsl-lang lacks, each built
+//! plus four things of GLSL's own grammar that glsl-lang lacks, each built
 //! from glsl-lang's node types: `invariant a, b;` (one `Invariant` declaration
-//! per name), `invariant` among the other qualifiers in any place
+//! per name), `precise a, b;` (the same nodes, whose ordinals among the
+//! tree's `Invariant` declarations [`take_precise_redeclarations`] gives),
+//! `invariant` among the other qualifiers in any place
 //! (`single_type_qualifier`; the order is judged by `invalid-qualifier-use`),
 //! and a structure's name used as a name where a type cannot stand (a member,
 //! variable or parameter that hides it: `struct S { vec4 S; }`, `foo foo;`,
@@ -37,6 +39,18 @@ thread_local! {
     /// grammar that glsl-lang's lacks (see the module header): the
     /// equivalence test's licence for a file glsl-lang rejects.
     static BEYOND_GLSL_LANG: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+    /// The ordinals, among the `Invariant` declarations of the last parse
+    /// on this thread in source order, of those that are `precise x;`.
+    static PRECISE: std::cell::RefCell<Vec<u32>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// The `precise x;` redeclarations (GLSL 4.00 §4.7) of the last successful
+/// [`parse_translation_unit`] on this thread, taken: glsl-lang's tree has no
+/// node for them, so each is an `Invariant` declaration, named here by its
+/// ordinal among the tree's `Invariant` declarations in source order. Empty
+/// after a parse that gave up.
+pub fn take_precise_redeclarations() -> Vec<u32> {
+    PRECISE.with(|precise| std::mem::take(&mut *precise.borrow_mut()))
 }
 
 /// Whether the last [`parse_translation_unit`] on this thread took one of
@@ -74,8 +88,17 @@ where
         at_end: false,
         last_end: LexerPosition::default(),
         depth: 0,
+        invariants: 0,
+        precise: Vec::new(),
     };
-    parser.translation_unit().ok()
+    let unit = parser.translation_unit().ok();
+    let precise = if unit.is_some() {
+        std::mem::take(&mut parser.precise)
+    } else {
+        Vec::new()
+    };
+    PRECISE.with(|cell| *cell.borrow_mut() = precise);
+    unit
 }
 
 struct Parser<'c, I> {
@@ -90,14 +113,18 @@ struct Parser<'c, I> {
     /// The end of the last token consumed: every node's `@R`.
     last_end: LexerPosition,
     depth: usize,
+    /// The `Invariant` declarations built so far.
+    invariants: u32,
+    /// The ordinals of those that are `precise x;`.
+    precise: Vec<u32>,
 }
 
 enum DeclarationOrDefinition {
     Declaration(ast::Declaration),
     Definition(ast::FunctionDefinition),
-    /// `invariant a, b, c;`: one `Invariant` declaration per name, each
-    /// spanning the whole list (glsl-lang's tree has one name per
-    /// declaration). Only at file scope, where `invariant` may stand.
+    /// `invariant a, b, c;` (or `precise a, b, c;`): one `Invariant`
+    /// declaration per name, each spanning the whole list (glsl-lang's tree
+    /// has one name per declaration). Only at file scope.
     Invariants(Vec<ast::Declaration>),
 }
 
@@ -590,22 +617,21 @@ where
             let declaration = self.node(ast::DeclarationData::Precision(qualifier, ty), start)?;
             return Ok(DeclarationOrDefinition::Declaration(declaration));
         }
-        if *token == Token::Invariant && matches!(self.peek_second()?, Some(Token::Identifier(_))) {
-            self.bump()?;
-            let mut names = vec![self.identifier()?];
-            while self.eat(&Token::Comma)? {
-                names.push(self.identifier()?);
+        // `invariant x;`, and `precise x;` (GLSL 4.00 §4.7; the grammar's
+        // `type_qualifier IDENTIFIER ;`), which glsl-lang's grammar lacks.
+        let precise = match token {
+            Token::Invariant => Some(false),
+            Token::Precise => Some(true),
+            _ => None,
+        };
+        if let Some(precise) = precise {
+            if matches!(self.peek_second()?, Some(Token::Identifier(_))) {
+                self.bump()?;
+                if precise {
+                    beyond_glsl_lang();
+                }
+                return self.redeclarations(start, precise);
             }
-            self.expect(&Token::Semicolon)?;
-            let mut declarations = names
-                .into_iter()
-                .map(|name| self.node(ast::DeclarationData::Invariant(name), start))
-                .collect::<R<Vec<_>>>()?;
-            if declarations.len() == 1 {
-                return Ok(DeclarationOrDefinition::Declaration(declarations.remove(0)));
-            }
-            beyond_glsl_lang();
-            return Ok(DeclarationOrDefinition::Invariants(declarations));
         }
         let token = self.peek()?.ok_or(GiveUp)?;
         let qualifier = if is_qualifier_start(token) {
@@ -626,6 +652,33 @@ where
         let ty = self.type_specifier()?;
         let full = self.node(ast::FullySpecifiedTypeData { qualifier, ty }, start)?;
         self.after_full_type(start, full, allow_definition)
+    }
+
+    /// The names after `invariant` or `precise` and the `;`: one `Invariant`
+    /// declaration per name, those of `precise` recorded by ordinal.
+    fn redeclarations(
+        &mut self,
+        start: LexerPosition,
+        precise: bool,
+    ) -> R<DeclarationOrDefinition> {
+        let mut names = vec![self.identifier()?];
+        while self.eat(&Token::Comma)? {
+            names.push(self.identifier()?);
+        }
+        self.expect(&Token::Semicolon)?;
+        let mut declarations = Vec::with_capacity(names.len());
+        for name in names {
+            if precise {
+                self.precise.push(self.invariants);
+            }
+            self.invariants += 1;
+            declarations.push(self.node(ast::DeclarationData::Invariant(name), start)?);
+        }
+        if declarations.len() == 1 {
+            return Ok(DeclarationOrDefinition::Declaration(declarations.remove(0)));
+        }
+        beyond_glsl_lang();
+        Ok(DeclarationOrDefinition::Invariants(declarations))
     }
 
     /// `qualifier name { fields } instance? ;`

@@ -90,6 +90,11 @@ pub struct ParseOutput {
     /// Where the `#extension` lines the preprocessor acted on start (none in
     /// an inactive `#if` region); `None` when the file did not parse.
     pub active_extensions: Option<Vec<Span>>,
+    /// The `precise x;` redeclarations (GLSL 4.00 §4.7), which the tree holds
+    /// as `Invariant` declarations: their ordinals among the tree's `Invariant`
+    /// declarations in source order (`sema::qualifiers::precise_redeclarations`
+    /// turns them into nodes).
+    pub precise_redeclarations: Vec<u32>,
 }
 
 /// The directives a parse's preprocessor acted on.
@@ -617,8 +622,9 @@ pub fn parse(request: &ParseRequest<'_>) -> ParseOutput {
         };
 
         match attempt {
-            Attempt::Parsed(unit, active) => {
+            Attempt::Parsed(unit, active, precise) => {
                 let mut output = finish(request, main_text, files, Some(*unit), errors, &renames);
+                output.precise_redeclarations = precise;
                 output.macros = active.macros;
                 output.active_extensions = Some(active.extensions);
                 return output;
@@ -740,6 +746,7 @@ fn finish(
         expansion_cap: None,
         macros: Vec::new(),
         active_extensions: None,
+        precise_redeclarations: Vec::new(),
     }
 }
 
@@ -789,7 +796,9 @@ fn blank(text: &mut String, region: std::ops::Range<usize>) {
 }
 
 enum Attempt {
-    Parsed(Box<ast::TranslationUnit>, ActiveDirectives),
+    /// The tree, the directives acted on, and the ordinals of its `precise x;`
+    /// redeclarations (`descent::take_precise_redeclarations`).
+    Parsed(Box<ast::TranslationUnit>, ActiveDirectives, Vec<u32>),
     /// The preprocessed tokens reached the cap (`syntax::expansion`).
     Capped,
     Failed(Failure),
@@ -964,7 +973,9 @@ fn run_parser(
     if first || choice == ParserChoice::DescentOnly {
         let keep = choice == ParserChoice::DescentThenGlslLang;
         match run_descent(request, fs, main_text, cap, keep) {
-            Descent::Parsed(unit, macros) => return Run::Attempt(Attempt::Parsed(unit, macros)),
+            Descent::Parsed(unit, macros, precise) => {
+                return Run::Attempt(Attempt::Parsed(unit, macros, precise))
+            }
             Descent::Recorded(record) => return Run::Recorded(record),
             Descent::GaveUp => {}
         }
@@ -1076,9 +1087,11 @@ fn replay_attempt(
     }));
     IN_PARSER.with(|flag| flag.set(false));
     match result {
-        Ok(Ok(unit)) => {
-            Attempt::Parsed(Box::new(unit), record.directives.take().unwrap_or_default())
-        }
+        Ok(Ok(unit)) => Attempt::Parsed(
+            Box::new(unit),
+            record.directives.take().unwrap_or_default(),
+            Vec::new(),
+        ),
         Ok(Err(error)) => {
             let file_id = error.current_file().map(|f| f.number()).unwrap_or(0);
             let text = match file_id {
@@ -1097,7 +1110,7 @@ fn replay_attempt(
 
 /// What [`run_descent`] did.
 enum Descent {
-    Parsed(Box<ast::TranslationUnit>, ActiveDirectives),
+    Parsed(Box<ast::TranslationUnit>, ActiveDirectives, Vec<u32>),
     /// It gave up, and the stream it read is recorded to the end.
     Recorded(Box<super::replay::Recording>),
     /// It gave up (a syntax or lexical error, the token cap, a panic of the
@@ -1148,6 +1161,7 @@ fn run_descent(
                 Some(unit) => Descent::Parsed(
                     Box::new(unit),
                     macro_directives(tokens.into_inner().into_directives()),
+                    super::descent::take_precise_redeclarations(),
                 ),
                 None => Descent::GaveUp,
             };
@@ -1157,6 +1171,7 @@ fn run_descent(
             return Descent::Parsed(
                 Box::new(unit),
                 macro_directives(tokens.into_inner().into_directives()),
+                super::descent::take_precise_redeclarations(),
             );
         }
         let Some(kept) = tee.into_kept() else {
@@ -1228,7 +1243,7 @@ fn run_glsl_lang(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str, cap: 
         return end_of_file_failure(main_text);
     };
     match result {
-        Ok((unit, macros)) => Attempt::Parsed(Box::new(unit), macros),
+        Ok((unit, macros)) => Attempt::Parsed(Box::new(unit), macros, Vec::new()),
         Err(error) => {
             let file_id = error.current_file().map(|f| f.number()).unwrap_or(0);
             let text_of = |file: u32| -> String {

@@ -366,12 +366,21 @@ impl ProgramShader {
         unit: ast::TranslationUnit,
         renames: Renames,
         resolution: Resolution,
+        precise_redeclarations: &[u32],
     ) -> ProgramShader {
         let facts = crate::sema::effects::effects(&unit, &renames);
         let (calls, writes) = (facts.calls, facts.assigns);
         let used = resolution.uses.values().copied().collect();
-        let interface =
-            crate::link::interface::interface(&unit, &renames, &resolution, stage, version.is_es());
+        let precise =
+            crate::sema::qualifiers::precise_redeclarations(&unit, precise_redeclarations);
+        let interface = crate::link::interface::interface(
+            &unit,
+            &renames,
+            &resolution,
+            &precise,
+            stage,
+            version.is_es(),
+        );
         ProgramShader {
             path,
             shown,

@@ -159,6 +159,11 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
                     );
                 }
             }
+            // `precise x;` may follow uses (GLSL 4.00 §4.7 sets no order).
+            ast::DeclarationData::Invariant(_)
+                if context
+                    .precise_redeclarations()
+                    .contains(&crate::sema::ids::NodeId::of(declaration)) => {}
             ast::DeclarationData::Invariant(name) => {
                 let shown = renames.original(&name.0).to_owned();
                 if let Some((_, used)) = first_use(std::slice::from_ref(&shown), at) {
