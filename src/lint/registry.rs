@@ -64,12 +64,12 @@ use super::program::{
 };
 use super::rule::Rule;
 use super::semantic::{
-    array_of_arrays::ARRAY_OF_ARRAYS, block_not_available::BLOCK_NOT_AVAILABLE,
-    bool_interface::BOOL_INTERFACE, discard_outside_fragment::DISCARD_OUTSIDE_FRAGMENT,
-    fragment_output_mix::FRAGMENT_OUTPUT_MIX, function_redeclaration::FUNCTION_REDECLARATION,
-    image_format::IMAGE_FORMAT, invalid_component::INVALID_COMPONENT,
-    invalid_interface_type::INVALID_INTERFACE_TYPE, invalid_invariant::INVALID_INVARIANT,
-    invalid_layout_qualifier::INVALID_LAYOUT_QUALIFIER,
+    array_of_arrays::ARRAY_OF_ARRAYS, block_member_location::BLOCK_MEMBER_LOCATION,
+    block_not_available::BLOCK_NOT_AVAILABLE, bool_interface::BOOL_INTERFACE,
+    discard_outside_fragment::DISCARD_OUTSIDE_FRAGMENT, fragment_output_mix::FRAGMENT_OUTPUT_MIX,
+    function_redeclaration::FUNCTION_REDECLARATION, image_format::IMAGE_FORMAT,
+    invalid_component::INVALID_COMPONENT, invalid_interface_type::INVALID_INTERFACE_TYPE,
+    invalid_invariant::INVALID_INVARIANT, invalid_layout_qualifier::INVALID_LAYOUT_QUALIFIER,
     invalid_qualifier_use::INVALID_QUALIFIER_USE, invalid_struct_member::INVALID_STRUCT_MEMBER,
     invalid_vertex_input::INVALID_VERTEX_INPUT, jump_outside_loop::JUMP_OUTSIDE_LOOP,
     late_redeclaration::LATE_REDECLARATION, link_location_overlap::LINK_LOCATION_OVERLAP,
@@ -194,6 +194,7 @@ pub static RULES: &[&Rule] = &[
     &INVALID_LAYOUT_QUALIFIER,
     &LOCATION_ALIASING,
     &LINK_LOCATION_OVERLAP,
+    &BLOCK_MEMBER_LOCATION,
     &UNSIZED_ARRAY,
     &CONSTANT_ARGUMENT,
     &ARGUMENT_STORAGE,

@@ -835,3 +835,92 @@ mod tests {
         assert_eq!(shape.end(0), Some(24));
     }
 }
+
+/// The `location`s of one input or output block (GLSL 4.60 §4.4.1, §4.4.2):
+/// on the block, and on each member.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BlockLocations {
+    /// The block's name as written.
+    pub name: String,
+    pub name_span: Span,
+    pub output: bool,
+    /// Qualified `patch`.
+    pub patch: bool,
+    /// The array dimensions of the instance name (`b[2][3]`: 2).
+    pub dimensions: usize,
+    /// The block-level `location`.
+    pub block_location: Option<Span>,
+    /// Each member's name with its `location` id, in declaration order.
+    pub members: Vec<MemberLocation>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct MemberLocation {
+    pub name: String,
+    pub span: Span,
+    /// The member's `location` id.
+    pub location: Option<Span>,
+}
+
+/// The input and output blocks of a translation unit, in source order.
+pub fn block_locations(
+    unit: &ast::TranslationUnit,
+    renames: &crate::syntax::keywords::Renames,
+) -> Vec<BlockLocations> {
+    use super::qualifiers::Storage;
+    let location = |qualifier: Option<&ast::TypeQualifier>| {
+        qualifier
+            .and_then(|q| consteval::layout_id(q, "location"))
+            .map(|(id, _)| node_span(id))
+    };
+    let mut out = Vec::new();
+    for external in &unit.0 {
+        let ast::ExternalDeclarationData::Declaration(declaration) = &external.content else {
+            continue;
+        };
+        let ast::DeclarationData::Block(block) = &declaration.content else {
+            continue;
+        };
+        let output = match Storage::of(Some(&block.qualifier)) {
+            Some(Storage::In) => false,
+            Some(Storage::Out) => true,
+            _ => continue,
+        };
+        let patch = block.qualifier.qualifiers.iter().any(|q| {
+            matches!(
+                &q.content,
+                ast::TypeQualifierSpecData::Storage(s)
+                    if s.content == ast::StorageQualifierData::Patch
+            )
+        });
+        let members = block
+            .fields
+            .iter()
+            .flat_map(|field| {
+                let at = location(field.qualifier.as_ref());
+                field
+                    .identifiers
+                    .iter()
+                    .map(move |identifier| MemberLocation {
+                        name: renames.original(&identifier.ident.0).to_owned(),
+                        span: node_span(&identifier.ident),
+                        location: at,
+                    })
+            })
+            .collect();
+        out.push(BlockLocations {
+            name: renames.original(&block.name.0).to_owned(),
+            name_span: node_span(&block.name),
+            output,
+            patch,
+            dimensions: block
+                .identifier
+                .as_ref()
+                .and_then(|i| i.array_spec.as_ref())
+                .map_or(0, |a| a.dimensions.len()),
+            block_location: location(Some(&block.qualifier)),
+            members,
+        });
+    }
+    out
+}

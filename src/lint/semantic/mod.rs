@@ -1,6 +1,7 @@
 //! Semantic rules beyond names: declarations, statements and entry points.
 
 pub mod array_of_arrays;
+pub mod block_member_location;
 pub mod block_not_available;
 pub mod bool_interface;
 pub mod discard_outside_fragment;
