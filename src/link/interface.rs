@@ -555,7 +555,9 @@ mod tests {
         let (parsed, _) = crate::lint::engine::analysis(&input, &settings).expect("parses");
         let unit = parsed.unit.expect("parses");
         let resolution = crate::sema::resolve::resolve(&unit, &parsed.renames);
-        let facts = interface(&unit, &parsed.renames, &resolution, stage, es);
+        let precise =
+            crate::sema::qualifiers::precise_redeclarations(&unit, &parsed.precise_redeclarations);
+        let facts = interface(&unit, &parsed.renames, &resolution, &precise, stage, es);
         (resolution, facts)
     }
 
