@@ -9,9 +9,9 @@ mod common;
 use glint::lint::{Settings, Verdict};
 use glint::sema::version::Profile;
 
-/// The agreement reached so far (306 of 328). Raise it as glint improves;
+/// The agreement reached so far (307 of 328). Raise it as glint improves;
 /// lower it only for a disagreement where glint follows the spec.
-const FLOOR: f64 = 0.932;
+const FLOOR: f64 = 0.935;
 
 /// Files glint rejects that the labels accept, each justified in `docs/accuracy.md`.
 const KNOWN_FALSE_REJECTS: &[&str] = &[

@@ -336,7 +336,32 @@ pub struct RedeclaredBeforeUseRow {
 pub struct UnsizedArrayRow {
     pub name: String,
     pub limit: String,
+    /// How many units of the limit one element covers: the size is then
+    /// `ceil(limit / per_element)` (`gl_SampleMask`, a bit per sample).
+    #[serde(default)]
+    pub per_element: Option<i64>,
     pub spec: String,
+}
+
+impl UnsizedArrayRow {
+    /// The array's size (its bound, for one predeclared without a size)
+    /// with every limit `factor` times its minimum.
+    pub fn size(&self, factor: i64) -> Option<i64> {
+        let limit = super::consteval::ImplementationLimits { factor }.limit(&self.limit)?;
+        Some(match self.per_element {
+            Some(per) if per > 0 => (limit + per - 1) / per,
+            _ => limit,
+        })
+    }
+
+    /// The size as the specification writes it: `gl_MaxDrawBuffers`,
+    /// `(gl_MaxSamples + 31) / 32`.
+    pub fn size_text(&self) -> String {
+        match self.per_element {
+            Some(per) if per > 1 => format!("({} + {}) / {per}", self.limit, per - 1),
+            _ => self.limit.clone(),
+        }
+    }
 }
 
 /// A builtin struct type (`gl_LightSourceParameters`) and its fields.

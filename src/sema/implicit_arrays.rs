@@ -79,6 +79,7 @@ pub fn analyse(
         sizes: HashMap::new(),
         largest: HashMap::new(),
         limit_sizes: HashMap::new(),
+        constants: HashMap::new(),
         handled: HashSet::new(),
         findings: Vec::new(),
     };
@@ -142,6 +143,9 @@ struct Walk<'a> {
     /// Array sizes written with implementation limits, folded at the limits'
     /// minimums and far larger.
     limit_sizes: HashMap<usize, [i64; 2]>,
+    /// The integer `const` variables declared so far, folded at both factors
+    /// (`const int last = gl_MaxDrawBuffers - 1;`).
+    constants: HashMap<usize, [i64; 2]>,
     /// Variable uses already judged in the context of their parent.
     handled: HashSet<NodeId>,
     findings: Vec<Finding>,
@@ -158,30 +162,46 @@ fn is_unsized(array: Option<&ast::ArraySpecifier>) -> bool {
 
 const FACTORS: [i64; 2] = consteval::ImplementationLimits::FACTORS;
 
-/// `expr` folded with the implementation limits at both factors.
-fn limit_folded(expr: &ast::Expr) -> Option<[i64; 2]> {
-    let fold = |factor| {
-        consteval::eval(expr, &consteval::ImplementationLimits { factor })
-            .value()?
-            .integer()
-    };
-    Some([fold(FACTORS[0])?, fold(FACTORS[1])?])
+/// The names of a constant expression at one of the two factors: builtin
+/// limits, and the shader's integer constants folded before.
+struct Limits<'w> {
+    /// Which of [`FACTORS`].
+    which: usize,
+    resolution: &'w Resolution,
+    constants: &'w HashMap<usize, [i64; 2]>,
 }
 
-fn limit_folded_size(array: &ast::ArraySpecifier) -> Option<[i64; 2]> {
-    match &array.dimensions.first()?.content {
-        ast::ArraySpecifierDimensionData::ExplicitlySized(e) => limit_folded(e),
-        ast::ArraySpecifierDimensionData::Unsized => None,
+impl consteval::Env for Limits<'_> {
+    fn variable(&self, name: &ast::Identifier) -> consteval::Const {
+        if let Some(symbol) = self.resolution.symbol_used(name) {
+            return match self
+                .constants
+                .get(&symbol)
+                .and_then(|values| i32::try_from(values[self.which]).ok())
+            {
+                Some(value) => consteval::Const::Value(consteval::Value::Int(value)),
+                None => consteval::Const::Unknown,
+            };
+        }
+        consteval::ImplementationLimits {
+            factor: FACTORS[self.which],
+        }
+        .variable(name)
+    }
+    fn user_function(&self, _: &ast::Identifier) -> bool {
+        false
+    }
+    fn array_length(&self, _: &ast::Expr) -> Option<u32> {
+        None
     }
 }
 
-/// Whether `size` passes builtin constant `limit` at both factors.
-fn beyond(size: [i64; 2], limit: &str) -> bool {
-    FACTORS.iter().zip(size).all(|(&factor, size)| {
-        consteval::ImplementationLimits { factor }
-            .limit(limit)
-            .is_some_and(|limit| size > limit)
-    })
+/// Whether `size` passes the bound of `row` at both factors.
+fn beyond(size: [i64; 2], row: &super::builtins::UnsizedArrayRow) -> bool {
+    FACTORS
+        .iter()
+        .zip(size)
+        .all(|(&factor, size)| row.size(factor).is_some_and(|limit| size > limit))
 }
 
 fn unsized_builtin(name: &str) -> Option<&'static super::builtins::UnsizedArrayRow> {
@@ -201,6 +221,44 @@ fn literal_size(array: Option<&ast::ArraySpecifier>) -> Option<i64> {
 }
 
 impl Walk<'_> {
+    /// `expr` folded with the implementation limits (and the constants
+    /// declared before it) at both factors.
+    fn limit_folded(&self, expr: &ast::Expr) -> Option<[i64; 2]> {
+        let fold = |which| {
+            let env = Limits {
+                which,
+                resolution: self.resolution,
+                constants: &self.constants,
+            };
+            consteval::eval(expr, &env).value()?.integer()
+        };
+        Some([fold(0)?, fold(1)?])
+    }
+
+    fn limit_folded_size(&self, array: &ast::ArraySpecifier) -> Option<[i64; 2]> {
+        match &array.dimensions.first()?.content {
+            ast::ArraySpecifierDimensionData::ExplicitlySized(e) => self.limit_folded(e),
+            ast::ArraySpecifierDimensionData::Unsized => None,
+        }
+    }
+
+    /// Keeps the value of an integer `const` variable for the indices and
+    /// sizes that name it.
+    fn constant(&mut self, name: &ast::Identifier, initializer: Option<&ast::Initializer>) {
+        let Some(symbol) = self.resolution.symbol_declared(name) else {
+            return;
+        };
+        if self.resolution.read_only.get(&symbol) != Some(&super::qualifiers::ReadOnly::Const) {
+            return;
+        }
+        let Some(ast::InitializerData::Simple(expr)) = initializer.map(|i| &i.content) else {
+            return;
+        };
+        if let Some(values) = self.limit_folded(expr) {
+            self.constants.insert(symbol, values);
+        }
+    }
+
     fn declared(
         &mut self,
         ty: &ast::FullySpecifiedType,
@@ -243,18 +301,18 @@ impl Walk<'_> {
         // is kept for the constant indices that follow.
         let folded = match size {
             Some(size) => Some([size, size]),
-            None => array.and_then(limit_folded_size),
+            None => array.and_then(|a| self.limit_folded_size(a)),
         };
         if let (None, Some(folded)) = (size, folded) {
             self.limit_sizes.insert(symbol, folded);
         }
         if let (Some(folded), Some(row)) = (folded, unsized_builtin(&name.0)) {
-            if beyond(folded, &row.limit) {
+            if beyond(folded, row) {
                 self.findings.push(Finding {
                     span: node_span(name),
                     name: name.0.to_string(),
                     problem: Problem::BeyondLimit {
-                        limit: row.limit.clone(),
+                        limit: row.size_text(),
                         index: false,
                     },
                 });
@@ -296,22 +354,21 @@ impl Walk<'_> {
                 let Some(row) = unsized_builtin(&name.0).or(sized) else {
                     return;
                 };
-                let limits = FACTORS
-                    .map(|factor| consteval::ImplementationLimits { factor }.limit(&row.limit));
+                let limits = FACTORS.map(|factor| row.size(factor));
                 let [Some(low), Some(high)] = limits else {
                     return;
                 };
                 ([low, high], Some((row, sized.is_none())))
             }
         };
-        match limit_folded(index) {
+        match self.limit_folded(index) {
             Some(value) if value.iter().zip(bound).all(|(&v, b)| v >= b) => {
                 self.findings.push(Finding {
                     span: node_span(index),
                     name: name.0.to_string(),
                     problem: match unsized_row {
                         Some((row, _)) => Problem::BeyondLimit {
-                            limit: row.limit.clone(),
+                            limit: row.size_text(),
                             index: true,
                         },
                         None => Problem::IndexBeyondSize,
@@ -392,6 +449,7 @@ impl Walk<'_> {
 impl Visitor for Walk<'_> {
     fn visit_init_declarator_list(&mut self, list: &ast::InitDeclaratorList) -> Visit {
         if let Some(name) = &list.head.name {
+            self.constant(name, list.head.initializer.as_ref());
             self.declared(
                 &list.head.ty,
                 name,
@@ -400,6 +458,7 @@ impl Visitor for Walk<'_> {
             );
         }
         for tail in &list.tail {
+            self.constant(&tail.ident.ident, tail.initializer.as_ref());
             self.declared(
                 &list.head.ty,
                 &tail.ident.ident,

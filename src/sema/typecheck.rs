@@ -30,6 +30,9 @@ pub enum ProblemKind {
     /// An array of samplers or images indexed by a non-constant expression
     /// where the version allows only constant indices.
     OpaqueIndex,
+    /// A fragment output array indexed by a non-constant expression where
+    /// the version allows only constant indices (ESSL).
+    OutputIndex,
     /// An array declared with a size that is not positive.
     ArraySize,
     /// A call no declared overload of a user function accepts.
@@ -154,6 +157,10 @@ fn run(
         // Without a target (tests of the typer alone) nothing is reported.
         dynamic_opaque_indexing: target
             .is_none_or(|t| builtins().feature("dynamic-opaque-indexing", t)),
+        dynamic_output_indexing: target.is_none_or(|t| {
+            t.stage != Some(crate::syntax::Stage::Fragment)
+                || builtins().feature("dynamic-fragment-output-index", t)
+        }),
         scalar_swizzle: target.is_none_or(|t| builtins().feature("scalar-swizzle", t)),
         problems: Vec::new(),
         return_type: None,
@@ -465,6 +472,10 @@ struct Checker<'a> {
     /// Arrays of samplers and images may be indexed by non-constant
     /// (dynamically uniform) expressions.
     dynamic_opaque_indexing: bool,
+    /// Whether a fragment output array may be indexed by a non-constant
+    /// expression (`dynamic-fragment-output-index`; true outside fragment
+    /// shaders).
+    dynamic_output_indexing: bool,
     /// Whether component selection applies to scalars (`f.xx`), GLSL 4.20's
     /// addition (the `scalar-swizzle` row).
     scalar_swizzle: bool,
@@ -1851,6 +1862,28 @@ impl Checker<'_> {
                     note: Some("in this version arrays of samplers and images may only be indexed by constant integral expressions".into()),
                     label: Some((*span, why.clone())),
                 });
+            }
+            if !self.dynamic_output_indexing {
+                let output = match &base.content {
+                    ast::ExprData::Variable(name) => self
+                        .resolution
+                        .symbol_used(name)
+                        .filter(|symbol| {
+                            self.resolution.storage.get(symbol)
+                                == Some(&crate::sema::qualifiers::Storage::Out)
+                        })
+                        .map(|_| self.renames.original(&name.0).to_owned()),
+                    _ => None,
+                };
+                if let Some(output) = output {
+                    self.problems.push(TypeProblem {
+                        kind: ProblemKind::OutputIndex,
+                        span: node_span(index),
+                        message: format!("the fragment output array `{output}` indexed by a non-constant expression"),
+                        note: Some("GLSL ES allows only constant integral indices into fragment output arrays".into()),
+                        label: Some((*span, why.clone())),
+                    });
+                }
             }
         }
         let constant = constness.value().and_then(Value::integer);

@@ -2,6 +2,7 @@
 
 pub mod argument_storage;
 pub mod constant_argument;
+pub mod fragment_output_index;
 pub mod index_out_of_range;
 pub mod invalid_array_size;
 pub mod invalid_constructor;

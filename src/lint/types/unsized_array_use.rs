@@ -19,7 +19,11 @@ declare_rule! {
     /// reported when sized or indexed past the limit that bounds them, as far
     /// as that holds whatever the implementation's limit is; so are constant
     /// indices of the builtin arrays whose size is a limit (`gl_FragData`,
-    /// `gl_LightSource`, `gl_TextureMatrix`...; `[[sized_array]]`).
+    /// `gl_LightSource`, `gl_TextureMatrix`, `gl_SampleMask`...;
+    /// `[[sized_array]]`), and of arrays the shader sizes with limits. Indices
+    /// may name the shader's integer constants (`const int last =
+    /// gl_MaxDrawBuffers;`). These bounds are judged in GLSL ES too, where
+    /// arrays are never sized implicitly.
     ///
     /// Until it is sized, such an array may only be indexed with constant
     /// expressions; its size is then implied by the largest index. From GLSL
@@ -76,14 +80,20 @@ declare_rule! {
 
 fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let target = names::target(context, &context.enabled_extensions);
-    // Where arrays need a size when declared, `unsized-array` reports the declaration.
-    if !builtins().feature("implicitly-sized-arrays", &target) {
-        return;
-    }
+    // Where arrays need a size when declared, `unsized-array` reports the
+    // declaration; sizes and indices past a limit are judged everywhere.
+    let implicit_sizes = builtins().feature("implicitly-sized-arrays", &target);
     let length_allowed = builtins().feature("unsized-array-length", &target);
     let renames = &context.parse.renames;
     for finding in context.implicit_arrays() {
         if length_allowed && finding.problem == Problem::Unsized(WholeUse::Length) {
+            continue;
+        }
+        let about_limits = matches!(
+            finding.problem,
+            Problem::BeyondLimit { .. } | Problem::IndexBeyondSize
+        );
+        if !implicit_sizes && !about_limits {
             continue;
         }
         let name = renames.original(&finding.name);
