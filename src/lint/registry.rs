@@ -101,15 +101,15 @@ use super::syntax_rules::{
     syntax_error::SYNTAX_ERROR,
 };
 use super::types::{
-    argument_storage::ARGUMENT_STORAGE, constant_argument::CONSTANT_ARGUMENT,
-    fragment_output_index::FRAGMENT_OUTPUT_INDEX, index_out_of_range::INDEX_OUT_OF_RANGE,
-    invalid_array_size::INVALID_ARRAY_SIZE, invalid_constructor::INVALID_CONSTRUCTOR,
-    invalid_member::INVALID_MEMBER, invalid_operands::INVALID_OPERANDS,
-    invalid_switch::INVALID_SWITCH, lossy_conversion::LOSSY_CONVERSION,
-    memory_access::MEMORY_ACCESS, no_matching_overload::NO_MATCHING_OVERLOAD,
-    non_constant_initializer::NON_CONSTANT_INITIALIZER, opaque_array_index::OPAQUE_ARRAY_INDEX,
-    read_only_assignment::READ_ONLY_ASSIGNMENT, type_mismatch::TYPE_MISMATCH,
-    unsized_array_use::UNSIZED_ARRAY_USE,
+    argument_storage::ARGUMENT_STORAGE, block_array_index::BLOCK_ARRAY_INDEX,
+    constant_argument::CONSTANT_ARGUMENT, fragment_output_index::FRAGMENT_OUTPUT_INDEX,
+    index_out_of_range::INDEX_OUT_OF_RANGE, invalid_array_size::INVALID_ARRAY_SIZE,
+    invalid_constructor::INVALID_CONSTRUCTOR, invalid_member::INVALID_MEMBER,
+    invalid_operands::INVALID_OPERANDS, invalid_switch::INVALID_SWITCH,
+    lossy_conversion::LOSSY_CONVERSION, memory_access::MEMORY_ACCESS,
+    no_matching_overload::NO_MATCHING_OVERLOAD, non_constant_initializer::NON_CONSTANT_INITIALIZER,
+    opaque_array_index::OPAQUE_ARRAY_INDEX, read_only_assignment::READ_ONLY_ASSIGNMENT,
+    type_mismatch::TYPE_MISMATCH, unsized_array_use::UNSIZED_ARRAY_USE,
 };
 use super::uniformity::{
     divergent_emit::DIVERGENT_EMIT, divergent_patch_write::DIVERGENT_PATCH_WRITE,
@@ -191,6 +191,7 @@ pub static RULES: &[&Rule] = &[
     &INVALID_SWITCH,
     &OPAQUE_ARRAY_INDEX,
     &FRAGMENT_OUTPUT_INDEX,
+    &BLOCK_ARRAY_INDEX,
     &MISSING_SAMPLER_PRECISION,
     &NON_CONSTANT_INITIALIZER,
     &INVALID_LAYOUT_QUALIFIER,

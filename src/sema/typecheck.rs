@@ -33,6 +33,9 @@ pub enum ProblemKind {
     /// A fragment output array indexed by a non-constant expression where
     /// the version allows only constant indices (ESSL).
     OutputIndex,
+    /// An array of uniform or shader storage blocks indexed by a
+    /// non-constant expression where the version allows only constant indices.
+    BlockIndex,
     /// An array declared with a size that is not positive.
     ArraySize,
     /// A call no declared overload of a user function accepts.
@@ -157,6 +160,10 @@ fn run(
         // Without a target (tests of the typer alone) nothing is reported.
         dynamic_opaque_indexing: target
             .is_none_or(|t| builtins().feature("dynamic-opaque-indexing", t)),
+        dynamic_uniform_block_indexing: target
+            .is_none_or(|t| builtins().feature("dynamic-uniform-block-index", t)),
+        dynamic_buffer_block_indexing: target
+            .is_none_or(|t| builtins().feature("dynamic-buffer-block-index", t)),
         dynamic_output_indexing: target.is_none_or(|t| {
             t.stage != Some(crate::syntax::Stage::Fragment)
                 || builtins().feature("dynamic-fragment-output-index", t)
@@ -476,6 +483,11 @@ struct Checker<'a> {
     /// expression (`dynamic-fragment-output-index`; true outside fragment
     /// shaders).
     dynamic_output_indexing: bool,
+    /// Whether arrays of uniform blocks (`dynamic-uniform-block-index`) and
+    /// of shader storage blocks (`dynamic-buffer-block-index`) may be indexed
+    /// by non-constant expressions.
+    dynamic_uniform_block_indexing: bool,
+    dynamic_buffer_block_indexing: bool,
     /// Whether component selection applies to scalars (`f.xx`), GLSL 4.20's
     /// addition (the `scalar-swizzle` row).
     scalar_swizzle: bool,
@@ -1844,6 +1856,46 @@ impl Checker<'_> {
         t
     }
 
+    /// An array of blocks indexed by a non-constant expression (`not_constant`
+    /// at `at`): a problem where the version wants constant indices.
+    fn block_index(
+        &mut self,
+        base: &ast::Expr,
+        block: &str,
+        index: &ast::Expr,
+        at: &Span,
+        not_constant: &str,
+    ) {
+        use crate::sema::qualifiers::Storage;
+        let ast::ExprData::Variable(name) = &base.content else {
+            return;
+        };
+        let Some(symbol) = self.resolution.symbol_used(name) else {
+            return;
+        };
+        let (kind, allowed) = match self.resolution.storage.get(&symbol) {
+            Some(Storage::Uniform) => ("uniform", self.dynamic_uniform_block_indexing),
+            Some(Storage::Buffer) => ("shader storage", self.dynamic_buffer_block_indexing),
+            _ => return,
+        };
+        let is_block = self
+            .resolution
+            .symbols
+            .iter()
+            .any(|s| s.kind == SymbolKind::Block && s.name == block);
+        if allowed || !is_block {
+            return;
+        }
+        let shown = self.renames.original(&name.0).to_owned();
+        self.problems.push(TypeProblem {
+            kind: ProblemKind::BlockIndex,
+            span: node_span(index),
+            message: format!("the array of {kind} blocks `{shown}` indexed by a non-constant expression"),
+            note: Some(format!("in this version arrays of {kind} blocks may only be indexed by constant integral expressions")),
+            label: Some((*at, not_constant.to_owned())),
+        });
+    }
+
     /// An indexing (`a[i]`). Out of line, as [`Self::assignment`].
     #[inline(never)]
     fn bracket(&mut self, base: &ast::Expr, index: &ast::Expr) -> Ty {
@@ -1862,6 +1914,9 @@ impl Checker<'_> {
                     note: Some("in this version arrays of samplers and images may only be indexed by constant integral expressions".into()),
                     label: Some((*span, why.clone())),
                 });
+            }
+            if let Ty::Named(block) = &**element {
+                self.block_index(base, block, index, span, why);
             }
             if !self.dynamic_output_indexing {
                 let output = match &base.content {

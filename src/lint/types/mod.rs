@@ -1,6 +1,7 @@
 //! Rules that report what expression typing (`sema::typecheck`) found.
 
 pub mod argument_storage;
+pub mod block_array_index;
 pub mod constant_argument;
 pub mod fragment_output_index;
 pub mod index_out_of_range;
