@@ -1554,7 +1554,14 @@ fn describe_failure(
                 );
             }
             // The previous token could end a statement: a name, a literal, `)`, `]`, `++`.
+            // A directive's last word (`#version 130`, where recovery blanked
+            // what followed it) ends no statement.
+            let in_directive = text[..previous]
+                .rsplit('\n')
+                .next()
+                .is_some_and(|line| line.trim_start().starts_with('#'));
             let ends_operand = previous > 0
+                && !in_directive
                 && matches!(text.as_bytes()[previous - 1], b'a'..=b'z' | b'A'..=b'Z' | b'0'..=b'9' | b'_' | b')' | b']' | b'.' | b'+' | b'-');
             let unfinished = statement.start.min(start) < start;
             if wants_semicolon
