@@ -160,6 +160,8 @@ fn run(
         // Without a target (tests of the typer alone) nothing is reported.
         dynamic_opaque_indexing: target
             .is_none_or(|t| builtins().feature("dynamic-opaque-indexing", t)),
+        return_conversions: target
+            .is_none_or(|t| builtins().feature("implicit-return-conversion", t)),
         dynamic_uniform_block_indexing: target
             .is_none_or(|t| builtins().feature("dynamic-uniform-block-index", t)),
         dynamic_buffer_block_indexing: target
@@ -488,6 +490,9 @@ struct Checker<'a> {
     /// by non-constant expressions.
     dynamic_uniform_block_indexing: bool,
     dynamic_buffer_block_indexing: bool,
+    /// Whether a `return` value converts to the return type
+    /// (`implicit-return-conversion`).
+    return_conversions: bool,
     /// Whether component selection applies to scalars (`f.xx`), GLSL 4.20's
     /// addition (the `scalar-swizzle` row).
     scalar_swizzle: bool,
@@ -1187,6 +1192,17 @@ impl Checker<'_> {
                         node_span(expr),
                         format!("returns a `{ty}` from a function that returns `{expected}`"),
                         self.conversion_note(&ty, &expected),
+                    );
+                } else if expected.is_known()
+                    && ty.is_known()
+                    && !self.return_conversions
+                    && !same_type(&ty, &expected)
+                {
+                    self.problem(
+                        ProblemKind::Mismatch,
+                        node_span(expr),
+                        format!("returns a `{ty}` from a function that returns `{expected}`"),
+                        Some("in this version a returned value is not converted: its type must be the function's return type".into()),
                     );
                 }
             }
@@ -2803,5 +2819,16 @@ impl Checker<'_> {
                 }
             }
         }
+    }
+}
+
+/// Whether two known types are one type, sizes of arrays compared only where
+/// both are known.
+fn same_type(a: &Ty, b: &Ty) -> bool {
+    match (a, b) {
+        (Ty::Array(x, m), Ty::Array(y, n)) => {
+            same_type(x, y) && (m.is_none() || n.is_none() || m == n)
+        }
+        _ => a == b,
     }
 }
