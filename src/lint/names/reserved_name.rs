@@ -12,6 +12,9 @@ declare_rule! {
     /// with another storage or base type (`vec4 gl_TexCoord[2];` without
     /// `varying`, `uniform float gl_ClipDistance[2];`). Redeclaring a builtin
     /// with its own storage and type (to size it, to qualify it) is allowed.
+    /// Also reports a declaration named by a word that an enabled extension
+    /// makes a keyword (`demote` under GL_EXT_demote_to_helper_invocation;
+    /// the `keywords` of `rules/extensions.toml`).
     ///
     /// ## Why is this bad?
     /// Names that begin with `gl_` belong to the implementation. The
@@ -36,7 +39,9 @@ declare_rule! {
     /// ## References
     /// GLSL 1.10 §3.7 "Identifiers" ("Identifiers starting with gl_ are reserved ... and
     /// may not be declared in a shader as either a variable or a function"); GLSL 4.60
-    /// §3.7 and §7.1 (the redeclarations allowed); ESSL 1.00 §3.7; ESSL 3.00 §3.8.
+    /// §3.7 and §7.1 (the redeclarations allowed); ESSL 1.00 §3.7; ESSL 3.00 §3.8;
+    /// GLSL 4.60 §3.6 (keywords "cannot be used as identifiers") with each
+    /// extension's "Add to section 3.6 Keywords".
     pub static RESERVED_NAME = {
         code: "GL0240",
         name: "reserved-name",
@@ -65,6 +70,28 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let Some(resolution) = context.resolution else {
         return;
     };
+    let renames = &context.parse.renames;
+    for symbol in &resolution.symbols {
+        let name = renames.original(&symbol.name);
+        let extension = context.enabled_extensions.iter().find(|e| {
+            crate::sema::tables::tables()
+                .extension(e)
+                .is_some_and(|row| row.keywords.iter().any(|k| k == name))
+        });
+        if let Some(extension) = extension {
+            out.push(
+                Diagnostic::new(
+                    &RESERVED_NAME,
+                    symbol.span,
+                    format!("`{name}` is a keyword under `{extension}`"),
+                )
+                .note(format!(
+                    "`{extension}` makes `{name}` a keyword, and keywords cannot be used as names"
+                ))
+                .help("rename it"),
+            );
+        }
+    }
     for (index, symbol) in resolution.symbols.iter().enumerate() {
         if !symbol.name.starts_with("gl_") {
             continue;
