@@ -80,6 +80,7 @@ pub fn analyse(
         largest: HashMap::new(),
         limit_sizes: HashMap::new(),
         constants: HashMap::new(),
+        per_vertex: HashMap::new(),
         handled: HashSet::new(),
         findings: Vec::new(),
     };
@@ -146,6 +147,10 @@ struct Walk<'a> {
     /// The integer `const` variables declared so far, folded at both factors
     /// (`const int last = gl_MaxDrawBuffers - 1;`).
     constants: HashMap<usize, [i64; 2]>,
+    /// The members of each redeclared, arrayed `gl_PerVertex` block
+    /// (`in gl_PerVertex { float gl_ClipDistance[4]; } gl_in[];`), by the
+    /// instance's name: each member's size.
+    per_vertex: HashMap<String, HashMap<String, MemberSize>>,
     /// Variable uses already judged in the context of their parent.
     handled: HashSet<NodeId>,
     findings: Vec<Finding>,
@@ -420,7 +425,136 @@ impl Walk<'_> {
     }
 
     /// `.length()` of a builtin array the shader has not sized.
+    /// A member of the per-vertex arrays of builtins (`gl_in[i].gl_ClipDistance`,
+    /// `gl_out[gl_InvocationID].gl_CullDistance`) that is predeclared without
+    /// a size, with its bound: the redeclared block's size for the member if
+    /// it has one, else the limit of its `[[unsized_array]]` row.
+    fn per_vertex_member<'e>(
+        &self,
+        expr: &'e ast::Expr,
+    ) -> Option<(&'e ast::Identifier, PerVertexBound)> {
+        let ast::ExprData::Dot(object, field) = &expr.content else {
+            return None;
+        };
+        let array = match &object.content {
+            ast::ExprData::Bracket(array, _) => array,
+            _ => object,
+        };
+        let ast::ExprData::Variable(instance) = &array.content else {
+            return None;
+        };
+        if !matches!(instance.0.as_str(), "gl_in" | "gl_out") {
+            return None;
+        }
+        let row = unsized_builtin(&field.0)?;
+        let redeclared = self
+            .per_vertex
+            .get(instance.0.as_str())
+            .filter(|_| self.resolution.symbol_used(instance).is_some());
+        let bound = match redeclared.and_then(|members| members.get(field.0.as_str())) {
+            Some(MemberSize::Limits(size)) => PerVertexBound::Size(*size),
+            // The typer judges constant indices of a literal size.
+            Some(MemberSize::Literal) => return None,
+            Some(MemberSize::Unsized) | None => PerVertexBound::Limit(row),
+        };
+        Some((field, bound))
+    }
+
+    /// A constant, or provably variable, index of a per-vertex member
+    /// predeclared without a size.
+    fn per_vertex_index(&mut self, base: &ast::Expr, index: &ast::Expr) {
+        let Some((field, bound)) = self.per_vertex_member(base) else {
+            return;
+        };
+        let folded = self.limit_folded(index);
+        let (bounds, problem) = match bound {
+            PerVertexBound::Size(size) => (Some(size), Problem::IndexBeyondSize),
+            PerVertexBound::Limit(row) => {
+                let limits = FACTORS.map(|factor| row.size(factor));
+                let bounds = match limits {
+                    [Some(low), Some(high)] => Some([low, high]),
+                    _ => None,
+                };
+                (
+                    bounds,
+                    Problem::BeyondLimit {
+                        limit: row.size_text(),
+                        index: true,
+                    },
+                )
+            }
+        };
+        match folded {
+            Some(value) => {
+                if bounds.is_some_and(|b| value.iter().zip(b).all(|(&v, b)| v >= b)) {
+                    self.findings.push(Finding {
+                        span: node_span(index),
+                        name: field.0.to_string(),
+                        problem,
+                    });
+                }
+            }
+            None if matches!(bound, PerVertexBound::Limit(_)) && self.provably_variable(index) => {
+                self.findings.push(Finding {
+                    span: node_span(base),
+                    name: field.0.to_string(),
+                    problem: Problem::Unsized(WholeUse::VariableIndex),
+                });
+            }
+            None => {}
+        }
+    }
+
+    /// A redeclared, arrayed `gl_PerVertex` block: the sizes of its members,
+    /// and those past the limit that bounds them.
+    fn per_vertex_block(&mut self, block: &ast::Block) {
+        if block.name.0 != "gl_PerVertex" {
+            return;
+        }
+        let Some(instance) = &block.identifier else {
+            return;
+        };
+        let mut members = HashMap::new();
+        for field in &block.fields {
+            for identifier in &field.identifiers {
+                let array = identifier
+                    .array_spec
+                    .as_ref()
+                    .or(field.ty.array_specifier.as_ref());
+                let size = array.and_then(|a| self.limit_folded_size(a));
+                let kind = match (size, literal_size(array)) {
+                    (_, Some(_)) => MemberSize::Literal,
+                    (Some(size), None) => MemberSize::Limits(size),
+                    (None, None) => MemberSize::Unsized,
+                };
+                if let (Some(size), Some(row)) = (size, unsized_builtin(&identifier.ident.0)) {
+                    if beyond(size, row) {
+                        self.findings.push(Finding {
+                            span: node_span(&identifier.ident),
+                            name: identifier.ident.0.to_string(),
+                            problem: Problem::BeyondLimit {
+                                limit: row.size_text(),
+                                index: false,
+                            },
+                        });
+                    }
+                }
+                members.insert(identifier.ident.0.to_string(), kind);
+            }
+        }
+        self.per_vertex
+            .insert(instance.ident.0.to_string(), members);
+    }
+
     fn builtin_length(&mut self, object: &ast::Expr) {
+        if let Some((field, PerVertexBound::Limit(_))) = self.per_vertex_member(object) {
+            self.findings.push(Finding {
+                span: node_span(object),
+                name: field.0.to_string(),
+                problem: Problem::Unsized(WholeUse::Length),
+            });
+            return;
+        }
         let ast::ExprData::Variable(name) = &object.content else {
             return;
         };
@@ -446,7 +580,31 @@ impl Walk<'_> {
     }
 }
 
+/// The size a redeclared `gl_PerVertex` block gives a member.
+#[derive(Clone, Copy)]
+enum MemberSize {
+    Unsized,
+    /// A literal, judged by the typer.
+    Literal,
+    /// Written with implementation limits, folded at both factors.
+    Limits([i64; 2]),
+}
+
+/// What bounds a per-vertex member predeclared without a size.
+#[derive(Clone, Copy)]
+enum PerVertexBound {
+    /// The size a redeclaration of `gl_PerVertex` gives it, at both factors.
+    Size([i64; 2]),
+    /// The limit of its `[[unsized_array]]` row.
+    Limit(&'static super::builtins::UnsizedArrayRow),
+}
+
 impl Visitor for Walk<'_> {
+    fn visit_block(&mut self, block: &ast::Block) -> Visit {
+        self.per_vertex_block(block);
+        Visit::Children
+    }
+
     fn visit_init_declarator_list(&mut self, list: &ast::InitDeclaratorList) -> Visit {
         if let Some(name) = &list.head.name {
             self.constant(name, list.head.initializer.as_ref());
@@ -473,6 +631,7 @@ impl Visitor for Walk<'_> {
         match &expr.content {
             ast::ExprData::Bracket(base, index) => {
                 self.bounded_index(base, index);
+                self.per_vertex_index(base, index);
                 if let Some((symbol, _)) = self.unsized_variable(base) {
                     self.handled.insert(NodeId::of(&**base));
                     match consteval::eval(index, &consteval::NoNames)

@@ -15,7 +15,9 @@ declare_rule! {
     /// cover a constant index already used, or when it changes the element
     /// type. Builtin arrays predeclared without a size (`gl_ClipDistance`,
     /// `gl_CullDistance`, `gl_TexCoord`; `[[unsized_array]]` in
-    /// `rules/builtins/variables.toml`) follow the same rules, and are also
+    /// `rules/builtins/variables.toml`) follow the same rules, as members of
+    /// the per-vertex arrays too (`gl_in[i].gl_ClipDistance`, sized by a
+    /// redeclaration of `gl_PerVertex`), and are also
     /// reported when sized or indexed past the limit that bounds them, as far
     /// as that holds whatever the implementation's limit is; so are constant
     /// indices of the builtin arrays whose size is a limit (`gl_FragData`,
