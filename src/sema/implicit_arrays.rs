@@ -485,15 +485,14 @@ impl Walk<'_> {
             }
         };
         match folded {
-            Some(value) => {
-                if bounds.is_some_and(|b| value.iter().zip(b).all(|(&v, b)| v >= b)) {
-                    self.findings.push(Finding {
-                        span: node_span(index),
-                        name: field.0.to_string(),
-                        problem,
-                    });
-                }
+            Some(value) if bounds.is_some_and(|b| value.iter().zip(b).all(|(&v, b)| v >= b)) => {
+                self.findings.push(Finding {
+                    span: node_span(index),
+                    name: field.0.to_string(),
+                    problem,
+                });
             }
+            Some(_) => {}
             None if matches!(bound, PerVertexBound::Limit(_)) && self.provably_variable(index) => {
                 self.findings.push(Finding {
                     span: node_span(base),
