@@ -117,7 +117,7 @@ fn shipped_shaders_have_no_errors() {
 
 /// The agreement on piglit's shared parser tests reached so far. Raise it as
 /// glint improves; lower it only for a disagreement where glint follows the spec.
-const PIGLIT_FLOOR: f64 = 0.986;
+const PIGLIT_FLOOR: f64 = 0.988;
 
 /// piglit's labelled parser tests (`../shared/corpus-piglit/labels.jsonl`): the
 /// verdict piglit expects from a conforming OpenGL implementation. A file

@@ -94,7 +94,8 @@ fn describe(words: &str) -> String {
     match words.split_once(' ') {
         None => format!("an `{words}` declaration")
             .replace("an `uniform`", "a `uniform`")
-            .replace("an `buffer`", "a `buffer`"),
+            .replace("an `buffer`", "a `buffer`")
+            .replace("an `varying`", "a `varying`"),
         Some((storage, "block")) => format!("`{storage}` blocks"),
         Some((storage, "member")) => format!("members of `{storage}` blocks"),
         Some((storage, _)) => format!("`layout(...) {storage};`"),
@@ -108,16 +109,16 @@ fn storage(qualifier: &ast::TypeQualifier, stage: Option<Stage>) -> Option<Posit
         let ast::TypeQualifierSpecData::Storage(storage) = &spec.content else {
             continue;
         };
+        // `attribute` and `varying` are positions of their own: a layout
+        // stands with `in`/`out` (GLSL 3.30 §4.3.8), and only ESSL 1.00's
+        // GL_EXT_separate_shader_objects gives these two one.
         let word = match storage.content {
-            S::In | S::Attribute => "in",
+            S::In => "in",
+            S::Attribute => "attribute",
             S::Out => "out",
             S::Uniform => "uniform",
             S::Buffer => "buffer",
-            S::Varying => match stage {
-                Some(Stage::Vertex) => "out",
-                Some(Stage::Fragment) => "in",
-                _ => return None,
-            },
+            S::Varying if matches!(stage, Some(Stage::Vertex | Stage::Fragment)) => "varying",
             S::Const => return Some(Position::Const),
             // Auxiliary words qualify `in`/`out`; look on.
             S::Centroid | S::Patch | S::Sample => continue,
@@ -355,6 +356,33 @@ impl Judge<'_, '_> {
             if names::uncatalogued_extension(&context.enabled_extensions).is_some() {
                 return;
             }
+            let es = context.version.is_es();
+            if !es
+                && matches!(&position, Position::At(word) if word == "attribute" || word == "varying")
+            {
+                // Desktop GLSL's layouts stand with `in`/`out` (GLSL 3.30 §4.3.8).
+                let word = match &position {
+                    Position::At(word) => word.as_str(),
+                    _ => "",
+                };
+                let instead = if word == "attribute"
+                    || context.stage == Some(crate::syntax::Stage::Fragment)
+                {
+                    "in"
+                } else {
+                    "out"
+                };
+                self.out.push(
+                    Diagnostic::new(
+                        &INVALID_LAYOUT_QUALIFIER,
+                        span,
+                        format!("`{shown}` on {}", position.describe()),
+                    )
+                    .note("a layout qualifier stands with `in`, `out`, `uniform` or `buffer`, never with `attribute` or `varying`")
+                    .help(format!("declare it `{instead}`")),
+                );
+                return;
+            }
             let diagnostic = Diagnostic::new(
                 &INVALID_LAYOUT_QUALIFIER,
                 span,
@@ -364,9 +392,15 @@ impl Judge<'_, '_> {
                     names::spelled(context)
                 ),
             );
+            // An extension only ES has cannot help a desktop shader.
             let mut extensions: Vec<String> = staged
                 .iter()
                 .flat_map(|r| r.presence.extensions.iter().cloned())
+                .filter(|e| {
+                    es || crate::sema::tables::tables()
+                        .extension(e)
+                        .is_none_or(|row| !row.es_only)
+                })
                 .collect();
             extensions.sort();
             extensions.dedup();
