@@ -1013,23 +1013,53 @@ enum Recorded {
     Panicked,
 }
 
+/// The preprocessor every run from the text uses: `fs`, with `#include <...>`
+/// searching the roots (the main file's folder first).
+fn processor(fs: GlintFs) -> Processor<GlintFs> {
+    let roots = fs.roots.clone();
+    let mut processor = Processor::new_with_fs(fs);
+    processor.system_paths_mut().extend(roots);
+    processor
+}
+
+/// The main text (with a final newline) opened in `processor` for lexing,
+/// with the request's starting state and extension registry.
+fn open_main<'p>(
+    processor: &'p mut Processor<GlintFs>,
+    request: &ParseRequest<'p>,
+    main_text: &str,
+) -> glsl_lang::lexer::full::fs::File<'p, 'p, GlintFs> {
+    processor
+        .open_source(&with_final_newline(main_text), &request.main_directory)
+        .with_state(processor_state(request))
+        .with_registry(request.registry)
+}
+
+fn parse_options(request: &ParseRequest<'_>) -> ParseOptions {
+    ParseOptions {
+        default_version: request.default_version,
+        ..ParseOptions::default()
+    }
+}
+
+/// The parse context of a run that parses: the text's subroutine type names
+/// and the request's type names, known from the start.
+fn parse_context(request: &ParseRequest<'_>, main_text: &str) -> glsl_lang::parse::ParseContext {
+    let context = glsl_lang::parse::ParseContext::new_with_policy(SubroutineTypes::scan(main_text));
+    for name in &request.type_names {
+        context.add_type_name(ast::IdentifierData::from(name.as_str()).into());
+    }
+    context
+}
+
 /// Preprocesses and lexes the text to the end, recording what the lexer hands out.
 fn record_stream(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str, cap: u64) -> Recorded {
     use glsl_lang::lexer::LangLexer;
 
     let files = fs.files.clone();
-    let roots = fs.roots.clone();
-    let mut processor = Processor::new_with_fs(fs);
-    processor.system_paths_mut().extend(roots);
-    let preprocessed = with_final_newline(main_text);
-    let file = processor
-        .open_source(&preprocessed, &request.main_directory)
-        .with_state(processor_state(request))
-        .with_registry(request.registry);
-    let options = ParseOptions {
-        default_version: request.default_version,
-        ..ParseOptions::default()
-    };
+    let mut processor = processor(fs);
+    let file = open_main(&mut processor, request, main_text);
+    let options = parse_options(request);
     let limit = super::expansion::limit_stream(cap);
     IN_PARSER.with(|flag| flag.set(true));
     // A context that learns no type name (nothing parses): the replay reads
@@ -1072,14 +1102,8 @@ fn replay_attempt(
     record: &mut super::replay::Recording,
     main_text: &str,
 ) -> Attempt {
-    let options = ParseOptions {
-        default_version: request.default_version,
-        ..ParseOptions::default()
-    };
-    let context = glsl_lang::parse::ParseContext::new_with_policy(SubroutineTypes::scan(main_text));
-    for name in &request.type_names {
-        context.add_type_name(ast::IdentifierData::from(name.as_str()).into());
-    }
+    let options = parse_options(request);
+    let context = parse_context(request, main_text);
     REPLAYED.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     IN_PARSER.with(|flag| flag.set(true));
     let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
@@ -1132,24 +1156,12 @@ fn run_descent(
     use glsl_lang::lexer::LangLexer;
 
     let files = fs.files.clone();
-    let roots = fs.roots.clone();
-    let mut processor = Processor::new_with_fs(fs);
-    processor.system_paths_mut().extend(roots);
-    let preprocessed = with_final_newline(main_text);
-    let file = processor
-        .open_source(&preprocessed, &request.main_directory)
-        .with_state(processor_state(request))
-        .with_registry(request.registry);
-    let options = ParseOptions {
-        default_version: request.default_version,
-        ..ParseOptions::default()
-    };
+    let mut processor = processor(fs);
+    let file = open_main(&mut processor, request, main_text);
+    let options = parse_options(request);
     let limit = super::expansion::limit_stream(cap);
     IN_PARSER.with(|flag| flag.set(true));
-    let context = glsl_lang::parse::ParseContext::new_with_policy(SubroutineTypes::scan(main_text));
-    for name in &request.type_names {
-        context.add_type_name(ast::IdentifierData::from(name.as_str()).into());
-    }
+    let context = parse_context(request, main_text);
     let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
         let lexer =
             super::expansion::Capped::<glsl_lang::lexer::full::fs::Lexer<'_, '_, GlintFs>>::new(
@@ -1197,28 +1209,15 @@ fn run_descent(
 
 fn run_glsl_lang(request: &ParseRequest<'_>, fs: GlintFs, main_text: &str, cap: u64) -> Attempt {
     let include_texts: Rc<RefCell<Files>> = fs.files.clone();
-    let roots = fs.roots.clone();
-    let mut processor = Processor::new_with_fs(fs);
-    // `#include <...>` searches the roots (the main file's folder first).
-    processor.system_paths_mut().extend(roots);
-    let preprocessed = with_final_newline(main_text);
-    let file = processor
-        .open_source(&preprocessed, &request.main_directory)
-        .with_state(processor_state(request))
-        .with_registry(request.registry);
-    let options = ParseOptions {
-        default_version: request.default_version,
-        ..ParseOptions::default()
-    };
+    let mut processor = processor(fs);
+    let file = open_main(&mut processor, request, main_text);
+    let options = parse_options(request);
     let limit = super::expansion::limit_stream(cap);
     // glsl-lang-pp panics when asked for the location of an error after the last
     // file ended (an unterminated macro call at the end of the file); that is
     // reported as the end of file it is.
     IN_PARSER.with(|flag| flag.set(true));
-    let context = glsl_lang::parse::ParseContext::new_with_policy(SubroutineTypes::scan(main_text));
-    for name in &request.type_names {
-        context.add_type_name(ast::IdentifierData::from(name.as_str()).into());
-    }
+    let context = parse_context(request, main_text);
     let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
         glsl_lang::parse::ParseBuilder::<
             super::expansion::Capped<glsl_lang::lexer::full::fs::Lexer<'_, '_, GlintFs>>,
@@ -1917,16 +1916,12 @@ pub fn tokens(request: &ParseRequest<'_>) -> (Vec<DebugToken>, Option<String>) {
         files: Rc::new(RefCell::new(Files::default())),
         renames: renames.clone(),
     };
-    let mut processor = Processor::new_with_fs(fs);
-    processor.system_paths_mut().extend(roots);
+    let mut processor = processor(fs);
     let file = processor
         .open_source(&main_text, &request.main_directory)
         .with_state(processor_state(request))
         .with_registry(request.registry);
-    let options = ParseOptions {
-        default_version: request.default_version,
-        ..ParseOptions::default()
-    };
+    let options = parse_options(request);
     let lexer = glsl_lang::lexer::full::fs::Lexer::new(file, &options);
     let mut out = Vec::new();
     IN_PARSER.with(|flag| flag.set(true));
