@@ -235,7 +235,7 @@ pub fn analyse(
     types: &crate::sema::ids::NodeMap<crate::sema::types::Ty>,
 ) -> Analysis {
     let graph = crate::sema::calls::call_graph(unit, renames);
-    let targets = crate::sema::calls::call_targets(unit, renames, types);
+    let targets = crate::sema::calls::overload_calls(unit, renames, types).targets;
     analyse_with_calls(
         unit,
         resolution,
@@ -247,7 +247,7 @@ pub fn analyse(
 }
 
 /// [`analyse`] with the shader's call graph (`sema::calls::call_graph`)
-/// and the definition each call goes to (`sema::calls::call_targets`)
+/// and the definition each call goes to (`sema::calls::OverloadCalls::targets`)
 /// computed already: the lint context builds them once for every rule. A
 /// call `targets` pins to one overload sees that overload's summary; any
 /// other call of a name the shader defines sees the union of its overloads'.
@@ -542,7 +542,7 @@ struct Shared<'a> {
     /// Each function definition's own summary, by its index among the
     /// unit's definitions (`None` until it is analysed in this round).
     by_definition: Vec<Option<Summary>>,
-    /// The definition each pinned call goes to (`sema::calls::call_targets`).
+    /// The definition each pinned call goes to (`sema::calls::OverloadCalls::targets`).
     targets: Option<&'a crate::sema::ids::NodeMap<usize>>,
     analysis: Analysis,
     /// Keyed by (the call where reported, the inner built-in call): later

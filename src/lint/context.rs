@@ -52,12 +52,10 @@ pub struct LintContext<'a> {
     pub cost: std::cell::OnceCell<Option<Costing>>,
     /// The static call graph, computed on first use ([`Self::call_graph`]).
     pub calls: std::cell::OnceCell<Option<crate::sema::calls::CallGraph>>,
-    /// The call graph between overloads, computed on first use
-    /// ([`Self::overload_call_graph`]).
-    pub overload_calls: std::cell::OnceCell<Option<crate::sema::calls::CallGraph>>,
-    /// The definition each call of the shader's own functions goes to,
-    /// computed on first use ([`Self::call_targets`]).
-    pub call_targets: std::cell::OnceCell<Option<crate::sema::ids::NodeMap<usize>>>,
+    /// The calls between overloads and the definition each goes to,
+    /// computed on first use ([`Self::overload_call_graph`],
+    /// [`Self::call_targets`]).
+    pub overload_calls: std::cell::OnceCell<Option<crate::sema::calls::OverloadCalls>>,
     /// Dead values, computed on first use (`dead-value` and the cost model).
     pub dead: std::cell::OnceCell<Option<crate::sema::dead::DeadValues>>,
     /// Declarations out of place (`sema::placement`), computed on first use.
@@ -154,29 +152,24 @@ impl LintContext<'_> {
     }
 
     /// Calls between the shader's overloads, each pinned to one by the
-    /// typer's argument types (`sema::calls::overload_call_graph`), computed
-    /// once; `None` without a tree.
+    /// typer's argument types (`sema::calls::overload_calls`), computed once
+    /// with [`Self::call_targets`]; `None` without a tree.
     pub fn overload_call_graph(&self) -> Option<&crate::sema::calls::CallGraph> {
-        self.overload_calls
-            .get_or_init(|| {
-                let unit = self.parse.unit.as_ref()?;
-                Some(crate::sema::calls::overload_call_graph(
-                    unit,
-                    &self.parse.renames,
-                    self.expression_types,
-                ))
-            })
-            .as_ref()
+        self.overload_calls().map(|calls| &calls.graph)
     }
 
     /// The function definition each call of the shader's own functions goes
-    /// to, by call node (`sema::calls::call_targets`), computed once; `None`
-    /// without a tree.
+    /// to, by call node, from the same walk as [`Self::overload_call_graph`];
+    /// `None` without a tree.
     pub fn call_targets(&self) -> Option<&crate::sema::ids::NodeMap<usize>> {
-        self.call_targets
+        self.overload_calls().map(|calls| &calls.targets)
+    }
+
+    fn overload_calls(&self) -> Option<&crate::sema::calls::OverloadCalls> {
+        self.overload_calls
             .get_or_init(|| {
                 let unit = self.parse.unit.as_ref()?;
-                Some(crate::sema::calls::call_targets(
+                Some(crate::sema::calls::overload_calls(
                     unit,
                     &self.parse.renames,
                     self.expression_types,

@@ -453,7 +453,6 @@ fn check_one(
         implicit_arrays: std::cell::OnceCell::new(),
         calls: std::cell::OnceCell::new(),
         overload_calls: std::cell::OnceCell::new(),
-        call_targets: std::cell::OnceCell::new(),
         ranges: std::cell::OnceCell::new(),
         resolution: resolution.as_ref(),
         path: &input.path,

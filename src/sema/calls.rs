@@ -48,44 +48,40 @@ pub fn call_graph(unit: &ast::TranslationUnit, renames: &Renames) -> CallGraph {
     graph
 }
 
-/// The call graph with each overload its own node, `name(float, vec2)`, for
-/// finding cycles: a call goes to the overload whose parameter types are the
-/// arguments' types (`types`, the typer's), or else to the only overload of
-/// its name with that many parameters. A call glint cannot pin to one
-/// overload adds no edge: an overload that calls another of its name
-/// (`blur(t, uv)` forwarding to `blur(t, uv, sigma)`) is no recursion.
-pub fn overload_call_graph(
+/// The calls between the shader's own overloads, from one walk of the
+/// function bodies: each call pinned to one overload (`f(vec2)`) by the
+/// typer's argument types, or by its arity where only one overload has it; a
+/// call that cannot be pinned has neither an edge nor a target, so an
+/// overload that calls another of its name (`blur(t, uv)` forwarding to
+/// `blur(t, uv, sigma)`) is no recursion.
+pub struct OverloadCalls {
+    /// From each overload to the overloads it calls, with the callee's name
+    /// at each call.
+    pub graph: CallGraph,
+    /// The definition each pinned call goes to, by the call expression's
+    /// node: its index among the unit's function definitions in source order
+    /// (the first definition of that overload).
+    pub targets: crate::sema::ids::NodeMap<usize>,
+}
+
+/// [`OverloadCalls`] of a unit.
+pub fn overload_calls(
     unit: &ast::TranslationUnit,
     renames: &Renames,
     types: &crate::sema::ids::NodeMap<super::types::Ty>,
-) -> CallGraph {
+) -> OverloadCalls {
     let pinned = pinned_calls(unit, renames, types);
     let mut by_caller: Vec<Vec<(String, Span)>> = vec![Vec::new(); pinned.signatures.len()];
+    let mut targets = crate::sema::ids::NodeMap::default();
     for call in &pinned.calls {
         by_caller[call.caller].push((pinned.signatures[call.callee].clone(), call.at));
+        targets.insert(call.node, call.callee);
     }
     let mut graph = CallGraph::new();
     for (signature, calls) in pinned.signatures.into_iter().zip(by_caller) {
         graph.entry(signature).or_default().extend(calls);
     }
-    graph
-}
-
-/// The function definition each call of the shader's own functions goes
-/// to, by the call expression's node: the index among the unit's function
-/// definitions in source order, pinned as [`overload_call_graph`] pins it
-/// (the first definition of that overload). A call that cannot be pinned to
-/// one overload has no entry.
-pub fn call_targets(
-    unit: &ast::TranslationUnit,
-    renames: &Renames,
-    types: &crate::sema::ids::NodeMap<super::types::Ty>,
-) -> crate::sema::ids::NodeMap<usize> {
-    pinned_calls(unit, renames, types)
-        .calls
-        .into_iter()
-        .map(|call| (call.node, call.callee))
-        .collect()
+    OverloadCalls { graph, targets }
 }
 
 /// The unit's function definitions by overload, and the calls pinned to one.
@@ -153,7 +149,7 @@ fn pinned_calls(
     }
     let mut calls = Vec::new();
     for (caller, definition) in definitions.into_iter().enumerate() {
-        let mut collector = OverloadCalls {
+        let mut collector = PinCalls {
             renames,
             overloads: &overloads,
             types,
@@ -166,7 +162,7 @@ fn pinned_calls(
 }
 
 /// Collects the calls of a function body to the shader's own overloads.
-struct OverloadCalls<'a> {
+struct PinCalls<'a> {
     renames: &'a Renames,
     overloads: &'a BTreeMap<String, Vec<(Vec<super::types::Ty>, usize)>>,
     types: &'a crate::sema::ids::NodeMap<super::types::Ty>,
@@ -174,7 +170,7 @@ struct OverloadCalls<'a> {
     found: &'a mut Vec<PinnedCall>,
 }
 
-impl Visitor for OverloadCalls<'_> {
+impl Visitor for PinCalls<'_> {
     fn visit_expr(&mut self, expr: &ast::Expr) -> Visit {
         let ast::ExprData::FunCall(function, arguments) = &expr.content else {
             return Visit::Children;
