@@ -1183,27 +1183,26 @@ impl Checker<'_> {
                         "a `void` function cannot return a value".into(),
                         None,
                     );
-                } else if expected.is_known()
-                    && ty.is_known()
-                    && !assignable(&ty, &expected, self.conversions)
-                {
-                    self.problem(
-                        ProblemKind::Mismatch,
-                        node_span(expr),
-                        format!("returns a `{ty}` from a function that returns `{expected}`"),
-                        self.conversion_note(&ty, &expected),
-                    );
-                } else if expected.is_known()
-                    && ty.is_known()
-                    && !self.return_conversions
-                    && !same_type(&ty, &expected)
-                {
-                    self.problem(
-                        ProblemKind::Mismatch,
-                        node_span(expr),
-                        format!("returns a `{ty}` from a function that returns `{expected}`"),
-                        Some("in this version a returned value is not converted: its type must be the function's return type".into()),
-                    );
+                } else if expected.is_known() && ty.is_known() {
+                    // Before GLSL 4.20 a returned value is not converted.
+                    let conversions = if self.return_conversions {
+                        self.conversions
+                    } else {
+                        types::Conversions::default()
+                    };
+                    if !assignable(&ty, &expected, conversions) {
+                        let note = if assignable(&ty, &expected, self.conversions) {
+                            Some("in this version a returned value is not converted: its type must be the function's return type".into())
+                        } else {
+                            self.conversion_note(&ty, &expected)
+                        };
+                        self.problem(
+                            ProblemKind::Mismatch,
+                            node_span(expr),
+                            format!("returns a `{ty}` from a function that returns `{expected}`"),
+                            note,
+                        );
+                    }
                 }
             }
             None => {
@@ -1872,44 +1871,59 @@ impl Checker<'_> {
         t
     }
 
-    /// An array of blocks indexed by a non-constant expression (`not_constant`
-    /// at `at`): a problem where the version wants constant indices.
-    fn block_index(
-        &mut self,
+    /// Which rule, if any, wants constant indices into `base`, an array of
+    /// `element`: arrays of samplers and images (`dynamic-opaque-indexing`),
+    /// of uniform or storage blocks (`dynamic-uniform-block-index`,
+    /// `dynamic-buffer-block-index`), and fragment output arrays
+    /// (`dynamic-fragment-output-index`); with the problem's words.
+    fn constant_index_required(
+        &self,
         base: &ast::Expr,
-        block: &str,
-        index: &ast::Expr,
-        at: &Span,
-        not_constant: &str,
-    ) {
+        element: &Ty,
+    ) -> Option<(ProblemKind, String, String)> {
         use crate::sema::qualifiers::Storage;
-        let ast::ExprData::Variable(name) = &base.content else {
-            return;
-        };
-        let Some(symbol) = self.resolution.symbol_used(name) else {
-            return;
-        };
-        let (kind, allowed) = match self.resolution.storage.get(&symbol) {
-            Some(Storage::Uniform) => ("uniform", self.dynamic_uniform_block_indexing),
-            Some(Storage::Buffer) => ("shader storage", self.dynamic_buffer_block_indexing),
-            _ => return,
-        };
-        let is_block = self
-            .resolution
-            .symbols
-            .iter()
-            .any(|s| s.kind == SymbolKind::Block && s.name == block);
-        if allowed || !is_block {
-            return;
+        if matches!(element, Ty::Opaque(name) if name != "atomic_uint") {
+            return (!self.dynamic_opaque_indexing).then(|| {
+                (
+                    ProblemKind::OpaqueIndex,
+                    format!("an array of `{element}` indexed by a non-constant expression"),
+                    "in this version arrays of samplers and images may only be indexed by constant integral expressions".to_owned(),
+                )
+            });
         }
-        let shown = self.renames.original(&name.0).to_owned();
-        self.problems.push(TypeProblem {
-            kind: ProblemKind::BlockIndex,
-            span: node_span(index),
-            message: format!("the array of {kind} blocks `{shown}` indexed by a non-constant expression"),
-            note: Some(format!("in this version arrays of {kind} blocks may only be indexed by constant integral expressions")),
-            label: Some((*at, not_constant.to_owned())),
-        });
+        let ast::ExprData::Variable(name) = &base.content else {
+            return None;
+        };
+        let symbol = self.resolution.symbol_used(name)?;
+        let storage = self.resolution.storage.get(&symbol)?;
+        let shown = self.renames.original(&name.0);
+        if let Ty::Named(block) = element {
+            let (kind, allowed) = match storage {
+                Storage::Uniform => ("uniform", self.dynamic_uniform_block_indexing),
+                Storage::Buffer => ("shader storage", self.dynamic_buffer_block_indexing),
+                _ => return None,
+            };
+            let is_block = self
+                .resolution
+                .symbols
+                .iter()
+                .any(|s| s.kind == SymbolKind::Block && s.name == *block);
+            return (!allowed && is_block).then(|| {
+                (
+                    ProblemKind::BlockIndex,
+                    format!("the array of {kind} blocks `{shown}` indexed by a non-constant expression"),
+                    format!("in this version arrays of {kind} blocks may only be indexed by constant integral expressions"),
+                )
+            });
+        }
+        (*storage == Storage::Out && !self.dynamic_output_indexing).then(|| {
+            (
+                ProblemKind::OutputIndex,
+                format!("the fragment output array `{shown}` indexed by a non-constant expression"),
+                "GLSL ES allows only constant integral indices into fragment output arrays"
+                    .to_owned(),
+            )
+        })
     }
 
     /// An indexing (`a[i]`). Out of line, as [`Self::assignment`].
@@ -1921,40 +1935,14 @@ impl Checker<'_> {
         if let (Ty::Array(element, _), consteval::Const::NotConstant { span, why }) =
             (&ty, &constness)
         {
-            let opaque = matches!(&**element, Ty::Opaque(name) if name != "atomic_uint");
-            if opaque && !self.dynamic_opaque_indexing {
+            if let Some((kind, message, note)) = self.constant_index_required(base, element) {
                 self.problems.push(TypeProblem {
-                    kind: ProblemKind::OpaqueIndex,
+                    kind,
                     span: node_span(index),
-                    message: format!("an array of `{element}` indexed by a non-constant expression"),
-                    note: Some("in this version arrays of samplers and images may only be indexed by constant integral expressions".into()),
+                    message,
+                    note: Some(note),
                     label: Some((*span, why.clone())),
                 });
-            }
-            if let Ty::Named(block) = &**element {
-                self.block_index(base, block, index, span, why);
-            }
-            if !self.dynamic_output_indexing {
-                let output = match &base.content {
-                    ast::ExprData::Variable(name) => self
-                        .resolution
-                        .symbol_used(name)
-                        .filter(|symbol| {
-                            self.resolution.storage.get(symbol)
-                                == Some(&crate::sema::qualifiers::Storage::Out)
-                        })
-                        .map(|_| self.renames.original(&name.0).to_owned()),
-                    _ => None,
-                };
-                if let Some(output) = output {
-                    self.problems.push(TypeProblem {
-                        kind: ProblemKind::OutputIndex,
-                        span: node_span(index),
-                        message: format!("the fragment output array `{output}` indexed by a non-constant expression"),
-                        note: Some("GLSL ES allows only constant integral indices into fragment output arrays".into()),
-                        label: Some((*span, why.clone())),
-                    });
-                }
             }
         }
         let constant = constness.value().and_then(Value::integer);
@@ -2819,16 +2807,5 @@ impl Checker<'_> {
                 }
             }
         }
-    }
-}
-
-/// Whether two known types are one type, sizes of arrays compared only where
-/// both are known.
-fn same_type(a: &Ty, b: &Ty) -> bool {
-    match (a, b) {
-        (Ty::Array(x, m), Ty::Array(y, n)) => {
-            same_type(x, y) && (m.is_none() || n.is_none() || m == n)
-        }
-        _ => a == b,
     }
 }
