@@ -48,7 +48,7 @@ pub fn to_judge<'r>(
         }
         // A word an enabled extension makes a keyword (`demote;`), which the
         // parser reads as a name.
-        if extension_keyword(&unresolved.name, extensions) {
+        if extension_keyword(&unresolved.name, extensions).is_some() {
             continue;
         }
         match lookup(&unresolved.name, &target) {
@@ -68,12 +68,17 @@ pub fn to_judge<'r>(
     out
 }
 
-/// Whether `name` is a word that an enabled extension makes a keyword.
-fn extension_keyword(name: &str, extensions: &HashSet<String>) -> bool {
+/// The enabled extension that makes `name` a keyword, if any (the first by
+/// name, so that output does not depend on the set's order).
+pub fn extension_keyword<'e>(name: &str, extensions: &'e HashSet<String>) -> Option<&'e String> {
     extensions
         .iter()
-        .filter_map(|e| tables().extension(e))
-        .any(|row| row.keywords.iter().any(|k| k == name))
+        .filter(|e| {
+            tables()
+                .extension(e)
+                .is_some_and(|row| row.keywords.iter().any(|k| k == name))
+        })
+        .min()
 }
 
 /// Whether a lookup's failure could be explained by an uncatalogued extension.

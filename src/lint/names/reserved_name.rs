@@ -73,12 +73,9 @@ fn check(context: &LintContext<'_>, out: &mut Vec<Diagnostic>) {
     let renames = &context.parse.renames;
     for symbol in &resolution.symbols {
         let name = renames.original(&symbol.name);
-        let extension = context.enabled_extensions.iter().find(|e| {
-            crate::sema::tables::tables()
-                .extension(e)
-                .is_some_and(|row| row.keywords.iter().any(|k| k == name))
-        });
-        if let Some(extension) = extension {
+        if let Some(extension) =
+            crate::lint::names::extension_keyword(name, &context.enabled_extensions)
+        {
             out.push(
                 Diagnostic::new(
                     &RESERVED_NAME,

@@ -356,15 +356,16 @@ impl Judge<'_, '_> {
             if names::uncatalogued_extension(&context.enabled_extensions).is_some() {
                 return;
             }
-            let es = context.version.is_es();
-            if !es
-                && matches!(&position, Position::At(word) if word == "attribute" || word == "varying")
-            {
-                // Desktop GLSL's layouts stand with `in`/`out` (GLSL 3.30 §4.3.8).
-                let word = match &position {
-                    Position::At(word) => word.as_str(),
-                    _ => "",
-                };
+            // Desktop GLSL's layouts stand with `in`/`out` (GLSL 3.30 §4.3.8).
+            let legacy = match &position {
+                Position::At(word)
+                    if !context.version.is_es() && (word == "attribute" || word == "varying") =>
+                {
+                    Some(word.as_str())
+                }
+                _ => None,
+            };
+            if let Some(word) = legacy {
                 let instead = if word == "attribute"
                     || context.stage == Some(crate::syntax::Stage::Fragment)
                 {
@@ -392,15 +393,9 @@ impl Judge<'_, '_> {
                     names::spelled(context)
                 ),
             );
-            // An extension only ES has cannot help a desktop shader.
             let mut extensions: Vec<String> = staged
                 .iter()
                 .flat_map(|r| r.presence.extensions.iter().cloned())
-                .filter(|e| {
-                    es || crate::sema::tables::tables()
-                        .extension(e)
-                        .is_none_or(|row| !row.es_only)
-                })
                 .collect();
             extensions.sort();
             extensions.dedup();
