@@ -366,27 +366,50 @@ impl Walk<'_> {
                 ([low, high], Some((row, sized.is_none())))
             }
         };
+        let beyond = match unsized_row {
+            Some((row, _)) => Problem::BeyondLimit {
+                limit: row.size_text(),
+                index: true,
+            },
+            None => Problem::IndexBeyondSize,
+        };
+        let predeclared_unsized = unsized_row.is_some_and(|(_, predeclared)| predeclared);
+        self.judge_index(
+            base,
+            index,
+            &name.0,
+            Some(bound),
+            beyond,
+            predeclared_unsized,
+        );
+    }
+
+    /// An index of the array `base` (shown as `name`) bounded by `bound` at
+    /// both factors: `beyond` where it reaches the bound whatever the
+    /// limits, and, for an array predeclared without a size, a variable
+    /// index.
+    fn judge_index(
+        &mut self,
+        base: &ast::Expr,
+        index: &ast::Expr,
+        name: &str,
+        bound: Option<[i64; 2]>,
+        beyond: Problem,
+        predeclared_unsized: bool,
+    ) {
         match self.limit_folded(index) {
-            Some(value) if value.iter().zip(bound).all(|(&v, b)| v >= b) => {
+            Some(value) if bound.is_some_and(|b| value.iter().zip(b).all(|(&v, b)| v >= b)) => {
                 self.findings.push(Finding {
                     span: node_span(index),
-                    name: name.0.to_string(),
-                    problem: match unsized_row {
-                        Some((row, _)) => Problem::BeyondLimit {
-                            limit: row.size_text(),
-                            index: true,
-                        },
-                        None => Problem::IndexBeyondSize,
-                    },
+                    name: name.to_owned(),
+                    problem: beyond,
                 });
             }
-            None if unsized_row.is_some_and(|(_, predeclared_unsized)| predeclared_unsized)
-                && self.provably_variable(index) =>
-            {
+            None if predeclared_unsized && self.provably_variable(index) => {
                 self.handled.insert(NodeId::of(base));
                 self.findings.push(Finding {
                     span: node_span(base),
-                    name: name.0.to_string(),
+                    name: name.to_owned(),
                     problem: Problem::Unsized(WholeUse::VariableIndex),
                 });
             }
@@ -466,12 +489,10 @@ impl Walk<'_> {
         let Some((field, bound)) = self.per_vertex_member(base) else {
             return;
         };
-        let folded = self.limit_folded(index);
-        let (bounds, problem) = match bound {
+        let (bounds, beyond) = match bound {
             PerVertexBound::Size(size) => (Some(size), Problem::IndexBeyondSize),
             PerVertexBound::Limit(row) => {
-                let limits = FACTORS.map(|factor| row.size(factor));
-                let bounds = match limits {
+                let bounds = match FACTORS.map(|factor| row.size(factor)) {
                     [Some(low), Some(high)] => Some([low, high]),
                     _ => None,
                 };
@@ -484,24 +505,8 @@ impl Walk<'_> {
                 )
             }
         };
-        match folded {
-            Some(value) if bounds.is_some_and(|b| value.iter().zip(b).all(|(&v, b)| v >= b)) => {
-                self.findings.push(Finding {
-                    span: node_span(index),
-                    name: field.0.to_string(),
-                    problem,
-                });
-            }
-            Some(_) => {}
-            None if matches!(bound, PerVertexBound::Limit(_)) && self.provably_variable(index) => {
-                self.findings.push(Finding {
-                    span: node_span(base),
-                    name: field.0.to_string(),
-                    problem: Problem::Unsized(WholeUse::VariableIndex),
-                });
-            }
-            None => {}
-        }
+        let predeclared_unsized = matches!(bound, PerVertexBound::Limit(_));
+        self.judge_index(base, index, &field.0, bounds, beyond, predeclared_unsized);
     }
 
     /// A redeclared, arrayed `gl_PerVertex` block: the sizes of its members,
