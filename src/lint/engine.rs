@@ -807,16 +807,13 @@ pub fn debug_uniformity(input: &Input, settings: &Settings, dot: bool) -> String
         return "no analysis: the file did not parse without errors\n".to_owned();
     };
     // The version the check reads, for the typer that pins overloaded calls.
-    let version = check_source(input, settings)
-        .first()
-        .map(|report| (report.version.number, report.version.is_es()))
-        .unwrap_or((110, false));
+    let version = resolve_version(&directives::scan(0, &parsed.sources.get(0).text), settings);
     let types = crate::sema::typecheck::expression_types(
         unit,
         &resolution,
         &parsed.renames,
-        version.0,
-        version.1,
+        version.number,
+        version.is_es(),
     );
     let result = crate::flow::uniformity::analyse(unit, &resolution, &parsed.renames, true, &types);
     let line_col = |span: crate::syntax::Span| {
